@@ -1,0 +1,129 @@
+# The study pipeline. Set-up and use (README.md):
+#   make all     the paper study end to end (figures and report/REPORT.md); `make quick` is the
+#                15-minute version, `make ci` the small subset CI runs
+#   make test    the unit, physics and stage tests, in a Release and an ASan+UBSan build
+# Stages can be run by hand (README.md); each rule below names what produces what.
+
+SHELL := /bin/bash
+.DELETE_ON_ERROR:
+.DEFAULT_GOAL := help
+
+BUILD ?= build
+ASAN_BUILD ?= build-asan
+BIN := $(BUILD)/bin
+STUDY ?= paper
+FAMILIES ?= dissipative quasi_elastic
+R := results/$(STUDY)
+CMAKE_FLAGS ?=
+
+# ---------------------------------------------------------------------------------------------
+# Debian packages: installed with apt-get when run as root, otherwise the exact command is shown.
+DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libhdf5-dev libfftw3-dev nlohmann-json3-dev \
+                libgtest-dev libcli11-dev gnuplot-nox python3 python3-mdanalysis python3-h5py
+DEPS_STAMP := $(BUILD)/.deps-ok
+
+$(DEPS_STAMP):
+	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | \
+	    grep -q 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "Installing missing Debian packages:" $$missing; \
+	    apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing || exit 1; \
+	  else \
+	    echo "Missing Debian packages. Run:"; \
+	    echo "  sudo apt-get update && sudo apt-get install -y" $$missing; exit 1; \
+	  fi; \
+	fi
+	@mkdir -p $(BUILD) && touch $@
+
+.PHONY: help deps build test test-release test-asan all quick ci pipeline clean format bench
+help:
+	@echo "make all    - paper study: every figure and report/REPORT.md (see README for run time)"
+	@echo "make quick  - a smaller study (about 15 minutes); make ci - the CI subset"
+	@echo "make test   - all tests, Release and ASan+UBSan builds"
+	@echo "make build | bench | clean | format | scale | simulate | coarsegrain | lfo | fit | render"
+
+deps: $(DEPS_STAMP)
+
+build: $(DEPS_STAMP)
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) > $(BUILD)/cmake.log || (cat $(BUILD)/cmake.log; exit 1)
+	cmake --build $(BUILD) -j2
+
+build-asan: $(DEPS_STAMP)
+	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSANITIZE=ON $(CMAKE_FLAGS) > /dev/null
+	cmake --build $(ASAN_BUILD) -j2
+
+test-release: build
+	ctest --test-dir $(BUILD) -j2 --output-on-failure
+
+test-asan: build-asan
+	ctest --test-dir $(ASAN_BUILD) -j2 --output-on-failure
+
+test: test-release test-asan
+
+format:
+	clang-format -i $$(git ls-files '*.cpp' '*.h')
+
+clean:
+	rm -rf $(BUILD) $(ASAN_BUILD) results
+
+# ---------------------------------------------------------------------------------------------
+# Studies: `make all` = the paper study; quick and ci are smaller studies through the same rules.
+all:
+	$(MAKE) pipeline STUDY=paper
+quick:
+	$(MAKE) pipeline STUDY=quick
+ci:
+	$(MAKE) pipeline STUDY=ci
+
+# The stage binaries are rebuilt (by cmake) whenever their sources change; the pipeline rules
+# depend on them, so editing a stage reruns exactly what it produces.
+$(BIN)/%: build
+	@test -x $@
+
+# Only pipeline goals read the run manifests (so `make test` never runs the scale stage).
+PIPELINE_GOALS := pipeline scale simulate coarsegrain lfo fit render
+ifneq ($(filter $(PIPELINE_GOALS),$(MAKECMDGOALS)),)
+
+# scale: one family's run files and its manifest runs.mk (listing the runs for the rules below).
+# scale rewrites a RUN.json only when its content changes, so only changed runs rerun.
+$(R)/%/runs.mk: params/study/$(STUDY).json params/reference/%.json | $(BIN)/scale
+	$(BIN)/scale --reference params/reference/$*.json --study params/study/$(STUDY).json --out $(R) > /dev/null
+
+include $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)
+
+# simulate: one RUN.h5 per RUN.json; an interrupted run resumes from its checkpoint.
+$(R)/%/RUN.h5: $(R)/%/RUN.json $(BIN)/simulate
+	$(BIN)/simulate --params $< --out $@ --resume > $(R)/$*/simulate.json
+
+# coarsegrain and lfo: one FIELDS.h5 and one LFO.h5 per S_d, over its seeds.
+define SD_RULES
+$(R)/$(1)/FIELDS.h5: $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) $(BIN)/coarsegrain
+	$(BIN)/coarsegrain --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) > $(R)/$(1)/coarsegrain.json
+$(R)/$(1)/LFO.h5: $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) $(BIN)/lfo
+	$(BIN)/lfo --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) > $(R)/$(1)/lfo.json
+endef
+$(foreach sd,$(SD_DIRS),$(eval $(call SD_RULES,$(sd))))
+
+# fit: the a_0 ~ d^beta and omega_0 ~ d^s fits of one family, over its S_d.
+define FAMILY_RULES
+$(R)/$(1)/FIT.h5: $(foreach sd,$($(1)_SDS),$(R)/$(sd)/LFO.h5) $(BIN)/lfo
+	$(BIN)/lfo --fit --out $$@ $(foreach sd,$($(1)_SDS),$(R)/$(sd)/LFO.h5) > $(R)/$(1)/fit.json
+endef
+$(foreach f,$(FAMILIES),$(eval $(call FAMILY_RULES,$(f))))
+
+RUN_FILES := $(foreach r,$(RUN_DIRS),$(R)/$(r)/RUN.h5)
+FIG1_FILES := $(foreach r,$(FIG1_DIRS),$(R)/$(r)/RUN.h5)
+FIELDS_FILES := $(foreach sd,$(SD_DIRS),$(R)/$(sd)/FIELDS.h5)
+LFO_FILES := $(foreach sd,$(SD_DIRS),$(R)/$(sd)/LFO.h5)
+FIT_FILES := $(foreach f,$(FAMILIES),$(R)/$(f)/FIT.h5)
+
+.PHONY: scale simulate coarsegrain lfo fit render
+scale: $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)
+simulate: $(RUN_FILES) $(FIG1_FILES)
+coarsegrain: $(FIELDS_FILES)
+lfo: $(LFO_FILES)
+fit: $(FIT_FILES)
+pipeline: simulate coarsegrain lfo fit
+
+endif

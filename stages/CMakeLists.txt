@@ -1,0 +1,20 @@
+# Three libraries under thin stage executables:
+#   granular_core     the physics: scaling laws, the event-driven engine, sphere-slab volumes (no I/O)
+#   granular_analysis reductions of simulation data: profiles, spectra, fits (no I/O)
+#   granular_io       JSON parameter files, HDF5 run/field files, atomic output, CLI helpers
+add_subdirectory(core)
+add_subdirectory(analysis)
+add_subdirectory(io)
+
+# add_stage(name [extra sources...]): build/bin/<name> from <name>/main.cpp.
+function(add_stage name)
+  add_executable(${name} ${name}/main.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE granular_io granular_analysis granular_core CLI11::CLI11)
+  add_project_warnings(${name})
+endfunction()
+
+foreach(stage scale simulate coarsegrain lfo render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/main.cpp)
+    add_stage(${stage})
+  endif()
+endforeach()

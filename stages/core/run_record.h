@@ -1,0 +1,73 @@
+// Everything one simulation records, in memory; io/run_h5 writes it as RUN.h5 (H5MD layout,
+// see ARCHITECTURE.md) and reads it back. Units as in SPEC section 1.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace core {
+
+// Observables sampled every dt_ts over the whole run (equilibration included; t_eq says where
+// the measurement window starts). All vectors have the same length.
+struct TimeSeries {
+  std::vector<double> time;
+  std::vector<std::int64_t> step;              // events processed before the sample
+  std::vector<double> z_cm;                    // (1/N) sum z_i
+  std::vector<double> kinetic_energy;          // K = sum m v^2 / 2
+  std::vector<double> potential_energy;        // U = sum m g z
+  std::vector<double> dissipated_energy;       // D(t): cumulative loss in pair collisions
+  std::vector<double> floor_work;              // W(t): cumulative net work of the floor
+  std::vector<double> floor_z;                 // z_w(t)
+};
+
+// A full configuration: positions and velocities, N x 3, row-major (x, y, z per particle).
+struct Snapshot {
+  double time = 0;
+  std::int64_t step = 0;
+  std::vector<double> position;  // x in [0, l), y in [0, l), z above the floor
+  std::vector<double> velocity;
+};
+
+// Profile sums over the measurement window, stored per block of dt_block (SPEC section 4).
+// Slab k covers [z_lo + k dz, z_lo + (k+1) dz), k = 0 .. n_slabs-1. Every [block][slab] array
+// is row-major with n_blocks * n_slabs entries (volume_v: n_blocks * n_slabs * 3).
+// The sums run over the samples of the block (one sample every dt_prof) and over particles:
+//   volume        sum V_i(slab)                 exact sphere-slab volume (spherical caps)
+//   volume_v      sum V_i(slab) v_i             (3 components)
+//   volume_v2     sum V_i(slab) |v_i|^2
+//   centre_mass   sum m_i over particles whose centre lies in the slab
+//   kinetic_flux  sum m_i v_z,i^2 over particles whose centre lies in the slab
+// and over pair collisions during the block (not per sample):
+//   collision_flux  sum of the z-impulse carried upward across the slab's lower edge
+//                   (the impulse J_z given to the upper partner, for every edge between the
+//                   two centres); divided by block_duration it is the collisional flux.
+struct ProfileBlocks {
+  double z_lo = 0;
+  double dz = 0;
+  int n_slabs = 0;
+  std::vector<double> block_t0;        // start time of each block
+  std::vector<double> block_duration;  // length of each block
+  std::vector<std::int64_t> block_samples;
+  std::vector<double> volume, volume_v, volume_v2, centre_mass, kinetic_flux, collision_flux;
+  std::int64_t samples_above_top = 0;  // particle samples with centre above the last slab
+  int n_blocks() const { return static_cast<int>(block_t0.size()); }
+};
+
+struct RunRecord {
+  std::string run_json;        // the full RUN.json the run was started from
+  std::uint64_t seed = 0;
+  std::string code_version;
+  std::string scene;           // "leidenfrost", "box", "ball"
+  double d = 1, l = 0, L = 0, z_top = 0, mass = 1, g = 1;
+  std::int64_t N = 0;
+  double t_eq = 0, t_meas = 0, t_end = 0;
+  double wall_s = 0;
+  double energy_balance_rel_err = 0;
+  std::map<std::string, std::int64_t> events;  // counts by kind: "pair", "floor", "cell", ...
+  TimeSeries series;
+  std::vector<Snapshot> snapshots;  // every dt_snap, and the final state last
+  ProfileBlocks profiles;           // empty outside the leidenfrost scene
+};
+
+}  // namespace core

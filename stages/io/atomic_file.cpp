@@ -1,0 +1,61 @@
+#include "io/atomic_file.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
+#include "io/errors.h"
+
+namespace io {
+
+std::filesystem::path temporary_path(const std::filesystem::path& target) {
+  return target.string() + ".tmp" + std::to_string(::getpid());
+}
+
+void commit_file(const std::filesystem::path& temporary, const std::filesystem::path& target) {
+  const int fd = ::open(temporary.c_str(), O_RDONLY);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
+    std::filesystem::remove(temporary);
+    throw RunError("cannot sync " + temporary.string() + ": " + why);
+  }
+  ::close(fd);
+  std::error_code ec;
+  std::filesystem::rename(temporary, target, ec);
+  if (ec) {
+    std::filesystem::remove(temporary);
+    throw RunError("cannot rename " + temporary.string() + " to " + target.string() + ": " +
+                   ec.message());
+  }
+}
+
+void write_text_atomic(const std::filesystem::path& target, const std::string& text) {
+  const auto tmp = temporary_path(target);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      out.close();
+      std::filesystem::remove(tmp);
+      throw RunError("cannot write " + target.string() + " (disk full or not writable)");
+    }
+  }
+  commit_file(tmp, target);
+}
+
+void require_writable_parent(const std::filesystem::path& target) {
+  auto parent = target.parent_path();
+  if (parent.empty()) parent = ".";
+  std::error_code ec;
+  std::filesystem::create_directories(parent, ec);
+  if (ec || ::access(parent.c_str(), W_OK) != 0)
+    throw InputError(target.string() + ": output directory " + parent.string() +
+                     " cannot be created or written");
+}
+
+}  // namespace io

@@ -1,0 +1,165 @@
+#include "io/json_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "io/errors.h"
+
+namespace io {
+
+namespace {
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+bool Range::contains(double v) const {
+  if (std::isnan(v)) return false;
+  const bool above = lo_open ? v > lo : v >= lo;
+  const bool below = hi_open ? v < hi : v <= hi;
+  return above && below;
+}
+
+std::string Range::str() const {
+  return std::string(lo_open ? "(" : "[") + (std::isinf(lo) ? "-inf" : fmt(lo)) + ", " +
+         (std::isinf(hi) ? "inf" : fmt(hi)) + (hi_open ? ")" : "]");
+}
+
+nlohmann::json parse_json_file(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(file + ": malformed JSON: " + e.what());
+  }
+}
+
+JsonObject::JsonObject(const nlohmann::json& value, std::string file, std::string path)
+    : value_(value),
+      file_(std::move(file)),
+      path_(std::move(path)),
+      used_(std::make_shared<std::set<std::string>>()) {
+  if (!value_.is_object())
+    throw InputError(file_ + ": " + (path_.empty() ? "the top level" : "key " + path_) +
+                     " must be a JSON object");
+}
+
+std::string JsonObject::where(const std::string& key) const {
+  return file_ + ": key " + (path_.empty() ? key : path_ + "." + key);
+}
+
+void JsonObject::fail(const std::string& key, const std::string& message) const {
+  throw InputError(where(key) + ": " + message);
+}
+
+bool JsonObject::has(const std::string& key) const { return value_.contains(key); }
+
+const nlohmann::json& JsonObject::get(const std::string& key) const {
+  if (!value_.contains(key)) fail(key, "missing (required)");
+  used_->insert(key);
+  return value_.at(key);
+}
+
+const nlohmann::json& JsonObject::raw(const std::string& key) const { return get(key); }
+
+double JsonObject::number(const std::string& key, Range range) const {
+  const auto& v = get(key);
+  if (!v.is_number()) fail(key, "must be a number, got " + v.dump());
+  const double x = v.get<double>();
+  if (!range.contains(x)) fail(key, "value " + fmt(x) + " is outside the allowed range " + range.str());
+  return x;
+}
+
+double JsonObject::number_or(const std::string& key, Range range, double fallback) const {
+  return has(key) ? number(key, range) : fallback;
+}
+
+std::int64_t JsonObject::integer(const std::string& key, std::int64_t lo, std::int64_t hi) const {
+  const auto& v = get(key);
+  if (!v.is_number_integer())
+    fail(key, "must be an integer, got " + v.dump());
+  const auto x = v.get<std::int64_t>();
+  if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
+    fail(key, "value " + v.dump() + " is outside the allowed range [" + std::to_string(lo) + ", " +
+                  std::to_string(hi) + "]");
+  if (x < lo || x > hi)
+    fail(key, "value " + std::to_string(x) + " is outside the allowed range [" + std::to_string(lo) +
+                  ", " + std::to_string(hi) + "]");
+  return x;
+}
+
+bool JsonObject::boolean(const std::string& key) const {
+  const auto& v = get(key);
+  if (!v.is_boolean()) fail(key, "must be true or false, got " + v.dump());
+  return v.get<bool>();
+}
+
+std::string JsonObject::string(const std::string& key, const std::vector<std::string>& allowed) const {
+  const auto& v = get(key);
+  if (!v.is_string()) fail(key, "must be a string, got " + v.dump());
+  auto s = v.get<std::string>();
+  if (!allowed.empty()) {
+    for (const auto& a : allowed)
+      if (a == s) return s;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+    fail(key, "value \"" + s + "\" is not one of " + list);
+  }
+  return s;
+}
+
+std::vector<double> JsonObject::numbers(const std::string& key, Range range) const {
+  const auto& v = get(key);
+  if (!v.is_array() || v.empty()) fail(key, "must be a non-empty array of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string item = key + "[" + std::to_string(i) + "]";
+    if (!v[i].is_number()) fail(item, "must be a number, got " + v[i].dump());
+    const double x = v[i].get<double>();
+    if (!range.contains(x))
+      fail(item, "value " + fmt(x) + " is outside the allowed range " + range.str());
+    out.push_back(x);
+  }
+  return out;
+}
+
+std::vector<std::int64_t> JsonObject::integers(const std::string& key, std::int64_t lo,
+                                               std::int64_t hi) const {
+  const auto& v = get(key);
+  if (!v.is_array() || v.empty()) fail(key, "must be a non-empty array of integers");
+  std::vector<std::int64_t> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string item = key + "[" + std::to_string(i) + "]";
+    if (!v[i].is_number_integer()) fail(item, "must be an integer, got " + v[i].dump());
+    const auto x = v[i].get<std::int64_t>();
+    if (x < lo || x > hi)
+      fail(item, "value " + std::to_string(x) + " is outside the allowed range [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    out.push_back(x);
+  }
+  return out;
+}
+
+JsonObject JsonObject::object(const std::string& key) const {
+  const auto& v = get(key);
+  if (!v.is_object()) fail(key, "must be a JSON object, got " + v.dump());
+  return JsonObject(v, file_, path_.empty() ? key : path_ + "." + key);
+}
+
+std::vector<std::string> JsonObject::keys() const {
+  std::vector<std::string> out;
+  for (auto it = value_.begin(); it != value_.end(); ++it) out.push_back(it.key());
+  return out;
+}
+
+void JsonObject::finish() const {
+  for (auto it = value_.begin(); it != value_.end(); ++it)
+    if (!used_->count(it.key())) fail(it.key(), "unknown key (check its spelling)");
+}
+
+}  // namespace io

@@ -1,0 +1,197 @@
+#include "io/params.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "io/errors.h"
+#include "io/json_reader.h"
+
+namespace io {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const std::vector<std::string> kScenes = {"leidenfrost", "box", "ball"};
+
+core::Scene scene_from(const std::string& s) {
+  if (s == "box") return core::Scene::box;
+  if (s == "ball") return core::Scene::ball;
+  return core::Scene::leidenfrost;
+}
+
+// The durations and sampling intervals shared by studies and RUN.json.
+core::RunSettings read_settings(const JsonObject& o, bool with_seed) {
+  core::RunSettings r;
+  if (with_seed)
+    r.seed = static_cast<std::uint64_t>(o.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
+  r.T0 = o.number("T0", Range::positive());
+  r.t_eq = o.number("t_eq", Range::non_negative());
+  r.t_meas = o.number("t_meas", Range::positive());
+  r.dt_ts = o.number("dt_ts", Range::positive());
+  r.dt_prof = o.number("dt_prof", Range::positive());
+  r.dt_snap = o.number("dt_snap", Range::non_negative());
+  r.dz = o.number("dz", Range::positive());
+  r.dt_block = o.number("dt_block", Range::positive());
+  r.z_top = o.number_or("z_top", Range::positive(), r.z_top);
+  r.dt_tick = o.number_or("dt_tick", Range::positive(), r.dt_tick);
+  if (r.dt_prof > r.dt_block) o.fail("dt_prof", "must not exceed dt_block = " + std::to_string(r.dt_block));
+  return r;
+}
+
+nlohmann::json settings_json(const core::RunSettings& r, bool with_seed) {
+  nlohmann::json j = {{"T0", r.T0},         {"t_eq", r.t_eq},   {"t_meas", r.t_meas},
+                      {"dt_ts", r.dt_ts},   {"dt_prof", r.dt_prof}, {"dt_snap", r.dt_snap},
+                      {"dz", r.dz},         {"dt_block", r.dt_block}, {"z_top", r.z_top},
+                      {"dt_tick", r.dt_tick}};
+  if (with_seed) j["seed"] = r.seed;
+  return j;
+}
+
+}  // namespace
+
+core::Reference read_reference(const std::string& file) {
+  const auto j = parse_json_file(file);
+  JsonObject o(j, file);
+  core::Reference ref;
+  ref.family = o.string("family");
+  if (o.number("d", Range{1, 1, false, false}) != 1) o.fail("d", "must be 1");
+  ref.l = o.number("l", Range::positive());
+  ref.A = o.number("A", Range::non_negative());
+  ref.omega = o.number("omega", Range::non_negative());
+  ref.r = o.number("r", Range::unit_open_closed());
+  ref.r_wall = o.has("r_wall") ? o.number("r_wall", Range::unit_open_closed()) : ref.r;
+  ref.F = o.number("F", Range::positive());
+  ref.t_c = o.number("t_c", Range::non_negative());
+  ref.g = o.number("g", Range::positive());
+  ref.z_top = o.number("z_top", Range::positive());
+  if (ref.A >= 1) o.fail("A", "A_1 = " + std::to_string(ref.A) + " must be below d_1 = 1");
+  o.finish();
+  return ref;
+}
+
+nlohmann::json to_json(const core::Reference& ref) {
+  return {{"family", ref.family}, {"d", 1.0},      {"l", ref.l},     {"A", ref.A},
+          {"omega", ref.omega},   {"r", ref.r},    {"r_wall", ref.r_wall}, {"F", ref.F},
+          {"t_c", ref.t_c},       {"g", ref.g},    {"z_top", ref.z_top}};
+}
+
+Study read_study(const std::string& file) {
+  const auto j = parse_json_file(file);
+  JsonObject o(j, file);
+  Study s;
+  s.name = o.string("name");
+  const auto fams = o.object("families");
+  for (const auto& fam : fams.keys()) {
+    const auto f = fams.object(fam);
+    s.diameters[fam] = f.numbers("diameters", Range::positive());
+    f.finish();
+  }
+  if (s.diameters.empty()) o.fail("families", "must name at least one family");
+  for (auto seed : o.integers("seeds", 0, std::numeric_limits<std::int64_t>::max()))
+    s.seeds.push_back(static_cast<std::uint64_t>(seed));
+  s.run = read_settings(o.object("run"), false);
+  if (o.has("fig1")) {
+    const auto f = o.object("fig1");
+    s.has_fig1 = true;
+    s.fig1_family = f.string("family");
+    s.fig1_diameters = f.numbers("diameters", Range::positive());
+    s.fig1_base = f.number("base", Range::positive());
+    s.fig1_seed = static_cast<std::uint64_t>(f.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
+    s.fig1_t_eq = f.number("t_eq", Range::non_negative());
+    s.fig1_t_meas = f.number("t_meas", Range::positive());
+    f.finish();
+    if (!s.diameters.count(s.fig1_family))
+      f.fail("family", "\"" + s.fig1_family + "\" is not one of the study's families");
+  }
+  o.finish();
+  return s;
+}
+
+RunFile parse_run_json(const nlohmann::json& j, const std::string& file) {
+  JsonObject o(j, file);
+  RunFile out;
+  auto& p = out.params;
+  p.scene = scene_from(o.string("scene", kScenes));
+  const auto sys = o.object("system");
+  auto& s = p.system;
+  s.d = sys.number("d", Range::positive());
+  s.N = sys.integer("N", 1, 100'000'000);
+  s.r = sys.number("r", Range::unit_open_closed());
+  s.r_wall = sys.number("r_wall", Range::unit_open_closed());
+  s.t_c = sys.number("t_c", Range::non_negative());
+  s.g = sys.number("g", Range::non_negative());
+  if (p.scene == core::Scene::box) {
+    s.L = sys.number("L", Range::positive());
+  } else {
+    s.l = sys.number("l", Range::positive());
+    const auto fl = sys.object("floor");
+    s.floor.A = fl.number("A", Range::non_negative());
+    s.floor.omega = fl.number("omega", Range::non_negative());
+    s.floor.phase = fl.number("phase", Range{-kInf, kInf, true, true});
+    fl.finish();
+  }
+  sys.finish();
+  p.run = read_settings(o.object("run"), true);
+  if (o.has("provenance")) out.provenance = o.raw("provenance");
+  o.finish();
+  validate_run(p, file);
+  return out;
+}
+
+RunFile read_run_file(const std::string& file) { return parse_run_json(parse_json_file(file), file); }
+
+void validate_run(const core::RunParams& p, const std::string& file) {
+  const auto& s = p.system;
+  auto bad = [&](const std::string& key, const std::string& msg) {
+    throw InputError(file + ": key " + key + ": " + msg);
+  };
+  if (p.scene == core::Scene::box) {
+    if (s.L < 3 * s.d) bad("system.L", "the cube side must be at least 3 d (cell list)");
+    const double phi = static_cast<double>(s.N) * M_PI * s.d * s.d * s.d / (6 * s.L * s.L * s.L);
+    if (phi >= 0.55) bad("system.N", "packing fraction " + std::to_string(phi) + " must be below 0.55");
+    if (s.g != 0) bad("system.g", "the box scene has no gravity: g must be 0");
+    return;
+  }
+  if (s.g <= 0) bad("system.g", "must be in (0, inf) for the " + std::string(core::scene_name(p.scene)) + " scene");
+  if (s.floor.A >= s.d)
+    bad("system.floor.A", "value " + std::to_string(s.floor.A) + " must be below d = " + std::to_string(s.d));
+  if (p.scene == core::Scene::leidenfrost) {
+    if (s.l < 3 * s.d) bad("system.l", "the base side must be at least 3 d (cell list)");
+    if (p.run.z_top < 4 * s.d) bad("run.z_top", "must be at least 4 d");
+    // Nyquist: the time series must resolve the drive (SPEC section 4).
+    if (s.floor.omega > 0 && M_PI / p.run.dt_ts <= s.floor.omega)
+      bad("run.dt_ts", "Nyquist frequency pi/dt_ts = " + std::to_string(M_PI / p.run.dt_ts) +
+                           " must exceed omega = " + std::to_string(s.floor.omega));
+  }
+}
+
+nlohmann::json to_json(const RunFile& run) {
+  const auto& p = run.params;
+  const auto& s = p.system;
+  nlohmann::json sys = {{"d", s.d}, {"N", s.N}, {"r", s.r}, {"r_wall", s.r_wall}, {"t_c", s.t_c}, {"g", s.g}};
+  if (p.scene == core::Scene::box) {
+    sys["L"] = s.L;
+  } else {
+    sys["l"] = s.l;
+    sys["floor"] = {{"A", s.floor.A}, {"omega", s.floor.omega}, {"phase", s.floor.phase}};
+  }
+  return {{"scene", core::scene_name(p.scene)},
+          {"system", sys},
+          {"run", settings_json(p.run, true)},
+          {"provenance", run.provenance}};
+}
+
+std::string diameter_tag(double d) {
+  const double inv = 1 / d;
+  if (d >= 1 && std::abs(d - std::round(d)) < 1e-12) return "d" + std::to_string(std::lround(d));
+  if (std::abs(inv - std::round(inv)) < 1e-9) return "d1_" + std::to_string(std::lround(inv));
+  std::ostringstream s;
+  s << "d" << d;
+  auto tag = s.str();
+  for (auto& c : tag)
+    if (c == '.') c = 'p';
+  return tag;
+}
+
+}  // namespace io

@@ -1,0 +1,51 @@
+// Parameter files: reference systems, study definitions and RUN.json (SPEC sections 2 and 8).
+// Readers validate every field and reject unknown keys; writers produce files the readers accept.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/run_params.h"
+#include "core/scaling.h"
+
+namespace io {
+
+// params/reference/<family>.json
+core::Reference read_reference(const std::string& file);
+nlohmann::json to_json(const core::Reference& ref);
+
+// params/study/<name>.json
+struct Study {
+  std::string name;
+  std::map<std::string, std::vector<double>> diameters;  // family -> diameters of its S_d
+  std::vector<std::uint64_t> seeds;                      // one run per seed and S_d
+  core::RunSettings run;                                 // durations and sampling (seed unused)
+  // The paper's Fig. 1 variant: base not scaled (l = fig1_base), one seed, a short run.
+  bool has_fig1 = false;
+  std::string fig1_family;
+  std::vector<double> fig1_diameters;
+  double fig1_base = 5;
+  std::uint64_t fig1_seed = 1;
+  double fig1_t_eq = 50;
+  double fig1_t_meas = 1;
+};
+Study read_study(const std::string& file);
+
+// RUN.json: the scene, system and run sections, plus free-form provenance.
+struct RunFile {
+  core::RunParams params;
+  nlohmann::json provenance = nlohmann::json::object();
+};
+RunFile read_run_file(const std::string& file);
+RunFile parse_run_json(const nlohmann::json& j, const std::string& file);
+nlohmann::json to_json(const RunFile& run);
+
+// Checks the physical consistency of a run (ranges that depend on several fields).
+void validate_run(const core::RunParams& p, const std::string& file);
+
+// "d1", "d2", "d1_2", "d1_16": the folder name of a diameter.
+std::string diameter_tag(double d);
+
+}  // namespace io

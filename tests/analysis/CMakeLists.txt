@@ -1,0 +1,1 @@
+add_test_suite(test_statistics test_statistics.cpp)

@@ -1,0 +1,1 @@
+add_test_suite(test_scaling test_scaling.cpp)

@@ -1,0 +1,1 @@
+add_test_suite(test_params test_params.cpp)

@@ -1,0 +1,115 @@
+// Parameter files: round trips and strict validation (issue 2).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/errors.h"
+#include "io/params.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kRoot = PROJECT_SOURCE_DIR;
+
+nlohmann::json sample_run() {
+  return nlohmann::json::parse(R"({
+    "scene": "leidenfrost",
+    "system": {"d": 0.5, "N": 600, "r": 0.97, "r_wall": 0.97, "t_c": 5e-6, "g": 1, "l": 2.5,
+               "floor": {"A": 0.05, "omega": 42.4, "phase": 0}},
+    "run": {"seed": 7, "T0": 1, "t_eq": 10, "t_meas": 20, "dt_ts": 0.01, "dt_prof": 0.1,
+            "dt_snap": 10, "dz": 0.05, "dt_block": 5, "z_top": 60, "dt_tick": 1},
+    "provenance": {"family": "dissipative"}})");
+}
+
+std::string error_of(const nlohmann::json& j) {
+  try {
+    io::parse_run_json(j, "RUN.json");
+  } catch (const io::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Params, RunJsonRoundTrip) {
+  const auto a = io::parse_run_json(sample_run(), "RUN.json");
+  const auto j = io::to_json(a);
+  const auto b = io::parse_run_json(j, "RUN.json");
+  EXPECT_EQ(io::to_json(b), j);
+  EXPECT_EQ(b.params.system.N, 600);
+  EXPECT_EQ(b.params.run.seed, 7u);
+  EXPECT_DOUBLE_EQ(b.params.system.floor.omega, 42.4);
+  EXPECT_EQ(b.provenance["family"], "dissipative");
+}
+
+TEST(Params, ReferenceFilesReadAndRoundTrip) {
+  for (const char* fam : {"dissipative", "quasi_elastic"}) {
+    const auto file = kRoot + "/params/reference/" + fam + ".json";
+    const auto ref = io::read_reference(file);
+    EXPECT_EQ(ref.family, fam);
+    const auto tmp = fs::temp_directory_path() / (std::string("ref_") + fam + ".json");
+    std::ofstream(tmp) << io::to_json(ref).dump();
+    const auto again = io::read_reference(tmp.string());
+    EXPECT_EQ(io::to_json(again), io::to_json(ref));
+    fs::remove(tmp);
+  }
+}
+
+TEST(Params, StudyFilesRead) {
+  for (const char* name : {"ci", "quick", "paper"}) {
+    const auto s = io::read_study(kRoot + "/params/study/" + name + ".json");
+    EXPECT_EQ(s.name, name);
+    EXPECT_EQ(s.diameters.size(), 2u);
+    EXPECT_FALSE(s.seeds.empty());
+  }
+}
+
+struct BadCase {
+  const char* what;
+  nlohmann::json::json_pointer key;
+  nlohmann::json value;  // null: remove the key
+  const char* fragment;
+};
+
+TEST(Params, BadRunInputNamesKeyAndRange) {
+  const std::vector<BadCase> cases = {
+      {"r above 1", "/system/r"_json_pointer, 1.2, "system.r: value 1.2 is outside the allowed range (0, 1]"},
+      {"r zero", "/system/r"_json_pointer, 0.0, "system.r"},
+      {"d negative", "/system/d"_json_pointer, -1.0, "system.d"},
+      {"d zero", "/system/d"_json_pointer, 0.0, "(0, inf)"},
+      {"N not integer", "/system/N"_json_pointer, 600.5, "system.N: must be an integer"},
+      {"N as string", "/system/N"_json_pointer, "600", "system.N: must be an integer"},
+      {"A >= d", "/system/floor/A"_json_pointer, 0.5, "system.floor.A"},
+      {"missing key", "/run/t_meas"_json_pointer, nullptr, "run.t_meas: missing"},
+      {"unknown scene", "/scene"_json_pointer, "lava", "is not one of"},
+      {"aliasing dt_ts", "/run/dt_ts"_json_pointer, 0.1, "Nyquist"},
+      {"negative seed", "/run/seed"_json_pointer, -3, "run.seed"},
+  };
+  for (const auto& c : cases) {
+    auto j = sample_run();
+    if (c.value.is_null())
+      j[c.key.parent_pointer()].erase(c.key.back());
+    else
+      j[c.key] = c.value;
+    const auto msg = error_of(j);
+    EXPECT_NE(msg.find("RUN.json"), std::string::npos) << c.what << ": " << msg;
+    EXPECT_NE(msg.find(c.fragment), std::string::npos) << c.what << ": " << msg;
+  }
+  auto j = sample_run();
+  j["system"]["colour"] = "red";
+  EXPECT_NE(error_of(j).find("system.colour: unknown key"), std::string::npos) << error_of(j);
+  j = sample_run();
+  j["system"]["r"] = std::nan("");
+  EXPECT_NE(error_of(j).find("system.r: value nan is outside"), std::string::npos) << error_of(j);
+}
+
+TEST(Params, DiameterTags) {
+  EXPECT_EQ(io::diameter_tag(2), "d2");
+  EXPECT_EQ(io::diameter_tag(1), "d1");
+  EXPECT_EQ(io::diameter_tag(0.5), "d1_2");
+  EXPECT_EQ(io::diameter_tag(0.0625), "d1_16");
+  EXPECT_EQ(io::diameter_tag(0.3), "d0p3");
+}
+
+}  // namespace

@@ -1,0 +1,2 @@
+add_test_suite(test_scale_stage test_scale_stage.cpp)
+add_dependencies(test_scale_stage scale)

@@ -1,0 +1,155 @@
+// The scale stage end to end: the paper study's run files and every bad-input case (issue 2).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kRoot = PROJECT_SOURCE_DIR;
+const std::string kBin = BIN_DIR;
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+// Runs a command, capturing stdout and stderr together.
+Result run(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const auto dir = fs::temp_directory_path() / ("scale_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
+  const auto out = fresh_dir("paper");
+  for (const char* fam : {"dissipative", "quasi_elastic"}) {
+    const auto r = run(kBin + "/scale --reference " + kRoot + "/params/reference/" + fam +
+                       ".json --study " + kRoot + "/params/study/paper.json --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.out;
+  }
+  // Independent formulas: N = F_1 l_1^2 / d, r = sqrt(1 - (1 - r_1^2) d^2), ...
+  const std::array<std::tuple<const char*, double, double>, 2> fams = {
+      std::tuple{"dissipative", 0.9, 12.0}, std::tuple{"quasi_elastic", 0.99, 32.0}};
+  const std::array<std::pair<const char*, double>, 6> ds = {
+      std::pair{"d2", 2.0}, {"d1", 1.0}, {"d1_2", 0.5}, {"d1_4", 0.25}, {"d1_8", 0.125}, {"d1_16", 0.0625}};
+  for (const auto& [fam, r1, F1] : fams) {
+    for (const auto& [tag, d] : ds) {
+      for (int seed : {1, 2, 3}) {
+        const auto j = read_json(out / fam / tag / ("seed" + std::to_string(seed)) / "RUN.json");
+        EXPECT_EQ(j["scene"], "leidenfrost");
+        EXPECT_EQ(j["system"]["N"].get<long>(), std::lround(F1 * 25 / d));
+        EXPECT_NEAR(j["system"]["r"].get<double>(), std::sqrt(1 - (1 - r1 * r1) * d * d), 1e-15);
+        EXPECT_NEAR(j["system"]["l"].get<double>(), 5 * d, 1e-15);
+        EXPECT_NEAR(j["system"]["floor"]["A"].get<double>(), 0.1 * d, 1e-15);
+        EXPECT_NEAR(j["system"]["floor"]["omega"].get<double>(), 30 / std::sqrt(d), 1e-12);
+        EXPECT_EQ(j["run"]["seed"].get<int>(), seed);
+        const auto& der = j["provenance"]["derived"];
+        EXPECT_NEAR(der["S_f"].get<double>(), 9, 1e-12);
+        EXPECT_NEAR(der["Gamma"].get<double>(), 90, 1e-12);
+        EXPECT_NEAR(der["N_per_area"].get<double>(), F1 / (d * d * d), 1e-9 * F1 / (d * d * d));
+      }
+    }
+  }
+  // The manifest the Makefile includes lists every run.
+  std::ifstream mk(out / "dissipative" / "runs.mk");
+  const std::string text((std::istreambuf_iterator<char>(mk)), {});
+  EXPECT_NE(text.find("dissipative/d1_16/seed3"), std::string::npos);
+  EXPECT_NE(text.find("FIG1_DIRS := fig1/d1 fig1/d1_2 fig1/d1_4"), std::string::npos);
+  // The Fig. 1 variant keeps the base at 5 d_1.
+  const auto f = read_json(out / "fig1" / "d1_4" / "RUN.json");
+  EXPECT_NEAR(f["system"]["l"].get<double>(), 5, 1e-15);
+  EXPECT_EQ(f["system"]["N"].get<long>(), 12 * 4 * 25 * 16);
+  fs::remove_all(out);
+}
+
+// Writes a variant of a params file with one key changed (or removed when value is null).
+fs::path variant(const fs::path& dir, const std::string& src, const std::string& name,
+                 const nlohmann::json::json_pointer& key, const nlohmann::json& value) {
+  auto j = read_json(kRoot + "/" + src);
+  if (value.is_null())
+    j[key.parent_pointer()].erase(key.back());
+  else
+    j[key] = value;
+  const auto p = dir / name;
+  std::ofstream(p) << j.dump(2);
+  return p;
+}
+
+TEST(ScaleStage, BadInputExitsTwoNamesTheProblemAndWritesNothing) {
+  const auto dir = fresh_dir("bad");
+  const std::string ref = "params/reference/dissipative.json", study = "params/study/ci.json";
+  // Reference variants live beside copies of both references so sibling lookup works.
+  fs::copy(kRoot + "/" + ref, dir / "dissipative.json");
+  fs::copy(kRoot + "/params/reference/quasi_elastic.json", dir / "quasi_elastic.json");
+  struct Case {
+    const char* what;
+    fs::path ref, study;
+    std::string fragment;
+  };
+  const fs::path good_ref = dir / "dissipative.json", good_study = kRoot + "/" + study;
+  const std::vector<Case> cases = {
+      {"r above 1", variant(dir, ref, "r_high.json", "/r"_json_pointer, 1.5), good_study,
+       "key r: value 1.5 is outside the allowed range (0, 1]"},
+      {"r zero", variant(dir, ref, "r_zero.json", "/r"_json_pointer, 0.0), good_study, "key r"},
+      {"unknown key", variant(dir, ref, "typo.json", "/omgea"_json_pointer, 30), good_study,
+       "key omgea: unknown key"},
+      {"missing key", variant(dir, ref, "noF.json", "/F"_json_pointer, nullptr), good_study,
+       "key F: missing"},
+      {"wrong type", variant(dir, ref, "strA.json", "/A"_json_pointer, "0.1"), good_study,
+       "key A: must be a number"},
+      {"A >= d", variant(dir, ref, "bigA.json", "/A"_json_pointer, 1.0), good_study, "key A"},
+      {"d <= 0", good_ref,
+       variant(dir, study, "dneg.json", "/families/dissipative/diameters"_json_pointer, {1, -0.5}),
+       "families.dissipative.diameters[1]: value -0.5 is outside the allowed range (0, inf)"},
+      {"N not integer", good_ref,
+       variant(dir, study, "d07.json", "/families/dissipative/diameters"_json_pointer, {0.7}),
+       "is not a positive integer"},
+      {"eps >= 1", good_ref,
+       variant(dir, study, "d3.json", "/families/dissipative/diameters"_json_pointer, {3}),
+       "eps_d"},
+      {"unknown family", good_ref,
+       variant(dir, study, "fam.json", "/families/granite"_json_pointer,
+               nlohmann::json{{"diameters", {1}}}),
+       "families.granite: unknown family"},
+      {"malformed json", good_ref, dir / "broken.json", "malformed JSON"},
+      {"missing file", dir / "nope.json", good_study, "cannot open"},
+  };
+  std::ofstream(dir / "broken.json") << "{\"name\": \"ci\", ";
+  for (const auto& c : cases) {
+    const auto out = dir / "out";
+    fs::remove_all(out);
+    const auto r = run(kBin + "/scale --reference " + c.ref.string() + " --study " +
+                       c.study.string() + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << c.what << ": " << r.out;
+    EXPECT_NE(r.out.find(c.fragment), std::string::npos) << c.what << ": " << r.out;
+    const auto named = c.what == std::string("missing file") ? c.ref : (c.ref == good_ref ? c.study : c.ref);
+    EXPECT_NE(r.out.find(named.filename().string()), std::string::npos) << c.what << ": " << r.out;
+    EXPECT_FALSE(fs::exists(out)) << c.what << ": output written despite bad input";
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
