@@ -1,0 +1,611 @@
+#include "io/h5_file.h"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+#include <type_traits>
+
+#include "io/atomic_file.h"
+#include "io/errors.h"
+
+static_assert(std::is_same_v<hid_t, std::int64_t>, "h5_file.h stores hid_t as int64");
+
+namespace io {
+namespace {
+
+// Switches off HDF5's automatic printing of its error stack (once, for the process).
+void silence_hdf5() {
+  static const bool done = [] {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)done;
+}
+
+// The innermost message of HDF5's current error stack, then clears the stack.
+std::string hdf5_detail() {
+  std::string detail;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_DOWNWARD,
+      [](unsigned n, const H5E_error2_t* err, void* out) -> herr_t {
+        if (n == 0 && err->desc != nullptr) *static_cast<std::string*>(out) = err->desc;
+        return 0;
+      },
+      &detail);
+  H5Eclear2(H5E_DEFAULT);
+  return detail.empty() ? std::string() : " (HDF5: " + detail + ")";
+}
+
+// Closes an HDF5 identifier when it goes out of scope.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  ~Handle() {
+    if (id_ >= 0) closer_(id_);
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  hid_t get() const { return id_; }
+  bool ok() const { return id_ >= 0; }
+
+ private:
+  hid_t id_;
+  Closer closer_;
+};
+
+// "a/b/c" or "/a/b/c" -> {"a", "b", "c"}; "/" -> {}.
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::string part;
+  for (char c : path) {
+    if (c == '/') {
+      if (!part.empty()) parts.push_back(part);
+      part.clear();
+    } else {
+      part += c;
+    }
+  }
+  if (!part.empty()) parts.push_back(part);
+  return parts;
+}
+
+std::string absolute(const std::string& path) {
+  std::string out;
+  for (const auto& p : split_path(path)) out += "/" + p;
+  return out.empty() ? "/" : out;
+}
+
+std::string shape_text(const std::vector<std::uint64_t>& shape) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
+  return s + "]";
+}
+
+hid_t vlen_string_type() {
+  const hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  return t;
+}
+
+// Reads `count` integers of file type `type` as int64 through `read(mem_type, buffer)`.
+// HDF5 clips out-of-range values silently, so unsigned 64-bit data are read as such and
+// checked. Returns an empty string or the reason of failure.
+template <class Read>
+std::string read_int64(hid_t type, std::size_t count, std::int64_t* out, Read read) {
+  if (count == 0) return {};
+  if (H5Tget_sign(type) == H5T_SGN_NONE && H5Tget_size(type) >= sizeof(std::uint64_t)) {
+    std::vector<std::uint64_t> raw(count);
+    if (read(H5T_NATIVE_UINT64, raw.data()) < 0) return "cannot read (corrupt or truncated data)";
+    for (std::size_t i = 0; i < count; ++i) {
+      if (raw[i] > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+        return "value " + std::to_string(raw[i]) + " exceeds the int64 range";
+      out[i] = static_cast<std::int64_t>(raw[i]);
+    }
+    return {};
+  }
+  if (read(H5T_NATIVE_INT64, out) < 0) return "cannot read (corrupt or truncated data)";
+  return {};
+}
+
+constexpr std::size_t kChunkThresholdBytes = 64 * 1024;
+constexpr std::size_t kChunkTargetBytes = 256 * 1024;
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// H5Writer
+
+H5Writer::H5Writer(const std::string& path) : path_(path) {
+  silence_hdf5();
+  temporary_ = temporary_path(path).string();
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+  H5Pset_obj_track_times(fcpl.get(), 0);  // the root group has no time stamps either
+  file_ = H5Fcreate(temporary_.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT);
+  if (file_ < 0) {
+    const std::string detail = hdf5_detail();
+    std::error_code ec;
+    std::filesystem::remove(temporary_, ec);
+    throw RunError("cannot create HDF5 file " + path_ + " (temporary " + temporary_ + ")" + detail);
+  }
+}
+
+H5Writer::~H5Writer() {
+  if (file_ >= 0) H5Fclose(file_);
+  if (!committed_) {
+    std::error_code ec;
+    std::filesystem::remove(temporary_, ec);
+  }
+}
+
+void H5Writer::fail(const std::string& what) const {
+  throw RunError("cannot write " + path_ + ": " + what + hdf5_detail());
+}
+
+void H5Writer::require_open() const {
+  if (file_ < 0) throw RunError("H5Writer for " + path_ + " used after commit()");
+}
+
+std::int64_t H5Writer::group(const std::string& path) {
+  require_open();
+  hid_t current = H5Gopen2(file_, "/", H5P_DEFAULT);
+  if (current < 0) fail("cannot open root group");
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  H5Pset_obj_track_times(gcpl.get(), 0);
+  for (const auto& part : split_path(path)) {
+    hid_t next = -1;
+    const htri_t there = H5Lexists(current, part.c_str(), H5P_DEFAULT);
+    if (there > 0) {
+      next = H5Gopen2(current, part.c_str(), H5P_DEFAULT);
+    } else if (there == 0) {
+      next = H5Gcreate2(current, part.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT);
+    }
+    H5Gclose(current);
+    if (next < 0) fail("cannot create or open group " + absolute(path) + " (at '" + part + "')");
+    current = next;
+  }
+  return current;
+}
+
+void H5Writer::write_any(const std::string& dataset, const void* data, std::int64_t file_type,
+                         std::int64_t mem_type, std::size_t element_size, std::size_t count,
+                         const std::vector<std::uint64_t>& shape_in) {
+  require_open();
+  const std::string name = absolute(dataset);
+  const auto parts = split_path(dataset);
+  if (parts.empty()) fail("empty dataset name");
+  std::vector<std::uint64_t> shape =
+      shape_in.empty() ? std::vector<std::uint64_t>{count} : shape_in;
+  std::uint64_t product = 1;
+  for (auto s : shape) product *= s;
+  if (product != count)
+    throw RunError("cannot write " + path_ + ": dataset " + name + " has " + std::to_string(count) +
+                   " values but shape " + shape_text(shape));
+
+  std::string parent;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) parent += "/" + parts[i];
+  Handle grp(group(parent.empty() ? "/" : parent), H5Gclose);
+  if (H5Lexists(grp.get(), parts.back().c_str(), H5P_DEFAULT) > 0)
+    fail("dataset " + name + " already exists");
+
+  std::vector<hsize_t> dims(shape.begin(), shape.end());
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  if (!space.ok()) fail("cannot create dataspace for " + name);
+
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_obj_track_times(dcpl.get(), 0);
+  if (count * element_size > kChunkThresholdBytes && dims[0] > 0) {
+    // Chunks span whole rows of the first axis, about kChunkTargetBytes each.
+    std::vector<hsize_t> chunk = dims;
+    const std::size_t row_bytes = (count / dims[0]) * element_size;
+    chunk[0] =
+        std::clamp<hsize_t>(kChunkTargetBytes / std::max<std::size_t>(row_bytes, 1), 1, dims[0]);
+    if (H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
+        H5Pset_deflate(dcpl.get(), 4) < 0)
+      fail("cannot set chunking and compression for " + name);
+  }
+  Handle dset(H5Dcreate2(grp.get(), parts.back().c_str(), file_type, space.get(), H5P_DEFAULT,
+                         dcpl.get(), H5P_DEFAULT),
+              H5Dclose);
+  if (!dset.ok()) fail("cannot create dataset " + name);
+  if (count > 0 && H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    fail("cannot write dataset " + name + " (disk full?)");
+}
+
+void H5Writer::write(const std::string& dataset, const std::vector<double>& data,
+                     const std::vector<std::uint64_t>& shape) {
+  write_any(dataset, data.data(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, sizeof(double), data.size(),
+            shape);
+}
+
+void H5Writer::write(const std::string& dataset, const std::vector<std::int64_t>& data,
+                     const std::vector<std::uint64_t>& shape) {
+  write_any(dataset, data.data(), H5T_STD_I64LE, H5T_NATIVE_INT64, sizeof(std::int64_t),
+            data.size(), shape);
+}
+
+void H5Writer::write_strings(const std::string& dataset, const std::vector<std::string>& data) {
+  std::vector<const char*> ptrs;
+  ptrs.reserve(data.size());
+  for (const auto& s : data) ptrs.push_back(s.c_str());
+  Handle type(vlen_string_type(), H5Tclose);
+  write_any(dataset, ptrs.data(), type.get(), type.get(), sizeof(char*), ptrs.size(), {});
+}
+
+void H5Writer::put_attr(const std::string& object, const std::string& name, std::int64_t file_type,
+                        std::int64_t mem_type, const void* data,
+                        const std::vector<std::uint64_t>& dims_in) {
+  require_open();
+  const std::string where = absolute(object) + " attribute " + name;
+  hid_t obj = -1;
+  if (H5Oexists_by_name(file_, absolute(object).c_str(), H5P_DEFAULT) > 0) {
+    obj = H5Oopen(file_, absolute(object).c_str(), H5P_DEFAULT);
+  } else {
+    H5Eclear2(H5E_DEFAULT);
+    obj = group(object);
+  }
+  if (obj < 0) fail("cannot open " + absolute(object));
+  Handle o(obj, H5Oclose);
+  if (H5Aexists(obj, name.c_str()) > 0 && H5Adelete(obj, name.c_str()) < 0)
+    fail("cannot replace " + where);
+  std::vector<hsize_t> dims(dims_in.begin(), dims_in.end());
+  Handle space(dims.empty() ? H5Screate(H5S_SCALAR)
+                            : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
+               H5Sclose);
+  Handle a(H5Acreate2(obj, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+           H5Aclose);
+  if (!a.ok()) fail("cannot create " + where);
+  const bool empty = !dims.empty() && dims[0] == 0;
+  if (!empty && H5Awrite(a.get(), mem_type, data) < 0) fail("cannot write " + where);
+}
+
+void H5Writer::attr(const std::string& object, const std::string& name, double value) {
+  put_attr(object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, {});
+}
+
+void H5Writer::attr(const std::string& object, const std::string& name, std::int64_t value) {
+  put_attr(object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value, {});
+}
+
+void H5Writer::attr(const std::string& object, const std::string& name, std::uint64_t value) {
+  put_attr(object, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, &value, {});
+}
+
+void H5Writer::attr(const std::string& object, const std::string& name, const std::string& value) {
+  Handle type(vlen_string_type(), H5Tclose);
+  const char* p = value.c_str();
+  put_attr(object, name, type.get(), type.get(), &p, {});
+}
+
+void H5Writer::attr(const std::string& object, const std::string& name,
+                    const std::vector<double>& value) {
+  put_attr(object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, value.data(), {value.size()});
+}
+
+void H5Writer::attr_ints(const std::string& object, const std::string& name,
+                         const std::vector<std::int64_t>& value) {
+  put_attr(object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, value.data(), {value.size()});
+}
+
+void H5Writer::attr(const std::string& object, const std::string& name,
+                    const std::vector<std::string>& value) {
+  std::vector<const char*> ptrs;
+  for (const auto& s : value) ptrs.push_back(s.c_str());
+  Handle type(vlen_string_type(), H5Tclose);
+  put_attr(object, name, type.get(), type.get(), ptrs.data(), {value.size()});
+}
+
+void H5Writer::commit() {
+  require_open();
+  const bool flushed = H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0;
+  const bool closed = H5Fclose(file_) >= 0;
+  file_ = -1;
+  if (!flushed || !closed) fail("cannot flush and close the file (disk full?)");
+  commit_file(temporary_, path_);  // fsync + rename; removes the temporary on failure
+  committed_ = true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// H5Reader
+
+H5Reader::H5Reader(const std::string& path) : path_(path) {
+  silence_hdf5();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": file not found (expected an HDF5 file)");
+  const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
+  if (is_hdf5 <= 0) {
+    const std::string detail = hdf5_detail();
+    throw InputError(path + ": not an HDF5 file (no valid signature)" + detail);
+  }
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file_ < 0) {
+    const std::string detail = hdf5_detail();
+    throw InputError(path + ": cannot open as HDF5 (truncated or corrupt)" + detail);
+  }
+}
+
+H5Reader::~H5Reader() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void H5Reader::fail(const std::string& object, const std::string& what) const {
+  const std::string detail = hdf5_detail();
+  throw InputError(path_ + ": " + object + ": " + what + detail);
+}
+
+bool H5Reader::exists(const std::string& object) const {
+  std::string prefix;
+  for (const auto& part : split_path(object)) {
+    prefix += "/" + part;
+    const htri_t there = H5Lexists(file_, prefix.c_str(), H5P_DEFAULT);
+    if (there < 0) fail(absolute(object), "cannot look up (corrupt file?)");
+    if (there == 0) return false;
+  }
+  const htri_t obj = H5Oexists_by_name(file_, absolute(object).c_str(), H5P_DEFAULT);
+  if (obj < 0) fail(absolute(object), "cannot look up (corrupt file?)");
+  return obj > 0;
+}
+
+bool H5Reader::has_attr(const std::string& object, const std::string& name) const {
+  if (!exists(object)) return false;
+  const htri_t there =
+      H5Aexists_by_name(file_, absolute(object).c_str(), name.c_str(), H5P_DEFAULT);
+  if (there < 0) fail(absolute(object), "cannot look up attribute " + name);
+  return there > 0;
+}
+
+namespace {
+
+// Reads a whole numeric dataset `name` of type class `want` as `mem_type` into a vector of T.
+// `fail(what)` throws.
+template <class T, class Fail>
+std::vector<T> read_numeric(hid_t file, const std::string& name, H5T_class_t want, hid_t mem_type,
+                            const char* kind, std::vector<std::uint64_t>* shape, Fail fail) {
+  Handle d(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.ok()) fail("cannot open as a dataset");
+  Handle type(H5Dget_type(d.get()), H5Tclose);
+  if (H5Tget_class(type.get()) != want) fail(std::string("expected ") + kind + " dataset");
+  Handle space(H5Dget_space(d.get()), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) fail("cannot read the dataspace");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  hsize_t count = 1;
+  for (auto v : dims) count *= v;
+  std::vector<T> out(count);
+  if constexpr (std::is_same_v<T, std::int64_t>) {
+    (void)mem_type;
+    const std::string why = read_int64(type.get(), count, out.data(), [&](hid_t mem, void* buf) {
+      return H5Dread(d.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+    });
+    if (!why.empty()) fail(why);
+  } else if (count > 0 &&
+             H5Dread(d.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0) {
+    fail("cannot read dataset (corrupt or truncated data)");
+  }
+  if (shape) shape->assign(dims.begin(), dims.end());
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> H5Reader::doubles(const std::string& dataset,
+                                      std::vector<std::uint64_t>* shape) const {
+  const std::string name = absolute(dataset);
+  if (!exists(name)) fail(name, "dataset missing");
+  return read_numeric<double>(file_, name, H5T_FLOAT, H5T_NATIVE_DOUBLE, "a floating-point", shape,
+                              [&](const std::string& what) { fail(name, what); });
+}
+
+std::vector<std::int64_t> H5Reader::int64s(const std::string& dataset,
+                                           std::vector<std::uint64_t>* shape) const {
+  const std::string name = absolute(dataset);
+  if (!exists(name)) fail(name, "dataset missing");
+  return read_numeric<std::int64_t>(file_, name, H5T_INTEGER, H5T_NATIVE_INT64, "an integer", shape,
+                                    [&](const std::string& what) { fail(name, what); });
+}
+
+namespace {
+
+// Reads strings from a dataset or attribute `id` whose type is `type` and extent `count`.
+// `read(mem_type, buffer)` performs the H5Dread / H5Aread. Returns false on failure.
+template <class Read>
+bool read_strings(hid_t type, std::size_t count, std::vector<std::string>& out, Read read) {
+  out.clear();
+  if (H5Tis_variable_str(type) > 0) {
+    std::vector<char*> ptrs(count, nullptr);
+    Handle mem(vlen_string_type(), H5Tclose);
+    if (count > 0 && read(mem.get(), ptrs.data()) < 0) return false;
+    for (char* p : ptrs) out.emplace_back(p ? p : "");
+    // Frees the library-allocated strings.
+    for (char* p : ptrs) H5free_memory(p);
+    return true;
+  }
+  const std::size_t size = H5Tget_size(type);
+  if (size == 0) return false;
+  Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(mem.get(), size);
+  H5Tset_strpad(mem.get(), H5T_STR_NULLPAD);
+  std::vector<char> buffer(size * count);
+  if (count > 0 && read(mem.get(), buffer.data()) < 0) return false;
+  for (std::size_t i = 0; i < count; ++i) {
+    const char* s = buffer.data() + i * size;
+    std::size_t n = 0;
+    while (n < size && s[n] != '\0') ++n;
+    out.emplace_back(s, n);
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::string> H5Reader::strings(const std::string& dataset) const {
+  const std::string name = absolute(dataset);
+  if (!exists(name)) fail(name, "dataset missing");
+  Handle d(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.ok()) fail(name, "cannot open as a dataset");
+  Handle type(H5Dget_type(d.get()), H5Tclose);
+  if (H5Tget_class(type.get()) != H5T_STRING) fail(name, "expected a string dataset");
+  Handle space(H5Dget_space(d.get()), H5Sclose);
+  const hssize_t count = H5Sget_simple_extent_npoints(space.get());
+  if (count < 0) fail(name, "cannot read the dataspace");
+  std::vector<std::string> out;
+  if (!read_strings(type.get(), static_cast<std::size_t>(count), out, [&](hid_t mem, void* buf) {
+        return H5Dread(d.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+      }))
+    fail(name, "cannot read strings");
+  return out;
+}
+
+std::int64_t H5Reader::open_attr(const std::string& object, const std::string& name) const {
+  const std::string obj = absolute(object);
+  if (!exists(obj)) fail(obj, "object missing (looking for attribute " + name + ")");
+  const htri_t there = H5Aexists_by_name(file_, obj.c_str(), name.c_str(), H5P_DEFAULT);
+  if (there <= 0) fail(obj, "attribute " + name + " missing");
+  const hid_t a = H5Aopen_by_name(file_, obj.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+  if (a < 0) fail(obj, "cannot open attribute " + name);
+  return a;
+}
+
+namespace {
+
+// Element count of an attribute's dataspace, or -1.
+hssize_t attr_count(hid_t a) {
+  Handle space(H5Aget_space(a), H5Sclose);
+  return space.ok() ? H5Sget_simple_extent_npoints(space.get()) : -1;
+}
+
+}  // namespace
+
+std::vector<double> H5Reader::attr_doubles(const std::string& object,
+                                           const std::string& name) const {
+  Handle a(open_attr(object, name), H5Aclose);
+  Handle type(H5Aget_type(a.get()), H5Tclose);
+  const H5T_class_t cls = H5Tget_class(type.get());
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER)
+    fail(absolute(object), "attribute " + name + " is not numeric");
+  const hssize_t n = attr_count(a.get());
+  if (n < 0) fail(absolute(object), "attribute " + name + ": cannot read the dataspace");
+  std::vector<double> out(static_cast<std::size_t>(n));
+  if (n > 0 && H5Aread(a.get(), H5T_NATIVE_DOUBLE, out.data()) < 0)
+    fail(absolute(object), "cannot read attribute " + name);
+  return out;
+}
+
+std::vector<std::int64_t> H5Reader::attr_ints(const std::string& object,
+                                              const std::string& name) const {
+  Handle a(open_attr(object, name), H5Aclose);
+  Handle type(H5Aget_type(a.get()), H5Tclose);
+  if (H5Tget_class(type.get()) != H5T_INTEGER)
+    fail(absolute(object), "attribute " + name + " is not an integer");
+  const hssize_t n = attr_count(a.get());
+  if (n < 0) fail(absolute(object), "attribute " + name + ": cannot read the dataspace");
+  std::vector<std::int64_t> out(static_cast<std::size_t>(n));
+  const std::string why = read_int64(type.get(), out.size(), out.data(), [&](hid_t mem, void* buf) {
+    return H5Aread(a.get(), mem, buf);
+  });
+  if (!why.empty()) fail(absolute(object), "attribute " + name + ": " + why);
+  return out;
+}
+
+std::vector<std::string> H5Reader::attr_strings(const std::string& object,
+                                                const std::string& name) const {
+  Handle a(open_attr(object, name), H5Aclose);
+  Handle type(H5Aget_type(a.get()), H5Tclose);
+  if (H5Tget_class(type.get()) != H5T_STRING)
+    fail(absolute(object), "attribute " + name + " is not a string");
+  const hssize_t n = attr_count(a.get());
+  if (n < 0) fail(absolute(object), "attribute " + name + ": cannot read the dataspace");
+  std::vector<std::string> out;
+  if (!read_strings(type.get(), static_cast<std::size_t>(n), out,
+                    [&](hid_t mem, void* buf) { return H5Aread(a.get(), mem, buf); }))
+    fail(absolute(object), "cannot read attribute " + name);
+  return out;
+}
+
+double H5Reader::attr_double(const std::string& object, const std::string& name) const {
+  const auto v = attr_doubles(object, name);
+  if (v.size() != 1)
+    fail(absolute(object),
+         "attribute " + name + " has " + std::to_string(v.size()) + " values, expected one");
+  return v[0];
+}
+
+std::int64_t H5Reader::attr_int(const std::string& object, const std::string& name) const {
+  const auto v = attr_ints(object, name);
+  if (v.size() != 1)
+    fail(absolute(object),
+         "attribute " + name + " has " + std::to_string(v.size()) + " values, expected one");
+  return v[0];
+}
+
+std::uint64_t H5Reader::attr_uint64(const std::string& object, const std::string& name) const {
+  Handle a(open_attr(object, name), H5Aclose);
+  Handle type(H5Aget_type(a.get()), H5Tclose);
+  if (H5Tget_class(type.get()) != H5T_INTEGER)
+    fail(absolute(object), "attribute " + name + " is not an integer");
+  if (attr_count(a.get()) != 1) fail(absolute(object), "attribute " + name + " is not a scalar");
+  if (H5Tget_sign(type.get()) != H5T_SGN_NONE) {
+    std::int64_t v = 0;
+    if (H5Aread(a.get(), H5T_NATIVE_INT64, &v) < 0)
+      fail(absolute(object), "cannot read attribute " + name);
+    if (v < 0)
+      fail(absolute(object), "attribute " + name + " = " + std::to_string(v) +
+                                 " is negative, expected an unsigned integer");
+    return static_cast<std::uint64_t>(v);
+  }
+  std::uint64_t v = 0;
+  if (H5Aread(a.get(), H5T_NATIVE_UINT64, &v) < 0)
+    fail(absolute(object), "cannot read attribute " + name);
+  return v;
+}
+
+std::string H5Reader::attr_string(const std::string& object, const std::string& name) const {
+  const auto v = attr_strings(object, name);
+  if (v.size() != 1)
+    fail(absolute(object),
+         "attribute " + name + " has " + std::to_string(v.size()) + " strings, expected one");
+  return v[0];
+}
+
+std::vector<std::string> H5Reader::attr_names(const std::string& object) const {
+  const std::string obj = absolute(object);
+  if (!exists(obj)) fail(obj, "object missing");
+  Handle o(H5Oopen(file_, obj.c_str(), H5P_DEFAULT), H5Oclose);
+  if (!o.ok()) fail(obj, "cannot open");
+  std::vector<std::string> names;
+  if (H5Aiterate2(
+          o.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr,
+          [](hid_t, const char* n, const H5A_info_t*, void* out) -> herr_t {
+            static_cast<std::vector<std::string>*>(out)->emplace_back(n);
+            return 0;
+          },
+          &names) < 0)
+    fail(obj, "cannot list attributes");
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<std::string> H5Reader::members(const std::string& group) const {
+  const std::string obj = absolute(group);
+  if (!exists(obj)) fail(obj, "group missing");
+  Handle g(H5Gopen2(file_, obj.c_str(), H5P_DEFAULT), H5Gclose);
+  if (!g.ok()) fail(obj, "cannot open as a group");
+  std::vector<std::string> names;
+  if (H5Literate(
+          g.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr,
+          [](hid_t, const char* n, const H5L_info_t*, void* out) -> herr_t {
+            static_cast<std::vector<std::string>*>(out)->emplace_back(n);
+            return 0;
+          },
+          &names) < 0)
+    fail(obj, "cannot list members");
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace io
