@@ -1,0 +1,45 @@
+// Power-law fits across a family of systems (SPEC section 4): a_0 = C d^(1/2), a_0 = C d^beta,
+// and omega_0 against d (weighted mean and log-log slope).
+//
+// Every fit is weighted least squares in log space: y_i = ln a_i with standard error
+// s_i = a_err_i / a_i (first-order propagation), weight 1 / s_i^2, model ln a = ln C + beta ln x.
+// Standard errors come from the covariance (A^T W A)^-1 with the quoted errors taken as exact
+// (not rescaled by chi^2/dof), so for Gaussian errors of the quoted size beta lies within
+// beta +- beta_err 68% of the time; chi^2/dof says whether the quoted errors explain the scatter.
+// C_err = C sigma(ln C) (first order). Inputs must be finite with x > 0, a > 0, a_err > 0;
+// otherwise std::invalid_argument.
+#pragma once
+#include <cstddef>
+#include <span>
+
+namespace analysis {
+
+struct PowerLawFit {
+  double C = 0, C_err = 0;  // prefactor and its standard error
+  double lnC = 0, lnC_err = 0;
+  double beta = 0, beta_err = 0;  // exponent (beta_err = 0 when it was fixed)
+  double cov_lnC_beta = 0;        // covariance of ln C and beta (0 when beta was fixed)
+  double chi2 = 0;                // sum of ((ln a - model) / s)^2
+  int dof = 0;                    // n - number of fitted parameters
+  double chi2_dof = 0;            // chi2 / dof (NaN when dof = 0)
+  std::size_t n = 0;
+};
+
+// a = C x^beta with beta fixed: one parameter, needs n >= 1.
+PowerLawFit fit_power_law_fixed(std::span<const double> x, std::span<const double> a,
+                                std::span<const double> a_err, double beta);
+// a = C x^beta, both free: needs n >= 2 with at least two distinct x.
+PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> a,
+                          std::span<const double> a_err);
+
+// Inverse-variance weighted mean of y (errors y_err > 0), with its standard error
+// 1/sqrt(sum w) and chi^2/dof (dof = n - 1; NaN when n = 1) of the constant model.
+struct WeightedMean {
+  double value = 0, err = 0;
+  double chi2 = 0;
+  int dof = 0;
+  double chi2_dof = 0;
+};
+WeightedMean weighted_mean(std::span<const double> y, std::span<const double> y_err);
+
+}  // namespace analysis
