@@ -1,0 +1,439 @@
+#include "analysis/fields.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace analysis {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(12);
+  s << x;
+  return s.str();
+}
+
+bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+bool same(double a, double b) {
+  return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
+}
+
+void add_into(std::vector<double>& acc, const std::vector<double>& row) {
+  if (acc.empty()) acc.assign(row.size(), 0.0);
+  for (std::size_t i = 0; i < row.size(); ++i) acc[i] += row[i];
+}
+
+// Per-seed estimates -> their standard error (0 for one seed).
+std::vector<double> seed_errors(const std::vector<std::vector<double>>& per_seed) {
+  if (per_seed.size() < 2)
+    return std::vector<double>(per_seed.empty() ? 0 : per_seed[0].size(), 0.0);
+  std::vector<double> out(per_seed[0].size());
+  std::vector<double> x(per_seed.size());
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    for (std::size_t r = 0; r < per_seed.size(); ++r) x[r] = per_seed[r][j];
+    out[j] = mean_over_replicas(x).err;
+  }
+  return out;
+}
+
+// Both errors of a pooled estimator: rows of all seeds (seed_of[b] says whose), est as above.
+struct Errors {
+  std::vector<double> value, err, err_seeds, err_blocks;
+};
+Errors estimate_with_errors(const std::vector<std::vector<double>>& rows,
+                            const std::vector<int>& seed_of, int n_seeds, const Estimator& est) {
+  Errors e;
+  const auto jk = blocked_jackknife(rows, est);
+  std::vector<std::vector<double>> seed_sums(static_cast<std::size_t>(n_seeds));
+  for (std::size_t b = 0; b < rows.size(); ++b)
+    add_into(seed_sums[static_cast<std::size_t>(seed_of[b])], rows[b]);
+  std::vector<std::vector<double>> per_seed;
+  for (auto& s : seed_sums) per_seed.push_back(est(s));
+  const auto es = seed_errors(per_seed);
+  for (std::size_t j = 0; j < jk.size(); ++j) {
+    e.value.push_back(jk[j].value);
+    e.err_blocks.push_back(jk[j].err);
+    e.err_seeds.push_back(es[j]);
+    e.err.push_back(std::max(jk[j].err, es[j]));
+  }
+  return e;
+}
+
+Quantity quantity(const Errors& e, std::size_t j) {
+  return {e.value[j], e.err[j], e.err_seeds[j], e.err_blocks[j]};
+}
+
+ProfileColumn column(const Errors& e, std::size_t offset, std::size_t n) {
+  ProfileColumn c;
+  auto slice = [&](const std::vector<double>& v) {
+    return std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(offset),
+                               v.begin() + static_cast<std::ptrdiff_t>(offset + n));
+  };
+  c.value = slice(e.value);
+  c.err = slice(e.err);
+  c.err_seeds = slice(e.err_seeds);
+  c.err_blocks = slice(e.err_blocks);
+  return c;
+}
+
+// Index range [i0, i1] of the time series inside the measurement window.
+std::pair<std::size_t, std::size_t> window(const core::RunRecord& r) {
+  const auto& t = r.series.time;
+  const double tol = 1e-9 * std::max(1.0, r.t_eq + r.t_meas);
+  const double t1 = r.t_eq + r.t_meas;
+  std::size_t i0 = 0;
+  while (i0 < t.size() && t[i0] < r.t_eq - tol) ++i0;
+  std::size_t i1 = i0;
+  while (i1 + 1 < t.size() && t[i1 + 1] <= t1 + tol) ++i1;
+  return {i0, i1};
+}
+
+}  // namespace
+
+std::vector<Estimate> blocked_jackknife(const std::vector<std::vector<double>>& rows,
+                                        const Estimator& est) {
+  std::vector<double> total;
+  for (const auto& r : rows) add_into(total, r);
+  if (rows.empty()) return {};
+  const auto theta = est(total);
+  std::vector<Estimate> out(theta.size());
+  for (std::size_t j = 0; j < theta.size(); ++j) out[j].value = theta[j];
+  const std::size_t B = rows.size();
+  if (B < 2) return out;
+  for (std::size_t s = 1;; s *= 2) {
+    const std::size_t nb = B / s;
+    if (nb < 2 || (s > 1 && nb < 8)) break;
+    // bins of s consecutive rows; the last bin takes the remainder
+    std::vector<std::vector<double>> loo(nb);
+    for (std::size_t i = 0; i < nb; ++i) {
+      std::vector<double> bin(total.size(), 0.0);
+      const std::size_t end = (i + 1 == nb) ? B : (i + 1) * s;
+      for (std::size_t b = i * s; b < end; ++b)
+        for (std::size_t k = 0; k < total.size(); ++k) bin[k] += rows[b][k];
+      for (std::size_t k = 0; k < total.size(); ++k) bin[k] = total[k] - bin[k];
+      loo[i] = est(bin);
+    }
+    const double n = static_cast<double>(nb);
+    for (std::size_t j = 0; j < theta.size(); ++j) {
+      double m = 0;
+      for (const auto& l : loo) m += l[j];
+      m /= n;
+      double v = 0;
+      for (const auto& l : loo) v += (l[j] - m) * (l[j] - m);
+      const double err = std::sqrt((n - 1) / n * v);
+      out[j].err = std::max(out[j].err, err);
+    }
+    if (nb < 16) break;  // the next level would have fewer than 8 bins
+  }
+  return out;
+}
+
+std::string check_run(const core::RunRecord& r) {
+  if (r.scene != "leidenfrost")
+    return "scene \"" + r.scene + "\": coarsegrain needs a run of the leidenfrost scene";
+  if (!(r.d > 0) || !(r.l > 0) || !(r.mass > 0) || !(r.g > 0) || r.N < 1)
+    return "system: d = " + num(r.d) + ", l = " + num(r.l) + ", mass = " + num(r.mass) +
+           ", g = " + num(r.g) + ", N = " + std::to_string(r.N) + " must all be positive";
+  const auto& p = r.profiles;
+  const int B = p.n_blocks();
+  if (B < 1 || p.n_slabs < 1)
+    return "profiles: no profile blocks (n_blocks = " + std::to_string(B) +
+           ", n_slabs = " + std::to_string(p.n_slabs) + ")";
+  if (!(p.dz > 0) || !std::isfinite(p.z_lo))
+    return "profiles: dz = " + num(p.dz) + " must be > 0 and z_lo = " + num(p.z_lo) + " finite";
+  const auto BK = static_cast<std::size_t>(B) * static_cast<std::size_t>(p.n_slabs);
+  const auto ub = static_cast<std::size_t>(B);
+  if (p.block_duration.size() != ub || p.block_samples.size() != ub)
+    return "profiles: block_t0, block_duration and block_samples must all have n_blocks = " +
+           std::to_string(B) + " entries";
+  struct Named {
+    const char* name;
+    const std::vector<double>* v;
+    std::size_t n;
+  };
+  for (const Named& a :
+       {Named{"volume", &p.volume, BK}, Named{"volume_v", &p.volume_v, 3 * BK},
+        Named{"volume_v2", &p.volume_v2, BK}, Named{"centre_mass", &p.centre_mass, BK},
+        Named{"kinetic_flux", &p.kinetic_flux, BK},
+        Named{"collision_flux", &p.collision_flux, BK}}) {
+    if (a.v->size() != a.n)
+      return std::string("profiles/") + a.name + ": " + std::to_string(a.v->size()) +
+             " entries, expected " + std::to_string(a.n) + " (n_blocks x n_slabs" +
+             (a.n == 3 * BK ? " x 3)" : ")");
+    if (!all_finite(*a.v)) return std::string("profiles/") + a.name + ": not finite";
+  }
+  std::int64_t samples = 0;
+  for (int b = 0; b < B; ++b) {
+    if (p.block_samples[static_cast<std::size_t>(b)] < 0 ||
+        !(p.block_duration[static_cast<std::size_t>(b)] > 0))
+      return "profiles: block " + std::to_string(b) +
+             " has a negative sample count or a duration <= 0";
+    samples += p.block_samples[static_cast<std::size_t>(b)];
+  }
+  if (samples < 1) return "profiles: no samples in any block";
+  if (p.samples_above_top < 0) return "profiles: samples_above_top < 0";
+  const auto& s = r.series;
+  const std::size_t S = s.time.size();
+  if (s.dissipated_energy.size() != S || s.floor_work.size() != S)
+    return "observables: time, dissipated_energy and floor_work differ in length";
+  if (!all_finite(s.time) || !all_finite(s.dissipated_energy) || !all_finite(s.floor_work))
+    return "observables: time, dissipated_energy or floor_work not finite";
+  if (!(r.t_meas > 0)) return "t_meas = " + num(r.t_meas) + " must be > 0";
+  const auto [i0, i1] = window(r);
+  if (S < 2 || i0 >= S || i1 <= i0)
+    return "observables: no time series samples in the measurement window [" + num(r.t_eq) + ", " +
+           num(r.t_eq + r.t_meas) + "]";
+  const double dt = (s.time[i1] - s.time[i0]) / static_cast<double>(i1 - i0);
+  if (s.time[i0] > r.t_eq + 1.01 * dt || s.time[i1] < r.t_eq + r.t_meas - 1.01 * dt)
+    return "observables: the time series [" + num(s.time.front()) + ", " + num(s.time.back()) +
+           "] does not cover the measurement window [" + num(r.t_eq) + ", " +
+           num(r.t_eq + r.t_meas) + "]";
+  return "";
+}
+
+std::string check_same_system(const core::RunRecord& a, const core::RunRecord& b) {
+  auto diff = [](const char* what, double x, double y) {
+    return std::string(what) + " = " + num(y) + " differs from " + num(x);
+  };
+  if (!same(a.d, b.d)) return diff("d", a.d, b.d);
+  if (a.N != b.N) return "N = " + std::to_string(b.N) + " differs from " + std::to_string(a.N);
+  if (!same(a.l, b.l)) return diff("l", a.l, b.l);
+  if (!same(a.mass, b.mass)) return diff("mass", a.mass, b.mass);
+  if (!same(a.g, b.g)) return diff("g", a.g, b.g);
+  if (!same(a.profiles.dz, b.profiles.dz)) return diff("profiles dz", a.profiles.dz, b.profiles.dz);
+  if (!same(a.profiles.z_lo, b.profiles.z_lo))
+    return diff("profiles z_lo", a.profiles.z_lo, b.profiles.z_lo);
+  if (a.profiles.n_slabs != b.profiles.n_slabs)
+    return "profiles n_slabs = " + std::to_string(b.profiles.n_slabs) + " differs from " +
+           std::to_string(a.profiles.n_slabs);
+  return "";
+}
+
+std::string check_merge(const core::ProfileBlocks& p, int merge) {
+  if (merge < 1) return "merge factor " + std::to_string(merge) + " must be >= 1";
+  if (merge > p.n_slabs)
+    return "dz = " + num(merge * p.dz) + " is higher than the column (" +
+           std::to_string(p.n_slabs) + " slabs of " + num(p.dz) + ")";
+  if (p.n_slabs % merge != 0)
+    return "dz = " + num(merge * p.dz) + " merges " + std::to_string(merge) +
+           " run slabs, but the column of " + std::to_string(p.n_slabs) + " slabs of " + num(p.dz) +
+           " is not a multiple of " + std::to_string(merge);
+  return "";
+}
+
+FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int merge) {
+  if (runs.empty()) throw std::invalid_argument("reduce_fields: no runs");
+  for (const auto* r : runs) {
+    if (auto m = check_run(*r); !m.empty()) throw std::invalid_argument(m);
+    if (auto m = check_same_system(*runs[0], *r); !m.empty()) throw std::invalid_argument(m);
+  }
+  if (auto m = check_merge(runs[0]->profiles, merge); !m.empty()) throw std::invalid_argument(m);
+
+  const auto& r0 = *runs[0];
+  const int K = r0.profiles.n_slabs;
+  const int KM = K / merge;
+  const double dz = r0.profiles.dz, dzm = dz * merge, z_lo = r0.profiles.z_lo;
+  const double area = r0.l * r0.l;
+  const double vp = kPi * r0.d * r0.d * r0.d / 6.0;
+  const int R = static_cast<int>(runs.size());
+  FieldsResult out;
+
+  // ---- profile rows: [samples, then per merged slab: vol, vx, vy, vz, v2]
+  std::vector<std::vector<double>> prow, trow, hrow;
+  std::vector<int> pseed;
+  std::int64_t samples_total = 0, above_total = 0;
+  for (int ir = 0; ir < R; ++ir) {
+    const auto& p = runs[static_cast<std::size_t>(ir)]->profiles;
+    above_total += p.samples_above_top;
+    for (int b = 0; b < p.n_blocks(); ++b) {
+      const auto ub = static_cast<std::size_t>(b);
+      const double ns = static_cast<double>(p.block_samples[ub]);
+      samples_total += p.block_samples[ub];
+      std::vector<double> row(1 + 5 * static_cast<std::size_t>(KM), 0.0), tot(6, 0.0);
+      row[0] = ns;
+      tot[0] = ns;
+      for (int k = 0; k < K; ++k) {
+        const std::size_t i = ub * static_cast<std::size_t>(K) + static_cast<std::size_t>(k);
+        const std::size_t o = 1 + 5 * static_cast<std::size_t>(k / merge);
+        const double v[5] = {p.volume[i], p.volume_v[3 * i], p.volume_v[3 * i + 1],
+                             p.volume_v[3 * i + 2], p.volume_v2[i]};
+        for (int c = 0; c < 5; ++c) {
+          row[o + static_cast<std::size_t>(c)] += v[c];
+          tot[1 + static_cast<std::size_t>(c)] += v[c];
+        }
+      }
+      prow.push_back(std::move(row));
+      trow.push_back(std::move(tot));
+      pseed.push_back(ir);
+    }
+  }
+  const auto est_profiles = [&](const std::vector<double>& s) {
+    std::vector<double> o(3 * static_cast<std::size_t>(KM), 0.0);
+    const double ns = s[0];
+    for (std::size_t k = 0; k < static_cast<std::size_t>(KM); ++k) {
+      const double* q = &s[1 + 5 * k];
+      o[k] = ns > 0 ? q[0] / (area * dzm * ns) : 0.0;
+      if (q[0] > 0) {
+        const double m2 = (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / (q[0] * q[0]);
+        o[KM + k] = (q[4] / q[0] - m2) / 3.0;
+        o[2 * KM + k] = q[3] / q[0];
+      }
+    }
+    return o;
+  };
+  const auto pe = estimate_with_errors(prow, pseed, R, est_profiles);
+  auto& pr = out.profiles;
+  pr.z_lo = z_lo;
+  pr.dz = dzm;
+  pr.n_slabs = KM;
+  pr.merge = merge;
+  for (int k = 0; k < KM; ++k) pr.z.push_back(z_lo + (k + 0.5) * dzm);
+  pr.phi = column(pe, 0, static_cast<std::size_t>(KM));
+  pr.T = column(pe, static_cast<std::size_t>(KM), static_cast<std::size_t>(KM));
+  pr.u_z = column(pe, 2 * static_cast<std::size_t>(KM), static_cast<std::size_t>(KM));
+
+  // ---- T*_tot and N recovered from the column sums: [samples, vol, vx, vy, vz, v2]
+  const auto est_tot = [&](const std::vector<double>& s) {
+    std::vector<double> o(2, 0.0);
+    if (s[1] > 0)
+      o[0] = (s[5] / s[1] - (s[2] * s[2] + s[3] * s[3] + s[4] * s[4]) / (s[1] * s[1])) / 3.0;
+    if (s[0] > 0) o[1] = s[1] / (vp * s[0]);
+    return o;
+  };
+  const auto te = estimate_with_errors(trow, pseed, R, est_tot);
+  auto& tt = out.totals;
+  tt.T_tot = quantity(te, 0);
+  tt.N_recovered = quantity(te, 1);
+  tt.N = static_cast<double>(r0.N);
+  tt.N_above_top = static_cast<double>(above_total) / static_cast<double>(samples_total);
+  tt.N_rel_error = std::abs(tt.N_recovered.value + tt.N_above_top - tt.N) / tt.N;
+  tt.runs = R;
+  tt.blocks = static_cast<int>(prow.size());
+
+  // ---- I_d, J_in from the time series: chunks [dD, dW, dt]
+  std::vector<std::vector<double>> erow;
+  std::vector<int> eseed;
+  for (int ir = 0; ir < R; ++ir) {
+    const auto& r = *runs[static_cast<std::size_t>(ir)];
+    const auto [i0, i1] = window(r);
+    const std::size_t n = i1 - i0;
+    const std::size_t M = std::min<std::size_t>(64, n);
+    tt.t_meas += r.series.time[i1] - r.series.time[i0];
+    for (std::size_t c = 0; c < M; ++c) {
+      const std::size_t a = i0 + c * n / M, b = i0 + (c + 1) * n / M;
+      erow.push_back({r.series.dissipated_energy[b] - r.series.dissipated_energy[a],
+                      r.series.floor_work[b] - r.series.floor_work[a],
+                      r.series.time[b] - r.series.time[a]});
+      eseed.push_back(ir);
+    }
+  }
+  const auto est_energy = [&](const std::vector<double>& s) {
+    const double den = area * s[2];
+    return std::vector<double>{s[0] / den, s[1] / den, (s[1] - s[0]) / den};
+  };
+  const auto ee = estimate_with_errors(erow, eseed, R, est_energy);
+  tt.I_d = quantity(ee, 0);
+  tt.J_in = quantity(ee, 1);
+  tt.J_minus_I = quantity(ee, 2);
+  const double d = r0.d;
+  tt.I_d_over_d = {tt.I_d.value / d, tt.I_d.err / d, tt.I_d.err_seeds / d, tt.I_d.err_blocks / d};
+  {
+    const double I = tt.I_d.value, T = tt.T_tot.value;
+    auto& q = tt.I_d_over_dT;
+    q.value = T > 0 ? I / (d * T) : 0.0;
+    auto rel = [&](double eI, double eT) {
+      return std::sqrt((I != 0 ? eI * eI / (I * I) : 0.0) + (T != 0 ? eT * eT / (T * T) : 0.0));
+    };
+    q.err_blocks = std::abs(q.value) * rel(tt.I_d.err_blocks, tt.T_tot.err_blocks);
+    q.err_seeds = std::abs(q.value) * rel(tt.I_d.err_seeds, tt.T_tot.err_seeds);
+    q.err = std::max(q.err_blocks, q.err_seeds);
+    auto& c = tt.energy_closure;
+    const double aI = std::abs(I);
+    c.value = aI > 0 ? std::abs(tt.J_minus_I.value) / aI : 0.0;
+    c.err_blocks = aI > 0 ? tt.J_minus_I.err_blocks / aI : 0.0;
+    c.err_seeds = aI > 0 ? tt.J_minus_I.err_seeds / aI : 0.0;
+    c.err = std::max(c.err_blocks, c.err_seeds);
+  }
+
+  // ---- hydrostatic balance on the run grid, edges j = 1 .. K-1:
+  // [samples, duration, then per edge: K_{j-1} + K_j, C_j, M_{>=j}]
+  for (int ir = 0; ir < R; ++ir) {
+    const auto& p = runs[static_cast<std::size_t>(ir)]->profiles;
+    for (int b = 0; b < p.n_blocks(); ++b) {
+      const auto ub = static_cast<std::size_t>(b);
+      const std::size_t base = ub * static_cast<std::size_t>(K);
+      std::vector<double> row(2 + 3 * static_cast<std::size_t>(K - 1), 0.0);
+      row[0] = static_cast<double>(p.block_samples[ub]);
+      row[1] = p.block_duration[ub];
+      double above = 0;
+      for (int j = K - 1; j >= 1; --j) {
+        const auto uj = static_cast<std::size_t>(j);
+        above += p.centre_mass[base + uj];
+        const std::size_t o = 2 + 3 * (uj - 1);
+        row[o] = p.kinetic_flux[base + uj - 1] + p.kinetic_flux[base + uj];
+        row[o + 1] = p.collision_flux[base + uj];
+        row[o + 2] = above;
+      }
+      hrow.push_back(std::move(row));
+    }
+  }
+  const double above_mass_rate = r0.mass * tt.N_above_top;  // mass above the column per sample
+  const double g = r0.g;
+  const auto est_hydro = [&](const std::vector<double>& s) {
+    std::vector<double> o(4 * static_cast<std::size_t>(K - 1), 0.0);
+    const double ns = s[0], dur = s[1];
+    for (std::size_t e = 0; e + 1 < static_cast<std::size_t>(K); ++e) {
+      const double* q = &s[2 + 3 * e];
+      const double kin = ns > 0 ? q[0] / (2 * dz * ns * area) : 0.0;
+      const double col = dur > 0 ? q[1] / (dur * area) : 0.0;
+      const double w = ns > 0 ? g * (q[2] / ns + above_mass_rate) / area : 0.0;
+      o[4 * e] = kin;
+      o[4 * e + 1] = col;
+      o[4 * e + 2] = w;
+      o[4 * e + 3] = kin + col - w;
+    }
+    return o;
+  };
+  const auto he = estimate_with_errors(hrow, pseed, R, est_hydro);
+  auto& h = out.hydrostatic;
+  // the floor reaches centres up to A + d/2 <= -z_lo + d/2; the kinetic estimate uses the slab
+  // below the edge too, so the check starts one run slab higher
+  const double floor_reach = -z_lo + 0.5 * d + dz * (1 - 1e-6);
+  const double w_total = tt.N * r0.mass * g / area;
+  for (int j = merge; j < K; j += merge) {
+    const auto e = static_cast<std::size_t>(j - 1);
+    const double z = z_lo + j * dz;
+    h.z_edge.push_back(z);
+    h.kinetic.push_back(he.value[4 * e]);
+    h.collisional.push_back(he.value[4 * e + 1]);
+    h.weight.push_back(he.value[4 * e + 2]);
+    h.residual.push_back(he.value[4 * e + 3]);
+    h.residual_err.push_back(he.err[4 * e + 3]);
+    const bool applies = z > floor_reach;
+    h.applies.push_back(applies ? 1 : 0);
+    // checked where at least 1% of the material lies above the edge: in the sparse tail the
+    // few particle visits make the block errors meaningless
+    if (applies && he.value[4 * e + 2] >= 0.01 * w_total) {
+      ++h.n_checked;
+      const double res = std::abs(he.value[4 * e + 3]);
+      const double err = he.err[4 * e + 3];
+      if (err > 0) {
+        h.max_pull = std::max(h.max_pull, res / err);
+      } else if (res > 1e-12 * w_total) {
+        h.max_pull = INFINITY;
+      }
+      h.max_rel = std::max(h.max_rel, res / w_total);
+    }
+  }
+  return out;
+}
+
+}  // namespace analysis

@@ -1,0 +1,110 @@
+// Profiles and totals of one S_d from the RUN records of its seeds (SPEC section 4, issue 4):
+// <phi(z)>_t, <T*(z)>_t, <u_z(z)>_t on slabs of height merge * dz_run; the totals I_d, J_in,
+// I_d / d, T*_tot, I_d / (d T*_tot), the energy closure |J_in - I_d| / I_d; and two checks, the
+// particle count recovered from phi(z) and the hydrostatic balance of SPEC eq. 3a.
+//
+// Error rule (every Quantity and profile column): err = max(err_seeds, err_blocks), the larger
+// (more honest) of
+//   err_seeds   the standard error of the R per-seed estimates (0 when R = 1), and
+//   err_blocks  a blocked jackknife over the blocks of all seeds (profile blocks of dt_block for
+//               the profiles, T*_tot, N and the hydrostatic check; 64 equal chunks of each
+//               seed's measurement window for I_d and J_in): blocks are grouped into bins of
+//               1, 2, 4, ... consecutive blocks while at least 8 bins remain, the jackknife error
+//               of the pooled estimator is computed at every level, and the largest is kept
+//               (Flyvbjerg & Petersen 1989 for correlated data; jackknife for ratio estimators).
+// Values are pooled estimators over all samples of all seeds, as SPEC section 4 defines them
+// (sum V v^2 / sum V over samples and particles), not means of per-seed values.
+// Units: lengths d_1, velocities sqrt(g d_1), energies m_1 g d_1, times sqrt(d_1 / g).
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "analysis/statistics.h"
+#include "core/run_record.h"
+
+namespace analysis {
+
+struct Quantity {
+  double value = 0;
+  double err = 0;  // max(err_seeds, err_blocks)
+  double err_seeds = 0;
+  double err_blocks = 0;
+};
+
+struct ProfileColumn {
+  std::vector<double> value, err, err_seeds, err_blocks;
+};
+
+// Slab k of the merged grid covers [z_lo + k dz, z_lo + (k+1) dz); z holds the slab centres.
+// T and u_z are 0 where no material was ever seen (phi = 0).
+struct FieldProfiles {
+  double z_lo = 0, dz = 0;
+  int n_slabs = 0;
+  int merge = 1;  // run slabs per slab
+  std::vector<double> z;
+  ProfileColumn phi, T, u_z;
+};
+
+// Time-averaged vertical momentum balance of the material whose centres lie above each edge
+// z_edge (every merged-grid edge above the bottom one), per unit base area [m_1 g / d_1^2]:
+//   kinetic      <sum_i m v_z^2 delta(z_i - z_edge)> / l^2, the two run slabs beside the edge
+//   collisional  impulse carried upward across the edge by pair collisions / (time l^2)
+//   weight       g (mass with centres above the edge, incl. above the column) / l^2
+//   residual     kinetic + collisional - weight (0 in a steady state), residual_err its error.
+// applies = 1 where the floor cannot touch material above the edge or in the run slab below it
+// (z_edge > -z_lo + d/2 + dz_run, and -z_lo >= A).
+struct HydrostaticCheck {
+  std::vector<double> z_edge, kinetic, collisional, weight, residual, residual_err;
+  std::vector<std::int64_t> applies;
+  int n_checked = 0;    // edges with applies = 1 and weight >= 1% of N m g / l^2
+  double max_pull = 0;  // max |residual| / residual_err over those edges
+  double max_rel = 0;   // max |residual| / (N m g / l^2) over those edges
+};
+
+struct FieldTotals {
+  Quantity I_d;             // D / (l^2 t_meas)          [m_1 g d_1 / (d_1^2 sqrt(d_1/g))]
+  Quantity J_in;            // W / (l^2 t_meas)
+  Quantity I_d_over_d;      // I_d / d
+  Quantity T_tot;           // (1/3)(<v^2> - |<v>|^2) over all particles and samples [g d_1]
+  Quantity I_d_over_dT;     // I_d / (d T*_tot)
+  Quantity J_minus_I;       // J_in - I_d
+  Quantity energy_closure;  // |J_in - I_d| / I_d, err = err(J_in - I_d) / I_d
+  Quantity N_recovered;     // <sum_k phi_k l^2 dz / V_particle>_t
+  double N_above_top = 0;   // <particles with centre above the column>_t
+  double N = 0;
+  double N_rel_error = 0;  // |N_recovered + N_above_top - N| / N
+  double t_meas = 0;       // measured time summed over seeds
+  int runs = 0;
+  int blocks = 0;  // profile blocks over all seeds
+};
+
+struct FieldsResult {
+  FieldProfiles profiles;
+  HydrostaticCheck hydrostatic;
+  FieldTotals totals;
+};
+
+// What is wrong with one record for this reduction ("" if nothing): not the leidenfrost scene,
+// no or inconsistent profile blocks, a time series that does not cover [t_eq, t_eq + t_meas].
+std::string check_run(const core::RunRecord& run);
+// What differs between two records that must be seeds of one S_d ("" if nothing):
+// d, N, l, mass, g, and the profile grid (z_lo, dz, n_slabs).
+std::string check_same_system(const core::RunRecord& a, const core::RunRecord& b);
+// "" if merge run slabs of the grid make whole slabs of the column, else what is wrong.
+std::string check_merge(const core::ProfileBlocks& p, int merge);
+
+// Reduces the seeds of one S_d (records already checked). merge: run slabs per output slab.
+// Throws std::invalid_argument if the records fail the checks above.
+FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int merge);
+
+// Blocked jackknife of a pooled estimator: rows[b] holds additive sums of block b (all rows of
+// one length), est maps summed rows to outputs. Returns, per output, the estimate of the sums of
+// all rows and the largest jackknife error over binning levels (bins of 1, 2, 4, ... rows while
+// >= 8 bins remain; with 2..7 rows only single rows). err = 0 for fewer than 2 rows.
+using Estimator = std::function<std::vector<double>(const std::vector<double>&)>;
+std::vector<Estimate> blocked_jackknife(const std::vector<std::vector<double>>& rows,
+                                        const Estimator& est);
+
+}  // namespace analysis
