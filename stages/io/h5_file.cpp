@@ -24,11 +24,11 @@ void silence_hdf5() {
   (void)done;
 }
 
-// The innermost message of HDF5's current error stack, then clears the stack.
+// The most specific (innermost) message of HDF5's current error stack, then clears the stack.
 std::string hdf5_detail() {
   std::string detail;
   H5Ewalk2(
-      H5E_DEFAULT, H5E_WALK_DOWNWARD,
+      H5E_DEFAULT, H5E_WALK_UPWARD,
       [](unsigned n, const H5E_error2_t* err, void* out) -> herr_t {
         if (n == 0 && err->desc != nullptr) *static_cast<std::string*>(out) = err->desc;
         return 0;
@@ -392,6 +392,19 @@ std::vector<T> read_numeric(hid_t file, const std::string& name, H5T_class_t wan
 }
 
 }  // namespace
+
+std::vector<std::uint64_t> H5Reader::shape(const std::string& dataset) const {
+  const std::string name = absolute(dataset);
+  if (!exists(name)) fail(name, "dataset missing");
+  Handle d(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.ok()) fail(name, "cannot open as a dataset");
+  Handle space(H5Dget_space(d.get()), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) fail(name, "cannot read the dataspace");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  return {dims.begin(), dims.end()};
+}
 
 std::vector<double> H5Reader::doubles(const std::string& dataset,
                                       std::vector<std::uint64_t>* shape) const {

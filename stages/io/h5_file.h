@@ -95,6 +95,8 @@ class H5Reader {
                               std::vector<std::uint64_t>* shape = nullptr) const;
   std::vector<std::int64_t> int64s(const std::string& dataset,
                                    std::vector<std::uint64_t>* shape = nullptr) const;
+  // The dimensions of a dataset, without reading its values.
+  std::vector<std::uint64_t> shape(const std::string& dataset) const;
   // A 1-D dataset of strings (variable or fixed length).
   std::vector<std::string> strings(const std::string& dataset) const;
 

@@ -1,4 +1,7 @@
 // RUN.h5: a core::RunRecord as HDF5 in the H5MD 1.1 layout (ARCHITECTURE.md, "RUN.h5").
+// The box edges are a time-dependent H5MD element /particles/all/box/edges/{step, time, value}
+// with value [T][3][3] = diag(edges) per snapshot: that is the form MDAnalysis's H5MDReader
+// reads (it needs box/edges/value[frame] to be the 3x3 matrix of box vectors).
 #pragma once
 #include <string>
 
@@ -12,5 +15,9 @@ void write_run_h5(const std::string& path, const core::RunRecord& record);
 // Reads and validates a RUN.h5. Throws InputError naming the file and the dataset or
 // attribute that is missing, of the wrong shape or not finite.
 core::RunRecord read_run_h5(const std::string& path);
+
+// Like read_run_h5 but skips the snapshots (positions and velocities; `snapshots` stays empty):
+// the series, the profiles and every attribute, validated the same way.
+core::RunRecord read_run_h5_series(const std::string& path);
 
 }  // namespace io

@@ -1,0 +1,383 @@
+#include "io/run_h5.h"
+
+#include <array>
+#include <cmath>
+
+#include "io/errors.h"
+#include "io/h5_file.h"
+
+namespace io {
+namespace {
+
+constexpr const char* kParticles = "/particles/all";
+constexpr const char* kProfiles = "/profiles";
+
+// The observables of core::TimeSeries, in file order, with their member pointers.
+struct ObservableField {
+  const char* name;
+  std::vector<double> core::TimeSeries::*member;
+};
+constexpr std::array<ObservableField, 6> kObservables{{
+    {"z_cm", &core::TimeSeries::z_cm},
+    {"kinetic_energy", &core::TimeSeries::kinetic_energy},
+    {"potential_energy", &core::TimeSeries::potential_energy},
+    {"dissipated_energy", &core::TimeSeries::dissipated_energy},
+    {"floor_work", &core::TimeSeries::floor_work},
+    {"floor_z", &core::TimeSeries::floor_z},
+}};
+
+// The [block][slab] profile arrays (volume_v has a third axis of 3).
+struct ProfileField {
+  const char* name;
+  std::vector<double> core::ProfileBlocks::*member;
+  std::uint64_t components;
+};
+constexpr std::array<ProfileField, 6> kProfileFields{{
+    {"volume", &core::ProfileBlocks::volume, 1},
+    {"volume_v", &core::ProfileBlocks::volume_v, 3},
+    {"volume_v2", &core::ProfileBlocks::volume_v2, 1},
+    {"centre_mass", &core::ProfileBlocks::centre_mass, 1},
+    {"kinetic_flux", &core::ProfileBlocks::kinetic_flux, 1},
+    {"collision_flux", &core::ProfileBlocks::collision_flux, 1},
+}};
+
+// The double-valued root attributes and their RunRecord members.
+struct RootDouble {
+  const char* name;
+  double core::RunRecord::*member;
+};
+constexpr std::array<RootDouble, 11> kRootDoubles{{
+    {"d", &core::RunRecord::d},
+    {"l", &core::RunRecord::l},
+    {"L", &core::RunRecord::L},
+    {"z_top", &core::RunRecord::z_top},
+    {"mass", &core::RunRecord::mass},
+    {"g", &core::RunRecord::g},
+    {"t_eq", &core::RunRecord::t_eq},
+    {"t_meas", &core::RunRecord::t_meas},
+    {"t_end", &core::RunRecord::t_end},
+    {"wall_s", &core::RunRecord::wall_s},
+    {"energy_balance_rel_err", &core::RunRecord::energy_balance_rel_err},
+}};
+
+const std::string kEventPrefix = "events_";
+
+bool known_scene(const std::string& s) {
+  return s == "leidenfrost" || s == "box" || s == "ball";
+}
+
+// The box of the scene: edges [L, L, L] (box) or [l, l, z_top]; boundaries periodic in x, y
+// and, for the box scene only, in z.
+std::array<double, 3> box_edges(const core::RunRecord& r) {
+  if (r.scene == "box") return {r.L, r.L, r.L};
+  return {r.l, r.l, r.z_top};
+}
+std::vector<std::string> box_boundary(const std::string& scene) {
+  if (scene == "box") return {"periodic", "periodic", "periodic"};
+  return {"periodic", "periodic", "none"};
+}
+
+bool has_profiles(const core::RunRecord& r) {
+  return r.scene == "leidenfrost" || r.profiles.n_slabs > 0 || r.profiles.n_blocks() > 0;
+}
+
+std::string shape_text(const std::vector<std::uint64_t>& shape) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
+  return s + "]";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+void require_size(const std::string& path, const std::string& what, std::size_t got,
+                  std::size_t want) {
+  if (got != want)
+    throw RunError("write_run_h5 " + path + ": " + what + " has " + std::to_string(got) +
+                   " values, expected " + std::to_string(want));
+}
+
+void write_trajectory(H5Writer& w, const core::RunRecord& r) {
+  const std::size_t T = r.snapshots.size();
+  const auto N = static_cast<std::size_t>(r.N);
+  std::vector<std::int64_t> step(T);
+  std::vector<double> time(T), position, velocity, edges(T * 9, 0.0);
+  position.reserve(T * N * 3);
+  velocity.reserve(T * N * 3);
+  const auto e = box_edges(r);
+  for (std::size_t t = 0; t < T; ++t) {
+    const auto& s = r.snapshots[t];
+    require_size(w.path(), "snapshot " + std::to_string(t) + " position", s.position.size(), 3 * N);
+    require_size(w.path(), "snapshot " + std::to_string(t) + " velocity", s.velocity.size(), 3 * N);
+    step[t] = s.step;
+    time[t] = s.time;
+    position.insert(position.end(), s.position.begin(), s.position.end());
+    velocity.insert(velocity.end(), s.velocity.begin(), s.velocity.end());
+    for (int k = 0; k < 3; ++k) edges[t * 9 + static_cast<std::size_t>(4 * k)] = e[k];
+  }
+  const std::string box = std::string(kParticles) + "/box";
+  w.attr(box, "dimension", 3);
+  w.attr(box, "boundary", box_boundary(r.scene));
+  for (const std::string& element : {box + "/edges", std::string(kParticles) + "/position",
+                                     std::string(kParticles) + "/velocity"}) {
+    w.write(element + "/step", step);
+    w.write(element + "/time", time);
+  }
+  w.write(box + "/edges/value", edges, {T, 3, 3});
+  w.write(std::string(kParticles) + "/position/value", position, {T, N, 3});
+  w.write(std::string(kParticles) + "/velocity/value", velocity, {T, N, 3});
+}
+
+void write_observables(H5Writer& w, const core::TimeSeries& s) {
+  const std::size_t S = s.time.size();
+  require_size(w.path(), "series step", s.step.size(), S);
+  for (const auto& o : kObservables) {
+    const auto& v = s.*(o.member);
+    require_size(w.path(), std::string("series ") + o.name, v.size(), S);
+    const std::string element = std::string("/observables/") + o.name;
+    w.write(element + "/step", s.step);
+    w.write(element + "/time", s.time);
+    w.write(element + "/value", v);
+  }
+}
+
+void write_profiles(H5Writer& w, const core::ProfileBlocks& p) {
+  const auto B = static_cast<std::size_t>(p.n_blocks());
+  if (p.n_slabs < 0) throw RunError("write_run_h5 " + w.path() + ": negative n_slabs");
+  const auto K = static_cast<std::size_t>(p.n_slabs);
+  require_size(w.path(), "profiles block_duration", p.block_duration.size(), B);
+  require_size(w.path(), "profiles block_samples", p.block_samples.size(), B);
+  w.attr(kProfiles, "z_lo", p.z_lo);
+  w.attr(kProfiles, "dz", p.dz);
+  w.attr(kProfiles, "n_slabs", static_cast<std::int64_t>(p.n_slabs));
+  w.attr(kProfiles, "samples_above_top", p.samples_above_top);
+  w.write(std::string(kProfiles) + "/block_t0", p.block_t0);
+  w.write(std::string(kProfiles) + "/block_duration", p.block_duration);
+  w.write(std::string(kProfiles) + "/block_samples", p.block_samples);
+  for (const auto& f : kProfileFields) {
+    const auto& v = p.*(f.member);
+    require_size(w.path(), std::string("profiles ") + f.name, v.size(), B * K * f.components);
+    std::vector<std::uint64_t> shape{B, K};
+    if (f.components > 1) shape.push_back(f.components);
+    w.write(std::string(kProfiles) + "/" + f.name, v, shape);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading
+
+[[noreturn]] void bad(const H5Reader& r, const std::string& object, const std::string& what) {
+  throw InputError(r.path() + ": " + object + ": " + what);
+}
+
+void require_finite(const H5Reader& r, const std::string& object, const std::vector<double>& v) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      bad(r, object,
+          "value " + std::to_string(v[i]) + " at index " + std::to_string(i) +
+              " is not finite (allowed: finite numbers)");
+}
+
+void require_shape(const H5Reader& r, const std::string& object,
+                   const std::vector<std::uint64_t>& got, const std::vector<std::uint64_t>& want) {
+  if (got != want) bad(r, object, "shape " + shape_text(got) + ", expected " + shape_text(want));
+}
+
+// A finite double dataset of exactly `shape`.
+std::vector<double> doubles(const H5Reader& r, const std::string& object,
+                            const std::vector<std::uint64_t>& shape) {
+  std::vector<std::uint64_t> got;
+  auto v = r.doubles(object, &got);
+  require_shape(r, object, got, shape);
+  require_finite(r, object, v);
+  return v;
+}
+
+std::vector<std::int64_t> int64s(const H5Reader& r, const std::string& object,
+                                 const std::vector<std::uint64_t>& shape) {
+  std::vector<std::uint64_t> got;
+  auto v = r.int64s(object, &got);
+  require_shape(r, object, got, shape);
+  return v;
+}
+
+// The length of the 1-D dataset `object`.
+std::uint64_t length(const H5Reader& r, const std::string& object) {
+  const auto got = r.shape(object);
+  if (got.size() != 1) bad(r, object, "rank " + std::to_string(got.size()) + ", expected 1-D");
+  return got[0];
+}
+
+void read_attributes(const H5Reader& r, core::RunRecord& rec) {
+  rec.run_json = r.attr_string("/", "run_json");
+  rec.scene = r.attr_string("/", "scene");
+  if (!known_scene(rec.scene))
+    bad(r, "/ attribute scene", "'" + rec.scene + "' is not one of leidenfrost, box, ball");
+  rec.seed = r.attr_uint64("/", "seed");
+  rec.code_version = r.attr_string("/", "code_version");
+  for (const auto& a : kRootDoubles) {
+    const double v = r.attr_double("/", a.name);
+    if (!std::isfinite(v)) bad(r, std::string("/ attribute ") + a.name, "value is not finite");
+    rec.*(a.member) = v;
+  }
+  rec.N = r.attr_int("/", "N");
+  if (rec.N < 0) bad(r, "/ attribute N", std::to_string(rec.N) + " is negative");
+  for (const auto& name : r.attr_names("/"))
+    if (name.rfind(kEventPrefix, 0) == 0) {
+      const auto count = r.attr_int("/", name);
+      if (count < 0) bad(r, "/ attribute " + name, std::to_string(count) + " is negative");
+      rec.events[name.substr(kEventPrefix.size())] = count;
+    }
+}
+
+void read_h5md(const H5Reader& r) {
+  const auto version = r.attr_ints("/h5md", "version");
+  if (version != std::vector<std::int64_t>{1, 1})
+    bad(r, "/h5md attribute version", "expected [1, 1]");
+  r.attr_string("/h5md/author", "name");
+  r.attr_string("/h5md/creator", "name");
+  r.attr_string("/h5md/creator", "version");
+}
+
+// The box: dimension, boundary and edges (one frame per snapshot). Returns T.
+std::uint64_t read_box(const H5Reader& r, const core::RunRecord& rec) {
+  const std::string box = std::string(kParticles) + "/box";
+  if (r.attr_int(box, "dimension") != 3) bad(r, box + " attribute dimension", "expected 3");
+  if (r.attr_strings(box, "boundary") != box_boundary(rec.scene))
+    bad(r, box + " attribute boundary", "does not match the scene " + rec.scene);
+  const std::uint64_t T = length(r, box + "/edges/step");
+  const auto edges = doubles(r, box + "/edges/value", {T, 3, 3});
+  const auto e = box_edges(rec);
+  for (std::uint64_t t = 0; t < T; ++t)
+    for (std::size_t i = 0; i < 9; ++i) {
+      const double want = (i % 4 == 0) ? e[i / 4] : 0.0;
+      if (edges[t * 9 + i] != want)
+        bad(r, box + "/edges/value",
+            "frame " + std::to_string(t) + " differs from the box of the root attributes");
+    }
+  return T;
+}
+
+// Reads the step [n] and time [n] of a time-dependent element: with `compare` they must equal
+// `step` and `time`, otherwise they are stored there.
+void read_step_time(const H5Reader& r, const std::string& element, std::uint64_t n,
+                    std::vector<std::int64_t>& step, std::vector<double>& time, bool compare) {
+  auto s = int64s(r, element + "/step", {n});
+  auto t = doubles(r, element + "/time", {n});
+  if (compare) {
+    if (s != step) bad(r, element + "/step", "differs from the other elements' step");
+    if (t != time) bad(r, element + "/time", "differs from the other elements' time");
+  } else {
+    step = std::move(s);
+    time = std::move(t);
+  }
+}
+
+void read_trajectory(const H5Reader& r, core::RunRecord& rec, bool snapshots) {
+  const std::uint64_t T = read_box(r, rec);
+  const auto N = static_cast<std::uint64_t>(rec.N);
+  std::vector<std::int64_t> step;
+  std::vector<double> time;
+  read_step_time(r, std::string(kParticles) + "/box/edges", T, step, time, false);
+  for (const char* name : {"position", "velocity"}) {
+    const std::string element = std::string(kParticles) + "/" + name;
+    read_step_time(r, element, T, step, time, true);
+    if (!snapshots) {
+      require_shape(r, element + "/value", r.shape(element + "/value"), {T, N, 3});
+      continue;
+    }
+    const auto v = doubles(r, element + "/value", {T, N, 3});
+    rec.snapshots.resize(T);
+    for (std::uint64_t t = 0; t < T; ++t) {
+      auto& s = rec.snapshots[t];
+      s.step = step[t];
+      s.time = time[t];
+      auto& dest = std::string(name) == "position" ? s.position : s.velocity;
+      dest.assign(v.begin() + static_cast<std::ptrdiff_t>(t * N * 3),
+                  v.begin() + static_cast<std::ptrdiff_t>((t + 1) * N * 3));
+    }
+  }
+}
+
+void read_observables(const H5Reader& r, core::TimeSeries& s) {
+  const std::string first = std::string("/observables/") + kObservables[0].name;
+  const std::uint64_t S = length(r, first + "/time");
+  for (std::size_t i = 0; i < kObservables.size(); ++i) {
+    const std::string element = std::string("/observables/") + kObservables[i].name;
+    read_step_time(r, element, S, s.step, s.time, i > 0);
+    s.*(kObservables[i].member) = doubles(r, element + "/value", {S});
+  }
+}
+
+void read_profiles(const H5Reader& r, core::RunRecord& rec) {
+  if (!r.exists(kProfiles)) {
+    if (rec.scene == "leidenfrost") bad(r, kProfiles, "group missing (required for leidenfrost)");
+    return;
+  }
+  auto& p = rec.profiles;
+  p.z_lo = r.attr_double(kProfiles, "z_lo");
+  p.dz = r.attr_double(kProfiles, "dz");
+  if (!std::isfinite(p.z_lo) || !std::isfinite(p.dz))
+    bad(r, std::string(kProfiles) + " attributes z_lo, dz", "not finite");
+  const std::int64_t K = r.attr_int(kProfiles, "n_slabs");
+  if (K < 0 || K > 100000000)
+    bad(r, std::string(kProfiles) + " attribute n_slabs", std::to_string(K) + " out of range");
+  p.n_slabs = static_cast<int>(K);
+  p.samples_above_top = r.attr_int(kProfiles, "samples_above_top");
+  const std::string base = std::string(kProfiles) + "/";
+  const std::uint64_t B = length(r, base + "block_t0");
+  p.block_t0 = doubles(r, base + "block_t0", {B});
+  p.block_duration = doubles(r, base + "block_duration", {B});
+  p.block_samples = int64s(r, base + "block_samples", {B});
+  for (const auto& f : kProfileFields) {
+    std::vector<std::uint64_t> shape{B, static_cast<std::uint64_t>(K)};
+    if (f.components > 1) shape.push_back(f.components);
+    p.*(f.member) = doubles(r, base + f.name, shape);
+  }
+}
+
+core::RunRecord read(const std::string& path, bool snapshots) {
+  const H5Reader r(path);
+  core::RunRecord rec;
+  read_h5md(r);
+  read_attributes(r, rec);
+  read_trajectory(r, rec, snapshots);
+  read_observables(r, rec.series);
+  read_profiles(r, rec);
+  return rec;
+}
+
+}  // namespace
+
+void write_run_h5(const std::string& path, const core::RunRecord& record) {
+  if (!known_scene(record.scene))
+    throw RunError("write_run_h5 " + path + ": unknown scene '" + record.scene + "'");
+  if (record.N < 0) throw RunError("write_run_h5 " + path + ": negative N");
+  H5Writer w(path);
+  w.attr_ints("/h5md", "version", {1, 1});
+  w.attr("/h5md/author", "name", "granular-leidenfrost");
+  w.attr("/h5md/creator", "name", "granular-leidenfrost simulate");
+  w.attr("/h5md/creator", "version", record.code_version);
+  write_trajectory(w, record);
+  write_observables(w, record.series);
+  if (has_profiles(record)) write_profiles(w, record.profiles);
+
+  w.attr("/", "run_json", record.run_json);
+  w.attr("/", "scene", record.scene);
+  w.attr("/", "seed", record.seed);
+  w.attr("/", "code_version", record.code_version);
+  w.attr("/", "N", record.N);
+  for (const auto& a : kRootDoubles) w.attr("/", a.name, record.*(a.member));
+  for (const auto& [kind, count] : record.events) w.attr("/", kEventPrefix + kind, count);
+  w.commit();
+}
+
+core::RunRecord read_run_h5(const std::string& path) {
+  return read(path, true);
+}
+
+core::RunRecord read_run_h5_series(const std::string& path) {
+  return read(path, false);
+}
+
+}  // namespace io
