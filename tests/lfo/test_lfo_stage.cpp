@@ -1,0 +1,362 @@
+// The lfo stage binary (build/bin/lfo) on synthetic RUN.h5 files: a known sinusoid plus white
+// noise as z_cm, a synthetic family whose a_0 and omega_0 follow known power laws, and every
+// bad-input case of issue 5 (exit 2, a message naming the problem, nothing written).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <unistd.h>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "core/run_record.h"
+#include "io/csv.h"
+#include "io/h5_file.h"
+#include "io/params.h"
+#include "io/run_h5.h"
+#include "test_rng.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+struct Synthetic {
+  double d = 1;
+  std::uint64_t seed = 1;
+  double dt = 0.01, t_eq = 100, t_end = 600;
+  double json_dt_ts = 0.01;  // what RUN.json claims (the series may disagree on purpose)
+  // z_cm(t); the default: 5 + 0.05 sin(1.03 t + seed) + white noise 0.02
+  std::function<double(double, lfo_test::Rng&)> z;
+};
+
+Synthetic syn(double d, std::uint64_t seed) {
+  Synthetic s;
+  s.d = d;
+  s.seed = seed;
+  return s;
+}
+
+// A RUN.h5 of S_d of the dissipative family (N = 300 / d, l = 5 d, omega = 30 / sqrt(d)).
+core::RunRecord make_record(const Synthetic& s) {
+  io::RunFile run;
+  auto& p = run.params;
+  p.scene = core::Scene::leidenfrost;
+  const double d = s.d;
+  p.system.d = d;
+  p.system.N = std::lround(300 / d);
+  p.system.r = std::sqrt(1 - 0.19 * d * d);
+  p.system.r_wall = p.system.r;
+  p.system.t_c = 1e-5 * d;
+  p.system.g = 1;
+  p.system.l = 5 * d;
+  p.system.floor = {0.1 * d, 30 / std::sqrt(d), 0};
+  p.run.seed = s.seed;
+  p.run.t_eq = s.t_eq;
+  p.run.t_meas = s.t_end - s.t_eq;
+  p.run.dt_ts = s.json_dt_ts;
+  run.provenance = {{"family", "dissipative"}};
+
+  core::RunRecord r;
+  r.run_json = io::to_json(run).dump(2);
+  r.seed = s.seed;
+  r.code_version = "test";
+  r.scene = "leidenfrost";
+  r.d = d;
+  r.l = p.system.l;
+  r.z_top = 60;
+  r.mass = d * d * d;
+  r.g = 1;
+  r.N = p.system.N;
+  r.t_eq = s.t_eq;
+  r.t_meas = s.t_end - s.t_eq;
+  r.t_end = s.t_end;
+  lfo_test::Rng rng(1000 + s.seed);
+  const auto n = static_cast<std::size_t>(std::llround(s.t_end / s.dt)) + 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) * s.dt;
+    r.series.time.push_back(t);
+    r.series.step.push_back(static_cast<std::int64_t>(i) * 100);
+    r.series.z_cm.push_back(s.z ? s.z(t, rng)
+                                : 5 + 0.05 * std::sin(1.03 * t + static_cast<double>(s.seed)) +
+                                      0.02 * rng.normal());
+    r.series.kinetic_energy.push_back(1);
+    r.series.potential_energy.push_back(1);
+    r.series.dissipated_energy.push_back(0);
+    r.series.floor_work.push_back(0);
+    r.series.floor_z.push_back(0);
+  }
+  return r;
+}
+
+// Sample standard deviation (n - 1) of z_cm over t >= t_eq, two-pass in long double.
+double exact_std(const core::RunRecord& r) {
+  long double m = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < r.series.time.size(); ++i)
+    if (r.series.time[i] >= r.t_eq) {
+      m += r.series.z_cm[i];
+      ++n;
+    }
+  m /= static_cast<long double>(n);
+  long double v = 0;
+  for (std::size_t i = 0; i < r.series.time.size(); ++i)
+    if (r.series.time[i] >= r.t_eq) v += (r.series.z_cm[i] - m) * (r.series.z_cm[i] - m);
+  return static_cast<double>(std::sqrt(v / static_cast<long double>(n - 1)));
+}
+
+class LfoStage : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("lfo_stage_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write_run(const std::string& name, const Synthetic& s,
+                        core::RunRecord* out = nullptr) {
+    const auto rec = make_record(s);
+    const auto path = (dir_ / name).string();
+    io::write_run_h5(path, rec);
+    if (out) *out = rec;
+    return path;
+  }
+
+  // Runs build/bin/lfo with `args`; returns the exit code, stdout and stderr.
+  int lfo(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
+    const auto o = dir_ / "stdout.txt", e = dir_ / "stderr.txt";
+    const std::string cmd =
+        std::string(BIN_DIR) + "/lfo " + args + " >" + o.string() + " 2>" + e.string();
+    const int status = std::system(cmd.c_str());
+    auto slurp = [](const fs::path& p) {
+      std::ifstream in(p);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      return ss.str();
+    };
+    if (out) *out = slurp(o);
+    if (err) *err = slurp(e);
+    fs::remove(o);
+    fs::remove(e);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  static nlohmann::json last_json(const std::string& out) {
+    std::istringstream in(out);
+    std::string line, last;
+    while (std::getline(in, line))
+      if (!line.empty()) last = line;
+    return nlohmann::json::parse(last);
+  }
+
+  // The stage must fail with exit 2, name `fragment` (and the file when given) and write nothing.
+  void expect_bad(const std::string& args, const std::string& fragment, const std::string& file,
+                  const fs::path& target) {
+    std::string out, err;
+    EXPECT_EQ(lfo(args, &out, &err), 2) << err;
+    EXPECT_NE(err.find(fragment), std::string::npos) << "message: " << err;
+    if (!file.empty()) {
+      EXPECT_NE(err.find(file), std::string::npos) << "message: " << err;
+    }
+    EXPECT_FALSE(fs::exists(target)) << target;
+    EXPECT_FALSE(fs::exists(target.parent_path() / "lfo")) << "CSV folder written";
+    EXPECT_FALSE(fs::exists(target.parent_path() / "fit")) << "CSV folder written";
+    EXPECT_TRUE(out.empty()) << out;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(LfoStage, SinusoidPlusNoise) {
+  core::RunRecord r1, r2;
+  const auto f1 = write_run("s1.h5", syn(1, 1), &r1);
+  const auto f2 = write_run("s2.h5", syn(1, 2), &r2);
+  const auto target = dir_ / "d1" / "LFO.h5";
+  std::string out, err;
+  ASSERT_EQ(lfo("--out " + target.string() + " " + f1 + " " + f2, &out, &err), 0) << err;
+  const auto j = last_json(out);
+  // a_0 is the exact sample standard deviation of each run, averaged over the seeds.
+  const double s1 = exact_std(r1), s2 = exact_std(r2);
+  EXPECT_NEAR(j["a_0"].get<double>(), 0.5 * (s1 + s2), 1e-12 * s1);
+  EXPECT_NEAR(j["a_0_err"].get<double>(), 0.5 * std::abs(s1 - s2), 1e-12 * s1);
+  const io::H5Reader h5(target.string());
+  const auto a = h5.doubles("runs/a_0");
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_NEAR(a[0], s1, 1e-13 * s1);
+  EXPECT_NEAR(a[1], s2, 1e-13 * s2);
+  // omega_0 within a tenth of a bin (2 pi / 100) of the tone, in each run.
+  const double bin = h5.attr_double("/", "d_omega");
+  EXPECT_NEAR(bin, 2 * pi / 100, 1e-9);
+  for (double w : h5.doubles("runs/omega_0")) EXPECT_NEAR(w, 1.03, 0.1 * bin);
+  EXPECT_NEAR(j["omega_0"].get<double>(), 1.03, 0.1 * bin);
+  std::printf(
+      "[ measured ] stage: a_0 = %.6f (exact %.6f), omega_0 = %.5f (tone 1.03, %.3f bins)\n",
+      j["a_0"].get<double>(), 0.5 * (s1 + s2), j["omega_0"].get<double>(),
+      (j["omega_0"].get<double>() - 1.03) / bin);
+  EXPECT_EQ(h5.attr_int("/", "n_seeds"), 2);
+  EXPECT_EQ(h5.attr_int("/", "segments"), 9);        // 50000 samples, segments of 10000, hop 5000
+  EXPECT_EQ(h5.attr_double("/", "omega_hi"), 15.0);  // omega_d / 2
+  // The spectrum tables: written up to 1.25 omega_d, identical in HDF5 and CSV.
+  const auto omega = h5.doubles("spectrum/omega");
+  const auto psd = h5.doubles("spectrum/psd");
+  ASSERT_FALSE(omega.empty());
+  EXPECT_LE(omega.back(), 37.5);
+  EXPECT_GT(omega.back(), 37.5 - bin);
+  const auto csv = io::read_csv((dir_ / "d1" / "lfo" / "spectrum.csv").string());
+  ASSERT_EQ(csv.columns.size(), 3u);
+  EXPECT_EQ(csv.columns[0], omega);
+  EXPECT_EQ(csv.columns[1], psd);
+  const auto summary = io::read_csv((dir_ / "d1" / "lfo" / "summary.csv").string());
+  ASSERT_EQ(summary.columns[0].size(), 1u);
+  EXPECT_EQ(summary.columns[3][0], j["a_0"].get<double>());
+  // Parseval on the written part: the tone's variance A^2 / 2 plus the share of the white
+  // noise's variance below omega_max (the noise is flat up to pi / dt).
+  double var_in = 0;
+  for (double v : psd) var_in += v * bin;
+  const double expected = 0.05 * 0.05 / 2 + 0.02 * 0.02 * (omega.back() + 0.5 * bin) / (pi / 0.01);
+  EXPECT_NEAR(var_in / expected, 1.0, 0.03);
+}
+
+TEST_F(LfoStage, FamilyFitRecoversKnownExponents) {
+  // Three S_d with a_0 = 0.04 d^(1/2) and omega_0 = 1.1 d^(-1/4), three seeds each whose
+  // amplitudes scatter by 5% (the seeds' spread sets the error bars).
+  std::vector<std::string> lfo_files;
+  for (double d : {2.0, 1.0, 0.5}) {
+    std::string runs;
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      lfo_test::Rng amp_rng(seed * 7919 + static_cast<std::uint64_t>(d * 64));
+      const double amp = 0.04 * std::sqrt(2 * d) * (1 + 0.05 * amp_rng.normal());
+      const double w = 1.1 * std::pow(d, -0.25);
+      Synthetic s = syn(d, seed);
+      s.t_end = 350;  // 25000 samples in the window: 4 segments
+      s.z = [amp, w, seed](double t, lfo_test::Rng& rng) {
+        return 4 + amp * std::sin(w * t + static_cast<double>(seed)) + 0.002 * rng.normal();
+      };
+      runs += " " + write_run("d" + std::to_string(d) + "_s" + std::to_string(seed) + ".h5", s);
+    }
+    const auto target = dir_ / ("d" + std::to_string(d)) / "LFO.h5";
+    std::string err;
+    ASSERT_EQ(lfo("--out " + target.string() + runs, nullptr, &err), 0) << err;
+    lfo_files.push_back(target.string());
+  }
+  const auto fit = dir_ / "family" / "FIT.h5";
+  std::string out, err;
+  ASSERT_EQ(lfo("--fit --out " + fit.string() + " " + lfo_files[1] + " " + lfo_files[0] + " " +
+                    lfo_files[2],
+                &out, &err),
+            0)
+      << err;
+  const auto j = last_json(out);
+  const double beta = j["beta"], beta_err = j["beta_err"];
+  const double slope = j["omega_slope"], slope_err = j["omega_slope_err"];
+  std::printf(
+      "[ measured ] family fit: beta = %.4f +- %.4f (true 0.5), C_half = %.4f +- %.4f "
+      "(true 0.04), omega_slope = %.4f +- %.4f (true -0.25), chi2/dof %.3g\n",
+      beta, beta_err, j["C_half"].get<double>(), j["C_half_err"].get<double>(), slope, slope_err,
+      j["chi2_dof"].get<double>());
+  EXPECT_GT(beta_err, 0);
+  EXPECT_NEAR(beta, 0.5, 3.5 * beta_err);
+  EXPECT_NEAR(j["C_half"].get<double>(), 0.04, 3.5 * j["C_half_err"].get<double>());
+  EXPECT_NEAR(slope, -0.25, 0.02);  // omega_0 of a pure tone is found to ~0.02 bins
+  EXPECT_EQ(j["family"], "dissipative");
+  const io::H5Reader h5(fit.string());
+  EXPECT_EQ(h5.doubles("table/d"), (std::vector<double>{2, 1, 0.5}));
+  const auto table = io::read_csv((dir_ / "family" / "fit" / "table.csv").string());
+  ASSERT_EQ(table.columns.size(), 7u);
+  EXPECT_EQ(table.columns[1], h5.doubles("table/a_0"));
+  EXPECT_TRUE(fs::exists(dir_ / "family" / "fit" / "fits.csv"));
+}
+
+// ---- bad input: exit 2, a clear message, nothing written -----------------------------------
+
+TEST_F(LfoStage, RejectsSeriesShorterThanOneSegment) {
+  Synthetic s = syn(1, 1);
+  s.t_end = 180;
+  const auto f = write_run("short.h5", s);
+  expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + f,
+             "too short for one Welch segment", f, dir_ / "o" / "LFO.h5");
+}
+
+TEST_F(LfoStage, RejectsSamplingBelowTheDriveNyquist) {
+  // Sampled every 0.2: pi / 0.2 = 15.7 is below omega_d = 30.
+  Synthetic s = syn(1, 1);
+  s.dt = 0.2;
+  const auto f = write_run("alias.h5", s);
+  expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "aliasing", f,
+             dir_ / "o" / "LFO.h5");
+}
+
+TEST_F(LfoStage, RejectsNanAndInfiniteSamples) {
+  for (double bad : {std::nan(""), static_cast<double>(INFINITY)}) {
+    Synthetic s;
+    s.z = [bad](double t, lfo_test::Rng&) { return t > 300 && t < 300.015 ? bad : std::sin(t); };
+    const auto f = write_run("nan.h5", s);
+    expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "finite", f,
+               dir_ / "o" / "LFO.h5");
+  }
+}
+
+TEST_F(LfoStage, RejectsConstantSeries) {
+  Synthetic s;
+  s.z = [](double, lfo_test::Rng&) { return 7.25; };
+  const auto f = write_run("const.h5", s);
+  expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "constant", f,
+             dir_ / "o" / "LFO.h5");
+}
+
+TEST_F(LfoStage, RejectsMixedSystemsAndRepeatedSeeds) {
+  const auto a = write_run("a.h5", syn(1, 1));
+  const auto b = write_run("b.h5", syn(0.5, 2));
+  expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + a + " " + b, "one S_d", b,
+             dir_ / "o" / "LFO.h5");
+  const auto c = write_run("c.h5", syn(1, 1));
+  expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + a + " " + c, "seed 1 repeats", c,
+             dir_ / "o" / "LFO.h5");
+}
+
+TEST_F(LfoStage, RejectsMissingFiles) {
+  const auto missing = (dir_ / "nope.h5").string();
+  expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + missing, "no such file", missing,
+             dir_ / "o" / "LFO.h5");
+  expect_bad("--fit --out " + (dir_ / "o" / "FIT.h5").string() + " " + missing, "no such file",
+             missing, dir_ / "o" / "FIT.h5");
+}
+
+TEST_F(LfoStage, FitRejectsFewerThanTwoDiameters) {
+  std::string err;
+  const auto f1 = write_run("s1.h5", syn(1, 1));
+  const auto f2 = write_run("s2.h5", syn(1, 2));
+  const auto lfo1 = dir_ / "d1" / "LFO.h5";
+  ASSERT_EQ(lfo("--out " + lfo1.string() + " " + f1 + " " + f2, nullptr, &err), 0) << err;
+  const auto target = dir_ / "fam" / "FIT.h5";
+  expect_bad("--fit --out " + target.string() + " " + lfo1.string(), "at least two", lfo1.string(),
+             target);
+  // The same diameter twice is still one diameter.
+  const auto copy = dir_ / "copy_LFO.h5";
+  fs::copy_file(lfo1, copy);
+  expect_bad("--fit --out " + target.string() + " " + lfo1.string() + " " + copy.string(),
+             "repeats", copy.string(), target);
+}
+
+TEST_F(LfoStage, RejectsBadOptions) {
+  const auto f = write_run("s.h5", syn(1, 1));
+  expect_bad("--segment -5 --out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "--segment", "",
+             dir_ / "o" / "LFO.h5");
+  expect_bad("--omega-hi 400 --out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "search band", f,
+             dir_ / "o" / "LFO.h5");
+  std::string out;
+  EXPECT_EQ(lfo("--help", &out), 0);
+  EXPECT_NE(out.find("--segment"), std::string::npos);
+}
+
+}  // namespace
