@@ -1,3 +1,7 @@
 # Issue 4: sphere-slab volumes, the profile sampler, the field reductions and the coarsegrain stage.
 add_test_suite(test_slab_volume test_slab_volume.cpp)
 add_test_suite(test_fields test_fields.cpp)
+if(TARGET coarsegrain)
+  add_test_suite(test_coarsegrain_stage test_coarsegrain_stage.cpp)
+  add_dependencies(test_coarsegrain_stage coarsegrain)
+endif()
