@@ -1,0 +1,104 @@
+// Independent reader: MDAnalysis's H5MDReader (tests/h5/mdanalysis_check.py) must read the
+// positions, velocities and box of every frame of a RUN.h5 that we wrote from known values.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "io/run_h5.h"
+#include "synthetic_record.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+std::string triples(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); i += 3)
+    s += (i ? ", [" : "[") + num(v[i]) + ", " + num(v[i + 1]) + ", " + num(v[i + 2]) + "]";
+  return s + "]";
+}
+
+// The expected.json of mdanalysis_check.py for `r`, with every position shifted by `shift`.
+std::string expected_json(const core::RunRecord& r, double shift) {
+  std::string s = "{\"n_atoms\": " + std::to_string(r.N) + ",\n \"boundary\": " +
+                  (r.scene == "box" ? "[\"periodic\", \"periodic\", \"periodic\"]"
+                                    : "[\"periodic\", \"periodic\", \"none\"]") +
+                  ",\n \"frames\": [";
+  const double lx = r.scene == "box" ? r.L : r.l, lz = r.scene == "box" ? r.L : r.z_top;
+  for (std::size_t t = 0; t < r.snapshots.size(); ++t) {
+    const auto& snap = r.snapshots[t];
+    auto pos = snap.position;
+    for (auto& x : pos) x += shift;
+    s += std::string(t ? ",\n  " : "\n  ") + "{\"step\": " + std::to_string(snap.step) +
+         ", \"time\": " + num(snap.time) + ", \"edges\": [" + num(lx) + ", " + num(lx) + ", " +
+         num(lz) + "], \"positions\": " + triples(pos) +
+         ", \"velocities\": " + triples(snap.velocity) + "}";
+  }
+  return s + "]}\n";
+}
+
+// A python3 that can import MDAnalysis and h5py (Debian's first), or "" if there is none.
+std::string find_python() {
+  for (const std::string candidate : {"/usr/bin/python3", "python3"}) {
+    const std::string probe =
+        candidate + " -W ignore -c 'import MDAnalysis, h5py' > /dev/null 2>&1";
+    if (std::system(probe.c_str()) == 0) return candidate;
+  }
+  return "";
+}
+
+int run_check(const std::string& python, const fs::path& h5, const fs::path& json) {
+  const std::string cmd = python + " -W ignore::DeprecationWarning " +
+                          PROJECT_SOURCE_DIR "/tests/h5/mdanalysis_check.py '" + h5.string() +
+                          "' '" + json.string() + "'";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST(MdanalysisReadsRunH5, PositionsVelocitiesAndBoxOfEveryFrame) {
+  const std::string python = find_python();
+  ASSERT_FALSE(python.empty()) << "no python3 with MDAnalysis and h5py (Debian "
+                                  "python3-mdanalysis, python3-h5py)";
+  const auto dir = fs::temp_directory_path() / ("mdanalysis_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const std::string scene : {"leidenfrost", "box"}) {
+    SCOPED_TRACE(scene);
+    // Known positions inside the box: particle i in frame t at (0.5 + i, 1 + 0.25 t, 2 + i t).
+    auto rec = h5test::synthetic_record(scene, 6, 4, 20, 2, 5);
+    rec.l = 6.0;
+    rec.z_top = 9.5;
+    rec.L = 8.0;
+    for (std::size_t t = 0; t < rec.snapshots.size(); ++t)
+      for (std::size_t i = 0; i < 6; ++i) {
+        const double ti = static_cast<double>(t), ii = static_cast<double>(i);
+        rec.snapshots[t].position[3 * i] = 0.5 + ii;
+        rec.snapshots[t].position[3 * i + 1] = 1.0 + 0.25 * ti;
+        rec.snapshots[t].position[3 * i + 2] = 2.0 + ii * ti;
+        rec.snapshots[t].velocity[3 * i] = -ii;
+        rec.snapshots[t].velocity[3 * i + 1] = 0.125 * ti;
+        rec.snapshots[t].velocity[3 * i + 2] = 3.0;
+      }
+    const auto h5 = dir / (scene + ".h5");
+    io::write_run_h5(h5.string(), rec);
+    std::ofstream(dir / "expected.json") << expected_json(rec, 0.0);
+    EXPECT_EQ(run_check(python, h5, dir / "expected.json"), 0);
+    // The check can fail: positions off by 0.01 must be reported.
+    std::ofstream(dir / "wrong.json") << expected_json(rec, 0.01);
+    EXPECT_EQ(run_check(python, h5, dir / "wrong.json"), 1);
+  }
+  fs::remove_all(dir);
+}
