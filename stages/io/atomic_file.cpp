@@ -59,3 +59,17 @@ void require_writable_parent(const std::filesystem::path& target) {
 }
 
 }  // namespace io
+
+namespace io {
+
+void write_bytes_atomic(const std::filesystem::path& target, const std::vector<char>& bytes) {
+  write_text_atomic(target, std::string(bytes.begin(), bytes.end()));
+}
+
+std::vector<char> read_bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot open file");
+  return std::vector<char>((std::istreambuf_iterator<char>(in)), {});
+}
+
+}  // namespace io

@@ -3,6 +3,7 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace io {
 
@@ -18,4 +19,10 @@ void commit_file(const std::filesystem::path& temporary, const std::filesystem::
 // Throws InputError when the directory of `target` cannot be created or written.
 void require_writable_parent(const std::filesystem::path& target);
 
+}  // namespace io
+
+namespace io {
+// Binary variants for checkpoints: atomic write, and a whole-file read (InputError if missing).
+void write_bytes_atomic(const std::filesystem::path& target, const std::vector<char>& bytes);
+std::vector<char> read_bytes(const std::filesystem::path& file);
 }  // namespace io

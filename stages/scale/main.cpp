@@ -5,6 +5,7 @@
 // manifest.json listing them. Everything is validated before the first file is written.
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "core/scaling.h"
@@ -47,6 +48,13 @@ core::ScaledSystem scale_checked(const core::Reference& ref, double d, double ba
   } catch (const core::ParameterError& e) {
     throw io::InputError(study_file + ": key " + key + ": " + e.what());
   }
+}
+
+bool same_content(const fs::path& path, const std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  const std::string old((std::istreambuf_iterator<char>(in)), {});
+  return old == text;
 }
 
 }  // namespace
@@ -129,7 +137,9 @@ int main(int argc, char** argv) {
     for (auto& [path, json] : files) io::parse_run_json(json, path.string());  // round trip
     for (auto& [path, json] : files) {
       io::require_writable_parent(path);
-      io::write_text_atomic(path, json.dump(2) + "\n");
+      // An unchanged run keeps its file (and time stamp), so make reruns only what changed.
+      const auto text = json.dump(2) + "\n";
+      if (!same_content(path, text)) io::write_text_atomic(path, text);
     }
     const auto fam_dir = fs::path(out_dir) / ref.family;
     io::write_text_atomic(fam_dir / "manifest.json", manifest.dump(2) + "\n");

@@ -1,0 +1,40 @@
+// The vibrating floor z_w(t) = A sin(omega t + phase) and its exact contact search.
+#pragma once
+#include "core/geometry.h"
+
+namespace core {
+
+class Floor {
+ public:
+  Floor() = default;
+  Floor(double A, double omega, double phase, double radius, double g);
+
+  // Re-bases local time: t_local = 0 is global time t_epoch. The phase is reduced modulo
+  // 2 pi in long double, so z_w keeps full precision in long runs (t ~ 1e5, omega ~ 170).
+  void set_epoch(double t_epoch);
+
+  double z(double t) const;  // floor height at local time t
+  double v(double t) const;  // floor velocity at local time t
+  double A() const { return A_; }
+  double omega() const { return omega_; }
+  bool moving() const { return A_ > 0 && omega_ > 0; }
+
+  // Earliest local time in [t0, t_max] at which a sphere centre on the parabola
+  // z(t) = z0 + vz (t - t0) - g (t - t0)^2 / 2 touches the floor while approaching it, or kNever.
+  // Guaranteed: f(t) = z(t) - radius - z_w(t) has |f''| <= g + A omega^2 = M, so stepping by the
+  // largest h with f + f' h - M h^2/2 >= 0 never steps over a root; steps shrink quadratically
+  // near a transversal root and the search ends when f < tol (gap below 1e-12 diameters).
+  // Touching without approaching (grazing, or just after a collision) is not a contact.
+  double contact_time(double t0, double z0, double vz, double t_max) const;
+
+  // Search iterations of all contact_time calls (for the benchmark and tests).
+  mutable long iterations = 0;
+
+ private:
+  double A_ = 0, omega_ = 0, phase_ = 0, radius_ = 0.5, g_ = 1;
+  double phase0_ = 0;  // omega t_epoch + phase, reduced to [0, 2 pi)
+  double bound_ = 1;   // M = g + A omega^2
+  double tol_ = 1e-12;
+};
+
+}  // namespace core

@@ -1,0 +1,89 @@
+// One run of a scene: the engine plus its schedule (SPEC sections 3, 4 and 6).
+//
+// The schedule lives in the engine's caller slot: time-series samples every dt_ts, profile
+// samples every dt_prof in the measurement window, snapshots every dt_snap, and ticks every
+// dt_tick. At a tick all particles are synchronised, local times re-based and every event
+// predicted anew; blocks close and checkpoints are taken only at ticks, so a run restored from
+// a checkpoint repeats the arithmetic of an uninterrupted run bit for bit.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/engine.h"
+#include "core/profile_sampler.h"
+#include "core/run_params.h"
+#include "core/run_record.h"
+
+namespace core {
+
+// Box-scene bookkeeping per tick of the measurement window (pressure and collision rate).
+struct BoxTicks {
+  std::vector<double> duration, virial, pairs, kinetic;  // virial: sum r_ij . dp_i in the tick
+};
+
+struct Progress {
+  double t = 0, t_end = 0;
+  std::int64_t events = 0;
+};
+
+class Simulation {
+ public:
+  // Throws std::invalid_argument when the schedule does not fit the tick grid.
+  Simulation(const RunParams& params, std::string run_json, bool validate = false);
+
+  struct Hooks {
+    std::function<void(const Progress&)> progress;  // called at every tick
+    // Asked at every checkpoint opportunity; true means "write one now".
+    std::function<bool()> checkpoint_due;
+    std::function<void(const std::vector<char>&)> write_checkpoint;
+    // Asked after a checkpoint was written; true ends run() early (e.g. on SIGTERM).
+    std::function<bool()> stop_requested;
+  };
+  // Runs to the end (returns true) or until stop_requested after a checkpoint (false).
+  bool run(const Hooks& hooks);
+
+  std::vector<char> checkpoint() const;
+  // Restores a checkpoint of a run with the same RUN.json; throws std::runtime_error if the
+  // buffer is from another run or damaged.
+  void restore(const std::vector<char>& bytes);
+
+  const RunRecord& record() const { return record_; }
+  RunRecord& record() { return record_; }
+  const Engine& engine() const { return *engine_; }
+  const BoxTicks& box_ticks() const { return box_; }
+  double energy_balance_error() const;  // |K + U - E0 - (W - D)| / scale, see .cpp
+  double time() const { return static_cast<double>(tick_) * dt_tick_ + engine_->now(); }
+
+ private:
+  void tick(const Hooks& hooks, bool& stop);
+  void sample_series(double t);
+  void sample_profile(double t);
+  void take_snapshot(double t);
+  void synced_state(double t_local);  // fills pos_, vel_
+  double kinetic(double t_local) const;
+  double potential(double t_local) const;
+  void fill_record_attributes();
+  void attach_measurement();
+
+  RunParams prm_;
+  std::unique_ptr<Engine> engine_;
+  std::unique_ptr<ProfileSampler> sampler_;
+  RunRecord record_;
+  BoxTicks box_;
+  double dt_tick_ = 1;
+  long tick_ = 0;  // ticks done: the epoch (local time 0) is tick_ * dt_tick
+  long eq_ticks_ = 0, end_ticks_ = 0, block_ticks_ = 1;
+  long k_ts_ = 0, k_prof_ = 0, k_snap_ = 1;
+  long n_ts_ = 0, n_prof_ = 0;
+  long block_start_tick_ = 0;
+  bool validate_ = false;
+  double e0_ = 0;
+  double box_virial0_ = 0;
+  std::int64_t box_pairs0_ = 0;
+  std::vector<double> pos_, vel_;
+  bool finished_ = false;
+};
+
+}  // namespace core

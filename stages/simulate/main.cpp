@@ -1,0 +1,147 @@
+// simulate: one event-driven run of a scene (SPEC sections 3, 6 and 8).
+//   simulate --params RUN.json --out RUN.h5 [--resume] [--validate]
+// Writes RUN.h5 (H5MD layout, ARCHITECTURE.md) atomically at the end. While running it keeps a
+// checkpoint RUN.h5.ckpt, rewritten every --checkpoint-every seconds of wall time and on
+// SIGTERM/SIGINT (which then end the run with exit 1); --resume continues from it and gives
+// datasets bit-identical to an uninterrupted run. Progress goes to stderr at most once a
+// second; the last stdout line is the JSON summary.
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "analysis/statistics.h"
+#include "core/simulation.h"
+#include "io/atomic_file.h"
+#include "io/code_version.h"
+#include "io/errors.h"
+#include "io/params.h"
+#include "io/run_h5.h"
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string read_text(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// Pressure and collision rate of the box scene from its per-tick sums, with block-averaged errors.
+void add_box_summary(const core::Simulation& sim, nlohmann::json& out) {
+  const auto& b = sim.box_ticks();
+  const double n = static_cast<double>(sim.record().N);
+  std::vector<double> z, rate;
+  for (std::size_t k = 0; k < b.duration.size(); ++k) {
+    z.push_back(1 + b.virial[k] / (2 * b.kinetic[k] * b.duration[k]));
+    rate.push_back(2 * b.pairs[k] / (n * b.duration[k]));
+  }
+  const auto ez = analysis::mean_blocked(z), er = analysis::mean_blocked(rate);
+  out["Z"] = ez.value;
+  out["Z_err"] = ez.err;
+  out["collision_rate"] = er.value;
+  out["collision_rate_err"] = er.err;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"simulate: event-driven hard-sphere run of one RUN.json"};
+  std::string params_file, out_file;
+  bool resume = false, validate = false, quiet = false;
+  double checkpoint_every = 120;
+  app.add_option("--params", params_file, "RUN.json written by scale (or by hand)")->required();
+  app.add_option("--out", out_file, "output RUN.h5")->required();
+  app.add_flag("--resume", resume, "continue from OUT.ckpt when it exists");
+  app.add_flag("--validate", validate, "check overlaps and the floor at every event (slow)");
+  app.add_flag("--quiet", quiet, "no progress on stderr");
+  app.add_option("--checkpoint-every", checkpoint_every, "seconds of wall time between checkpoints")
+      ->check(CLI::PositiveNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  return io::run_stage("simulate", [&] {
+    const auto run = io::read_run_file(params_file);
+    io::require_writable_parent(out_file);
+    const fs::path ckpt = out_file + ".ckpt";
+    std::unique_ptr<core::Simulation> sim;
+    try {
+      sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate);
+    } catch (const std::invalid_argument& e) {
+      throw io::InputError(params_file + ": " + e.what());
+    }
+    if (resume && fs::exists(ckpt)) {
+      try {
+        sim->restore(io::read_bytes(ckpt));
+        std::cerr << "simulate: resumed from " << ckpt.string() << " at t = " << sim->time() << "\n";
+      } catch (const std::runtime_error& e) {
+        // A checkpoint of other parameters (or a damaged one) is not ours to continue.
+        std::cerr << "simulate: ignoring " << ckpt.string() << " (" << e.what() << "); starting anew\n";
+        sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate);
+      }
+    }
+    std::signal(SIGTERM, on_signal);
+    std::signal(SIGINT, on_signal);
+
+    const auto t0 = Clock::now();
+    auto last_ckpt = t0, last_progress = t0;
+    const std::int64_t events0 = sim->engine().counts().total();
+    core::Simulation::Hooks hooks;
+    hooks.progress = [&](const core::Progress& p) {
+      if (quiet || seconds_since(last_progress) < 1) return;
+      last_progress = Clock::now();
+      const double wall = seconds_since(t0);
+      const double rate = static_cast<double>(p.events - events0) / wall;
+      const double done = p.t / p.t_end;
+      std::fprintf(stderr, "simulate: t = %.1f / %.1f (%.1f%%), %.3g events/s, about %.0f s left\n",
+                   p.t, p.t_end, 100 * done, rate, wall / std::max(1e-9, done - 0) * (1 - done));
+    };
+    hooks.checkpoint_due = [&] {
+      return g_signal != 0 || seconds_since(last_ckpt) >= checkpoint_every;
+    };
+    hooks.write_checkpoint = [&](const std::vector<char>& bytes) {
+      io::write_bytes_atomic(ckpt, bytes);
+      last_ckpt = Clock::now();
+    };
+    hooks.stop_requested = [&] { return g_signal != 0; };
+    if (!sim->run(hooks)) {
+      std::cerr << "simulate: stopped by signal " << g_signal << " at t = " << sim->time()
+                << "; checkpoint in " << ckpt.string() << ", rerun with --resume\n";
+      return 1;
+    }
+    const double wall = seconds_since(t0);
+    auto& rec = sim->record();
+    rec.wall_s = wall;
+    rec.code_version = io::code_version();
+    io::write_run_h5(out_file, rec);
+    fs::remove(ckpt);
+
+    const auto& c = sim->engine().counts();
+    nlohmann::json summary = {{"out", out_file},
+                              {"events", c.total()},
+                              {"collisions_pair", c.pair},
+                              {"collisions_floor", c.floor},
+                              {"cell_crossings", c.cell},
+                              {"stale_events", c.stale},
+                              {"wall_s", wall},
+                              {"events_per_s", static_cast<double>(c.total() - events0) / wall},
+                              {"t_end", rec.t_end},
+                              {"energy_balance_rel_err", rec.energy_balance_rel_err}};
+    if (run.params.scene == core::Scene::box) add_box_summary(*sim, summary);
+    std::cout << summary.dump() << "\n";
+    return 0;
+  });
+}
