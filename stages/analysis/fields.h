@@ -12,6 +12,10 @@
 //               1, 2, 4, ... consecutive blocks while at least 8 bins remain, the jackknife error
 //               of the pooled estimator is computed at every level, and the largest is kept
 //               (Flyvbjerg & Petersen 1989 for correlated data; jackknife for ratio estimators).
+// For J_in - I_d (= Delta E / (l^2 t_meas) by the energy balance) and the hydrostatic residual
+// (= Delta P_above / (l^2 t_meas)) the per-block values are time derivatives whose sum
+// telescopes, so err_blocks overestimates their error by about sqrt(number of bins): measured
+// 4-7x on d = 1 runs against the spread over 6 seeds. The checks built on them are conservative.
 // Values are pooled estimators over all samples of all seeds, as SPEC section 4 defines them
 // (sum V v^2 / sum V over samples and particles), not means of per-seed values.
 // Units: lengths d_1, velocities sqrt(g d_1), energies m_1 g d_1, times sqrt(d_1 / g).

@@ -293,6 +293,13 @@ void Engine::run_until(double t_sys) {
   now_ = t_sys;
 }
 
+int Engine::step() {
+  const int i = queue_.top();
+  if (i == size() || queue_.top_time() == kNever) return -1;
+  process(i);
+  return i;
+}
+
 void Engine::synchronise(double t) {
   for (int i = 0; i < size(); ++i) advance(i, t);
   now_ = t;

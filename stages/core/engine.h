@@ -84,6 +84,10 @@ class Engine {
   // Processes events until the caller's slot (time t_sys) is the earliest; then now() = t_sys.
   void run_until(double t_sys);
 
+  // Processes the single earliest event (for tests and debugging); returns its slot, or -1
+  // when the earliest entry is the caller's slot.
+  int step();
+
   // Free flight of every particle to local time t (t >= every event processed so far).
   void synchronise(double t);
   // Shifts all local times by -shift (after synchronise(shift)) and sets the floor's epoch.

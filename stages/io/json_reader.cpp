@@ -57,7 +57,9 @@ void JsonObject::fail(const std::string& key, const std::string& message) const 
   throw InputError(where(key) + ": " + message);
 }
 
-bool JsonObject::has(const std::string& key) const { return value_.contains(key); }
+bool JsonObject::has(const std::string& key) const {
+  return value_.contains(key);
+}
 
 const nlohmann::json& JsonObject::get(const std::string& key) const {
   if (!value_.contains(key)) fail(key, "missing (required)");
@@ -65,13 +67,16 @@ const nlohmann::json& JsonObject::get(const std::string& key) const {
   return value_.at(key);
 }
 
-const nlohmann::json& JsonObject::raw(const std::string& key) const { return get(key); }
+const nlohmann::json& JsonObject::raw(const std::string& key) const {
+  return get(key);
+}
 
 double JsonObject::number(const std::string& key, Range range) const {
   const auto& v = get(key);
   if (!v.is_number()) fail(key, "must be a number, got " + v.dump());
   const double x = v.get<double>();
-  if (!range.contains(x)) fail(key, "value " + fmt(x) + " is outside the allowed range " + range.str());
+  if (!range.contains(x))
+    fail(key, "value " + fmt(x) + " is outside the allowed range " + range.str());
   return x;
 }
 
@@ -81,15 +86,14 @@ double JsonObject::number_or(const std::string& key, Range range, double fallbac
 
 std::int64_t JsonObject::integer(const std::string& key, std::int64_t lo, std::int64_t hi) const {
   const auto& v = get(key);
-  if (!v.is_number_integer())
-    fail(key, "must be an integer, got " + v.dump());
+  if (!v.is_number_integer()) fail(key, "must be an integer, got " + v.dump());
   const auto x = v.get<std::int64_t>();
   if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
     fail(key, "value " + v.dump() + " is outside the allowed range [" + std::to_string(lo) + ", " +
                   std::to_string(hi) + "]");
   if (x < lo || x > hi)
-    fail(key, "value " + std::to_string(x) + " is outside the allowed range [" + std::to_string(lo) +
-                  ", " + std::to_string(hi) + "]");
+    fail(key, "value " + std::to_string(x) + " is outside the allowed range [" +
+                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return x;
 }
 
@@ -99,7 +103,8 @@ bool JsonObject::boolean(const std::string& key) const {
   return v.get<bool>();
 }
 
-std::string JsonObject::string(const std::string& key, const std::vector<std::string>& allowed) const {
+std::string JsonObject::string(const std::string& key,
+                               const std::vector<std::string>& allowed) const {
   const auto& v = get(key);
   if (!v.is_string()) fail(key, "must be a string, got " + v.dump());
   auto s = v.get<std::string>();

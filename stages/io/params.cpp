@@ -24,7 +24,8 @@ core::Scene scene_from(const std::string& s) {
 core::RunSettings read_settings(const JsonObject& o, bool with_seed) {
   core::RunSettings r;
   if (with_seed)
-    r.seed = static_cast<std::uint64_t>(o.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
+    r.seed =
+        static_cast<std::uint64_t>(o.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
   r.T0 = o.number("T0", Range::positive());
   r.t_eq = o.number("t_eq", Range::non_negative());
   r.t_meas = o.number("t_meas", Range::positive());
@@ -35,14 +36,15 @@ core::RunSettings read_settings(const JsonObject& o, bool with_seed) {
   r.dt_block = o.number("dt_block", Range::positive());
   r.z_top = o.number_or("z_top", Range::positive(), r.z_top);
   r.dt_tick = o.number_or("dt_tick", Range::positive(), r.dt_tick);
-  if (r.dt_prof > r.dt_block) o.fail("dt_prof", "must not exceed dt_block = " + std::to_string(r.dt_block));
+  if (r.dt_prof > r.dt_block)
+    o.fail("dt_prof", "must not exceed dt_block = " + std::to_string(r.dt_block));
   return r;
 }
 
 nlohmann::json settings_json(const core::RunSettings& r, bool with_seed) {
-  nlohmann::json j = {{"T0", r.T0},         {"t_eq", r.t_eq},   {"t_meas", r.t_meas},
-                      {"dt_ts", r.dt_ts},   {"dt_prof", r.dt_prof}, {"dt_snap", r.dt_snap},
-                      {"dz", r.dz},         {"dt_block", r.dt_block}, {"z_top", r.z_top},
+  nlohmann::json j = {{"T0", r.T0},          {"t_eq", r.t_eq},         {"t_meas", r.t_meas},
+                      {"dt_ts", r.dt_ts},    {"dt_prof", r.dt_prof},   {"dt_snap", r.dt_snap},
+                      {"dz", r.dz},          {"dt_block", r.dt_block}, {"z_top", r.z_top},
                       {"dt_tick", r.dt_tick}};
   if (with_seed) j["seed"] = r.seed;
   return j;
@@ -71,9 +73,9 @@ core::Reference read_reference(const std::string& file) {
 }
 
 nlohmann::json to_json(const core::Reference& ref) {
-  return {{"family", ref.family}, {"d", 1.0},      {"l", ref.l},     {"A", ref.A},
-          {"omega", ref.omega},   {"r", ref.r},    {"r_wall", ref.r_wall}, {"F", ref.F},
-          {"t_c", ref.t_c},       {"g", ref.g},    {"z_top", ref.z_top}};
+  return {{"family", ref.family}, {"d", 1.0},   {"l", ref.l},           {"A", ref.A},
+          {"omega", ref.omega},   {"r", ref.r}, {"r_wall", ref.r_wall}, {"F", ref.F},
+          {"t_c", ref.t_c},       {"g", ref.g}, {"z_top", ref.z_top}};
 }
 
 Study read_study(const std::string& file) {
@@ -97,7 +99,8 @@ Study read_study(const std::string& file) {
     s.fig1_family = f.string("family");
     s.fig1_diameters = f.numbers("diameters", Range::positive());
     s.fig1_base = f.number("base", Range::positive());
-    s.fig1_seed = static_cast<std::uint64_t>(f.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
+    s.fig1_seed =
+        static_cast<std::uint64_t>(f.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
     s.fig1_t_eq = f.number("t_eq", Range::non_negative());
     s.fig1_t_meas = f.number("t_meas", Range::positive());
     f.finish();
@@ -139,7 +142,9 @@ RunFile parse_run_json(const nlohmann::json& j, const std::string& file) {
   return out;
 }
 
-RunFile read_run_file(const std::string& file) { return parse_run_json(parse_json_file(file), file); }
+RunFile read_run_file(const std::string& file) {
+  return parse_run_json(parse_json_file(file), file);
+}
 
 void validate_run(const core::RunParams& p, const std::string& file) {
   const auto& s = p.system;
@@ -149,13 +154,17 @@ void validate_run(const core::RunParams& p, const std::string& file) {
   if (p.scene == core::Scene::box) {
     if (s.L < 3 * s.d) bad("system.L", "the cube side must be at least 3 d (cell list)");
     const double phi = static_cast<double>(s.N) * M_PI * s.d * s.d * s.d / (6 * s.L * s.L * s.L);
-    if (phi >= 0.55) bad("system.N", "packing fraction " + std::to_string(phi) + " must be below 0.55");
+    if (phi >= 0.55)
+      bad("system.N", "packing fraction " + std::to_string(phi) + " must be below 0.55");
     if (s.g != 0) bad("system.g", "the box scene has no gravity: g must be 0");
     return;
   }
-  if (s.g <= 0) bad("system.g", "must be in (0, inf) for the " + std::string(core::scene_name(p.scene)) + " scene");
+  if (s.g <= 0)
+    bad("system.g",
+        "must be in (0, inf) for the " + std::string(core::scene_name(p.scene)) + " scene");
   if (s.floor.A >= s.d)
-    bad("system.floor.A", "value " + std::to_string(s.floor.A) + " must be below d = " + std::to_string(s.d));
+    bad("system.floor.A",
+        "value " + std::to_string(s.floor.A) + " must be below d = " + std::to_string(s.d));
   if (p.scene == core::Scene::leidenfrost) {
     if (s.l < 3 * s.d) bad("system.l", "the base side must be at least 3 d (cell list)");
     if (p.run.z_top < 4 * s.d) bad("run.z_top", "must be at least 4 d");
@@ -169,7 +178,8 @@ void validate_run(const core::RunParams& p, const std::string& file) {
 nlohmann::json to_json(const RunFile& run) {
   const auto& p = run.params;
   const auto& s = p.system;
-  nlohmann::json sys = {{"d", s.d}, {"N", s.N}, {"r", s.r}, {"r_wall", s.r_wall}, {"t_c", s.t_c}, {"g", s.g}};
+  nlohmann::json sys = {{"d", s.d},           {"N", s.N},     {"r", s.r},
+                        {"r_wall", s.r_wall}, {"t_c", s.t_c}, {"g", s.g}};
   if (p.scene == core::Scene::box) {
     sys["L"] = s.L;
   } else {
