@@ -135,22 +135,30 @@ void Engine::remove_cell(int i) {
   if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
 }
 
+// f(j, wrap): wrap[a] = +1 when the neighbouring cell is reached across the upper periodic
+// face along axis a (j's image sits one box length up), -1 across the lower face, else 0.
 template <class F>
 void Engine::for_each_neighbour(int i, F&& f) const {
   const int c = p_[i].cell;
   const int cx = c % n_[0], cy = (c / n_[0]) % n_[1], cz = c / (n_[0] * n_[1]);
+  const auto wrapped = [](int k, int n) { return k < 0 ? -1 : (k >= n ? 1 : 0); };
+  int wrap[3] = {0, 0, 0};
   for (int dz = -1; dz <= 1; ++dz) {
     int z = cz + dz;
-    if (cfg_.periodic_z)
+    if (cfg_.periodic_z) {
+      wrap[2] = wrapped(z, n_[2]);
       z = (z + n_[2]) % n_[2];
-    else if (z < 0 || z >= n_[2])
+    } else if (z < 0 || z >= n_[2]) {
       continue;
+    }
     for (int dy = -1; dy <= 1; ++dy) {
+      wrap[1] = wrapped(cy + dy, n_[1]);
       const int y = (cy + dy + n_[1]) % n_[1];
       for (int dx = -1; dx <= 1; ++dx) {
+        wrap[0] = wrapped(cx + dx, n_[0]);
         const int x = (cx + dx + n_[0]) % n_[0];
         for (int j = head_[(z * n_[1] + y) * n_[0] + x]; j >= 0; j = next_[j])
-          if (j != i) f(j);
+          if (j != i) f(j, wrap);
       }
     }
   }
@@ -182,15 +190,23 @@ void Engine::predict(int i) {
                 static_cast<std::int8_t>(side)};
       }
     }
-    // Pair collisions with the particles of the 27 neighbouring cells.
-    for_each_neighbour(i, [&](int j) {
+    // Pair collisions with the particles of the 27 neighbouring cells. The image of j is the
+    // one in the neighbouring cell, not the minimum image: with 3 cells along an axis
+    // (3 d <= L < 4 d) the two differ, and the minimum image now need not be the image that
+    // collides before either particle leaves its cell (found by tests/engine/test_oracle.cpp:
+    // collisions across the periodic faces were missed in boxes of 3 cells). With 4 or more
+    // cells the two images coincide and this is the same arithmetic as separation().
+    for_each_neighbour(i, [&](int j, const int* wrap) {
       const auto& b = p_[j];
       const double tau = now_ - b.t;
       Vec3 rb = b.r + tau * b.v;
       rb.z -= 0.5 * cfg_.g * tau * tau;
       Vec3 vb = b.v;
       vb.z -= cfg_.g * tau;
-      const double dt = pair_contact_time(separation(a.r, rb), a.v - vb, sigma2_);
+      Vec3 dr = a.r - rb;
+      for (int axis = 0; axis < 3; ++axis)
+        if (wrap[axis] != 0) component(dr, axis) -= wrap[axis] * component(cfg_.box, axis);
+      const double dt = pair_contact_time(dr, a.v - vb, sigma2_);
       if (now_ + dt < best.t) best = {now_ + dt, j, b.counter, EventKind::pair, 0, 0};
     });
   }
@@ -341,7 +357,7 @@ void Engine::check_particle(int i) const {
     throw std::logic_error(s.str());
   }
   if (!cfg_.pairs) return;
-  for_each_neighbour(i, [&](int j) {
+  for_each_neighbour(i, [&](int j, const int*) {
     const double dist = norm(separation(ri, position_at(j, now_)));
     if (dist < cfg_.d - tol) {
       std::ostringstream s;
@@ -361,7 +377,7 @@ std::string Engine::validate_all(double t) const {
       return "particle " + std::to_string(i) + " below the floor";
     if (!cfg_.pairs) continue;
     std::string err;
-    for_each_neighbour(i, [&](int j) {
+    for_each_neighbour(i, [&](int j, const int*) {
       if (j > i && norm(separation(ri, position_at(j, t))) < cfg_.d - tol)
         err = "particles " + std::to_string(i) + " and " + std::to_string(j) + " overlap";
     });

@@ -87,6 +87,9 @@ class Engine {
   // Processes the single earliest event (for tests and debugging); returns its slot, or -1
   // when the earliest entry is the caller's slot.
   int step();
+  // Puts the caller's slot at local time t_sys without processing anything, so that step()
+  // can walk the events before it (the slot starts at time 0, where step() would stop at once).
+  void schedule_caller(double t_sys) { queue_.update(size(), t_sys); }
 
   // Free flight of every particle to local time t (t >= every event processed so far).
   void synchronise(double t);

@@ -1,0 +1,10 @@
+# Issue 3: tests of the event-driven engine (helper engine-tests).
+# Under SANITIZE the long runs are scaled down (engine_test_util.h, kSanitized).
+function(engine_suite name)
+  add_test_suite(${name} ${ARGN})
+  if(SANITIZE)
+    target_compile_definitions(${name} PRIVATE ENGINE_TESTS_SANITIZE=1)
+  endif()
+endfunction()
+
+engine_suite(test_engine_oracle test_oracle.cpp)
