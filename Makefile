@@ -19,7 +19,7 @@ CMAKE_FLAGS ?=
 # ---------------------------------------------------------------------------------------------
 # Debian packages: installed with apt-get when run as root, otherwise the exact command is shown.
 DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libhdf5-dev libfftw3-dev nlohmann-json3-dev \
-                libgtest-dev libcli11-dev gnuplot-nox python3 python3-mdanalysis python3-h5py
+                libgtest-dev libcli11-dev gnuplot-nox python3 python3-mdanalysis python3-h5py gawk
 DEPS_STAMP := $(BUILD)/.deps-ok
 
 $(DEPS_STAMP):
@@ -85,6 +85,9 @@ $(BIN)/%: build
 PIPELINE_GOALS := pipeline scale simulate coarsegrain lfo fit render
 ifneq ($(filter $(PIPELINE_GOALS),$(MAKECMDGOALS)),)
 
+# Appends "<stage> <target> <wall seconds>" to the study's timing.log (read by render).
+timed = s=$$(date +%s.%N); $(3) && echo "$(1) $(2) $$(awk "BEGIN{print $$(date +%s.%N) - $$s}")" >> $(R)/timing.log
+
 # scale: one family's run files and its manifest runs.mk (listing the runs for the rules below).
 # scale rewrites a RUN.json only when its content changes, so only changed runs rerun.
 $(R)/%/runs.mk: params/study/$(STUDY).json params/reference/%.json | $(BIN)/scale
@@ -94,21 +97,21 @@ include $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)
 
 # simulate: one RUN.h5 per RUN.json; an interrupted run resumes from its checkpoint.
 $(R)/%/RUN.h5: $(R)/%/RUN.json $(BIN)/simulate
-	$(BIN)/simulate --params $< --out $@ --resume > $(R)/$*/simulate.json
+	$(call timed,simulate,$@,$(BIN)/simulate --params $< --out $@ --resume > $(R)/$*/simulate.json)
 
 # coarsegrain and lfo: one FIELDS.h5 and one LFO.h5 per S_d, over its seeds.
 define SD_RULES
 $(R)/$(1)/FIELDS.h5: $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) $(BIN)/coarsegrain
-	$(BIN)/coarsegrain --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) > $(R)/$(1)/coarsegrain.json
+	$$(call timed,coarsegrain,$$@,$(BIN)/coarsegrain --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) > $(R)/$(1)/coarsegrain.json)
 $(R)/$(1)/LFO.h5: $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) $(BIN)/lfo
-	$(BIN)/lfo --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) > $(R)/$(1)/lfo.json
+	$$(call timed,lfo,$$@,$(BIN)/lfo --segment $(LFO_SEGMENT) --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) > $(R)/$(1)/lfo.json)
 endef
 $(foreach sd,$(SD_DIRS),$(eval $(call SD_RULES,$(sd))))
 
 # fit: the a_0 ~ d^beta and omega_0 ~ d^s fits of one family, over its S_d.
 define FAMILY_RULES
 $(R)/$(1)/FIT.h5: $(foreach sd,$($(1)_SDS),$(R)/$(sd)/LFO.h5) $(BIN)/lfo
-	$(BIN)/lfo --fit --out $$@ $(foreach sd,$($(1)_SDS),$(R)/$(sd)/LFO.h5) > $(R)/$(1)/fit.json
+	$$(call timed,fit,$$@,$(BIN)/lfo --fit --out $$@ $(foreach sd,$($(1)_SDS),$(R)/$(sd)/LFO.h5) > $(R)/$(1)/fit.json)
 endef
 $(foreach f,$(FAMILIES),$(eval $(call FAMILY_RULES,$(f))))
 
@@ -118,12 +121,19 @@ FIELDS_FILES := $(foreach sd,$(SD_DIRS),$(R)/$(sd)/FIELDS.h5)
 LFO_FILES := $(foreach sd,$(SD_DIRS),$(R)/$(sd)/LFO.h5)
 FIT_FILES := $(foreach f,$(FAMILIES),$(R)/$(f)/FIT.h5)
 
+# render: every figure (CSV, PNG, SVG) and REPORT.md; the paper study's report is report/.
+REPORT_DIR := $(if $(filter paper,$(STUDY)),report,$(R)/report)
+$(REPORT_DIR)/REPORT.md: $(FIELDS_FILES) $(LFO_FILES) $(FIT_FILES) $(FIG1_FILES) $(BIN)/render \
+                         $(wildcard stages/render/gnuplot/*.gp)
+	$(call timed,render,$@,$(BIN)/render --study $(R) --out $(REPORT_DIR) --params params/study/$(STUDY).json > $(R)/render.json)
+
 .PHONY: scale simulate coarsegrain lfo fit render
 scale: $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)
 simulate: $(RUN_FILES) $(FIG1_FILES)
 coarsegrain: $(FIELDS_FILES)
 lfo: $(LFO_FILES)
 fit: $(FIT_FILES)
-pipeline: simulate coarsegrain lfo fit
+render: $(REPORT_DIR)/REPORT.md
+pipeline: render
 
 endif

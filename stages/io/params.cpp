@@ -83,16 +83,24 @@ Study read_study(const std::string& file) {
   JsonObject o(j, file);
   Study s;
   s.name = o.string("name");
+  for (auto seed : o.integers("seeds", 0, std::numeric_limits<std::int64_t>::max()))
+    s.seeds.push_back(static_cast<std::uint64_t>(seed));
+  s.run = read_settings(o.object("run"), false);
+  s.lfo_segment = o.number_or("lfo_segment", Range::positive(), s.lfo_segment);
   const auto fams = o.object("families");
   for (const auto& fam : fams.keys()) {
     const auto f = fams.object(fam);
     s.diameters[fam] = f.numbers("diameters", Range::positive());
+    auto run = s.run;
+    run.t_eq = f.number_or("t_eq", Range::non_negative(), run.t_eq);
+    run.t_meas = f.number_or("t_meas", Range::positive(), run.t_meas);
+    if (s.lfo_segment > run.t_meas)
+      o.fail("lfo_segment", "must not exceed the t_meas = " + std::to_string(run.t_meas) +
+                                " of family " + fam);
+    s.family_run[fam] = run;
     f.finish();
   }
   if (s.diameters.empty()) o.fail("families", "must name at least one family");
-  for (auto seed : o.integers("seeds", 0, std::numeric_limits<std::int64_t>::max()))
-    s.seeds.push_back(static_cast<std::uint64_t>(seed));
-  s.run = read_settings(o.object("run"), false);
   if (o.has("fig1")) {
     const auto f = o.object("fig1");
     s.has_fig1 = true;

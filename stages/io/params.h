@@ -20,8 +20,12 @@ nlohmann::json to_json(const core::Reference& ref);
 struct Study {
   std::string name;
   std::map<std::string, std::vector<double>> diameters;  // family -> diameters of its S_d
+  // family -> run settings: `run` with the family's optional t_eq / t_meas overrides (a
+  // quasi-elastic bed relaxes more slowly than a dissipative one).
+  std::map<std::string, core::RunSettings> family_run;
   std::vector<std::uint64_t> seeds;                      // one run per seed and S_d
   core::RunSettings run;                                 // durations and sampling (seed unused)
+  double lfo_segment = 100;  // Welch segment length for the lfo stage [sqrt(d_1/g)]
   // The paper's Fig. 1 variant: base not scaled (l = fig1_base), one seed, a short run.
   bool has_fig1 = false;
   std::string fig1_family;

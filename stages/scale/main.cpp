@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
       sd_list += " " + ref.family + "/" + tag;
       std::string seeds;
       for (auto seed : study.seeds) {
-        auto settings = study.run;
+        auto settings = study.family_run.at(ref.family);
         settings.seed = seed;
         const auto rel = fs::path(ref.family) / tag / ("seed" + std::to_string(seed));
         files.emplace_back(fs::path(out_dir) / rel / "RUN.json",
@@ -113,6 +113,7 @@ int main(int argc, char** argv) {
     mk += ref.family + "_SDS :=" + sd_list + "\n";
     mk += "RUN_DIRS +=" + run_list + "\n";
     mk += "SD_DIRS +=" + sd_list + "\n";
+    mk += "LFO_SEGMENT := " + nlohmann::json(study.lfo_segment).dump() + "\n";
     if (study.has_fig1 && study.fig1_family == ref.family) {
       std::string fig1_list;
       for (std::size_t i = 0; i < study.fig1_diameters.size(); ++i) {
