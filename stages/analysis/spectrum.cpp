@@ -149,22 +149,23 @@ Peak find_peak(const Spectrum& s, double omega_lo, double omega_hi) {
                                 ", " + std::to_string(omega_hi) + "] (bin spacing " +
                                 std::to_string(s.d_omega) + ")");
   Peak p;
-  // Highest local maximum in the band; the highest band bin if there is none.
-  std::size_t best = nb, top = k_lo;
-  for (std::size_t k = k_lo; k <= k_hi; ++k) {
-    if (s.psd[k] > s.psd[top]) top = k;
-    const bool left_ok = s.psd[k] >= s.psd[k - 1];
-    const bool right_ok = (k + 1 >= nb) || s.psd[k] >= s.psd[k + 1];
-    if (left_ok && right_ok && (best == nb || s.psd[k] > s.psd[best])) best = k;
+  // Bins k >= 2 only: the highest (top) and the highest local maximum (best).
+  std::size_t top = nb, best = nb;
+  for (std::size_t j = std::max<std::size_t>(k_lo, 2); j <= k_hi; ++j) {
+    if (top == nb || s.psd[j] > s.psd[top]) top = j;
+    const bool is_max = s.psd[j] >= s.psd[j - 1] && (j + 1 >= nb || s.psd[j] >= s.psd[j + 1]);
+    if (is_max && (best == nb || s.psd[j] > s.psd[best])) best = j;
   }
-  p.local_max = best != nb;
-  const std::size_t k = p.local_max ? best : top;
+  if (top == nb) top = k_lo;  // the band holds bin 1 only
+  p.resolved = best != nb && s.psd[best] >= 0.5 * s.psd[top];
+  const std::size_t k = p.resolved ? best : top;
   p.bin = k;
 
-  // Interpolation window: contiguous bins with S >= S_k / 2, at least k-1 .. k+1, never bin 0.
+  // Interpolation window: contiguous bins with S >= S_k / 2, grown down to bin 2 at most, and
+  // at least k-1 .. k+1 (never bin 0).
   const double half_bin = 0.5 * s.psd[k];
   std::size_t first = k, last = k;
-  while (first > 1 && s.psd[first - 1] >= half_bin) --first;
+  while (first > 2 && s.psd[first - 1] >= half_bin) --first;
   while (last + 1 < nb && s.psd[last + 1] >= half_bin) ++last;
   if (first == k && k > 1) first = k - 1;
   if (last == k && k + 1 < nb) last = k + 1;

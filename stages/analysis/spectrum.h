@@ -45,17 +45,23 @@ struct Peak {
   double Q = 0;               // omega0 / fwhm
   double omega_left = 0;      // left half-maximum crossing (NaN when not found)
   double omega_right = 0;     // right half-maximum crossing (NaN when not found)
-  std::size_t bin = 0;        // the bin of the highest local maximum in the band
+  std::size_t bin = 0;        // the chosen bin (see find_peak)
   std::size_t fit_bins = 0;   // bins used for the interpolation (3 or more)
-  bool local_max = false;     // false: no local maximum in the band, the highest band bin is used
+  bool resolved = false;      // a peak in the upper half of the band's spectrum (see find_peak)
   bool interpolated = false;  // false: the parabola was unusable, omega0 = bin centre
 };
 
-// The highest local maximum of spec.psd among bins with omega_lo <= omega_k <= omega_hi
-// (k >= 1: the DC bin is never a peak; a local maximum is S_k >= S_{k-1} and S_k >= S_{k+1}).
+// The spectral peak in the band omega_lo <= omega_k <= omega_hi. Bins 0 and 1 never count: the
+// DC bin is emptied by the mean removal, and any drift slower than one segment leaks through the
+// Hann main lobe into bins 0 and 1 (a quarter of its power into bin 1, none into bin 2). Among
+// the band's bins k >= 2, let top be the highest; the peak is the highest local maximum
+// (S_k >= S_{k-1}, S_k >= S_{k+1}; neighbours outside the band count), and it is resolved when
+// S_k >= S_top / 2, i.e. it reaches the upper half of the band's spectrum. Otherwise (e.g. the
+// band's maximum sits on a slope at its edge, the only local maxima are small bumps far below)
+// the reported bin is top, with resolved = false. A band with no bin k >= 2 reports its bin 1.
 // Sub-bin interpolation: a least-squares parabola in ln S over the contiguous bins around the
-// maximum with S >= S_max / 2, and never fewer than the three bins k-1, k, k+1. Why ln S:
-// the Hann window's main lobe is close to a Gaussian, so for a pure tone the three-point
+// maximum with S >= S_max / 2 (down to bin 2), and never fewer than the three bins k-1, k, k+1. Why
+// ln S: the Hann window's main lobe is close to a Gaussian, so for a pure tone the three-point
 // log-parabola is biased by at most 0.016 bins (a parabola in S itself: 0.115 bins), and a
 // Gaussian peak is fitted exactly; for a peak resolved by many bins the fit over its upper half
 // averages the bin noise instead of trusting three noisy bins.

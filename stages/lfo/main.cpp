@@ -5,10 +5,13 @@
 //       deviation of z_cm (n - 1 denominator); the Welch PSD of z_cm - mean (analysis/spectrum.h:
 //       Hann, 50% overlap, segments of --segment time units, one-sided, integral over omega =
 //       variance); omega_0 = the highest local maximum of the PSD in [--omega-lo, --omega-hi]
-//       (default omega_hi = omega_d / 2, omega_d from the run's RUN.json) with log-parabola
-//       sub-bin interpolation, its FWHM and Q = omega_0 / FWHM. Across seeds: mean and standard
-//       error (analysis::mean_over_replicas; with a single seed a_0_err comes from block
-//       averaging of (z - mean)^2 and the other errors are 0) and the mean spectrum.
+//       (analysis::find_peak; default omega_hi = omega_d / 2 with omega_d from the run's
+//       RUN.json), with log-parabola sub-bin interpolation, its FWHM and Q = omega_0 / FWHM.
+//       When that maximum does not reach half of the band's highest bin (e.g. the band's
+//       maximum is a slope at its lower edge), the highest bin is used, runs/resolved = 0 and a
+//       warning is logged. Across seeds: mean and standard error (analysis::mean_over_replicas;
+//       with a single seed a_0_err comes from block averaging of (z - mean)^2 and the other errors
+//       are 0) and the mean spectrum.
 //   lfo --fit --out DIR/FIT.h5 LFO.h5 [LFO.h5 ...]
 //       one family: its diameters. a_0 = C d^(1/2), a_0 = C d^beta (analysis/powerlaw_fit.h,
 //       weighted least squares in log space, errors from the quoted a_0_err), and omega_0 vs d:
@@ -20,21 +23,26 @@
 //   root attributes: d, N, l, omega_d, family ("" when the run has no provenance.family),
 //     n_seeds, segment (time), segment_samples, segments (Welch segments per run), dt, d_omega,
 //     omega_lo, omega_hi, a_0, a_0_err, omega_0, omega_0_err, fwhm, fwhm_err, Q, Q_err (means
-//     over seeds and standard errors), omega_0_mean_spectrum, fwhm_mean_spectrum,
-//     Q_mean_spectrum (the peak of the seed-averaged spectrum), inputs (the RUN.h5 paths),
+//     over seeds and standard errors), a_0_err_within (the same error from block averaging
+//     within each run, pooled: a check on the replica error when there are few seeds),
+//     omega_0_mean_spectrum, fwhm_mean_spectrum,
+//     Q_mean_spectrum (the peak of the seed-averaged spectrum), peaks_resolved (the number of
+//     runs whose peak is resolved and was interpolated), inputs (the RUN.h5 paths),
 //     code_version, error_kind ("replicas" or "single seed: blocking for a_0, none for the rest").
 //   spectrum/omega [B], spectrum/psd [B], spectrum/psd_err [B] (mean over seeds and its
 //     standard error), spectrum/psd_runs [R][B]; bins k = 0 .. B-1 up to
 //     max(omega_hi, 1.25 omega_d), capped at the Nyquist frequency pi / dt.
-//   runs/seed [R] (int64), runs/a_0, runs/omega_0, runs/fwhm, runs/Q, runs/psd_peak,
-//     runs/z_mean, runs/t_window (duration of the window) [R], runs/local_max,
+//   runs/seed [R] (int64), runs/a_0, runs/a_0_err_blocked, runs/omega_0, runs/fwhm, runs/Q,
+//   runs/psd_peak,
+//     runs/z_mean, runs/t_window (duration of the window) [R], runs/resolved,
 //     runs/interpolated [R] (int64 0/1, see analysis::Peak), runs/file [R] (strings).
 //   Beside it, in DIR/lfo/: spectrum.csv (omega, psd, psd_err) and summary.csv (one row).
 //
 // FIT.h5 FIELDS
 //   table/d, table/N, table/a_0, table/a_0_err, table/omega_0, table/omega_0_err, table/Q,
 //     table/Q_err, table/n_seeds [D] (sorted by decreasing d), table/file [D] (strings).
-//   root attributes: family, n_diameters, inputs, code_version;
+//   root attributes: family, n_diameters, inputs, code_version, peaks_unresolved (the number of
+//     diameters whose LFO.h5 has peaks_resolved < n_seeds);
 //     a_0 = C d^(1/2): C_half, C_half_err, chi2_dof_half, dof_half;
 //     a_0 = C d^beta: C, C_err, beta, beta_err, cov_lnC_beta, chi2_dof, dof;
 //     omega_0 vs d: omega_mean, omega_mean_err, omega_mean_chi2_dof, omega_amp, omega_amp_err,
@@ -177,9 +185,13 @@ RunLfo analyse_run(const std::string& file, const Options& opt) {
   if (!std::isfinite(r.peak.fwhm))
     throw io::InputError(file + ": the z_cm spectrum's peak at omega = " + num(r.peak.omega0) +
                          " has no half-maximum crossing on either side; no width can be given");
-  if (!r.peak.local_max)
-    std::cerr << "lfo: warning: " << file << ": no local maximum in the band; using the highest "
-              << "bin at omega = " << num(r.peak.omega0) << "\n";
+  if (!r.peak.resolved)
+    std::cerr << "lfo: warning: " << file << ": no resolved peak in the band: no local maximum "
+              << "reaches half of the highest bin, at omega = " << num(r.peak.omega0)
+              << "; omega_0 is that bin\n";
+  else if (!r.peak.interpolated)
+    std::cerr << "lfo: warning: " << file << ": the peak at omega = " << num(r.peak.omega0)
+              << " could not be interpolated; omega_0 is its bin centre\n";
   std::cerr << "lfo: " << file << ": seed " << r.seed << ", " << n << " samples, "
             << r.spectrum.segments << " segments of " << M << ": a_0 = " << num(r.a_0)
             << ", omega_0 = " << num(r.peak.omega0) << ", FWHM = " << num(r.peak.fwhm)
@@ -270,9 +282,9 @@ int run_sd(const std::vector<std::string>& inputs, const std::string& out, const
   std::vector<std::string> files;
   for (const auto& r : runs) files.push_back(r.file);
   const std::vector<std::string> comment = {
-      std::string("lfo ") + io::code_version() + ": d = " + num(first.d) + ", N = " + std::to_string(first.N) +
-      ", " + std::to_string(R) + " seeds, Welch segment " + num(opt.segment) +
-      " (Hann, 50% overlap), one-sided PSD in omega (integral = variance)"};
+      std::string("lfo ") + io::code_version() + ": d = " + num(first.d) +
+      ", N = " + std::to_string(first.N) + ", " + std::to_string(R) + " seeds, Welch segment " +
+      num(opt.segment) + " (Hann, 50% overlap), one-sided PSD in omega (integral = variance)"};
   io::write_csv((csv_dir / "spectrum.csv").string(),
                 {"omega [sqrt(g/d_1)]", "psd [d_1^2 sqrt(d_1/g)]", "psd_err [d_1^2 sqrt(d_1/g)]"},
                 {omega, psd, psd_err}, comment);
@@ -310,6 +322,9 @@ int run_sd(const std::vector<std::string>& inputs, const std::string& out, const
   h5.attr("/", "omega_hi", first.omega_hi);
   h5.attr("/", "a_0", a0e.value);
   h5.attr("/", "a_0_err", a0e.err);
+  double within = 0;
+  for (const auto& r : runs) within += r.a_0_err_blocked * r.a_0_err_blocked;
+  h5.attr("/", "a_0_err_within", std::sqrt(within) / static_cast<double>(R));
   h5.attr("/", "omega_0", w0.value);
   h5.attr("/", "omega_0_err", w0.err);
   h5.attr("/", "fwhm", fw.value);
@@ -319,6 +334,9 @@ int run_sd(const std::vector<std::string>& inputs, const std::string& out, const
   h5.attr("/", "omega_0_mean_spectrum", mp.omega0);
   h5.attr("/", "fwhm_mean_spectrum", mp.fwhm);
   h5.attr("/", "Q_mean_spectrum", mp.Q);
+  std::int64_t n_resolved = 0;
+  for (const auto& r : runs) n_resolved += (r.peak.resolved && r.peak.interpolated) ? 1 : 0;
+  h5.attr("/", "peaks_resolved", n_resolved);
   h5.attr("/", "inputs", files);
   h5.attr("/", "code_version", io::code_version());
   h5.attr("/", "error_kind", error_kind);
@@ -326,11 +344,11 @@ int run_sd(const std::vector<std::string>& inputs, const std::string& out, const
   h5.write("spectrum/psd", psd);
   h5.write("spectrum/psd_err", psd_err);
   h5.write("spectrum/psd_runs", psd_runs, {R, B});
-  std::vector<std::int64_t> seeds, local_max, interpolated;
+  std::vector<std::int64_t> seeds, resolved, interpolated;
   std::vector<double> ra0, rw0, rfw, rQ, rpk, rzm, rtw;
   for (const auto& r : runs) {
     seeds.push_back(static_cast<std::int64_t>(r.seed));
-    local_max.push_back(r.peak.local_max ? 1 : 0);
+    resolved.push_back(r.peak.resolved ? 1 : 0);
     interpolated.push_back(r.peak.interpolated ? 1 : 0);
     ra0.push_back(r.a_0);
     rw0.push_back(r.peak.omega0);
@@ -348,7 +366,10 @@ int run_sd(const std::vector<std::string>& inputs, const std::string& out, const
   h5.write("runs/psd_peak", rpk);
   h5.write("runs/z_mean", rzm);
   h5.write("runs/t_window", rtw);
-  h5.write("runs/local_max", local_max);
+  std::vector<double> rbe;
+  for (const auto& r : runs) rbe.push_back(r.a_0_err_blocked);
+  h5.write("runs/a_0_err_blocked", rbe);
+  h5.write("runs/resolved", resolved);
   h5.write("runs/interpolated", interpolated);
   h5.write_strings("runs/file", files);
   h5.commit();
@@ -367,7 +388,7 @@ int run_sd(const std::vector<std::string>& inputs, const std::string& out, const
 struct SdLfo {
   std::string file, family;
   double d = 0, a_0 = 0, a_0_err = 0, omega_0 = 0, omega_0_err = 0, Q = 0, Q_err = 0;
-  std::int64_t N = 0, n_seeds = 0;
+  std::int64_t N = 0, n_seeds = 0, peaks_resolved = 0;
 };
 
 SdLfo read_lfo(const std::string& file) {
@@ -378,6 +399,7 @@ SdLfo read_lfo(const std::string& file) {
   s.d = h5.attr_double("/", "d");
   s.N = h5.attr_int("/", "N");
   s.n_seeds = h5.attr_int("/", "n_seeds");
+  s.peaks_resolved = h5.attr_int("/", "peaks_resolved");
   s.family = h5.attr_string("/", "family");
   s.a_0 = h5.attr_double("/", "a_0");
   s.a_0_err = h5.attr_double("/", "a_0_err");
@@ -429,6 +451,14 @@ int run_fit(const std::vector<std::string>& inputs, const std::string& out) {
     ns.push_back(static_cast<double>(s.n_seeds));
     files.push_back(s.file);
   }
+  std::int64_t unresolved = 0;
+  for (const auto& s : sds)
+    if (s.peaks_resolved < s.n_seeds) {
+      ++unresolved;
+      std::cerr << "lfo: warning: " << s.file << ": " << s.n_seeds - s.peaks_resolved << " of "
+                << s.n_seeds
+                << " seeds have no resolved spectral peak (omega_0 is the highest band bin)\n";
+    }
   const auto half = analysis::fit_power_law_fixed(d, a0, a0e, 0.5);
   const auto free = analysis::fit_power_law(d, a0, a0e);
   const auto wm = analysis::weighted_mean(w0, w0e);
@@ -484,6 +514,7 @@ int run_fit(const std::vector<std::string>& inputs, const std::string& out) {
   h5.write_strings("table/file", files);
   h5.attr("/", "family", sds.front().family);
   h5.attr("/", "n_diameters", static_cast<std::int64_t>(sds.size()));
+  h5.attr("/", "peaks_unresolved", unresolved);
   h5.attr("/", "inputs", files);
   h5.attr("/", "code_version", io::code_version());
   h5.attr("/", "C_half", half.C);

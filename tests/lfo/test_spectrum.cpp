@@ -42,7 +42,7 @@ TEST(Spectrum, ToneFrequencyWithinATenthOfABin) {
     ASSERT_EQ(s.segments, 9u);
     ASSERT_DOUBLE_EQ(s.d_omega, d_omega);
     const auto p = find_peak(s, 2 * pi / 100, 15.0);
-    EXPECT_TRUE(p.local_max);
+    EXPECT_TRUE(p.resolved);
     EXPECT_TRUE(p.interpolated);
     const double err_bins = std::abs(p.omega0 - omega) / d_omega;
     worst = std::max(worst, err_bins);
@@ -129,7 +129,7 @@ TEST(Spectrum, Ar2PeakAndQualityFactor) {
   // sides; the Hann resolution (1.44 bins on 16) widens the peak by ~1%. Measured over 30
   // seeds: omega_0 - omega_p = -0.008 +- 0.012 FWHM, Q / Q_exact - 1 = -0.023 +- 0.040. Asked:
   // omega_0 within 0.06 FWHM (5 sigma) and Q within 15% (3 sigma).
-  EXPECT_TRUE(p.local_max);
+  EXPECT_TRUE(p.resolved);
   EXPECT_TRUE(p.interpolated);
   EXPECT_NEAR(p.omega0, w_p, 0.06 * fwhm);
   EXPECT_NEAR(p.Q / Q, 1.0, 0.15);
@@ -243,7 +243,7 @@ TEST(Spectrum, PeakBandWithoutBinsThrowsAndDcIsNeverThePeak) {
   EXPECT_THROW(find_peak(s, 1.2, 1.8), std::invalid_argument);
   const auto p = find_peak(s, 0.0, 5.0);
   EXPECT_EQ(p.bin, 3u);
-  EXPECT_TRUE(p.local_max);
+  EXPECT_TRUE(p.resolved);
   // Symmetric three-bin peak: the vertex is the bin; half maximum 2.5 crossed at 2 + 0.5/3...
   EXPECT_DOUBLE_EQ(p.omega0, 3.0);
   EXPECT_DOUBLE_EQ(p.psd_peak, 5.0);
@@ -252,13 +252,41 @@ TEST(Spectrum, PeakBandWithoutBinsThrowsAndDcIsNeverThePeak) {
   EXPECT_NEAR(p.Q, 3.0 / (2 * 2.5 / 3), 1e-12);
 }
 
+TEST(Spectrum, PeakMustReachTheUpperHalfOfTheBand) {
+  analysis::Spectrum s;
+  s.d_omega = 1;
+  s.omega = {0, 1, 2, 3, 4, 5, 6, 7};
+  // Drift in bins 0 and 1 does not hide a peak at bin 4, and it is resolved even though bin 1
+  // is higher: bin 1 never counts.
+  s.psd = {20, 30, 3, 5, 8, 4, 1, 0.5};
+  const auto p = find_peak(s, 0.5, 7.0);
+  EXPECT_TRUE(p.resolved);
+  EXPECT_EQ(p.bin, 4u);
+  // A falling shoulder with a small bump far below its top: not resolved, the top is reported.
+  s.psd = {20, 30, 16, 8, 4, 2, 2.5, 1};
+  const auto q = find_peak(s, 0.5, 7.0);
+  EXPECT_FALSE(q.resolved);
+  EXPECT_EQ(q.bin, 2u);
+  // The same bump in a band that excludes the shoulder is a resolved peak.
+  const auto r = find_peak(s, 5.0, 7.0);
+  EXPECT_TRUE(r.resolved);
+  EXPECT_EQ(r.bin, 6u);
+  // Half of the top is enough.
+  s.psd = {20, 30, 10, 8, 4, 2, 5, 1};
+  EXPECT_TRUE(find_peak(s, 0.5, 7.0).resolved);
+  EXPECT_EQ(find_peak(s, 0.5, 7.0).bin, 6u);
+  // A band holding only bin 1.
+  EXPECT_EQ(find_peak(s, 0.5, 1.5).bin, 1u);
+  EXPECT_FALSE(find_peak(s, 0.5, 1.5).resolved);
+}
+
 TEST(Spectrum, MonotonicSpectrumHasNoLocalMaximum) {
   analysis::Spectrum s;
   s.d_omega = 1;
   s.omega = {0, 1, 2, 3, 4, 5, 6};
   s.psd = {64, 32, 16, 8, 4, 2, 1};
   const auto p = find_peak(s, 2.0, 5.0);
-  EXPECT_FALSE(p.local_max);
+  EXPECT_FALSE(p.resolved);
   EXPECT_EQ(p.bin, 2u);
   // A Gaussian peak is fitted exactly in ln S.
   s.psd.clear();
