@@ -8,3 +8,4 @@ function(engine_suite name)
 endfunction()
 
 engine_suite(test_engine_oracle test_oracle.cpp)
+engine_suite(test_engine_collisions test_collisions.cpp)
