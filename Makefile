@@ -67,6 +67,11 @@ format:
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) results
 
+# bench: events and collisions per second of simulate (box at phi 0.30 and 0.45, Leidenfrost
+# d = 1/8), written to report/bench.md with the machine and the code version.
+bench: build
+	tests/bench/run_bench.sh $(BIN) report/bench.md
+
 # ---------------------------------------------------------------------------------------------
 # Studies: `make all` = the paper study; quick and ci are smaller studies through the same rules.
 all:
