@@ -1,0 +1,400 @@
+// From the study's numbers to the convergence distances and the claims' verdicts (criteria in
+// render/claims.h). No I/O.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "analysis/powerlaw_fit.h"
+#include "render/claims.h"
+#include "render/study.h"
+
+namespace render {
+
+struct SdDistance {
+  double d = 0;
+  Distance phi, T;
+};
+
+// Distances of every S_d but the smallest from the smallest d's profiles (decreasing d).
+inline std::vector<SdDistance> convergence(const Family& f) {
+  std::vector<SdDistance> out;
+  if (f.sds.size() < 2) return out;
+  const Sd& ref = f.sds.back();
+  for (std::size_t i = 0; i + 1 < f.sds.size(); ++i) {
+    const Sd& s = f.sds[i];
+    const auto mask = dense_mask(s.phi, ref.phi);
+    out.push_back({s.d, profile_distance(s.phi, ref.phi), profile_distance(s.T, ref.T, &mask)});
+  }
+  return out;
+}
+
+// a_0 = C d^beta over the diameters d <= kSmallD (needs two with positive errors).
+struct SmallDFit {
+  bool ok = false;
+  analysis::PowerLawFit fit;
+  std::vector<double> d;
+  std::string why;  // when not ok
+};
+inline SmallDFit small_d_fit(const Family& f) {
+  SmallDFit r;
+  std::vector<double> a, e;
+  for (const auto& s : f.sds)
+    if (s.d <= kSmallD * (1 + 1e-12)) {
+      r.d.push_back(s.d);
+      a.push_back(s.a_0.v);
+      e.push_back(s.a_0.err);
+    }
+  if (r.d.size() < 2) {
+    r.why = std::to_string(r.d.size()) + " diameter(s) with d <= " + fmt(kSmallD);
+    return r;
+  }
+  try {
+    r.fit = analysis::fit_power_law(r.d, a, e);
+    r.ok = true;
+  } catch (const std::exception& ex) {
+    r.why = ex.what();
+  }
+  return r;
+}
+
+inline std::string family_label(const std::string& f) {
+  return f == "quasi_elastic" ? "quasi-elastic" : f;
+}
+
+inline std::vector<Point> points(const Family& f, Value Sd::*q) {
+  std::vector<Point> p;
+  for (const auto& s : f.sds) p.push_back({s.d, (s.*q).v, (s.*q).err});
+  return p;
+}
+
+inline std::string d_list(const Family& f) {
+  std::string s;
+  for (const auto& sd : f.sds) s += (s.empty() ? "" : ", ") + fmt(sd.d);
+  return s;
+}
+
+// ---- each claim ------------------------------------------------------------------------------
+
+inline Claim claim_convergence(const Family& f) {
+  Claim c;
+  c.id = "profiles_converge";
+  c.title = "profiles converge as d -> 0";
+  c.family = f.name;
+  c.sentence =
+      "\"Macroscopic fields are seen to converge in the limit d -> 0\" (Fig. 2; conclusions: "
+      "\"seen to converge to a limit macroscopic state as d -> 0\")";
+  c.criterion = "noise-corrected relative L2 distance of <phi(z)> and of <T*(z)> (where phi >= " +
+                fmt(kPhiMinForT) + ") from the smallest d's profile never grows by more than " +
+                fmt(kSigmas) +
+                " combined standard errors from one d to the next smaller one (needs >= 3 "
+                "diameters)";
+  const auto dist = convergence(f);
+  std::vector<Point> pp, pt;
+  for (const auto& x : dist) {
+    pp.push_back({x.d, x.phi.l2, x.phi.l2_err});
+    pt.push_back({x.d, x.T.l2, x.T.l2_err});
+  }
+  std::string wp, wt;
+  const Verdict vp = converges(pp, &wp), vt = converges(pt, &wt);
+  std::string m = "phi:";
+  for (const auto& p : pp) m += " " + pm(p.value, p.err, 3) + " (d=" + fmt(p.d) + ")";
+  m += "; T*:";
+  for (const auto& p : pt) m += " " + pm(p.value, p.err, 3) + " (d=" + fmt(p.d) + ")";
+  if (!f.sds.empty()) m += "; reference d = " + fmt(f.sds.back().d);
+  c.measured = m;
+  if (vp == Verdict::not_supported || vt == Verdict::not_supported) {
+    c.verdict = Verdict::not_supported;
+    c.measured += "; " + (vp == Verdict::not_supported ? "phi " + wp : "T* " + wt);
+  } else if (vp == Verdict::inconclusive || vt == Verdict::inconclusive) {
+    c.verdict = Verdict::inconclusive;
+  } else {
+    c.verdict = Verdict::supported;
+  }
+  c.value = pp.empty() ? c.value : pp.front().value;
+  return c;
+}
+
+inline Claim claim_qe_faster(const Family* diss, const Family* qe) {
+  Claim c;
+  c.id = "quasi_elastic_converges_faster";
+  c.title = "quasi-elastic profiles converge faster than dissipative ones";
+  c.sentence =
+      "\"quasi-elastic systems show a much higher agreement as d is varied\"; \"the convergence "
+      "considerably faster for lower energy dissipation\"";
+  c.criterion =
+      "at every d the two families share (same reference d), the quasi-elastic (noise-corrected) "
+      "relative L2 "
+      "distances of phi and T* are below the dissipative ones (supported); above them by more "
+      "than " +
+      fmt(kSigmas) + " combined standard errors at some d (not supported); otherwise inconclusive";
+  if (!diss || !qe || diss->sds.size() < 2 || qe->sds.size() < 2 ||
+      diss->sds.back().d != qe->sds.back().d) {
+    c.measured = "needs both families with the same smallest d";
+    return c;
+  }
+  const auto a = convergence(*diss), b = convergence(*qe);
+  bool all_below = true, any_above = false;
+  int common = 0;
+  double worst = -1e300;
+  for (const auto& x : a)
+    for (const auto& y : b) {
+      if (x.d != y.d) continue;
+      ++common;
+      const Distance* dd[2][2] = {{&x.phi, &y.phi}, {&x.T, &y.T}};
+      for (auto& pair : dd) {
+        const double diff = pair[1]->l2 - pair[0]->l2;
+        const double e = std::hypot(pair[0]->l2_err, pair[1]->l2_err);
+        worst = std::max(worst, diff);
+        if (!(diff < 0)) all_below = false;
+        if (diff > kSigmas * e) any_above = true;
+      }
+      c.measured += (c.measured.empty() ? "" : "; ") + std::string("d=") + fmt(x.d) + ": phi " +
+                    fmt(y.phi.l2, 3) + " vs " + fmt(x.phi.l2, 3) + ", T* " + fmt(y.T.l2, 3) +
+                    " vs " + fmt(x.T.l2, 3);
+    }
+  if (common == 0) {
+    c.measured = "no common diameter";
+    return c;
+  }
+  c.measured += " (quasi-elastic vs dissipative)";
+  c.value = worst;
+  c.verdict = all_below   ? Verdict::supported
+              : any_above ? Verdict::not_supported
+                          : Verdict::inconclusive;
+  return c;
+}
+
+inline Claim claim_id_variation(const Family& f, bool dissipative) {
+  Claim c;
+  c.id = "I_d_over_d_variation";
+  c.title = dissipative ? "I_d/d varies by about 20 %" : "I_d/d varies by only about 5 %";
+  c.family = f.name;
+  const double lo = dissipative ? kIdVariationDissLo : kIdVariationQeLo;
+  const double hi = dissipative ? kIdVariationDissHi : kIdVariationQeHi;
+  c.sentence = dissipative ? "\"In dissipative systems deviations are of the order of ~20%\" "
+                             "(I_d/d, Fig. 3a)"
+                           : "\"while in quasi-elastic systems it is only ~5%\" (I_d/d, Fig. 3a)";
+  c.criterion = "(max - min) / mean of I_d/d over d = " + d_list(f) + " in [" + fmt(100 * lo) +
+                " %, " + fmt(100 * hi) + " %] (supported), outside by more than " + fmt(kSigmas) +
+                " standard errors (not supported)";
+  const auto v = variation(points(f, &Sd::I_d_over_d));
+  c.value = v.value;
+  c.measured = pm(100 * v.value, 100 * v.err, 3) + " % (max at d = " + fmt(v.d_max) +
+               ", min at d = " + fmt(v.d_min) + ")";
+  c.verdict = inside(v.value, v.err, lo, hi);
+  return c;
+}
+
+inline Claim claim_variation_order(const Family* diss, const Family* qe) {
+  Claim c;
+  c.id = "I_d_over_d_variation_smaller_quasi_elastic";
+  c.title = "I_d/d varies less in the quasi-elastic family";
+  c.sentence =
+      "\"The improvement for higher r suggests that the deviations stem from neglecting "
+      "higher order epsilon dependencies\" (I_d/d varies less for quasi-elastic)";
+  c.criterion =
+      "variation(dissipative) - variation(quasi-elastic) > 0 (supported), < 0 by more "
+      "than " +
+      fmt(kSigmas) + " standard errors (not supported)";
+  if (!diss || !qe) {
+    c.measured = "needs both families";
+    return c;
+  }
+  const auto a = variation(points(*diss, &Sd::I_d_over_d));
+  const auto b = variation(points(*qe, &Sd::I_d_over_d));
+  c.value = a.value - b.value;
+  const double e = std::hypot(a.err, b.err);
+  c.measured = "dissipative " + pm(100 * a.value, 100 * a.err, 3) + " %, quasi-elastic " +
+               pm(100 * b.value, 100 * b.err, 3) + " %";
+  c.verdict = inside(c.value, e, 0, std::numeric_limits<double>::infinity());
+  if (c.value == 0) c.verdict = Verdict::inconclusive;
+  return c;
+}
+
+inline Claim claim_beta(const Family& f) {
+  Claim c;
+  c.id = "a0_sqrt_d";
+  c.title = "a_0 ~ d^(1/2) at small d";
+  c.family = f.name;
+  c.sentence =
+      "\"a_0 ... is seen to be proportional to d^(1/2)\"; \"for d small enough, the "
+      "behaviour of a_0(d) is consistent with a sqrt(N) law\" (Fig. 4a)";
+  c.criterion = "free fit a_0 = C d^beta over d <= " + fmt(kSmallD) + ": |beta - " +
+                fmt(kBetaExpected) + "| <= " + fmt(kSigmas) + " standard errors";
+  const auto s = small_d_fit(f);
+  if (!s.ok) {
+    c.measured = "no fit: " + s.why + "; all d: beta = " + pm(f.fit.beta.v, f.fit.beta.err, 3);
+    return c;
+  }
+  c.value = s.fit.beta;
+  c.measured = "beta = " + pm(s.fit.beta, s.fit.beta_err, 3) + " over d = ";
+  for (std::size_t i = 0; i < s.d.size(); ++i) c.measured += (i ? ", " : "") + fmt(s.d[i]);
+  c.measured += " (" + fmt((s.fit.beta - kBetaExpected) / s.fit.beta_err, 2) +
+                " sigma from 1/2); all d: beta = " + pm(f.fit.beta.v, f.fit.beta.err, 3);
+  c.verdict = consistent_with(s.fit.beta, s.fit.beta_err, kBetaExpected);
+  return c;
+}
+
+inline Claim claim_omega(const Family& f) {
+  Claim c;
+  c.id = "omega0_constant";
+  c.title = "omega_0 independent of d";
+  c.family = f.name;
+  c.sentence =
+      "\"the characteristic frequency omega_0 ... shows a roughly constant behaviour with "
+      "d\" (Fig. 4b)";
+  c.criterion = "log-log slope of omega_0 vs d (lfo --fit, all d) within " + fmt(kSigmas) +
+                " standard errors of 0";
+  c.value = f.fit.omega_slope.v;
+  c.measured = "slope = " + pm(f.fit.omega_slope.v, f.fit.omega_slope.err, 3) +
+               "; weighted mean omega_0 = " + pm(f.fit.omega_mean.v, f.fit.omega_mean.err, 4);
+  c.verdict = consistent_with(f.fit.omega_slope.v, f.fit.omega_slope.err, 0.0);
+  return c;
+}
+
+inline Claim claim_decades(const Family& f) {
+  Claim c;
+  c.id = "N_per_area_four_decades";
+  c.title = "N/l^2 spans more than four decades";
+  c.family = f.name;
+  c.sentence =
+      "\"equivalent systems with a difference of more than four orders of magnitude in "
+      "N/l^2\"";
+  c.criterion = "log10(max N/l^2 / min N/l^2) over the family's S_d > " + fmt(kDecadesNl2);
+  double lo = 1e300, hi = 0;
+  for (const auto& s : f.sds) {
+    lo = std::min(lo, s.n_per_area());
+    hi = std::max(hi, s.n_per_area());
+  }
+  c.value = std::log10(hi / lo);
+  c.measured =
+      fmt(c.value, 3) + " decades (N/l^2 from " + fmt(lo, 4) + " to " + fmt(hi, 4) + " d_1^-2)";
+  c.verdict = c.value > kDecadesNl2 ? Verdict::supported : Verdict::not_supported;
+  return c;
+}
+
+inline Claim claim_closure(const Family& f) {
+  Claim c;
+  c.id = "energy_closure";
+  c.title = "energy closure J_in = I_d";
+  c.family = f.name;
+  c.sentence =
+      "\"In steady states the injected energy is equal to the total dissipated energy\" "
+      "(eq. 7: J_in = I_d)";
+  c.criterion = "largest |J_in - I_d| / I_d over the S_d <= " + fmt(100 * kClosureMax) +
+                " % (not supported when above by more than " + fmt(kSigmas) + " standard errors)";
+  const Sd* worst = nullptr;
+  for (const auto& s : f.sds)
+    if (!worst || s.closure.v > worst->closure.v) worst = &s;
+  if (!worst) return c;
+  c.value = worst->closure.v;
+  c.measured =
+      pm(100 * worst->closure.v, 100 * worst->closure.err, 3) + " % at d = " + fmt(worst->d);
+  c.verdict = inside(worst->closure.v, worst->closure.err, 0, kClosureMax);
+  return c;
+}
+
+inline Claim claim_peaks_sharpen(const Family& f) {
+  Claim c;
+  c.id = "lfo_peaks_sharpen";
+  c.title = "LFO peaks sharpen as d -> 0";
+  c.family = f.name;
+  c.sentence =
+      "\"z_cm(t) is seen to become ... closer to a harmonic oscillation with a clearly "
+      "defined frequency as d -> 0, as increasingly steep peaks in the Fourier "
+      "transforms indicate (not shown)\"";
+  c.criterion =
+      "Q = omega_0 / FWHM at the smallest d minus Q at the largest d > 0 (supported), "
+      "< 0 by more than " +
+      fmt(kSigmas) + " standard errors (not supported)";
+  const auto ch = change_to_small_d(points(f, &Sd::Q));
+  c.value = ch.value;
+  if (!f.sds.empty())
+    c.measured = "Q = " + pm(f.sds.front().Q.v, f.sds.front().Q.err, 3) +
+                 " (d = " + fmt(f.sds.front().d) + ") -> " +
+                 pm(f.sds.back().Q.v, f.sds.back().Q.err, 3) + " (d = " + fmt(f.sds.back().d) + ")";
+  c.verdict = inside(ch.value, ch.err, 0, std::numeric_limits<double>::infinity());
+  if (ch.value == 0) c.verdict = Verdict::inconclusive;
+  return c;
+}
+
+inline Claim claim_T_rises(const Family& f) {
+  Claim c;
+  c.id = "T_tot_rises";
+  c.title = "T*_tot rises as d -> 0";
+  c.family = f.name;
+  c.sentence =
+      "\"<T*(z)> presents a twofold increase accompanied by a rising total temperature "
+      "T*_t as d -> 0\"; \"in the former [dissipative] case quantities increase as "
+      "d -> 0\" (Fig. 3b)";
+  c.criterion =
+      "T*_tot at the smallest d minus T*_tot at the largest d > 0 (supported), < 0 by "
+      "more than " +
+      fmt(kSigmas) + " standard errors (not supported)";
+  const auto ch = change_to_small_d(points(f, &Sd::T_tot));
+  c.value = ch.value;
+  if (!f.sds.empty())
+    c.measured = "T*_tot = " + pm(f.sds.front().T_tot.v, f.sds.front().T_tot.err) +
+                 " (d = " + fmt(f.sds.front().d) + ") -> " +
+                 pm(f.sds.back().T_tot.v, f.sds.back().T_tot.err) + " (d = " + fmt(f.sds.back().d) +
+                 ")";
+  c.verdict = inside(ch.value, ch.err, 0, std::numeric_limits<double>::infinity());
+  if (ch.value == 0) c.verdict = Verdict::inconclusive;
+  return c;
+}
+
+inline Claim claim_phi_max_decreases(const Family& f) {
+  Claim c;
+  c.id = "phi_max_decreases";
+  c.title = "max phi decreases as d -> 0";
+  c.family = f.name;
+  c.sentence = "\"the maximum of <phi(z)> also decreases slightly as d -> 0\" (Fig. 2)";
+  c.criterion =
+      "max phi at the smallest d minus max phi at the largest d < 0 (supported), > 0 by "
+      "more than " +
+      fmt(kSigmas) + " standard errors (not supported)";
+  std::vector<Point> p;
+  for (const auto& s : f.sds) {
+    const auto it = std::max_element(s.phi.y.begin(), s.phi.y.end());
+    p.push_back({s.d, *it, s.phi.err[static_cast<std::size_t>(it - s.phi.y.begin())]});
+  }
+  const auto ch = change_to_small_d(p);
+  c.value = ch.value;
+  if (p.size() >= 2)
+    c.measured = "max phi = " + pm(p.front().value, p.front().err) + " (d = " + fmt(p.front().d) +
+                 ") -> " + pm(p.back().value, p.back().err) + " (d = " + fmt(p.back().d) + ")";
+  c.verdict = inside(ch.value, ch.err, -std::numeric_limits<double>::infinity(), 0);
+  if (ch.value == 0) c.verdict = Verdict::inconclusive;
+  return c;
+}
+
+inline const Family* find_family(const Study& s, const std::string& name) {
+  for (const auto& f : s.families)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+// Every claim, in the order of the report. Families other than the two of the paper get the
+// per-family claims with the quasi-elastic band for I_d/d only when named quasi_elastic.
+inline std::vector<Claim> evaluate_claims(const Study& s) {
+  std::vector<Claim> out;
+  const Family* diss = find_family(s, "dissipative");
+  const Family* qe = find_family(s, "quasi_elastic");
+  for (const auto& f : s.families) out.push_back(claim_convergence(f));
+  out.push_back(claim_qe_faster(diss, qe));
+  for (const auto& f : s.families)
+    if (f.name == "dissipative" || f.name == "quasi_elastic")
+      out.push_back(claim_id_variation(f, f.name == "dissipative"));
+  out.push_back(claim_variation_order(diss, qe));
+  if (diss) out.push_back(claim_T_rises(*diss));
+  if (diss) out.push_back(claim_phi_max_decreases(*diss));
+  for (const auto& f : s.families) out.push_back(claim_beta(f));
+  for (const auto& f : s.families) out.push_back(claim_omega(f));
+  for (const auto& f : s.families) out.push_back(claim_peaks_sharpen(f));
+  for (const auto& f : s.families) out.push_back(claim_decades(f));
+  for (const auto& f : s.families) out.push_back(claim_closure(f));
+  return out;
+}
+
+}  // namespace render

@@ -1,0 +1,272 @@
+// The figures' data files and images (issue 6, SPEC section 5). Each figure is one CSV (two for
+// Fig. 5) in long format, written with io::write_csv (header "name [unit]"), whose first
+// columns are keys: family (0 = dissipative, 1 = quasi-elastic, further families 2, 3, ... in
+// the order given) and d. gnuplot draws PNG (pngcairo) and SVG from the CSVs alone with the
+// scripts in stages/render/gnuplot/; the command line passes only file names and legend text.
+#pragma once
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/code_version.h"
+#include "io/csv.h"
+#include "io/errors.h"
+#include "render/evaluate.h"
+#include "render/study.h"
+
+namespace render {
+
+struct Figure {
+  std::string name;               // "fig1"
+  std::string script;             // "fig1.gp"
+  std::vector<std::string> csvs;  // file names inside figures/
+  std::string legend;             // gnuplot -e assignments of the legend text
+};
+
+inline std::string num17(double x) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+
+inline std::vector<std::string> provenance(const Study& s, const std::string& what) {
+  return {what, std::string("render ") + io::code_version() + " from study folder " + s.dir};
+}
+
+// gnuplot string literal (double quotes); the text may not hold quotes or backslashes.
+inline std::string gp_string(const std::string& s) {
+  for (char c : s)
+    if (c == '"' || c == '\\' || c == '\'' || c == '\n')
+      throw io::InputError("path or label \"" + s +
+                           "\": quotes, backslashes and newlines are not allowed (gnuplot)");
+  return "\"" + s + "\"";
+}
+
+// nfam, and per family k = 1, 2, ...: fam<k> (its label) and ds<k> (its diameters, decreasing).
+inline std::string family_legend(const Study& s) {
+  std::string out = "nfam=" + std::to_string(s.families.size()) + "; ";
+  for (std::size_t k = 0; k < s.families.size(); ++k) {
+    std::string ds;
+    for (const auto& sd : s.families[k].sds) ds += (ds.empty() ? "" : " ") + num17(sd.d);
+    const auto K = std::to_string(k + 1);
+    out += "fam" + K + "=" + gp_string(family_label(s.families[k].name)) + "; ds" + K + "=" +
+           gp_string(ds) + "; ";
+  }
+  return out;
+}
+
+// ---- the CSVs --------------------------------------------------------------------------------
+
+using Columns = std::vector<std::vector<double>>;
+
+inline Figure fig1_csv(const Study& s, const fs::path& dir) {
+  Figure f{"fig1", "fig1.gp", {"fig1.csv"}, ""};
+  Columns c(8);
+  std::string titles;
+  for (std::size_t i = 0; i < s.fig1.size(); ++i) {
+    const auto& r = s.fig1[i];
+    for (std::size_t p = 0; p < r.x.size(); ++p) {
+      const double row[8] = {
+          static_cast<double>(i + 1), r.d, r.l, r.x[p], r.y[p], r.z[p], r.d / 2, r.speed[p]};
+      for (int k = 0; k < 8; ++k) c[static_cast<std::size_t>(k)].push_back(row[k]);
+    }
+    titles += "title" + std::to_string(i + 1) + "=" +
+              gp_string("d = " + fmt(r.d) + ", N = " + std::to_string(r.N)) + "; ";
+  }
+  io::write_csv((dir / "fig1.csv").string(),
+                {"panel [1]", "d [d_1]", "l [d_1]", "x [d_1]", "y [d_1]", "z [d_1]", "radius [d_1]",
+                 "speed [sqrt(g d_1)]"},
+                c, provenance(s, "Fig. 1: the last snapshot of each fig1 run (base l not scaled)"));
+  f.legend = "npanel=" + std::to_string(s.fig1.size()) + "; " + titles;
+  return f;
+}
+
+inline Figure fig2_csv(const Study& s, const fs::path& dir) {
+  Figure f{"fig2", "fig2.gp", {"fig2.csv"}, family_legend(s)};
+  Columns c(7);
+  for (std::size_t k = 0; k < s.families.size(); ++k)
+    for (const auto& sd : s.families[k].sds)
+      for (std::size_t i = 0; i < sd.phi.z.size(); ++i) {
+        const double row[7] = {static_cast<double>(k), sd.d,      sd.phi.z[i], sd.phi.y[i],
+                               sd.phi.err[i],          sd.T.y[i], sd.T.err[i]};
+        for (int j = 0; j < 7; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
+      }
+  io::write_csv(
+      (dir / "fig2.csv").string(),
+      {"family [1]", "d [d_1]", "z [d_1]", "phi [1]", "phi_err [1]", "T [g d_1]", "T_err [g d_1]"},
+      c, provenance(s, "Fig. 2: <phi(z)>_t and <T*(z)>_t per S_d (coarsegrain)"));
+  return f;
+}
+
+inline Figure fig3_csv(const Study& s, const fs::path& dir) {
+  Figure f{"fig3", "fig3.gp", {"fig3.csv"}, family_legend(s)};
+  Columns c(12);
+  for (std::size_t k = 0; k < s.families.size(); ++k)
+    for (const auto& sd : s.families[k].sds) {
+      const double row[12] = {static_cast<double>(k), sd.d,
+                              sd.n_per_area(),        sd.I_d_over_d.v,
+                              sd.I_d_over_d.err,      sd.T_tot.v,
+                              sd.T_tot.err,           sd.I_d_over_dT.v,
+                              sd.I_d_over_dT.err,     sd.J_in.v / sd.d,
+                              sd.J_in.err / sd.d,     sd.closure.v};
+      for (int j = 0; j < 12; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
+    }
+  io::write_csv((dir / "fig3.csv").string(),
+                {"family [1]", "d [d_1]", "N_per_area [d_1^-2]",
+                 "I_d_over_d [m_1 g^(3/2) d_1^(-3/2)]", "I_d_over_d_err [m_1 g^(3/2) d_1^(-3/2)]",
+                 "T_tot [g d_1]", "T_tot_err [g d_1]", "I_d_over_dT [m_1 g^(1/2) d_1^(-5/2)]",
+                 "I_d_over_dT_err [m_1 g^(1/2) d_1^(-5/2)]", "J_in_over_d [m_1 g^(3/2) d_1^(-3/2)]",
+                 "J_in_over_d_err [m_1 g^(3/2) d_1^(-3/2)]", "energy_closure [1]"},
+                c, provenance(s, "Fig. 3: totals per S_d (coarsegrain)"));
+  return f;
+}
+
+inline Figure fig4_csv(const Study& s, const fs::path& dir) {
+  Figure f{"fig4", "fig4.gp", {"fig4.csv"}, family_legend(s)};
+  Columns c(10);
+  for (std::size_t k = 0; k < s.families.size(); ++k) {
+    const auto& fam = s.families[k];
+    for (const auto& sd : fam.sds) {
+      const double row[10] = {static_cast<double>(k),
+                              sd.d,
+                              sd.a_0.v,
+                              sd.a_0.err,
+                              fam.fit.C_half.v * std::sqrt(sd.d),
+                              fam.fit.C.v * std::pow(sd.d, fam.fit.beta.v),
+                              sd.omega_0.v,
+                              sd.omega_0.err,
+                              fam.fit.omega_mean.v,
+                              fam.fit.omega_amp.v * std::pow(sd.d, fam.fit.omega_slope.v)};
+      for (int j = 0; j < 10; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
+    }
+  }
+  io::write_csv((dir / "fig4.csv").string(),
+                {"family [1]", "d [d_1]", "a_0 [d_1]", "a_0_err [d_1]", "a_0_fit_half [d_1]",
+                 "a_0_fit_beta [d_1]", "omega_0 [sqrt(g/d_1)]", "omega_0_err [sqrt(g/d_1)]",
+                 "omega_0_mean [sqrt(g/d_1)]", "omega_0_fit_slope [sqrt(g/d_1)]"},
+                c,
+                provenance(s,
+                           "Fig. 4: LFO amplitude and frequency per S_d (lfo), fits (lfo --fit): "
+                           "a_0 = C_half d^(1/2), a_0 = C d^beta, omega_0 = C_w d^slope"));
+  return f;
+}
+
+inline Figure fig5_csv(const Study& s, const fs::path& dir) {
+  Figure f{"fig5", "fig5.gp", {"fig5_spectra.csv", "fig5_q.csv"}, family_legend(s)};
+  Columns c(5), q(9);
+  for (std::size_t k = 0; k < s.families.size(); ++k)
+    for (const auto& sd : s.families[k].sds) {
+      for (std::size_t i = 0; i < sd.omega.size(); ++i) {
+        const double row[5] = {static_cast<double>(k), sd.d, sd.omega[i], sd.psd[i], sd.psd_err[i]};
+        for (int j = 0; j < 5; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
+      }
+      const double r2[9] = {static_cast<double>(k), sd.d,           sd.Q.v,    sd.Q.err,
+                            sd.omega_0.v,           sd.omega_0.err, sd.fwhm.v, sd.fwhm.err,
+                            sd.Q_mean_spectrum};
+      for (int j = 0; j < 9; ++j) q[static_cast<std::size_t>(j)].push_back(r2[j]);
+    }
+  io::write_csv((dir / "fig5_spectra.csv").string(),
+                {"family [1]", "d [d_1]", "omega [sqrt(g/d_1)]", "psd [d_1^2 sqrt(d_1/g)]",
+                 "psd_err [d_1^2 sqrt(d_1/g)]"},
+                c, provenance(s, "Fig. 5: seed-averaged Welch PSD of z_cm per S_d (lfo)"));
+  io::write_csv((dir / "fig5_q.csv").string(),
+                {"family [1]", "d [d_1]", "Q [1]", "Q_err [1]", "omega_0 [sqrt(g/d_1)]",
+                 "omega_0_err [sqrt(g/d_1)]", "fwhm [sqrt(g/d_1)]", "fwhm_err [sqrt(g/d_1)]",
+                 "Q_mean_spectrum [1]"},
+                q, provenance(s, "Fig. 5: LFO peak quality Q = omega_0 / FWHM per S_d (lfo)"));
+  return f;
+}
+
+inline Figure fig6_csv(const Study& s, const fs::path& dir) {
+  Figure f{"fig6", "fig6.gp", {"fig6.csv"}, family_legend(s)};
+  Columns c(13);
+  for (std::size_t k = 0; k < s.families.size(); ++k) {
+    const auto& fam = s.families[k];
+    for (const auto& x : convergence(fam)) {
+      const double row[13] = {static_cast<double>(k),
+                              x.d,
+                              fam.sds.back().d,
+                              x.phi.l2,
+                              x.phi.l2_err,
+                              x.phi.l2_raw,
+                              x.phi.max,
+                              x.phi.noise,
+                              x.T.l2,
+                              x.T.l2_err,
+                              x.T.l2_raw,
+                              x.T.max,
+                              x.T.noise};
+      bool finite = true;
+      for (double v : row) finite = finite && std::isfinite(v);
+      if (!finite) continue;  // no reference profile to compare with (REPORT.md says n/a)
+      for (int j = 0; j < 13; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
+    }
+  }
+  io::write_csv((dir / "fig6.csv").string(),
+                {"family [1]", "d [d_1]", "d_ref [d_1]", "dist_phi_L2 [1]", "dist_phi_L2_err [1]",
+                 "dist_phi_L2_raw [1]", "dist_phi_max [1]", "noise_phi_L2 [1]", "dist_T_L2 [1]",
+                 "dist_T_L2_err [1]", "dist_T_L2_raw [1]", "dist_T_max [1]", "noise_T_L2 [1]"},
+                c,
+                provenance(s,
+                           "Fig. 6: relative distance of each S_d's profiles from the smallest "
+                           "d's on the reference grid: L2_raw = ||X_d - X_ref||_2 / "
+                           "||X_ref||_2, L2 = the same with the noise floor (noise_L2, the "
+                           "profiles' own errors) removed in quadrature, max = max|X_d - "
+                           "X_ref| / max|X_ref|; T* only where both phi >= " +
+                               fmt(kPhiMinForT)));
+  return f;
+}
+
+// ---- gnuplot ---------------------------------------------------------------------------------
+
+// The folder of the .gp scripts: --gnuplot-dir, else <exe>/../../stages/render/gnuplot (a build
+// folder at the top of the source tree), else ./stages/render/gnuplot.
+inline fs::path find_scripts(const std::string& given) {
+  std::vector<fs::path> tries;
+  if (!given.empty()) {
+    tries.push_back(given);
+  } else {
+    std::error_code ec;
+    const auto exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) tries.push_back(exe.parent_path() / ".." / ".." / "stages" / "render" / "gnuplot");
+    tries.push_back(fs::current_path() / "stages" / "render" / "gnuplot");
+  }
+  for (const auto& t : tries)
+    if (fs::exists(t / "fig2.gp")) return fs::absolute(t).lexically_normal();
+  std::string msg = "gnuplot scripts (fig2.gp ...) not found in";
+  for (const auto& t : tries) msg += " " + t.string();
+  throw io::InputError(msg + " (pass --gnuplot-dir)");
+}
+
+inline void run_gnuplot(const Figure& f, const fs::path& scripts, const fs::path& dir) {
+  std::string vars = f.legend;
+  for (std::size_t i = 0; i < f.csvs.size(); ++i)
+    vars += "csv" + std::to_string(i + 1) + "=" + gp_string((dir / f.csvs[i]).string()) + "; ";
+  vars += "out_png=" + gp_string((dir / (f.name + ".png")).string()) + "; ";
+  vars += "out_svg=" + gp_string((dir / (f.name + ".svg")).string());
+  const fs::path log = dir / (f.name + ".gnuplot.log");
+  const std::string cmd = "gnuplot -e '" + vars + "' " + gp_string((scripts / f.script).string()) +
+                          " > " + gp_string(log.string()) + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  in.close();
+  fs::remove(log);
+  if (rc != 0)
+    throw io::RunError("gnuplot failed on " + (scripts / f.script).string() + " (status " +
+                       std::to_string(rc) + "): " + text.str());
+  if (!text.str().empty())
+    std::cerr << "render: gnuplot " << f.script << ": " << text.str() << "\n";
+  for (const char* ext : {".png", ".svg"}) {
+    const auto p = dir / (f.name + ext);
+    if (!fs::exists(p) || fs::file_size(p) == 0)
+      throw io::RunError("gnuplot " + f.script + " wrote no " + p.string());
+  }
+}
+
+}  // namespace render

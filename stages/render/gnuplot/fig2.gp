@@ -1,0 +1,55 @@
+# Fig. 2 of the paper: time-averaged profiles <phi(z)>_t and <T*(z)>_t for every d, one row per
+# family (left phi, right T*), bands of one standard error.
+# gnuplot -e 'csv1="fig2.csv"; nfam=2; fam1="dissipative"; ds1="2 1 0.5"; ...;
+#             out_png="fig2.png"; out_svg="fig2.svg"' fig2.gp
+# fig2.csv columns: family, d, z, phi, phi_err, T, T_err (render/figures.h).
+set datafile separator comma
+set datafile columnheaders
+colors = "#0072B2 #D55E00 #009E73 #CC79A7 #E69F00 #56B4E9 #000000 #F0E442"
+phimin = 0.01   # T* is drawn only where phi > phimin (above the bed it is noisy or undefined)
+is(k, i) = ($1 == k - 1 && abs($2 - real(word(value(sprintf("ds%d", k)), i))) <= 1e-9 * $2)
+
+# the height of each family's column (highest slab with phi > phimin), for the z axis
+array zmax[nfam]
+do for [k = 1:nfam] {
+  stats csv1 using (($1 == k - 1 && $4 > phimin) ? $3 : NaN) nooutput
+  zmax[k] = STATS_max
+}
+
+do for [fmt in "png svg"] {
+  reset   # each pass starts from the same state (terminal and output are kept)
+  set datafile separator comma
+  set datafile columnheaders
+  if (fmt eq "png") {
+    set terminal pngcairo size 1400, 560 * nfam font "Sans,13" enhanced
+    set output out_png
+  } else {
+    set terminal svg size 1400, 560 * nfam font "Sans,13" enhanced dynamic
+    set output out_svg
+  }
+  set multiplot layout nfam, 2 title "Fig. 2: time-averaged profiles (bands: one standard error)"
+  set style fill transparent solid 0.25 noborder
+  set key top right box opaque
+  set grid
+  do for [k = 1:nfam] {
+    ds = value(sprintf("ds%d", k))
+    fam = value(sprintf("fam%d", k))
+    set xrange [0:zmax[k] * 1.03]
+    set xlabel "z [d_1]"
+    set ylabel "<{/Symbol f}(z)>_t"
+    set title sprintf("%s: packing fraction", fam)
+    set yrange [0:*]
+    plot for [i = 1:words(ds)] csv1 using (is(k, i) ? $3 : NaN):($4 - $5):($4 + $5) \
+           with filledcurves lc rgb word(colors, i) notitle, \
+         for [i = 1:words(ds)] csv1 using (is(k, i) ? $3 : NaN):4 \
+           with lines lw 2 lc rgb word(colors, i) title sprintf("d = %s", word(ds, i))
+    set ylabel "<T*(z)>_t [g d_1]"
+    set title sprintf("%s: velocity fluctuations", fam)
+    plot for [i = 1:words(ds)] csv1 using ((is(k, i) && $4 > phimin) ? $3 : NaN):($6 - $7):($6 + $7) \
+           with filledcurves lc rgb word(colors, i) notitle, \
+         for [i = 1:words(ds)] csv1 using ((is(k, i) && $4 > phimin) ? $3 : NaN):6 \
+           with lines lw 2 lc rgb word(colors, i) title sprintf("d = %s", word(ds, i))
+  }
+  unset multiplot
+  set output
+}

@@ -1,0 +1,50 @@
+# Fig. 4 of the paper: (a) LFO amplitude a_0 = sigma(z_cm) against d, log-log, with the
+# one-parameter fits a_0 = C d^(1/2) (gray) and the free fits C d^beta (dashed); (b) the LFO
+# frequency omega_0 against d with the weighted mean (dashed). Error bars: one standard error.
+# gnuplot -e 'csv1="fig4.csv"; nfam=2; fam1=...; out_png=...; out_svg=...' fig4.gp
+# fig4.csv columns: family, d, a_0, a_0_err, a_0_fit_half, a_0_fit_beta, omega_0, omega_0_err,
+#                   omega_0_mean, omega_0_fit_slope
+set datafile separator comma
+set datafile columnheaders
+famcolors = "#1F4E9C #C0392B #2CA02C #9467BD"
+famtypes = "7 5 9 11"
+fam(k) = value(sprintf("fam%d", k))
+do for [fmt in "png svg"] {
+  reset   # each pass starts from the same state (terminal and output are kept)
+  set datafile separator comma
+  set datafile columnheaders
+  if (fmt eq "png") {
+    set terminal pngcairo size 1400, 600 font "Sans,13" enhanced
+    set output out_png
+  } else {
+    set terminal svg size 1400, 600 font "Sans,13" enhanced dynamic
+    set output out_svg
+  }
+  set multiplot layout 1, 2 title "Fig. 4: low-frequency oscillations (error bars: one standard error)"
+  set logscale x 2
+  set format x "%g"
+  set offsets graph 0.05, graph 0.05, 0, 0
+  set xlabel "d [d_1]"
+  set grid
+  set key below horizontal
+  set logscale y
+  set format y "%g"
+  set ylabel "a_0 = {/Symbol s}(z_{cm}) [d_1]"
+  set title "(a) amplitude; gray: C d^{1/2}, dashed: C d^{/Symbol b}"
+  plot for [k = 1:nfam] csv1 using ($1 == k - 1 ? $2 : NaN):5 with lines lw 3 lc rgb "#999999" \
+         title (k == 1 ? "C d^{1/2} fits" : ""), \
+       for [k = 1:nfam] csv1 using ($1 == k - 1 ? $2 : NaN):6 with lines lw 1.5 dt 2 \
+         lc rgb word(famcolors, k) notitle, \
+       for [k = 1:nfam] csv1 using ($1 == k - 1 ? $2 : NaN):3:4 with yerrorbars \
+         pt real(word(famtypes, k)) ps 1.4 lw 2 lc rgb word(famcolors, k) title fam(k)
+  unset logscale y
+  set ylabel "{/Symbol w}_0 [(g/d_1)^{1/2}]"
+  set title "(b) frequency; dashed: weighted mean"
+  set yrange [0:*]
+  plot for [k = 1:nfam] csv1 using ($1 == k - 1 ? $2 : NaN):9 with lines lw 1.5 dt 2 \
+         lc rgb word(famcolors, k) notitle, \
+       for [k = 1:nfam] csv1 using ($1 == k - 1 ? $2 : NaN):7:8 with yerrorlines lw 2 \
+         pt real(word(famtypes, k)) ps 1.4 lc rgb word(famcolors, k) title fam(k)
+  unset multiplot
+  set output
+}

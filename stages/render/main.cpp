@@ -1,0 +1,162 @@
+// render: every figure of the paper and REPORT.md from one study's files (issue 6, SPEC 5).
+//
+//   render --study results/<study> --out DIR [--families dissipative,quasi_elastic]
+//          [--params params/study/<study>.json] [--gnuplot-dir stages/render/gnuplot]
+//
+// Reads (render/study.h): each family's manifest.json, FIELDS.h5 and LFO.h5 of every S_d, the
+// family's FIT.h5, the RUN.h5 attributes of every run (provenance), the last snapshot of every
+// fig1 run, and timing.log. Writes:
+//   DIR/figures/fig1.csv, fig2.csv, fig3.csv, fig4.csv, fig5_spectra.csv, fig5_q.csv, fig6.csv
+//     (render/figures.h: header "name [unit]", provenance comments) and figN.png, figN.svg drawn
+//     by gnuplot from them (stages/render/gnuplot/figN.gp);
+//   DIR/REPORT.md (render/report.h) with the claims' verdicts (render/claims.h, evaluate.h);
+//   one JSON line on stdout: the figures and every claim's verdict.
+// Everything is read and validated first; the outputs are produced in a staging folder beside
+// DIR and moved into place only when all of them exist, so bad input (exit 2, the message
+// names the file) or a gnuplot failure (exit 1) leaves DIR untouched.
+#include <unistd.h>
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "io/atomic_file.h"
+#include "io/errors.h"
+#include "render/evaluate.h"
+#include "render/figures.h"
+#include "render/report.h"
+#include "render/study.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == ',') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+// Writes every CSV and image into stage/figures; returns the figures.
+std::vector<render::Figure> draw_figures(const render::Study& s, const fs::path& stage,
+                                         const fs::path& scripts) {
+  const fs::path dir = stage / "figures";
+  fs::create_directories(dir);
+  std::vector<render::Figure> figs;
+  if (!s.fig1.empty()) figs.push_back(render::fig1_csv(s, dir));
+  figs.push_back(render::fig2_csv(s, dir));
+  figs.push_back(render::fig3_csv(s, dir));
+  figs.push_back(render::fig4_csv(s, dir));
+  figs.push_back(render::fig5_csv(s, dir));
+  figs.push_back(render::fig6_csv(s, dir));
+  for (const auto& f : figs) {
+    std::cerr << "render: drawing " << f.name << "\n";
+    render::run_gnuplot(f, scripts, dir);
+  }
+  return figs;
+}
+
+// Moves the staged files into out (each rename atomic), REPORT.md last; removes figure files of
+// an earlier render that this one did not produce.
+void commit(const fs::path& stage, const fs::path& out) {
+  const fs::path figs = out / "figures";
+  fs::create_directories(figs);
+  std::set<std::string> made;
+  for (const auto& e : fs::directory_iterator(stage / "figures")) {
+    made.insert(e.path().filename().string());
+    fs::rename(e.path(), figs / e.path().filename());
+  }
+  for (const auto& e : fs::directory_iterator(figs)) {
+    const auto name = e.path().filename().string();
+    const auto ext = e.path().extension().string();
+    if (name.rfind("fig", 0) == 0 && (ext == ".csv" || ext == ".png" || ext == ".svg") &&
+        !made.count(name))
+      fs::remove(e.path());
+  }
+  fs::rename(stage / "REPORT.md", out / "REPORT.md");
+  fs::remove_all(stage);
+}
+
+nlohmann::json summary(const fs::path& out, const std::vector<render::Figure>& figs,
+                       const std::vector<render::Claim>& claims) {
+  nlohmann::json j;
+  j["out"] = out.string();
+  j["report"] = (out / "REPORT.md").string();
+  j["figures"] = nlohmann::json::array();
+  for (const auto& f : figs) j["figures"].push_back(f.name);
+  j["claims"] = nlohmann::json::array();
+  int n[3] = {0, 0, 0};
+  for (const auto& c : claims) {
+    nlohmann::json cj = {{"id", c.id}, {"verdict", render::verdict_name(c.verdict)}};
+    if (!c.family.empty()) cj["family"] = c.family;
+    if (std::isfinite(c.value)) cj["value"] = c.value;
+    j["claims"].push_back(cj);
+    ++n[static_cast<int>(c.verdict)];
+  }
+  j["supported"] = n[0];
+  j["not_supported"] = n[1];
+  j["inconclusive"] = n[2];
+  return j;
+}
+
+int render_study(const std::string& study_dir, const std::string& out_dir,
+                 const std::string& families, const std::string& params,
+                 const std::string& gnuplot_dir) {
+  const auto study = render::read_study(study_dir, split_commas(families), params);
+  const auto scripts = render::find_scripts(gnuplot_dir);
+  const auto claims = render::evaluate_claims(study);
+
+  const fs::path out = fs::absolute(out_dir).lexically_normal();
+  io::require_writable_parent(out);  // creates the parent, not out itself
+  const fs::path stage =
+      out.parent_path() / ("." + out.filename().string() + ".render-" + std::to_string(::getpid()));
+  fs::remove_all(stage);
+  std::vector<render::Figure> figs;
+  try {
+    figs = draw_figures(study, stage, scripts);
+    io::write_text_atomic(stage / "REPORT.md", render::report_markdown(study, figs, claims));
+    commit(stage, out);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(stage, ec);
+    throw;
+  }
+  std::cerr << "render: wrote " << (out / "REPORT.md").string() << " and " << figs.size()
+            << " figures\n";
+  std::cout << summary(out, figs, claims).dump() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"render: the paper's figures (CSV, PNG, SVG) and REPORT.md from a study folder"};
+  std::string study, out, families, params, gnuplot_dir;
+  app.add_option("--study", study, "study folder, results/<study>")->required();
+  app.add_option("--out", out, "output folder (REPORT.md and figures/)")->required();
+  app.add_option("--families", families,
+                 "comma-separated families (default: every <family>/manifest.json)");
+  app.add_option("--params", params, "the study's params file, quoted in the provenance");
+  app.add_option("--gnuplot-dir", gnuplot_dir,
+                 "folder of the figN.gp scripts (default: stages/render/gnuplot of the source "
+                 "tree the binary was built in)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  return io::run_stage("render",
+                       [&] { return render_study(study, out, families, params, gnuplot_dir); });
+}

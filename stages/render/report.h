@@ -1,0 +1,334 @@
+// REPORT.md, generated from the study's files (issue 6): every number below comes from the
+// inputs or from the criteria in render/claims.h; nothing is typed by hand.
+#pragma once
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/code_version.h"
+#include "render/evaluate.h"
+#include "render/figures.h"
+#include "render/study.h"
+
+namespace render {
+
+// A markdown table.
+class Table {
+ public:
+  explicit Table(std::vector<std::string> head) : head_(std::move(head)) {}
+  void row(std::vector<std::string> r) { rows_.push_back(std::move(r)); }
+  std::string str() const {
+    std::string s = line(head_);
+    s += "|";
+    for (std::size_t i = 0; i < head_.size(); ++i) s += "---|";
+    s += "\n";
+    for (const auto& r : rows_) s += line(r);
+    return s + "\n";
+  }
+
+ private:
+  static std::string line(const std::vector<std::string>& r) {
+    std::string s = "|";
+    for (const auto& c : r) {
+      s += " ";
+      for (char ch : c) s += ch == '|' ? std::string("\\|") : std::string(1, ch);
+      s += " |";
+    }
+    return s + "\n";
+  }
+  std::vector<std::string> head_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+inline std::string image(const std::string& name, const std::string& alt) {
+  return "![" + alt + "](figures/" + name + ".png)\n\n(vector version: [figures/" + name +
+         ".svg](figures/" + name + ".svg))\n\n";
+}
+
+inline std::string data_files(const Figure& f) {
+  std::string s = "Data: ";
+  for (std::size_t i = 0; i < f.csvs.size(); ++i)
+    s += (i ? ", " : "") + std::string("[figures/") + f.csvs[i] + "](figures/" + f.csvs[i] + ")";
+  return s + "; script: `stages/render/gnuplot/" + f.script + "`.\n\n";
+}
+
+inline std::string verdicts_for(const std::vector<Claim>& claims, const std::string& id,
+                                const std::string& family = "") {
+  std::string s;
+  for (const auto& c : claims)
+    if (c.id == id && (family.empty() || c.family == family))
+      s += (s.empty() ? "" : "; ") + (c.family.empty() ? "" : family_label(c.family) + ": ") +
+           "**" + verdict_name(c.verdict) + "**";
+  return s;
+}
+
+// ---- sections --------------------------------------------------------------------------------
+
+inline std::string section_fig1(const Study& s, const Figure* f) {
+  std::string o = "## Fig. 1: side views of the Leidenfrost state\n\n";
+  if (!f) return o + "The study has no fig1 runs (no `fig1` in its manifests): no Fig. 1.\n\n";
+  o += image("fig1", "Fig. 1") + data_files(*f);
+  o += "Side views (x-z) of the last snapshot of each fig1 run, every sphere a circle of radius "
+       "d/2 at equal axis scales, coloured by speed. As in the paper, the base of these runs "
+       "is not scaled with d.\n\n";
+  Table t({"d [d_1]", "N", "l [d_1]", "t [sqrt(d_1/g)]", "max z [d_1]", "mean speed [sqrt(g d_1)]",
+           "file"});
+  for (const auto& r : s.fig1) {
+    double zmax = 0, v = 0;
+    for (std::size_t i = 0; i < r.z.size(); ++i) {
+      zmax = std::max(zmax, r.z[i]);
+      v += r.speed[i];
+    }
+    t.row({fmt(r.d), std::to_string(r.N), fmt(r.l), fmt(r.time), fmt(zmax),
+           fmt(v / static_cast<double>(r.z.size())), "`" + r.file + "`"});
+  }
+  return o + t.str();
+}
+
+inline std::string section_fig2(const Study& s, const Figure& f, const std::vector<Claim>& claims) {
+  std::string o = "## Fig. 2: packing fraction and velocity-fluctuation profiles\n\n";
+  o += image("fig2", "Fig. 2") + data_files(f);
+  o += "<phi(z)>_t and <T*(z)>_t of every S_d; bands are one standard error (the larger of the "
+       "seed-to-seed and the blocked-jackknife error, coarsegrain). Profiles converge: " +
+       verdicts_for(claims, "profiles_converge") + ".\n\n";
+  Table t({"family", "d [d_1]", "N", "N/l^2 [d_1^-2]", "max phi", "z at max phi [d_1]",
+           "max T* [g d_1]", "z at max T* [d_1]", "N from phi / N"});
+  for (const auto& fam : s.families)
+    for (const auto& sd : fam.sds) {
+      const auto ip = static_cast<std::size_t>(std::max_element(sd.phi.y.begin(), sd.phi.y.end()) -
+                                               sd.phi.y.begin());
+      const auto it =
+          static_cast<std::size_t>(std::max_element(sd.T.y.begin(), sd.T.y.end()) - sd.T.y.begin());
+      t.row({family_label(fam.name), fmt(sd.d), std::to_string(sd.N), fmt(sd.n_per_area()),
+             pm(sd.phi.y[ip], sd.phi.err[ip]), fmt(sd.phi.z[ip]), pm(sd.T.y[it], sd.T.err[it]),
+             fmt(sd.T.z[it]), fmt(sd.N_recovered.v / static_cast<double>(sd.N), 6)});
+    }
+  return o + t.str();
+}
+
+inline std::string section_fig3(const Study& s, const Figure& f, const std::vector<Claim>& claims) {
+  std::string o = "## Fig. 3: dissipation, temperature and their ratio\n\n";
+  o += image("fig3", "Fig. 3") + data_files(f);
+  o += "(a) I_d/d, the energy lost in pair collisions per unit time and base area divided by d; "
+       "(b) T*_tot; (c) I_d/(d T*_tot); error bars are one standard error. I_d/d variation: " +
+       verdicts_for(claims, "I_d_over_d_variation") +
+       ". Energy closure: " + verdicts_for(claims, "energy_closure") + ".\n\n";
+  Table t({"family", "d [d_1]", "I_d/d [m_1 g^(3/2) d_1^(-3/2)]", "J_in/d", "T*_tot [g d_1]",
+           "I_d/(d T*_tot)", "|J_in - I_d|/I_d"});
+  for (const auto& fam : s.families)
+    for (const auto& sd : fam.sds)
+      t.row({family_label(fam.name), fmt(sd.d), pm(sd.I_d_over_d.v, sd.I_d_over_d.err),
+             pm(sd.J_in.v / sd.d, sd.J_in.err / sd.d), pm(sd.T_tot.v, sd.T_tot.err),
+             pm(sd.I_d_over_dT.v, sd.I_d_over_dT.err), pm(sd.closure.v, sd.closure.err, 3)});
+  return o + t.str();
+}
+
+inline std::string section_fig4(const Study& s, const Figure& f, const std::vector<Claim>& claims) {
+  std::string o = "## Fig. 4: amplitude and frequency of the low-frequency oscillations\n\n";
+  o += image("fig4", "Fig. 4") + data_files(f);
+  o += "(a) a_0 = sigma(z_cm) vs d, log-log, with the one-parameter fit a_0 = C d^(1/2) "
+       "(gray); (b) omega_0, the highest peak of the z_cm spectrum, vs d with the weighted mean "
+       "(dashed). a_0 ~ d^(1/2): " +
+       verdicts_for(claims, "a0_sqrt_d") +
+       "; omega_0 constant: " + verdicts_for(claims, "omega0_constant") + ".\n\n";
+  Table t({"family", "d [d_1]", "a_0 [d_1]", "omega_0 [sqrt(g/d_1)]", "seeds"});
+  for (const auto& fam : s.families)
+    for (const auto& sd : fam.sds)
+      t.row({family_label(fam.name), fmt(sd.d), pm(sd.a_0.v, sd.a_0.err),
+             pm(sd.omega_0.v, sd.omega_0.err), std::to_string(sd.lfo_seeds)});
+  o += t.str();
+  Table ft({"family", "C (a_0 = C d^1/2)", "chi2/dof", "beta, all d", "chi2/dof",
+            "beta, d <= " + fmt(kSmallD), "mean omega_0", "omega_0 slope"});
+  for (const auto& fam : s.families) {
+    const auto sf = small_d_fit(fam);
+    ft.row({family_label(fam.name), pm(fam.fit.C_half.v, fam.fit.C_half.err),
+            fmt(fam.fit.chi2_dof_half, 3), pm(fam.fit.beta.v, fam.fit.beta.err, 3),
+            fmt(fam.fit.chi2_dof, 3),
+            sf.ok ? pm(sf.fit.beta, sf.fit.beta_err, 3) : "n/a (" + sf.why + ")",
+            pm(fam.fit.omega_mean.v, fam.fit.omega_mean.err),
+            pm(fam.fit.omega_slope.v, fam.fit.omega_slope.err, 3)});
+  }
+  return o +
+         "Fits (weighted least squares in log space; chi2/dof n/a when no degree of freedom "
+         "is left):\n\n" +
+         ft.str();
+}
+
+inline std::string section_fig5(const Study& s, const Figure& f, const std::vector<Claim>& claims) {
+  std::string o = "## Fig. 5 (beyond the paper): z_cm spectra and peak quality\n\n";
+  o += image("fig5", "Fig. 5") + data_files(f);
+  o += "Seed-averaged Welch power spectral density of z_cm - <z_cm> per S_d (one panel per "
+       "family) and the quality factor Q = omega_0/FWHM of the LFO peak vs d. The paper says the "
+       "peaks steepen as d -> 0 without showing it: " +
+       verdicts_for(claims, "lfo_peaks_sharpen") + ".\n\n";
+  Table t({"family", "d [d_1]", "omega_0", "FWHM [sqrt(g/d_1)]", "Q", "Q of the mean spectrum"});
+  for (const auto& fam : s.families)
+    for (const auto& sd : fam.sds)
+      t.row({family_label(fam.name), fmt(sd.d), pm(sd.omega_0.v, sd.omega_0.err),
+             pm(sd.fwhm.v, sd.fwhm.err), pm(sd.Q.v, sd.Q.err), fmt(sd.Q_mean_spectrum)});
+  return o + t.str();
+}
+
+inline std::string section_fig6(const Study& s, const Figure& f, const std::vector<Claim>& claims) {
+  std::string o = "## Fig. 6 (beyond the paper): convergence of the profiles\n\n";
+  o += image("fig6", "Fig. 6") + data_files(f);
+  o += "Relative L2 distance ||X_d - X_ref||_2 / ||X_ref||_2 of each S_d's profile X = <phi(z)> "
+       "and X = <T*(z)> from the smallest d's (X_ref), on the reference's slabs (T* only where "
+       "both phi >= " +
+       fmt(kPhiMinForT) +
+       "). The profiles' own errors alone would give the noise floor sqrt(sum err^2) / "
+       "||X_ref||_2; the distance plotted and tested is the measured one with the noise floor "
+       "removed in quadrature (0 when within it), with a rough error (slabs are correlated). "
+       "Converge: " +
+       verdicts_for(claims, "profiles_converge") +
+       "; quasi-elastic faster: " + verdicts_for(claims, "quasi_elastic_converges_faster") +
+       ".\n\n";
+  Table t({"family", "d [d_1]", "reference d", "L2 distance phi", "measured", "noise floor",
+           "max distance phi", "L2 distance T*", "measured", "noise floor", "max distance T*"});
+  for (const auto& fam : s.families)
+    for (const auto& x : convergence(fam))
+      t.row({family_label(fam.name), fmt(x.d), fmt(fam.sds.back().d), pm(x.phi.l2, x.phi.l2_err, 3),
+             fmt(x.phi.l2_raw, 3), fmt(x.phi.noise, 3), fmt(x.phi.max, 3),
+             pm(x.T.l2, x.T.l2_err, 3), fmt(x.T.l2_raw, 3), fmt(x.T.noise, 3), fmt(x.T.max, 3)});
+  return o + t.str();
+}
+
+inline std::string section_claims(const std::vector<Claim>& claims) {
+  std::string o = "## The paper's claims\n\n";
+  o += "Each criterion was fixed before the data were seen (constants in "
+       "`stages/render/claims.h`). Tolerances are " +
+       fmt(kSigmas) +
+       " standard errors. A value-consistency test is supported when the measurement lies within "
+       "the tolerance of the value; a range test is supported when the measurement lies in the "
+       "range, not supported when it lies outside by more than the tolerance, and inconclusive "
+       "in between.\n\n";
+  Table t({"#", "claim (paper)", "family", "criterion", "measured", "verdict"});
+  int i = 0;
+  for (const auto& c : claims)
+    t.row({std::to_string(++i), c.sentence, c.family.empty() ? "both" : family_label(c.family),
+           c.criterion, c.measured, std::string("**") + verdict_name(c.verdict) + "**"});
+  return o + t.str();
+}
+
+inline std::string section_summary(const std::vector<Claim>& claims) {
+  std::map<Verdict, std::vector<std::string>> by;
+  for (const auto& c : claims)
+    by[c.verdict].push_back(c.title +
+                            (c.family.empty() ? "" : " (" + family_label(c.family) + ")"));
+  std::string o = "## Summary\n\n";
+  o += std::to_string(claims.size()) +
+       " claims tested: " + std::to_string(by[Verdict::supported].size()) + " supported, " +
+       std::to_string(by[Verdict::not_supported].size()) + " not supported, " +
+       std::to_string(by[Verdict::inconclusive].size()) +
+       " inconclusive (criteria in the table "
+       "of claims below).\n\n";
+  const auto list = [&](Verdict v, const char* head) {
+    o += head;
+    if (by[v].empty())
+      o += " none.\n";
+    else {
+      o += "\n";
+      for (const auto& t : by[v]) o += "- " + t + "\n";
+    }
+    o += "\n";
+  };
+  list(Verdict::supported, "Where our figures agree with the paper:");
+  list(Verdict::not_supported, "Where they do not:");
+  list(Verdict::inconclusive, "Where our data cannot decide:");
+  return o;
+}
+
+inline std::string section_provenance(const Study& s) {
+  std::string o = "## Provenance\n\n";
+  std::set<std::string> versions, stage_versions;
+  for (const auto& f : s.families)
+    for (const auto& sd : f.sds) {
+      for (const auto& r : sd.runs) versions.insert(r.code_version);
+      stage_versions.insert(sd.fields_version);
+      stage_versions.insert(sd.lfo_version);
+    }
+  for (const auto& r : s.fig1) versions.insert(r.code_version);
+  const auto join = [](const std::set<std::string>& v) {
+    std::string x;
+    for (const auto& e : v) x += (x.empty() ? "`" : ", `") + e + "`";
+    return x;
+  };
+  o += "- Code version of the simulations (RUN.h5): " + join(versions) +
+       (versions.size() > 1 ? " (mixed versions!)" : "") + "\n";
+  o += "- Code version of coarsegrain and lfo outputs: " + join(stage_versions) + "\n";
+  o += std::string("- Code version of render: `") + io::code_version() + "`\n";
+  o += "- Study folder: `" + s.dir + "`\n";
+  if (s.params_file.empty()) {
+    o += "- Params file: not given (--params)\n\n";
+  } else {
+    o += "- Params file: `" + s.params_file + "`:\n\n```json\n" + s.params_text +
+         (s.params_text.empty() || s.params_text.back() == '\n' ? "" : "\n") + "```\n\n";
+  }
+  Table t({"family", "d [d_1]", "seed", "N", "events", "pair collisions", "floor collisions",
+           "t_end [sqrt(d_1/g)]", "wall [s]", "events/s", "energy balance rel. err"});
+  double wall = 0;
+  std::int64_t events = 0;
+  for (const auto& f : s.families)
+    for (const auto& sd : f.sds)
+      for (const auto& r : sd.runs) {
+        t.row({family_label(f.name), fmt(sd.d), std::to_string(r.seed), std::to_string(r.N),
+               std::to_string(r.events), std::to_string(r.pair), std::to_string(r.floor),
+               fmt(r.t_end), fmt(r.wall_s),
+               fmt(r.wall_s > 0 ? static_cast<double>(r.events) / r.wall_s : 0, 3),
+               fmt(r.energy_balance_rel_err, 2)});
+        wall += r.wall_s;
+        events += r.events;
+      }
+  o += "Runs (from the attributes of each RUN.h5):\n\n" + t.str();
+  o += "Simulation total: " + std::to_string(events) + " events in " + fmt(wall) +
+       " s of run wall time (RUN.h5 wall_s, summed over runs).\n\n";
+  if (!s.has_timing) return o + "No timing.log in the study folder: no stage timings.\n\n";
+  std::map<std::string, std::pair<int, double>> per;
+  double total = 0;
+  for (const auto& e : s.timing) {
+    per[e.stage].first += 1;
+    per[e.stage].second += e.seconds;
+    total += e.seconds;
+  }
+  Table tt({"stage", "runs", "wall time [s]"});
+  for (const auto& [stage, v] : per) tt.row({stage, std::to_string(v.first), fmt(v.second)});
+  tt.row({"total", std::to_string(s.timing.size()), fmt(total)});
+  o += "Wall time per stage (timing.log; stages that ran in parallel under make -j2 overlap, "
+       "so the total is summed time, not elapsed time):\n\n" +
+       tt.str();
+  if (s.timing_bad_lines > 0)
+    o += std::to_string(s.timing_bad_lines) +
+         " line(s) of timing.log were not of the form "
+         "\"<stage> <target> <seconds>\" and were skipped.\n\n";
+  return o;
+}
+
+inline std::string report_markdown(const Study& s, const std::vector<Figure>& figs,
+                                   const std::vector<Claim>& claims) {
+  const auto find = [&](const std::string& n) -> const Figure* {
+    for (const auto& f : figs)
+      if (f.name == n) return &f;
+    return nullptr;
+  };
+  std::string fams;
+  for (const auto& f : s.families) fams += (fams.empty() ? "" : ", ") + family_label(f.name);
+  std::string o =
+      "# Macroscopically identical granular systems: report of the `" + s.name + "` study\n\n";
+  o += "Generated by `build/bin/render` from the files of the pipeline (no number here is typed "
+       "by hand). Families: " +
+       fams + ". Units: lengths d_1, time sqrt(d_1/g), energies m_1 g d_1 (SPEC section 1).\n\n";
+  o += section_summary(claims);
+  o += section_fig1(s, find("fig1"));
+  o += section_fig2(s, *find("fig2"), claims);
+  o += section_fig3(s, *find("fig3"), claims);
+  o += section_fig4(s, *find("fig4"), claims);
+  o += section_fig5(s, *find("fig5"), claims);
+  o += section_fig6(s, *find("fig6"), claims);
+  o += section_claims(claims);
+  o += section_provenance(s);
+  return o;
+}
+
+}  // namespace render

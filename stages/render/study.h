@@ -1,0 +1,384 @@
+// The render stage's inputs, read and validated before anything is written (issue 6):
+//   <study>/<family>/manifest.json   (scale)      runs [{d, tag, seed, N, dir}], fig1 [{d, N, dir}]
+//   <study>/<family>/<tag>/FIELDS.h5 (coarsegrain) profiles/{z, phi, phi_err, T, T_err}, totals
+//   <study>/<family>/<tag>/LFO.h5    (lfo)         a_0, omega_0, fwhm, Q, spectrum/{omega, psd,
+//   ...} <study>/<family>/FIT.h5          (lfo --fit)   C_half, beta, omega_mean, omega_slope, ...
+//   <study>/<run dir>/RUN.h5         (simulate)    root attributes for provenance; the last
+//                                                  snapshot of each fig1 run
+//   <study>/timing.log               lines "<stage> <target> <wall seconds>" (optional)
+// Every problem is an io::InputError naming the file and the object.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/errors.h"
+#include "io/h5_file.h"
+#include "io/run_h5.h"
+#include "render/claims.h"
+
+namespace render {
+
+namespace fs = std::filesystem;
+
+struct Value {
+  double v = 0, err = 0;
+};
+
+struct RunInfo {  // one seed of one S_d, from RUN.h5's root attributes
+  std::string file, code_version;
+  std::uint64_t seed = 0;
+  double d = 0, wall_s = 0, t_end = 0, energy_balance_rel_err = 0;
+  std::int64_t N = 0, events = 0, pair = 0, floor = 0;
+};
+
+struct Sd {  // one S_d: fields, totals and the LFO of its seeds
+  std::string family, tag, dir;
+  double d = 0, l = 0;
+  std::int64_t N = 0;
+  Profile phi, T;
+  Value I_d, J_in, I_d_over_d, T_tot, I_d_over_dT, closure, N_recovered;
+  Value a_0, omega_0, fwhm, Q;
+  double Q_mean_spectrum = 0, omega_d = 0;
+  std::int64_t lfo_seeds = 0;
+  std::vector<double> omega, psd, psd_err;
+  std::vector<RunInfo> runs;
+  std::string fields_version, lfo_version;
+  double n_per_area() const { return static_cast<double>(N) / (l * l); }
+};
+
+struct Fit {  // FIT.h5 of a family
+  Value C_half, C, beta, omega_mean, omega_amp, omega_slope;
+  double chi2_dof_half = 0, chi2_dof = 0, omega_slope_chi2_dof = 0;
+  std::int64_t n_diameters = 0;
+};
+
+struct Family {
+  std::string name;
+  std::vector<Sd> sds;  // decreasing d
+  Fit fit;
+};
+
+struct Fig1Run {
+  std::string file, code_version;
+  double d = 0, l = 0, time = 0;
+  std::int64_t N = 0;
+  std::vector<double> x, y, z, speed;
+};
+
+struct TimingEntry {
+  std::string stage, target;
+  double seconds = 0;
+};
+
+struct Study {
+  std::string dir, name;
+  std::vector<Family> families;
+  std::vector<Fig1Run> fig1;
+  std::vector<TimingEntry> timing;
+  bool has_timing = false;
+  int timing_bad_lines = 0;
+  std::string params_file, params_text;
+};
+
+// ---- small readers ---------------------------------------------------------------------------
+
+inline void require_finite(const std::string& file, const std::string& what, double v) {
+  if (!std::isfinite(v))
+    throw io::InputError(file + ": " + what + " = " + fmt(v) + ": must be a finite number");
+}
+
+inline Value read_value(const io::H5Reader& h, const std::string& object, const std::string& name) {
+  Value v{h.attr_double(object, name), h.attr_double(object, name + "_err")};
+  require_finite(h.path(), "attribute " + object + "/" + name, v.v);
+  require_finite(h.path(), "attribute " + object + "/" + name + "_err", v.err);
+  if (v.err < 0)
+    throw io::InputError(h.path() + ": attribute " + object + "/" + name + "_err = " + fmt(v.err) +
+                         ": a standard error must be >= 0");
+  return v;
+}
+
+inline std::vector<double> read_column(const io::H5Reader& h, const std::string& dataset,
+                                       std::size_t n) {
+  auto v = h.doubles(dataset);
+  if (n != 0 && v.size() != n)
+    throw io::InputError(h.path() + ": " + dataset + ": " + std::to_string(v.size()) +
+                         " values, expected " + std::to_string(n));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    require_finite(h.path(), dataset + "[" + std::to_string(i) + "]", v[i]);
+  return v;
+}
+
+inline void require_file(const fs::path& p, const std::string& what) {
+  if (!fs::exists(p)) throw io::InputError(p.string() + ": no such file (" + what + ")");
+}
+
+inline void check_d(const std::string& file, double found, double expected) {
+  if (std::abs(found - expected) > 1e-9 * expected)
+    throw io::InputError(file + ": attribute d = " + fmt(found, 12) +
+                         " but the manifest says d = " + fmt(expected, 12));
+}
+
+// ---- FIELDS.h5, LFO.h5, FIT.h5, RUN.h5 -------------------------------------------------------
+
+inline void read_fields(const fs::path& file, Sd& sd) {
+  require_file(file, "coarsegrain output of " + sd.dir);
+  const io::H5Reader h(file.string());
+  check_d(h.path(), h.attr_double("/", "d"), sd.d);
+  sd.l = h.attr_double("/", "l");
+  sd.N = h.attr_int("/", "N");
+  if (!(sd.l > 0) || sd.N < 1)
+    throw io::InputError(h.path() + ": attributes l = " + fmt(sd.l) +
+                         ", N = " + std::to_string(sd.N) + ": must be positive");
+  sd.fields_version = h.attr_string("/", "code_version");
+  const auto z = read_column(h, "profiles/z", 0);
+  if (z.size() < 2)
+    throw io::InputError(h.path() + ": profiles/z: " + std::to_string(z.size()) +
+                         " slabs; need at least 2");
+  for (std::size_t k = 1; k < z.size(); ++k)
+    if (!(z[k] > z[k - 1]))
+      throw io::InputError(h.path() + ": profiles/z: not increasing at index " + std::to_string(k));
+  sd.phi = {z, read_column(h, "profiles/phi", z.size()),
+            read_column(h, "profiles/phi_err", z.size())};
+  sd.T = {z, read_column(h, "profiles/T", z.size()), read_column(h, "profiles/T_err", z.size())};
+  for (std::size_t k = 0; k < z.size(); ++k)
+    if (sd.phi.y[k] < 0 || sd.phi.y[k] > 1)
+      throw io::InputError(h.path() + ": profiles/phi[" + std::to_string(k) +
+                           "] = " + fmt(sd.phi.y[k]) + ": a packing fraction lies in [0, 1]");
+  sd.I_d = read_value(h, "totals", "I_d");
+  sd.J_in = read_value(h, "totals", "J_in");
+  sd.I_d_over_d = read_value(h, "totals", "I_d_over_d");
+  sd.T_tot = read_value(h, "totals", "T_tot");
+  sd.I_d_over_dT = read_value(h, "totals", "I_d_over_dT");
+  sd.closure = read_value(h, "totals", "energy_closure");
+  sd.N_recovered = read_value(h, "totals", "N_recovered");
+}
+
+inline void read_lfo(const fs::path& file, Sd& sd) {
+  require_file(file, "lfo output of " + sd.dir);
+  const io::H5Reader h(file.string());
+  check_d(h.path(), h.attr_double("/", "d"), sd.d);
+  sd.lfo_version = h.attr_string("/", "code_version");
+  sd.a_0 = read_value(h, "/", "a_0");
+  sd.omega_0 = read_value(h, "/", "omega_0");
+  sd.fwhm = read_value(h, "/", "fwhm");
+  sd.Q = read_value(h, "/", "Q");
+  sd.Q_mean_spectrum = h.attr_double("/", "Q_mean_spectrum");
+  sd.omega_d = h.attr_double("/", "omega_d");
+  sd.lfo_seeds = h.attr_int("/", "n_seeds");
+  sd.omega = read_column(h, "spectrum/omega", 0);
+  sd.psd = read_column(h, "spectrum/psd", sd.omega.size());
+  sd.psd_err = read_column(h, "spectrum/psd_err", sd.omega.size());
+  if (sd.omega.size() < 2) throw io::InputError(h.path() + ": spectrum/omega: fewer than 2 bins");
+}
+
+inline Fit read_fit(const fs::path& file, std::size_t n_sd) {
+  require_file(file, "lfo --fit output");
+  const io::H5Reader h(file.string());
+  Fit f;
+  f.n_diameters = h.attr_int("/", "n_diameters");
+  if (f.n_diameters != static_cast<std::int64_t>(n_sd))
+    throw io::InputError(h.path() + ": attribute n_diameters = " + std::to_string(f.n_diameters) +
+                         " but the manifest lists " + std::to_string(n_sd) + " diameters");
+  f.C_half = read_value(h, "/", "C_half");
+  f.C = read_value(h, "/", "C");
+  f.beta = read_value(h, "/", "beta");
+  f.omega_mean = read_value(h, "/", "omega_mean");
+  f.omega_amp = read_value(h, "/", "omega_amp");
+  f.omega_slope = read_value(h, "/", "omega_slope");
+  f.chi2_dof_half = h.attr_double("/", "chi2_dof_half");  // NaN when dof = 0
+  f.chi2_dof = h.attr_double("/", "chi2_dof");
+  f.omega_slope_chi2_dof = h.attr_double("/", "omega_slope_chi2_dof");
+  return f;
+}
+
+inline RunInfo read_run_info(const fs::path& file) {
+  require_file(file, "simulate output");
+  const io::H5Reader h(file.string());
+  RunInfo r;
+  r.file = file.string();
+  r.code_version = h.attr_string("/", "code_version");
+  r.seed = h.attr_uint64("/", "seed");
+  r.d = h.attr_double("/", "d");
+  r.N = h.attr_int("/", "N");
+  r.wall_s = h.attr_double("/", "wall_s");
+  r.t_end = h.attr_double("/", "t_end");
+  r.energy_balance_rel_err = h.attr_double("/", "energy_balance_rel_err");
+  for (const auto& a : h.attr_names("/")) {
+    if (a.rfind("events_", 0) != 0) continue;
+    const auto n = h.attr_int("/", a);
+    r.events += n;
+    if (a == "events_pair") r.pair = n;
+    if (a == "events_floor") r.floor = n;
+  }
+  return r;
+}
+
+inline Fig1Run read_fig1(const fs::path& file, double d) {
+  require_file(file, "Fig. 1 run");
+  const auto rec = io::read_run_h5(file.string());
+  if (rec.snapshots.empty()) throw io::InputError(file.string() + ": no snapshot for Fig. 1");
+  check_d(file.string(), rec.d, d);
+  const auto& s = rec.snapshots.back();
+  const auto N = static_cast<std::size_t>(rec.N);
+  if (s.position.size() != 3 * N || s.velocity.size() != 3 * N)
+    throw io::InputError(file.string() + ": last snapshot holds " +
+                         std::to_string(s.position.size() / 3) +
+                         " particles, N = " + std::to_string(rec.N));
+  Fig1Run f;
+  f.file = file.string();
+  f.code_version = rec.code_version;
+  f.d = rec.d;
+  f.l = rec.l;
+  f.N = rec.N;
+  f.time = s.time;
+  for (std::size_t i = 0; i < N; ++i) {
+    f.x.push_back(s.position[3 * i]);
+    f.y.push_back(s.position[3 * i + 1]);
+    f.z.push_back(s.position[3 * i + 2]);
+    f.speed.push_back(std::hypot(s.velocity[3 * i], s.velocity[3 * i + 1], s.velocity[3 * i + 2]));
+  }
+  return f;
+}
+
+// ---- manifest and study ----------------------------------------------------------------------
+
+inline nlohmann::json read_json_file(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw io::InputError(file.string() + ": cannot be read");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw io::InputError(file.string() + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+template <class T>
+T json_get(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) throw io::InputError(where + ": missing key " + key);
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception& e) {
+    throw io::InputError(where + ": key " + key + ": " + e.what());
+  }
+}
+
+inline Family read_family(const fs::path& study, const std::string& name,
+                          std::vector<Fig1Run>& fig1) {
+  const fs::path mf = study / name / "manifest.json";
+  require_file(mf, "manifest of family " + name + " (written by scale)");
+  const auto m = read_json_file(mf);
+  const auto runs = json_get<nlohmann::json>(m, "runs", mf.string());
+  if (!runs.is_array() || runs.empty())
+    throw io::InputError(mf.string() + ": key runs: must be a non-empty array");
+  Family fam;
+  fam.name = name;
+  std::map<std::string, std::size_t> by_tag;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string where = mf.string() + ": runs[" + std::to_string(i) + "]";
+    const auto tag = json_get<std::string>(runs[i], "tag", where);
+    const auto d = json_get<double>(runs[i], "d", where);
+    const auto dir = json_get<std::string>(runs[i], "dir", where);
+    if (!(d > 0)) throw io::InputError(where + ": key d = " + fmt(d) + ": must be > 0");
+    if (!by_tag.count(tag)) {
+      by_tag[tag] = fam.sds.size();
+      Sd sd;
+      sd.family = name;
+      sd.tag = tag;
+      sd.d = d;
+      sd.dir = name + "/" + tag;
+      fam.sds.push_back(sd);
+    }
+    auto& sd = fam.sds[by_tag[tag]];
+    if (sd.d != d) throw io::InputError(where + ": d = " + fmt(d) + " differs from tag " + tag);
+    sd.runs.push_back(read_run_info(study / dir / "RUN.h5"));
+  }
+  std::sort(fam.sds.begin(), fam.sds.end(), [](const Sd& a, const Sd& b) { return a.d > b.d; });
+  for (auto& sd : fam.sds) {
+    read_fields(study / sd.dir / "FIELDS.h5", sd);
+    read_lfo(study / sd.dir / "LFO.h5", sd);
+  }
+  fam.fit = read_fit(study / name / "FIT.h5", fam.sds.size());
+  if (m.contains("fig1")) {
+    const auto f1 = m["fig1"];
+    if (!f1.is_array()) throw io::InputError(mf.string() + ": key fig1: must be an array");
+    for (std::size_t i = 0; i < f1.size(); ++i) {
+      const std::string where = mf.string() + ": fig1[" + std::to_string(i) + "]";
+      fig1.push_back(read_fig1(study / json_get<std::string>(f1[i], "dir", where) / "RUN.h5",
+                               json_get<double>(f1[i], "d", where)));
+    }
+  }
+  return fam;
+}
+
+// Families with a manifest.json, "dissipative" and "quasi_elastic" first.
+inline std::vector<std::string> discover_families(const fs::path& study) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(study))
+    if (e.is_directory() && fs::exists(e.path() / "manifest.json"))
+      names.push_back(e.path().filename().string());
+  const auto rank = [](const std::string& n) {
+    return n == "dissipative" ? 0 : n == "quasi_elastic" ? 1 : 2;
+  };
+  std::sort(names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
+    return rank(a) != rank(b) ? rank(a) < rank(b) : a < b;
+  });
+  return names;
+}
+
+inline void read_timing(const fs::path& file, Study& s) {
+  if (!fs::exists(file)) return;
+  s.has_timing = true;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    TimingEntry t;
+    std::string rest;
+    if (!(ls >> t.stage >> t.target >> t.seconds) || (ls >> rest) || !std::isfinite(t.seconds) ||
+        t.seconds < 0) {
+      if (!line.empty()) ++s.timing_bad_lines;
+      continue;
+    }
+    s.timing.push_back(t);
+  }
+}
+
+inline Study read_study(const std::string& dir, const std::vector<std::string>& families,
+                        const std::string& params_file) {
+  const fs::path p(dir);
+  if (!fs::is_directory(p)) throw io::InputError(dir + ": no such study folder (--study)");
+  Study s;
+  s.dir = dir;
+  s.name = fs::absolute(p).lexically_normal().filename().string();
+  if (s.name.empty()) s.name = fs::absolute(p).lexically_normal().parent_path().filename().string();
+  const auto names = families.empty() ? discover_families(p) : families;
+  if (names.empty())
+    throw io::InputError(dir + ": no <family>/manifest.json in the study folder (run scale first)");
+  std::set<std::string> seen;
+  for (const auto& n : names) {
+    if (!seen.insert(n).second) throw io::InputError("--families: " + n + " is given twice");
+    s.families.push_back(read_family(p, n, s.fig1));
+  }
+  std::sort(s.fig1.begin(), s.fig1.end(),
+            [](const Fig1Run& a, const Fig1Run& b) { return a.d < b.d; });  // paper: 0.25 first
+  read_timing(p / "timing.log", s);
+  if (!params_file.empty()) {
+    require_file(params_file, "--params");
+    std::ifstream in(params_file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    s.params_file = params_file;
+    s.params_text = ss.str();
+  }
+  return s;
+}
+
+}  // namespace render
