@@ -9,3 +9,7 @@ endfunction()
 
 engine_suite(test_engine_oracle test_oracle.cpp)
 engine_suite(test_engine_collisions test_collisions.cpp)
+engine_suite(test_engine_energy test_energy_balance.cpp)
+engine_suite(test_engine_equilibrium test_equilibrium.cpp)
+engine_suite(test_engine_hard_cases test_hard_cases.cpp)
+target_link_libraries(test_engine_hard_cases PRIVATE quadmath)

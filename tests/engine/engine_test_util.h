@@ -8,6 +8,7 @@
 #include "core/engine.h"
 #include "core/geometry.h"
 #include "core/rng.h"
+#include "run_params_util.h"  // kSanitized
 
 namespace enginetest {
 
@@ -15,14 +16,6 @@ using core::Engine;
 using core::EngineConfig;
 using core::Particle;
 using core::Vec3;
-
-// Under ASan+UBSan the long runs are scaled down (ENGINE_TESTS_SANITIZE comes from
-// tests/engine/CMakeLists.txt when SANITIZE is on).
-#ifdef ENGINE_TESTS_SANITIZE
-inline constexpr bool kSanitized = true;
-#else
-inline constexpr bool kSanitized = false;
-#endif
 
 // Leidenfrost-like: periodic base l x l, gravity, floor A sin(omega t + phase).
 inline EngineConfig floor_config(double l, double A, double omega, double phase, double r = 0.9,
@@ -81,7 +74,8 @@ inline double potential(const Engine& e, double t) {
 
 // Runs `ticks` ticks of length dt like core::Simulation does: events up to the tick, then
 // synchronise, re-base local times (floor epoch = global time) and predict everything anew.
-// `after_tick(global_time)` is called after each tick; returning false stops early.
+// `after_tick(global_time)` is called after each tick; returning false stops early. The
+// engine must have been predicted once (predict_all(dt)) before the first tick.
 template <class F>
 void run_ticks(Engine& e, long ticks, double dt, F&& after_tick) {
   for (long k = 1; k <= ticks; ++k) {
