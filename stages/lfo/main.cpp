@@ -241,7 +241,12 @@ int run_sd(const std::vector<std::string>& inputs, const std::string& out, const
   const std::size_t R = runs.size();
 
   const auto a0 = over_seeds(runs, [](const RunLfo& r) { return r.a_0; });
-  const auto w0 = over_seeds(runs, [](const RunLfo& r) { return r.peak.omega0; });
+  auto w0 = over_seeds(runs, [](const RunLfo& r) { return r.peak.omega0; });
+  // A peak located on the bin grid is uncertain by at least the quantisation error of one bin,
+  // d_omega / sqrt(12) per run: seeds that agree to the bin do not make omega_0 exact.
+  const double omega_err_floor =
+      runs.front().spectrum.d_omega / std::sqrt(12.0 * static_cast<double>(R));
+  w0.err = std::max(w0.err, omega_err_floor);
   const auto fw = over_seeds(runs, [](const RunLfo& r) { return r.peak.fwhm; });
   const auto Q = over_seeds(runs, [](const RunLfo& r) { return r.peak.Q; });
   analysis::Estimate a0e = a0;
@@ -327,6 +332,7 @@ int run_sd(const std::vector<std::string>& inputs, const std::string& out, const
   h5.attr("/", "a_0_err_within", std::sqrt(within) / static_cast<double>(R));
   h5.attr("/", "omega_0", w0.value);
   h5.attr("/", "omega_0_err", w0.err);
+  h5.attr("/", "omega_0_err_floor", omega_err_floor);
   h5.attr("/", "fwhm", fw.value);
   h5.attr("/", "fwhm_err", fw.err);
   h5.attr("/", "Q", Q.value);
