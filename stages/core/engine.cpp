@@ -322,9 +322,22 @@ void Engine::synchronise(double t) {
 }
 
 void Engine::rebase(double shift, double t_epoch) {
+  // Without pairs (ball scene) no cell crossing ever wraps x and y, so they would grow without
+  // bound and lose precision (5e-8 after 1e5 time units, tests/engine/test_long_runs.cpp):
+  // reduce them into [0, L) here. fmod is exact and the reduction is idempotent, so a restored
+  // checkpoint (re-based by 0) keeps its state bit for bit.
+  const auto reduce = [](double& x, double L) {
+    x = std::fmod(x, L);
+    if (x < 0) x += L;
+    if (x >= L) x -= L;
+  };
   for (auto& a : p_) {
     a.t -= shift;
     a.t_last -= shift;
+    if (!cfg_.pairs && cfg_.box.x > 0 && cfg_.box.y > 0) {
+      reduce(a.r.x, cfg_.box.x);
+      reduce(a.r.y, cfg_.box.y);
+    }
   }
   now_ -= shift;
   if (cfg_.has_floor) floor_.set_epoch(t_epoch);

@@ -262,4 +262,142 @@ TEST(HardCaseCollapse, WithoutTcCollisionsAccumulateWithTcTheRunEnds) {
   EXPECT_GT(above.min_interval, 1e-3);
 }
 
+// ---------------------------------------------------------------------------------------------
+// 5. Pairs touching or overlapping by round-off: no NaN, no trapped pair, no missed collision.
+// Round-off rule (geometry.h, after Bannerman et al. 2014): an overlapping pair that
+// approaches collides now, one that recedes has no event.
+struct PairOutcome {
+  double t_first = INFINITY;   // time of the first 0-1 collision
+  double t_second = INFINITY;  // time of the second 0-1 collision
+  long pairs = 0;
+  bool finite = true;
+};
+
+PairOutcome run_pair(const EngineConfig& cfg, Vec3 r0, Vec3 v0, Vec3 r1, Vec3 v1, double t_end) {
+  Engine e(cfg, {make_particle(r0, v0), make_particle(r1, v1)});
+  e.set_validation(true);
+  e.predict_all(core::kNever);
+  e.schedule_caller(t_end);
+  PairOutcome out;
+  for (int k = 0; k < 100000; ++k) {
+    const long before = e.counts().pair;
+    if (e.step() < 0) break;
+    if (e.counts().pair > before) {
+      (out.pairs == 0 ? out.t_first : out.t_second) =
+          std::min(out.pairs == 0 ? out.t_first : out.t_second, e.now());
+      ++out.pairs;
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    const Vec3 r = e.position_at(i, e.now()), v = e.velocity_at(i, e.now());
+    out.finite = out.finite && std::isfinite(r.x + r.y + r.z + v.x + v.y + v.z);
+  }
+  EXPECT_EQ(e.validate_all(e.now()), "");
+  return out;
+}
+
+TEST(HardCaseRoundOff, ConstructedTouchingPairs) {
+  const double eps = 1e-15;
+  for (const bool gravity : {false, true}) {
+    SCOPED_TRACE(gravity ? "gravity, floor far below" : "box");
+    EngineConfig cfg = gravity ? floor_config(6, 0, 0, 0, 1, 1, 0) : box_config(6, 1);
+    if (gravity) cfg.z_top = 20;
+    const Vec3 c{3, 3, gravity ? 12.0 : 3.0};
+    const Vec3 ex{1, 0, 0};
+    // Overlapping by 1e-15 d and approaching: collides at once, then never again (until the
+    // periodic images meet, after (6 - 2) / 2 = 2 time units).
+    auto o = run_pair(cfg, c, ex, c + (1 - eps) * ex, -1.0 * ex, 1.5);
+    EXPECT_EQ(o.t_first, 0);
+    EXPECT_EQ(o.pairs, 1) << "trapped: collided again at " << o.t_second;
+    EXPECT_TRUE(o.finite);
+    // Overlapping by 1e-15 d and receding: no collision at all.
+    o = run_pair(cfg, c, -1.0 * ex, c + (1 - eps) * ex, ex, 1.5);
+    EXPECT_EQ(o.pairs, 0);
+    EXPECT_TRUE(o.finite);
+    // Exactly touching, approaching obliquely: collides at once, once.
+    const Vec3 n = (1 / std::sqrt(3.0)) * Vec3{1, 1, 1};
+    o = run_pair(cfg, c, {0.3, 0.5, 0.2}, c + n, {-0.4, 0.1, -0.9}, 1.0);
+    EXPECT_LT(o.t_first, 1e-14);  // |n| = 1 up to an ulp: at once, or a few ulps later
+    EXPECT_EQ(o.pairs, 1);
+    // Touching tangentially (n . v = 0): no collision, they part.
+    o = run_pair(cfg, c, {0, 1, 0}, c + ex, {0, -1, 0}, 1.0);
+    EXPECT_EQ(o.pairs, 0);
+    EXPECT_TRUE(o.finite);
+    // A gap of 1e-15 d closing at speed 2: the collision at 5e-16, once.
+    o = run_pair(cfg, c, ex, c + (1 + eps) * ex, -1.0 * ex, 1.5);
+    EXPECT_LT(o.t_first, 1e-14);
+    EXPECT_EQ(o.pairs, 1);
+  }
+}
+
+// Many pairs placed at distances d (1 + k 1e-16), |k| <= 8, in random orientations with random
+// velocities: every approaching pair collides at once (t < 1e-12: gaps are at most 8e-16 d at
+// relative speeds ~0.1; none missed), no receding one does,
+// then none collides again (none trapped), no NaN, validation on throughout.
+TEST(HardCaseRoundOff, RandomNearContactPairs) {
+  core::Rng rng(21, core::RngStream::test);
+  const int pairs = 64;  // on a 4 x 4 x 4 grid of spacing 4 d in a box of 16 d
+  std::vector<Particle> p;
+  std::vector<bool> approaching;
+  for (int k = 0; k < pairs; ++k) {
+    const Vec3 c{4.0 * (k % 4) + 1.5, 4.0 * ((k / 4) % 4) + 1.5, 4.0 * (k / 16) + 1.5};
+    Vec3 n{rng.normal(), rng.normal(), rng.normal()};
+    n = (1 / core::norm(n)) * n;
+    const double dist = 1 + 1e-16 * std::round(16 * rng.uniform() - 8);
+    const Vec3 v0{0.1 * rng.normal(), 0.1 * rng.normal(), 0.1 * rng.normal()};
+    const Vec3 v1{0.1 * rng.normal(), 0.1 * rng.normal(), 0.1 * rng.normal()};
+    p.push_back(make_particle(c, v0));
+    p.push_back(make_particle(c + dist * n, v1));
+    approaching.push_back(core::dot(p[2 * k].r - p[2 * k + 1].r, v0 - v1) < 0);
+  }
+  Engine e(box_config(16, 0.9), p);
+  e.set_validation(true);
+  e.predict_all(core::kNever);
+  e.schedule_caller(1.0);  // before any pair can reach another (relative speeds ~0.3)
+  ASSERT_NO_THROW(while (e.step() >= 0){});
+  long n_approaching = 0;
+  for (int k = 0; k < pairs; ++k) {
+    const auto& a = e.particles()[2 * k];
+    const auto& b = e.particles()[2 * k + 1];
+    n_approaching += approaching[k];
+    EXPECT_EQ(a.counter, approaching[k] ? 1u : 0u) << "pair " << k;
+    EXPECT_EQ(b.counter, approaching[k] ? 1u : 0u) << "pair " << k;
+    if (approaching[k]) {
+      EXPECT_LT(a.t_last, 1e-12) << "pair " << k << " collided late";  // gap <= 8e-16 d
+    }
+    for (const auto* q : {&a, &b})
+      EXPECT_TRUE(std::isfinite(q->r.x + q->r.y + q->r.z + q->v.x + q->v.y + q->v.z));
+    const Vec3 ra = e.position_at(2 * k, 1.0), rb = e.position_at(2 * k + 1, 1.0);
+    EXPECT_GT(core::norm(ra - rb), 1.0) << "pair " << k << " did not part";
+  }
+  EXPECT_EQ(e.counts().pair, n_approaching);
+  EXPECT_GT(n_approaching, 10);
+  EXPECT_LT(n_approaching, pairs - 10);
+}
+
+// A resting stack under gravity: two spheres on a static floor, one on top of the other,
+// touching to 1e-15 d, at rest (r = r_wall = 0.5, TC t_c = 1e-5). The contacts persist at
+// round-off distance; the TC model turns them into elastic chatter (measured ~2.4e6 events per
+// time unit): time must advance, with no overlap and nobody below the floor (validation on).
+TEST(HardCaseRoundOff, RestingStackOnTheFloor) {
+  auto cfg = floor_config(3, 0, 0, 0, 0.5, 0.5, 1e-5);
+  Engine e(cfg, {make_particle({1.5, 1.5, 0.5}, {0, 0, 0}),
+                 make_particle({1.5, 1.5, 1.5 - 1e-15}, {0, 0, 0})});
+  e.set_validation(true);
+  const double dt = 0.05;
+  e.predict_all(dt);
+  long ticks = 0;
+  ASSERT_NO_THROW(run_ticks(e, kSanitized ? 2 : 10, dt, [&](double) {
+    ++ticks;
+    return e.counts().total() < 10000000;
+  }));
+  std::printf("resting stack: %lld events in %.2f time units (%lld pair, %lld floor)\n",
+              static_cast<long long>(e.counts().total()), static_cast<double>(ticks) * dt,
+              static_cast<long long>(e.counts().pair), static_cast<long long>(e.counts().floor));
+  EXPECT_EQ(ticks, kSanitized ? 2 : 10);
+  EXPECT_EQ(e.validate_all(0), "");
+  EXPECT_GT(e.counts().pair, 100);               // the contact was exercised
+  EXPECT_LT(e.position_at(1, 0).z, 1.5 + 1e-6);  // still resting
+}
+
 }  // namespace
