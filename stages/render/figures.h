@@ -46,15 +46,19 @@ inline std::string gp_string(const std::string& s) {
   return "\"" + s + "\"";
 }
 
-// nfam, and per family k = 1, 2, ...: fam<k> (its label) and ds<k> (its diameters, decreasing).
+// nfam, and per family k = 1, 2, ...: fam<k> (its label), ds<k> (its diameters, decreasing, in
+// full precision to select rows) and dl<k> (the same for legends).
 inline std::string family_legend(const Study& s) {
   std::string out = "nfam=" + std::to_string(s.families.size()) + "; ";
   for (std::size_t k = 0; k < s.families.size(); ++k) {
-    std::string ds;
-    for (const auto& sd : s.families[k].sds) ds += (ds.empty() ? "" : " ") + num17(sd.d);
+    std::string ds, dl;
+    for (const auto& sd : s.families[k].sds) {
+      ds += (ds.empty() ? "" : " ") + num17(sd.d);
+      dl += (dl.empty() ? "" : " ") + fmt(sd.d);
+    }
     const auto K = std::to_string(k + 1);
     out += "fam" + K + "=" + gp_string(family_label(s.families[k].name)) + "; ds" + K + "=" +
-           gp_string(ds) + "; ";
+           gp_string(ds) + "; dl" + K + "=" + gp_string(dl) + "; ";
   }
   return out;
 }

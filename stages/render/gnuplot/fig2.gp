@@ -33,6 +33,7 @@ do for [fmt in "png svg"] {
   set grid
   do for [k = 1:nfam] {
     ds = value(sprintf("ds%d", k))
+    dl = value(sprintf("dl%d", k))
     fam = value(sprintf("fam%d", k))
     set xrange [0:zmax[k] * 1.03]
     set xlabel "z [d_1]"
@@ -42,13 +43,13 @@ do for [fmt in "png svg"] {
     plot for [i = 1:words(ds)] csv1 using (is(k, i) ? $3 : NaN):($4 - $5):($4 + $5) \
            with filledcurves lc rgb word(colors, i) notitle, \
          for [i = 1:words(ds)] csv1 using (is(k, i) ? $3 : NaN):4 \
-           with lines lw 2 lc rgb word(colors, i) title sprintf("d = %s", word(ds, i))
+           with lines lw 2 lc rgb word(colors, i) title sprintf("d = %s", word(dl, i))
     set ylabel "<T*(z)>_t [g d_1]"
     set title sprintf("%s: velocity fluctuations", fam)
     plot for [i = 1:words(ds)] csv1 using ((is(k, i) && $4 > phimin) ? $3 : NaN):($6 - $7):($6 + $7) \
            with filledcurves lc rgb word(colors, i) notitle, \
          for [i = 1:words(ds)] csv1 using ((is(k, i) && $4 > phimin) ? $3 : NaN):6 \
-           with lines lw 2 lc rgb word(colors, i) title sprintf("d = %s", word(ds, i))
+           with lines lw 2 lc rgb word(colors, i) title sprintf("d = %s", word(dl, i))
   }
   unset multiplot
   set output

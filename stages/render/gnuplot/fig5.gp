@@ -28,6 +28,7 @@ do for [fmt in "png svg"] {
   set key top right box opaque
   do for [k = 1:nfam] {
     ds = value(sprintf("ds%d", k))
+    dl = value(sprintf("dl%d", k))
     set title sprintf("%s: PSD of z_{cm}", fam(k))
     set xrange [0:wmax]
     set xlabel "{/Symbol w} [(g/d_1)^{1/2}]"
@@ -35,7 +36,7 @@ do for [fmt in "png svg"] {
     set format y "10^{%T}"
     set ylabel "PSD [d_1^2 (d_1/g)^{1/2}]"
     plot for [i = 1:words(ds)] csv1 using (is(k, i) ? $3 : NaN):($4 > 0 ? $4 : NaN) \
-         with lines lw 2 lc rgb word(colors, i) title sprintf("d = %s", word(ds, i))
+         with lines lw 2 lc rgb word(colors, i) title sprintf("d = %s", word(dl, i))
   }
   unset logscale y
   set format y "%g"

@@ -1,0 +1,133 @@
+// The claims' criteria (stages/render/claims.h, evaluate.h) on constructed numbers: each
+// verdict rule, the profile distance against closed forms, and the claim functions on families
+// built in memory.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/evaluate.h"
+
+namespace {
+
+using render::Verdict;
+
+TEST(RenderClaims, ConsistentWithValue) {
+  EXPECT_EQ(render::consistent_with(0.5, 0.1, 0.5), Verdict::supported);
+  EXPECT_EQ(render::consistent_with(0.69, 0.1, 0.5), Verdict::supported);      // 1.9 sigma
+  EXPECT_EQ(render::consistent_with(0.71, 0.1, 0.5), Verdict::not_supported);  // 2.1 sigma
+  EXPECT_EQ(render::consistent_with(1.0, 0.0, 0.5), Verdict::inconclusive);    // no error
+  EXPECT_EQ(render::consistent_with(NAN, 0.1, 0.5), Verdict::inconclusive);
+}
+
+TEST(RenderClaims, InsideRange) {
+  EXPECT_EQ(render::inside(0.2, 0.5, 0.1, 0.4), Verdict::supported);
+  EXPECT_EQ(render::inside(0.45, 0.03, 0.1, 0.4), Verdict::inconclusive);   // 1.7 sigma out
+  EXPECT_EQ(render::inside(0.47, 0.03, 0.1, 0.4), Verdict::not_supported);  // 2.3 sigma out
+  EXPECT_EQ(render::inside(0.0, 0.0, 0.1, 0.4), Verdict::not_supported);
+  EXPECT_EQ(render::inside(-5, 1, 0, INFINITY), Verdict::not_supported);
+  EXPECT_EQ(render::inside(5, 1, 0, INFINITY), Verdict::supported);
+}
+
+render::Profile line(int n, double offset, double err) {
+  render::Profile p;
+  for (int k = 0; k < n; ++k) {
+    p.z.push_back(0.05 * (k + 0.5));
+    p.y.push_back(1.0 + offset);
+    p.err.push_back(err);
+  }
+  return p;
+}
+
+TEST(RenderClaims, ProfileDistanceClosedForms) {
+  // a constant offset c on a constant profile 1: relative L2 = c, max = c
+  const auto ref = line(100, 0, 0), a = line(100, 0.1, 0);
+  auto d = render::profile_distance(a, ref);
+  EXPECT_NEAR(d.l2, 0.1, 1e-12);
+  EXPECT_NEAR(d.l2_raw, 0.1, 1e-12);
+  EXPECT_NEAR(d.max, 0.1, 1e-12);
+  EXPECT_EQ(d.points, 100);
+  // errors e on both: the noise floor sqrt(2) e is removed in quadrature
+  const auto refe = line(100, 0, 0.05), ae = line(100, 0.1, 0.05);
+  d = render::profile_distance(ae, refe);
+  EXPECT_NEAR(d.noise, std::sqrt(2.0) * 0.05, 1e-12);
+  EXPECT_NEAR(d.l2, std::sqrt(0.01 - 0.005), 1e-12);
+  EXPECT_GT(d.l2_err, 0);
+  // identical profiles: distance 0
+  d = render::profile_distance(refe, refe);
+  EXPECT_EQ(d.l2, 0);
+  // a shorter profile is 0 above its column: half missing -> distance sqrt(1/2)
+  d = render::profile_distance(line(50, 0, 0), ref);
+  EXPECT_NEAR(d.l2, std::sqrt(0.5), 1e-12);
+  // the mask restricts the sum
+  std::vector<bool> m(100, false);
+  for (int k = 0; k < 50; ++k) m[static_cast<std::size_t>(k)] = true;
+  d = render::profile_distance(line(50, 0, 0), ref, &m);
+  EXPECT_EQ(d.l2, 0);
+  EXPECT_EQ(d.points, 50);
+}
+
+TEST(RenderClaims, Converges) {
+  using P = render::Point;
+  EXPECT_EQ(render::converges({{2, 0.4, 0.01}, {1, 0.1, 0.01}, {0.5, 0.05, 0.01}}),
+            Verdict::supported);
+  // growth within two combined errors still counts as converging
+  EXPECT_EQ(render::converges({P{2, 0.10, 0.01}, P{1, 0.12, 0.01}}), Verdict::supported);
+  EXPECT_EQ(render::converges({P{2, 0.10, 0.01}, P{1, 0.13, 0.01}}), Verdict::not_supported);
+  EXPECT_EQ(render::converges({P{2, 0.1, 0.01}}), Verdict::inconclusive);
+}
+
+TEST(RenderClaims, Variation) {
+  const auto v = render::variation({{2, 20, 0.3}, {1, 22, 0.1}, {0.5, 24, 0.4}});
+  EXPECT_NEAR(v.value, 4.0 / 22, 1e-15);
+  EXPECT_NEAR(v.err, 0.5 / 22, 1e-15);
+  EXPECT_EQ(v.d_max, 0.5);
+  EXPECT_EQ(v.d_min, 2);
+}
+
+// A family of in-memory S_d with constant profiles phi = p(d), T = 2 p(d).
+render::Family family(const std::string& name, const std::vector<double>& ds,
+                      double (*phi)(double)) {
+  render::Family f;
+  f.name = name;
+  for (double d : ds) {
+    render::Sd s;
+    s.d = d;
+    s.N = static_cast<std::int64_t>(300 / d);
+    s.l = 5 * d;
+    s.phi = line(200, phi(d) - 1, 1e-4);
+    s.T = line(200, 2 * phi(d) - 1, 1e-4);
+    s.I_d_over_d = {20, 0.1};
+    s.a_0 = {0.1 * std::sqrt(d), 0.004 * std::sqrt(d)};
+    f.sds.push_back(s);
+  }
+  return f;
+}
+
+TEST(RenderClaims, QuasiElasticFasterFlipsWithTheDistances) {
+  const auto close = family("quasi_elastic", {2, 1, 0.5}, [](double d) { return 0.5 + 0.01 * d; });
+  const auto far = family("dissipative", {2, 1, 0.5}, [](double d) { return 0.5 + 0.1 * d; });
+  EXPECT_EQ(render::claim_qe_faster(&far, &close).verdict, Verdict::supported);
+  EXPECT_EQ(render::claim_qe_faster(&close, &far).verdict, Verdict::not_supported);
+  EXPECT_EQ(render::claim_qe_faster(&far, nullptr).verdict, Verdict::inconclusive);
+  EXPECT_EQ(render::claim_convergence(far).verdict, Verdict::supported);
+  // distances from d = 1/4 (phi 0.575): 0.025, 0.075, 0.025: growing from d = 2 to d = 1
+  const auto growing = family("dissipative", {2, 1, 0.5, 0.25},
+                              [](double d) { return 0.5 + 0.1 * std::abs(d - 1); });
+  EXPECT_EQ(render::claim_convergence(growing).verdict, Verdict::not_supported);
+  EXPECT_EQ(render::claim_convergence(family("x", {2, 1}, [](double) { return 0.5; })).verdict,
+            Verdict::inconclusive);
+}
+
+TEST(RenderClaims, BetaOverSmallDiameters) {
+  auto f = family("dissipative", {2, 1, 0.5, 0.25}, [](double) { return 0.5; });
+  f.sds[0].a_0.v *= 3;  // d = 2 is excluded from the small-d fit (d <= 1)
+  auto c = render::claim_beta(f);
+  EXPECT_EQ(c.verdict, Verdict::supported);
+  EXPECT_NEAR(c.value, 0.5, 1e-12);
+  for (auto& s : f.sds) s.a_0 = {0.1 * s.d, 0.004 * s.d};  // beta = 1
+  c = render::claim_beta(f);
+  EXPECT_EQ(c.verdict, Verdict::not_supported);
+  EXPECT_NEAR(c.value, 1.0, 1e-12);
+}
+
+}  // namespace

@@ -1,0 +1,267 @@
+// build/bin/render on a synthetic study built by the real coarsegrain and lfo stages
+// (synthetic_study.h): every CSV has a header with units and finite numbers, every image exists,
+// REPORT.md holds every figure and a verdict for every claim, the verdicts are the ones the
+// constructed inputs imply (a family with beta = 1/2 against one with beta = 1, and so on), and
+// bad input exits 2 naming the file with nothing written.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "io/csv.h"
+#include "synthetic_study.h"
+
+namespace fs = std::filesystem;
+using render_test::FamilySpec;
+
+namespace {
+
+const std::string kScripts = std::string(PROJECT_SOURCE_DIR) + "/stages/render/gnuplot";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// dissipative: converging profiles, I_d/d = 20, 22, 24 (variation 4/22), 1 % closure,
+// a_0 ~ d^(1/2), omega_0 independent of d, T* rising and max phi falling as d -> 0.
+FamilySpec dissipative() {
+  FamilySpec f;
+  f.name = "dissipative";
+  f.diameters = {2, 1, 0.5};
+  f.phi_shift = [](double d) { return 0.1 * d * d; };
+  f.T_shift = [](double d) { return -0.1 * d; };
+  f.I_over_d = [](double d) { return d == 2 ? 20.0 : d == 1 ? 22.0 : 24.0; };
+  f.closure = 0.01;
+  f.beta = 0.5;
+  f.omega_slope = 0;
+  f.fig1 = {1, 0.5};
+  return f;
+}
+
+// quasi_elastic: profiles whose distance to the smallest d's grows from d = 2 to d = 1,
+// I_d/d = 40 ... 52 (variation 12/46), 20 % closure, a_0 ~ d^1, omega_0 ~ d^0.2, and
+// N/l^2 = 32/d^3 over 4.8 decades.
+FamilySpec quasi_elastic() {
+  FamilySpec f;
+  f.name = "quasi_elastic";
+  f.F = 32;
+  f.r1 = 0.99;
+  f.diameters = {2, 1, 0.5, 0.05};
+  f.phi_shift = [](double d) { return 0.1 * std::abs(d - 1); };
+  f.I_over_d = [](double d) { return d == 2 ? 40.0 : d == 1 ? 44.0 : d == 0.5 ? 48.0 : 52.0; };
+  f.closure = 0.2;
+  f.beta = 1.0;
+  f.omega_slope = 0.2;
+  return f;
+}
+
+class RenderStage : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() /
+          ("render_stage_" + std::to_string(::getpid()) + "_" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir / "study");
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  void build(const std::vector<FamilySpec>& fams) {
+    for (const auto& f : fams) {
+      const auto msg = render_test::build_family(dir / "study", f);
+      ASSERT_EQ(msg, "") << msg;
+    }
+  }
+  int render(const std::string& args, std::string* out, std::string* err) {
+    return render_test::run_cmd(
+        std::string(BIN_DIR) + "/render --gnuplot-dir " + kScripts + " " + args, out, err);
+  }
+  // exit 2, the message names `file`, and the output folder is not created
+  void expect_bad(const std::string& args, const std::string& file) {
+    std::string out, err;
+    EXPECT_EQ(render("--out " + (dir / "report").string() + " " + args, &out, &err), 2) << err;
+    EXPECT_NE(err.find(file), std::string::npos) << err;
+    EXPECT_TRUE(out.empty()) << out;
+    EXPECT_FALSE(fs::exists(dir / "report"));
+    for (const auto& e : fs::directory_iterator(dir))
+      EXPECT_EQ(e.path().filename().string().find(".report.render"), std::string::npos)
+          << "staging folder left: " << e.path();
+  }
+  fs::path dir;
+};
+
+std::map<std::string, std::string> verdicts(const nlohmann::json& j) {
+  std::map<std::string, std::string> v;
+  for (const auto& c : j["claims"])
+    v[c["id"].get<std::string>() + "/" + c.value("family", std::string("both"))] =
+        c["verdict"].get<std::string>();
+  return v;
+}
+
+double claim_value(const nlohmann::json& j, const std::string& id, const std::string& family) {
+  for (const auto& c : j["claims"])
+    if (c["id"] == id && c.value("family", std::string("both")) == family)
+      return c.value("value", std::nan(""));
+  return std::nan("");
+}
+
+TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
+  build({dissipative(), quasi_elastic()});
+  // a stale figure of an earlier render must disappear; other files stay
+  fs::create_directories(dir / "report" / "figures");
+  std::ofstream(dir / "report" / "figures" / "fig9.png") << "stale";
+  std::ofstream(dir / "report" / "README.txt") << "keep";
+  std::ofstream(dir / "params.json") << "{\"name\": \"synthetic\"}\n";
+  std::string out, err;
+  ASSERT_EQ(render("--study " + (dir / "study").string() + " --out " + (dir / "report").string() +
+                       " --params " + (dir / "params.json").string(),
+                   &out, &err),
+            0)
+      << err;
+  const auto j = nlohmann::json::parse(out);
+  const fs::path figs = dir / "report" / "figures";
+  EXPECT_FALSE(fs::exists(figs / "fig9.png"));
+  EXPECT_TRUE(fs::exists(dir / "report" / "README.txt"));
+
+  // every CSV: a header naming each column with a unit, equal non-empty columns, finite numbers
+  int csvs = 0;
+  for (const auto& e : fs::directory_iterator(figs)) {
+    if (e.path().extension() != ".csv") continue;
+    ++csvs;
+    const auto t = io::read_csv(e.path().string());
+    ASSERT_FALSE(t.header.empty()) << e.path();
+    for (const auto& h : t.header) {
+      EXPECT_NE(h.find(" ["), std::string::npos) << e.path() << ": " << h;
+      EXPECT_EQ(h.back(), ']') << e.path() << ": " << h;
+    }
+    ASSERT_EQ(t.columns.size(), t.header.size());
+    for (const auto& c : t.columns) {
+      EXPECT_FALSE(c.empty()) << e.path();
+      for (double v : c) ASSERT_TRUE(std::isfinite(v)) << e.path();
+    }
+  }
+  EXPECT_EQ(csvs, 7);  // fig1..fig4, fig5_spectra, fig5_q, fig6
+  // fig1.csv: one row per particle of the fig1 runs, radius d/2
+  const auto f1 = io::read_csv((figs / "fig1.csv").string());
+  EXPECT_EQ(f1.columns[0].size(), 300u + 2400u);
+  for (std::size_t i = 0; i < f1.columns[0].size(); ++i)
+    ASSERT_DOUBLE_EQ(f1.columns[6][i], f1.columns[1][i] / 2);
+
+  // every image: PNG signature, SVG text, non-empty; the report embeds each
+  const auto report = slurp(dir / "report" / "REPORT.md");
+  for (int n = 1; n <= 6; ++n) {
+    const std::string name = "fig" + std::to_string(n);
+    const auto png = slurp(figs / (name + ".png"));
+    ASSERT_GT(png.size(), 2000u) << name;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << name;
+    const auto svg = slurp(figs / (name + ".svg"));
+    EXPECT_NE(svg.find("<svg"), std::string::npos) << name;
+    EXPECT_NE(report.find("](figures/" + name + ".png)"), std::string::npos) << name;
+  }
+  EXPECT_EQ(j["figures"].size(), 6u);
+
+  // the verdicts the constructed inputs imply
+  const auto v = verdicts(j);
+  const std::map<std::string, std::string> expected = {
+      {"profiles_converge/dissipative", "supported"},
+      {"profiles_converge/quasi_elastic", "not supported"},
+      {"quasi_elastic_converges_faster/both", "inconclusive"},  // different smallest d
+      {"I_d_over_d_variation/dissipative", "supported"},
+      {"I_d_over_d_variation/quasi_elastic", "not supported"},
+      {"I_d_over_d_variation_smaller_quasi_elastic/both", "not supported"},
+      {"T_tot_rises/dissipative", "supported"},
+      {"phi_max_decreases/dissipative", "supported"},
+      {"a0_sqrt_d/dissipative", "supported"},
+      {"a0_sqrt_d/quasi_elastic", "not supported"},
+      {"omega0_constant/dissipative", "supported"},
+      {"omega0_constant/quasi_elastic", "not supported"},
+      {"N_per_area_four_decades/dissipative", "not supported"},
+      {"N_per_area_four_decades/quasi_elastic", "supported"},
+      {"energy_closure/dissipative", "supported"},
+      {"energy_closure/quasi_elastic", "not supported"}};
+  for (const auto& [k, want] : expected) {
+    ASSERT_TRUE(v.count(k)) << k;
+    EXPECT_EQ(v.at(k), want) << k;
+  }
+  EXPECT_EQ(v.size(), expected.size() + 2);  // + lfo_peaks_sharpen per family
+  // the measured numbers behind them
+  EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "dissipative"), 0.5, 1e-6);
+  // (omega_0 varies with d, so the window holds a different fraction of a period: not exact)
+  EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "quasi_elastic"), 1.0, 0.01);
+  EXPECT_NEAR(claim_value(j, "I_d_over_d_variation", "dissipative"), 4.0 / 22, 1e-9);
+  EXPECT_NEAR(claim_value(j, "I_d_over_d_variation", "quasi_elastic"), 12.0 / 46, 1e-9);
+  EXPECT_NEAR(claim_value(j, "energy_closure", "dissipative"), 0.01, 1e-9);
+  EXPECT_NEAR(claim_value(j, "energy_closure", "quasi_elastic"), 0.2, 1e-9);
+  EXPECT_NEAR(claim_value(j, "N_per_area_four_decades", "dissipative"), std::log10(64.0), 1e-12);
+  EXPECT_NEAR(claim_value(j, "N_per_area_four_decades", "quasi_elastic"), std::log10(64000.0),
+              1e-12);
+  EXPECT_NEAR(claim_value(j, "omega0_constant", "quasi_elastic"), 0.2, 0.02);
+  EXPECT_NEAR(claim_value(j, "omega0_constant", "dissipative"), 0.0, 1e-9);
+
+  // the report: a row per claim with its verdict, the summary, the provenance
+  int rows = 0;
+  std::istringstream in(report);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("| ", 0) == 0 && line.find("| **") != std::string::npos) ++rows;
+  EXPECT_EQ(rows, static_cast<int>(v.size()));
+  EXPECT_NE(
+      report.find("18 claims tested: " + std::to_string(j["supported"].get<int>()) + " supported"),
+      std::string::npos);
+  EXPECT_NE(report.find("`synthetic-v1`"), std::string::npos);  // code version of the runs
+  EXPECT_NE(report.find("{\"name\": \"synthetic\"}"), std::string::npos);  // params file
+  EXPECT_NE(report.find("| simulate | 14 | 31.5 |"), std::string::npos)
+      << "timing: 7 S_d x (1.5 + 3) s";
+}
+
+TEST_F(RenderStage, MissingStudyFolder) {
+  expect_bad("--study " + (dir / "nowhere").string(), (dir / "nowhere").string());
+}
+
+TEST_F(RenderStage, MissingOrDamagedInputsExit2NamingTheFile) {
+  FamilySpec f = dissipative();
+  f.diameters = {2, 1};
+  f.fig1 = {};
+  build({f});
+  const std::string study = "--study " + (dir / "study").string();
+  const fs::path fields = dir / "study" / "dissipative" / "d1" / "FIELDS.h5";
+  const fs::path lfo = dir / "study" / "dissipative" / "d2" / "LFO.h5";
+  const fs::path fit = dir / "study" / "dissipative" / "FIT.h5";
+  // missing FIELDS.h5
+  fs::rename(fields, dir / "FIELDS.bak");
+  expect_bad(study, fields.string());
+  fs::rename(dir / "FIELDS.bak", fields);
+  // truncated FIELDS.h5
+  fs::copy_file(fields, dir / "FIELDS.bak");
+  fs::resize_file(fields, fs::file_size(fields) / 2);
+  expect_bad(study, fields.string());
+  fs::remove(fields);
+  fs::rename(dir / "FIELDS.bak", fields);
+  // an LFO.h5 that is not HDF5
+  fs::copy_file(lfo, dir / "LFO.bak");
+  std::ofstream(lfo, std::ios::trunc) << "not an HDF5 file";
+  expect_bad(study, lfo.string());
+  fs::remove(lfo);
+  fs::rename(dir / "LFO.bak", lfo);
+  // missing FIT.h5
+  fs::rename(fit, dir / "FIT.bak");
+  expect_bad(study, fit.string());
+  fs::rename(dir / "FIT.bak", fit);
+  // a family without a manifest
+  expect_bad(study + " --families dissipative,granite",
+             (dir / "study" / "granite" / "manifest.json").string());
+  // everything restored: render succeeds
+  std::string out, err;
+  EXPECT_EQ(render(study + " --out " + (dir / "report").string(), &out, &err), 0) << err;
+}
+
+}  // namespace
