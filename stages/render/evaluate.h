@@ -58,6 +58,16 @@ inline SmallDFit small_d_fit(const Family& f) {
   return r;
 }
 
+// The S_d of a family whose LFO peak was not resolved in every seed ("" if none).
+inline std::string unresolved_peaks(const Family& f) {
+  std::string s;
+  for (const auto& sd : f.sds)
+    if (sd.peaks_resolved < sd.lfo_seeds)
+      s += (s.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
+           std::to_string(sd.peaks_resolved) + "/" + std::to_string(sd.lfo_seeds) + ")";
+  return s;
+}
+
 inline std::string family_label(const std::string& f) {
   return f == "quasi_elastic" ? "quasi-elastic" : f;
 }
@@ -245,11 +255,16 @@ inline Claim claim_omega(const Family& f) {
       "\"the characteristic frequency omega_0 ... shows a roughly constant behaviour with "
       "d\" (Fig. 4b)";
   c.criterion = "log-log slope of omega_0 vs d (lfo --fit, all d) within " + fmt(kSigmas) +
-                " standard errors of 0";
+                " standard errors of 0; inconclusive when lfo did not resolve the LFO peak of "
+                "every run";
   c.value = f.fit.omega_slope.v;
   c.measured = "slope = " + pm(f.fit.omega_slope.v, f.fit.omega_slope.err, 3) +
                "; weighted mean omega_0 = " + pm(f.fit.omega_mean.v, f.fit.omega_mean.err, 4);
   c.verdict = consistent_with(f.fit.omega_slope.v, f.fit.omega_slope.err, 0.0);
+  if (const auto u = unresolved_peaks(f); !u.empty()) {
+    c.measured += "; peaks not resolved (runs resolved / seeds): " + u;
+    c.verdict = Verdict::inconclusive;
+  }
   return c;
 }
 
@@ -316,6 +331,10 @@ inline Claim claim_peaks_sharpen(const Family& f) {
                  pm(f.sds.back().Q.v, f.sds.back().Q.err, 3) + " (d = " + fmt(f.sds.back().d) + ")";
   c.verdict = inside(ch.value, ch.err, 0, std::numeric_limits<double>::infinity());
   if (ch.value == 0) c.verdict = Verdict::inconclusive;
+  if (const auto u = unresolved_peaks(f); !u.empty()) {
+    c.measured += "; peaks not resolved (runs resolved / seeds): " + u;
+    c.verdict = Verdict::inconclusive;
+  }
   return c;
 }
 

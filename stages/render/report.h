@@ -163,11 +163,13 @@ inline std::string section_fig5(const Study& s, const Figure& f, const std::vect
        "family) and the quality factor Q = omega_0/FWHM of the LFO peak vs d. The paper says the "
        "peaks steepen as d -> 0 without showing it: " +
        verdicts_for(claims, "lfo_peaks_sharpen") + ".\n\n";
-  Table t({"family", "d [d_1]", "omega_0", "FWHM [sqrt(g/d_1)]", "Q", "Q of the mean spectrum"});
+  Table t({"family", "d [d_1]", "omega_0", "FWHM [sqrt(g/d_1)]", "Q", "Q of the mean spectrum",
+           "peaks resolved / seeds"});
   for (const auto& fam : s.families)
     for (const auto& sd : fam.sds)
       t.row({family_label(fam.name), fmt(sd.d), pm(sd.omega_0.v, sd.omega_0.err),
-             pm(sd.fwhm.v, sd.fwhm.err), pm(sd.Q.v, sd.Q.err), fmt(sd.Q_mean_spectrum)});
+             pm(sd.fwhm.v, sd.fwhm.err), pm(sd.Q.v, sd.Q.err), fmt(sd.Q_mean_spectrum),
+             std::to_string(sd.peaks_resolved) + " / " + std::to_string(sd.lfo_seeds)});
   return o + t.str();
 }
 

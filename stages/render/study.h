@@ -48,6 +48,7 @@ struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   Value a_0, omega_0, fwhm, Q;
   double Q_mean_spectrum = 0, omega_d = 0;
   std::int64_t lfo_seeds = 0;
+  std::int64_t peaks_resolved = 0;  // runs whose LFO peak lfo resolved (a local maximum)
   std::vector<double> omega, psd, psd_err;
   std::vector<RunInfo> runs;
   std::string fields_version, lfo_version;
@@ -173,6 +174,9 @@ inline void read_lfo(const fs::path& file, Sd& sd) {
   sd.Q_mean_spectrum = h.attr_double("/", "Q_mean_spectrum");
   sd.omega_d = h.attr_double("/", "omega_d");
   sd.lfo_seeds = h.attr_int("/", "n_seeds");
+  // (LFO.h5 files written before lfo flagged unresolved peaks count as resolved)
+  sd.peaks_resolved =
+      h.has_attr("/", "peaks_resolved") ? h.attr_int("/", "peaks_resolved") : sd.lfo_seeds;
   sd.omega = read_column(h, "spectrum/omega", 0);
   sd.psd = read_column(h, "spectrum/psd", sd.omega.size());
   sd.psd_err = read_column(h, "spectrum/psd_err", sd.omega.size());

@@ -131,3 +131,22 @@ TEST(RenderClaims, BetaOverSmallDiameters) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RenderClaims, OmegaSlopeAndUnresolvedPeaks) {
+  auto f = family("dissipative", {2, 1, 0.5}, [](double) { return 0.5; });
+  f.fit.omega_slope = {0.15, 0.1};
+  EXPECT_EQ(render::claim_omega(f).verdict, Verdict::supported);  // 1.5 sigma
+  f.fit.omega_slope = {0.25, 0.1};
+  EXPECT_EQ(render::claim_omega(f).verdict, Verdict::not_supported);  // 2.5 sigma
+  f.fit.omega_slope = {0.0, 0.1};
+  for (auto& s : f.sds) s.lfo_seeds = s.peaks_resolved = 3;
+  EXPECT_EQ(render::claim_omega(f).verdict, Verdict::supported);
+  f.sds[1].peaks_resolved = 2;  // one run of d = 1 without a resolved peak
+  const auto c = render::claim_omega(f);
+  EXPECT_EQ(c.verdict, Verdict::inconclusive);
+  EXPECT_NE(c.measured.find("d = 1 (2/3)"), std::string::npos) << c.measured;
+}
+
+}  // namespace
