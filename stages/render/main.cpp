@@ -118,8 +118,9 @@ int render_study(const std::string& study_dir, const std::string& out_dir,
   const auto scripts = render::find_scripts(gnuplot_dir);
   const auto claims = render::evaluate_claims(study);
 
-  const fs::path out = fs::absolute(out_dir).lexically_normal();
-  io::require_writable_parent(out);  // creates the parent, not out itself
+  fs::path out = fs::absolute(out_dir).lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();  // "report/" -> "report"
+  io::require_writable_parent(out);                     // creates the parent, not out itself
   const fs::path stage =
       out.parent_path() / ("." + out.filename().string() + ".render-" + std::to_string(::getpid()));
   fs::remove_all(stage);

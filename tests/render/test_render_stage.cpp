@@ -259,9 +259,14 @@ TEST_F(RenderStage, MissingOrDamagedInputsExit2NamingTheFile) {
   // a family without a manifest
   expect_bad(study + " --families dissipative,granite",
              (dir / "study" / "granite" / "manifest.json").string());
-  // everything restored: render succeeds
+  // everything restored: render succeeds (an --out with a trailing slash is the same folder)
   std::string out, err;
-  EXPECT_EQ(render(study + " --out " + (dir / "report").string(), &out, &err), 0) << err;
+  EXPECT_EQ(render(study + " --out " + (dir / "report").string() + "/", &out, &err), 0) << err;
+  EXPECT_TRUE(fs::exists(dir / "report" / "REPORT.md"));
+  EXPECT_TRUE(fs::exists(dir / "report" / "figures" / "fig2.png"));
+  EXPECT_FALSE(fs::exists(dir / "report" / "figures" / "fig1.png"));  // no fig1 runs
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".report.render"), std::string::npos);
 }
 
 }  // namespace
