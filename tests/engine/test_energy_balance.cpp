@@ -17,10 +17,10 @@ namespace {
 
 TEST(EnergyBalance, LongLeidenfrostRunClosesTo1e9) {
   // d = 1, N = 150 on l = 5 (6 layers), r = r_wall = 0.9, A = 0.1, omega = 30 (Gamma = 90),
-  // 300 time units (100 under sanitizers).
+  // 300 time units.
   auto p = enginetest::leidenfrost_params(150, 5, 0.9, 1e-5, 7);
   p.run.t_eq = 50;
-  p.run.t_meas = enginetest::kSanitized ? 50 : 250;
+  p.run.t_meas = 250;
   core::Simulation sim(p, "{}");
   ASSERT_TRUE(sim.run({}));
   const auto& s = sim.record().series;

@@ -101,14 +101,14 @@ TEST(Validation, CheckAtEventFindsAParticleBelowTheFloor) {
 TEST(Validation, CleanLeidenfrostRunRaisesNothing) {
   auto p = leidenfrost_params(200, 5, 0.9, 1e-5, 11);
   p.run.t_eq = 10;
-  p.run.t_meas = kSanitized ? 10 : 60;
+  p.run.t_meas = 60;
   core::Simulation sim(p, "{}", true);
   ASSERT_NO_THROW(ASSERT_TRUE(sim.run({})));
   const auto& c = sim.engine().counts();
   std::printf("validated Leidenfrost run: %lld events (%lld pair, %lld floor)\n",
               static_cast<long long>(c.total()), static_cast<long long>(c.pair),
               static_cast<long long>(c.floor));
-  EXPECT_GT(c.total(), kSanitized ? 40000 : 150000);
+  EXPECT_GT(c.total(), 150000);
   EXPECT_GT(c.floor, 1000);
   EXPECT_EQ(sim.engine().validate_all(sim.engine().now()), "");
 }
