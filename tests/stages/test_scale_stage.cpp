@@ -57,8 +57,8 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
       std::pair{"d2", 2.0}, {"d1", 1.0}, {"d1_2", 0.5}, {"d1_4", 0.25}, {"d1_8", 0.125}, {"d1_16", 0.0625}};
   for (const auto& [fam, r1, F1] : fams) {
     for (const auto& [tag, d] : ds) {
-      // The paper study takes the quasi-elastic family down to d = 1/8 (cost, see params).
-      if (fam == std::string("quasi_elastic") && d < 0.1) {
+      // The paper study takes the quasi-elastic family down to d = 1/4 (cost, see params).
+      if (fam == std::string("quasi_elastic") && d < 0.2) {
         EXPECT_FALSE(fs::exists(out / fam / tag));
         continue;
       }
