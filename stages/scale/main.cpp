@@ -10,7 +10,6 @@
 
 #include "core/scaling.h"
 #include "io/atomic_file.h"
-#include "io/code_version.h"
 #include "io/errors.h"
 #include "io/params.h"
 
@@ -36,8 +35,9 @@ io::RunFile make_run(const core::Reference& ref, const core::ScaledSystem& s,
   settings.z_top = ref.z_top;
   p.run = settings;
   run.provenance = {{"family", ref.family}, {"study", study},         {"variant", variant},
-                    {"reference", io::to_json(ref)}, {"derived", derived_json(s)},
-                    {"scale_code_version", io::code_version()}};
+                    {"reference", io::to_json(ref)}, {"derived", derived_json(s)}};
+  // No code version here: RUN.json must change only when the run's parameters change, or every
+  // commit would rerun every simulation (simulate records its own code version in RUN.h5).
   return run;
 }
 

@@ -99,15 +99,16 @@ int main(int argc, char** argv) {
     const auto t0 = Clock::now();
     auto last_ckpt = t0, last_progress = t0;
     const std::int64_t events0 = sim->engine().counts().total();
+    const double t_start = sim->time();  // > 0 after --resume
     core::Simulation::Hooks hooks;
     hooks.progress = [&](const core::Progress& p) {
       if (quiet || seconds_since(last_progress) < 1) return;
       last_progress = Clock::now();
       const double wall = seconds_since(t0);
       const double rate = static_cast<double>(p.events - events0) / wall;
-      const double done = p.t / p.t_end;
+      const double left = wall / std::max(1e-9, p.t - t_start) * (p.t_end - p.t);
       std::fprintf(stderr, "simulate: t = %.1f / %.1f (%.1f%%), %.3g events/s, about %.0f s left\n",
-                   p.t, p.t_end, 100 * done, rate, wall / std::max(1e-9, done - 0) * (1 - done));
+                   p.t, p.t_end, 100 * p.t / p.t_end, rate, left);
     };
     hooks.checkpoint_due = [&] {
       return g_signal != 0 || seconds_since(last_ckpt) >= checkpoint_every;
