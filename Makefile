@@ -36,7 +36,7 @@ $(DEPS_STAMP):
 	fi
 	@mkdir -p $(BUILD) && touch $@
 
-.PHONY: help deps build test test-release test-asan all quick ci pipeline clean format bench
+.PHONY: help deps build build-asan test test-release test-asan all quick ci pipeline clean format bench
 help:
 	@echo "make all    - paper study: every figure and report/REPORT.md (see README for run time)"
 	@echo "make quick  - a smaller study (about 15 minutes); make ci - the CI subset"
