@@ -94,6 +94,18 @@ Study read_study(const std::string& file) {
     auto run = s.run;
     run.t_eq = f.number_or("t_eq", Range::non_negative(), run.t_eq);
     run.t_meas = f.number_or("t_meas", Range::positive(), run.t_meas);
+    if (f.has("seeds_by_d")) {
+      const auto by_d = f.object("seeds_by_d");
+      for (const auto& key : by_d.keys()) {
+        const auto& ds = s.diameters[fam];
+        std::size_t i = 0;
+        while (i < ds.size() && !(std::abs(ds[i] - std::atof(key.c_str())) <= 1e-12 * ds[i])) ++i;
+        if (i == ds.size()) by_d.fail(key, "is not one of the family's diameters");
+        for (auto seed : by_d.integers(key, 0, std::numeric_limits<std::int64_t>::max()))
+          s.seeds_override[{fam, i}].push_back(static_cast<std::uint64_t>(seed));
+      }
+      by_d.finish();
+    }
     if (s.lfo_segment > run.t_meas)
       o.fail("lfo_segment", "must not exceed the t_meas = " + std::to_string(run.t_meas) +
                                 " of family " + fam);

@@ -23,6 +23,13 @@ struct Study {
   // family -> run settings: `run` with the family's optional t_eq / t_meas overrides (a
   // quasi-elastic bed relaxes more slowly than a dissipative one).
   std::map<std::string, core::RunSettings> family_run;
+  // (family, index of a diameter) -> its seeds, where the family's `seeds_by_d` overrides the
+  // study's seeds for the most expensive S_d (fewer replicas where a run costs the most).
+  std::map<std::pair<std::string, std::size_t>, std::vector<std::uint64_t>> seeds_override;
+  const std::vector<std::uint64_t>& seeds_for(const std::string& family, std::size_t i) const {
+    const auto it = seeds_override.find({family, i});
+    return it == seeds_override.end() ? seeds : it->second;
+  }
   std::vector<std::uint64_t> seeds;                      // one run per seed and S_d
   core::RunSettings run;                                 // durations and sampling (seed unused)
   double lfo_segment = 100;  // Welch segment length for the lfo stage [sqrt(d_1/g)]

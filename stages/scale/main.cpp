@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
       const auto tag = io::diameter_tag(ds[i]);
       sd_list += " " + ref.family + "/" + tag;
       std::string seeds;
-      for (auto seed : study.seeds) {
+      for (auto seed : study.seeds_for(ref.family, i)) {
         auto settings = study.family_run.at(ref.family);
         settings.seed = seed;
         const auto rel = fs::path(ref.family) / tag / ("seed" + std::to_string(seed));

@@ -63,6 +63,11 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
         continue;
       }
       for (int seed : {1, 2, 3}) {
+        // seeds_by_d: the costliest S_d (dissipative d = 1/16) has seeds 1 and 2 only.
+        if (d < 0.1 && seed == 3) {
+          EXPECT_FALSE(fs::exists(out / fam / tag / "seed3"));
+          continue;
+        }
         const auto j = read_json(out / fam / tag / ("seed" + std::to_string(seed)) / "RUN.json");
         EXPECT_EQ(j["scene"], "leidenfrost");
         EXPECT_EQ(j["system"]["N"].get<long>(), std::lround(F1 * 25 / d));
@@ -81,7 +86,8 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
   // The manifest the Makefile includes lists every run.
   std::ifstream mk(out / "dissipative" / "runs.mk");
   const std::string text((std::istreambuf_iterator<char>(mk)), {});
-  EXPECT_NE(text.find("dissipative/d1_16/seed3"), std::string::npos);
+  EXPECT_NE(text.find("dissipative/d1_16/seed2"), std::string::npos);
+  EXPECT_EQ(text.find("dissipative/d1_16/seed3"), std::string::npos);
   EXPECT_NE(text.find("FIG1_DIRS := fig1/d1 fig1/d1_2 fig1/d1_4"), std::string::npos);
   // The Fig. 1 variant keeps the base at 5 d_1.
   const auto f = read_json(out / "fig1" / "d1_4" / "RUN.json");
@@ -135,6 +141,10 @@ TEST(ScaleStage, BadInputExitsTwoNamesTheProblemAndWritesNothing) {
       {"eps >= 1", good_ref,
        variant(dir, study, "d3.json", "/families/dissipative/diameters"_json_pointer, {3}),
        "eps_d"},
+      {"seeds_by_d names no diameter", good_ref,
+       variant(dir, study, "sbd.json", "/families/dissipative/seeds_by_d"_json_pointer,
+               nlohmann::json{{"0.3", {1}}}),
+       "families.dissipative.seeds_by_d.0.3: is not one of the family's diameters"},
       {"unknown family", good_ref,
        variant(dir, study, "fam.json", "/families/granite"_json_pointer,
                nlohmann::json{{"diameters", {1}}}),
