@@ -12,10 +12,14 @@ namespace core {
 
 const char* event_kind_name(EventKind kind) {
   switch (kind) {
-    case EventKind::none: return "none";
-    case EventKind::pair: return "pair";
-    case EventKind::cell: return "cell";
-    case EventKind::floor: return "floor";
+    case EventKind::none:
+      return "none";
+    case EventKind::pair:
+      return "pair";
+    case EventKind::cell:
+      return "cell";
+    case EventKind::floor:
+      return "floor";
   }
   return "unknown";
 }
@@ -186,7 +190,11 @@ void Engine::predict(int i) {
                         : linear_exit_time(x, v, lo, hi, side);
       }
       if (now_ + dt < best.t) {
-        best = {now_ + dt, -1, 0, EventKind::cell, static_cast<std::int8_t>(axis),
+        best = {now_ + dt,
+                -1,
+                0,
+                EventKind::cell,
+                static_cast<std::int8_t>(axis),
                 static_cast<std::int8_t>(side)};
       }
     }

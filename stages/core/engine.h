@@ -23,24 +23,24 @@ namespace core {
 class ProfileSampler;
 
 struct EngineConfig {
-  double d = 1;        // diameter
-  double mass = 1;     // particle mass
-  double r = 1;        // pair restitution
-  double r_wall = 1;   // floor restitution
-  double t_c = 0;      // TC model
-  double g = 0;        // gravity along -z
-  Vec3 box{1, 1, 1};   // periodic lengths in x, y (and z when periodic_z)
+  double d = 1;       // diameter
+  double mass = 1;    // particle mass
+  double r = 1;       // pair restitution
+  double r_wall = 1;  // floor restitution
+  double t_c = 0;     // TC model
+  double g = 0;       // gravity along -z
+  Vec3 box{1, 1, 1};  // periodic lengths in x, y (and z when periodic_z)
   bool periodic_z = false;
-  bool pairs = true;   // pair collisions (off in the ball scene)
+  bool pairs = true;  // pair collisions (off in the ball scene)
   bool has_floor = false;
   double floor_A = 0, floor_omega = 0, floor_phase = 0;
-  double z_top = 0;    // top of the cell grid (leidenfrost); cells above are open-ended
+  double z_top = 0;  // top of the cell grid (leidenfrost); cells above are open-ended
 };
 
 struct Particle {
-  Vec3 r, v;               // state at local time t
-  double t = 0;            // time of the stored state (lazy update)
-  double t_last = -1e300;  // time of the last collision (TC model)
+  Vec3 r, v;                  // state at local time t
+  double t = 0;               // time of the stored state (lazy update)
+  double t_last = -1e300;     // time of the last collision (TC model)
   std::uint32_t counter = 0;  // number of velocity changes, for stale-event detection
   int cell = 0;
 };

@@ -40,9 +40,7 @@ class EventQueue {
   }
 
  private:
-  bool less(int a, int b) const {
-    return time_[a] < time_[b] || (time_[a] == time_[b] && a < b);
-  }
+  bool less(int a, int b) const { return time_[a] < time_[b] || (time_[a] == time_[b] && a < b); }
   void place(int i, int slot) {
     heap_[i] = slot;
     pos_[slot] = i;

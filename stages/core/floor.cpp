@@ -19,8 +19,12 @@ void Floor::set_epoch(double t_epoch) {
   phase0_ = static_cast<double>(p);
 }
 
-double Floor::z(double t) const { return A_ * std::sin(phase0_ + omega_ * t); }
-double Floor::v(double t) const { return A_ * omega_ * std::cos(phase0_ + omega_ * t); }
+double Floor::z(double t) const {
+  return A_ * std::sin(phase0_ + omega_ * t);
+}
+double Floor::v(double t) const {
+  return A_ * omega_ * std::cos(phase0_ + omega_ * t);
+}
 
 double Floor::contact_time(double t0, double z0, double vz, double t_max) const {
   const double M = bound_;

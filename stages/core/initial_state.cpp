@@ -63,7 +63,8 @@ std::vector<Particle> box_lattice(const RunParams& prm) {
     const double a = s.L / static_cast<double>(k);
     if (a < s.d) throw std::invalid_argument("simple cubic lattice too dense");
     for (long i = 0; i < s.N; ++i)
-      p[i].r = {a * (static_cast<double>(i % k) + 0.5), a * (static_cast<double>((i / k) % k) + 0.5),
+      p[i].r = {a * (static_cast<double>(i % k) + 0.5),
+                a * (static_cast<double>((i / k) % k) + 0.5),
                 a * (static_cast<double>(i / (k * k)) + 0.5)};
   }
   maxwellian(p, prm.run.T0, prm.run.seed, true);
@@ -88,9 +89,12 @@ std::vector<Particle> ball_heights(const RunParams& prm) {
 
 std::vector<Particle> initial_state(const RunParams& params) {
   switch (params.scene) {
-    case Scene::leidenfrost: return leidenfrost_column(params);
-    case Scene::box: return box_lattice(params);
-    case Scene::ball: return ball_heights(params);
+    case Scene::leidenfrost:
+      return leidenfrost_column(params);
+    case Scene::box:
+      return box_lattice(params);
+    case Scene::ball:
+      return ball_heights(params);
   }
   return {};
 }

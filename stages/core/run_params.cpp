@@ -4,9 +4,12 @@ namespace core {
 
 const char* scene_name(Scene scene) {
   switch (scene) {
-    case Scene::leidenfrost: return "leidenfrost";
-    case Scene::box: return "box";
-    case Scene::ball: return "ball";
+    case Scene::leidenfrost:
+      return "leidenfrost";
+    case Scene::box:
+      return "box";
+    case Scene::ball:
+      return "ball";
   }
   return "unknown";
 }

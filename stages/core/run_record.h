@@ -12,13 +12,13 @@ namespace core {
 // the measurement window starts). All vectors have the same length.
 struct TimeSeries {
   std::vector<double> time;
-  std::vector<std::int64_t> step;              // events processed before the sample
-  std::vector<double> z_cm;                    // (1/N) sum z_i
-  std::vector<double> kinetic_energy;          // K = sum m v^2 / 2
-  std::vector<double> potential_energy;        // U = sum m g z
-  std::vector<double> dissipated_energy;       // D(t): cumulative loss in pair collisions
-  std::vector<double> floor_work;              // W(t): cumulative net work of the floor
-  std::vector<double> floor_z;                 // z_w(t)
+  std::vector<std::int64_t> step;         // events processed before the sample
+  std::vector<double> z_cm;               // (1/N) sum z_i
+  std::vector<double> kinetic_energy;     // K = sum m v^2 / 2
+  std::vector<double> potential_energy;   // U = sum m g z
+  std::vector<double> dissipated_energy;  // D(t): cumulative loss in pair collisions
+  std::vector<double> floor_work;         // W(t): cumulative net work of the floor
+  std::vector<double> floor_z;            // z_w(t)
 };
 
 // A full configuration: positions and velocities, N x 3, row-major (x, y, z per particle).
@@ -55,10 +55,10 @@ struct ProfileBlocks {
 };
 
 struct RunRecord {
-  std::string run_json;        // the full RUN.json the run was started from
+  std::string run_json;  // the full RUN.json the run was started from
   std::uint64_t seed = 0;
   std::string code_version;
-  std::string scene;           // "leidenfrost", "box", "ball"
+  std::string scene;  // "leidenfrost", "box", "ball"
   double d = 1, l = 0, L = 0, z_top = 0, mass = 1, g = 1;
   std::int64_t N = 0;
   double t_eq = 0, t_meas = 0, t_end = 0;

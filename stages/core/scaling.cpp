@@ -36,8 +36,8 @@ ScaledSystem scale_system(const Reference& ref, double d, double base_override) 
     throw ParameterError("d", "d = " + describe(d) + " gives eps_d = " + describe(s.eps) +
                                   "; eps_d = (1 - r_1^2) d^2 must be below 1");
   if (s.eps_wall >= 1)
-    throw ParameterError("d", "d = " + describe(d) + " gives eps_wall_d = " +
-                                  describe(s.eps_wall) + "; it must be below 1");
+    throw ParameterError("d", "d = " + describe(d) + " gives eps_wall_d = " + describe(s.eps_wall) +
+                                  "; it must be below 1");
   s.r = std::sqrt(1 - s.eps);
   s.r_wall = std::sqrt(1 - s.eps_wall);
   s.A = ref.A * d;
@@ -55,4 +55,3 @@ ScaledSystem scale_system(const Reference& ref, double d, double base_override) 
 }
 
 }  // namespace core
-

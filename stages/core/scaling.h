@@ -34,23 +34,23 @@ struct Reference {
 // One member S_d of the family with every derived number of SPEC section 2.
 struct ScaledSystem {
   double d = 1;
-  long N = 0;              // N_d = F_d l_d^2 / d^2
-  double l = 0;            // base side l_d
-  double F = 0;            // filling layers F_d = F_1 / d
-  double eps = 0;          // eps_d = (1 - r_1^2) d^2
-  double r = 1;            // r_d = sqrt(1 - eps_d)
-  double eps_wall = 0;     // same scaling for the floor
+  long N = 0;           // N_d = F_d l_d^2 / d^2
+  double l = 0;         // base side l_d
+  double F = 0;         // filling layers F_d = F_1 / d
+  double eps = 0;       // eps_d = (1 - r_1^2) d^2
+  double r = 1;         // r_d = sqrt(1 - eps_d)
+  double eps_wall = 0;  // same scaling for the floor
   double r_wall = 1;
-  double A = 0;            // A_d = A_1 d
-  double omega = 0;        // omega_d = omega_1 d^(-1/2)
-  double t_c = 0;          // t_c,d = t_c,1 d
+  double A = 0;      // A_d = A_1 d
+  double omega = 0;  // omega_d = omega_1 d^(-1/2)
+  double t_c = 0;    // t_c,d = t_c,1 d
   double g = 1;
-  double u_b = 0;          // A omega
-  double S_f = 0;          // A^2 omega^2 / (g d), invariant
-  double Gamma = 0;        // A omega^2 / g, invariant
-  double N_per_area = 0;   // N / l^2, ~ d^-3
-  double period = 0;       // 2 pi / omega
-  double mass = 0;         // d^3
+  double u_b = 0;         // A omega
+  double S_f = 0;         // A^2 omega^2 / (g d), invariant
+  double Gamma = 0;       // A omega^2 / g, invariant
+  double N_per_area = 0;  // N / l^2, ~ d^-3
+  double period = 0;      // 2 pi / omega
+  double mass = 0;        // d^3
 };
 
 // Scales `ref` to diameter d. base_override > 0 keeps the base side fixed at that value

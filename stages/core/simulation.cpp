@@ -72,9 +72,9 @@ Simulation::Simulation(const RunParams& params, std::string run_json, bool valid
   engine_ = std::make_unique<Engine>(engine_config(prm_), initial_state(prm_));
   engine_->set_validation(validate_);
   if (prm_.scene == Scene::leidenfrost)
-    sampler_ = std::make_unique<ProfileSampler>(
-        prm_.system.d, engine_->config().mass, r.dz,
-        ProfileSampler::z_lo_for(prm_.system.floor.A, r.dz), r.z_top);
+    sampler_ = std::make_unique<ProfileSampler>(prm_.system.d, engine_->config().mass, r.dz,
+                                                ProfileSampler::z_lo_for(prm_.system.floor.A, r.dz),
+                                                r.z_top);
 
   record_.run_json = std::move(run_json);
   record_.seed = r.seed;
@@ -226,7 +226,8 @@ void Simulation::tick(const Hooks& hooks, bool& stop) {
     const auto err = engine_->validate_all(0);
     if (!err.empty()) throw std::logic_error("validation at t = " + std::to_string(t) + ": " + err);
   }
-  if (hooks.progress) hooks.progress({t, prm_.run.t_eq + prm_.run.t_meas, engine_->counts().total()});
+  if (hooks.progress)
+    hooks.progress({t, prm_.run.t_eq + prm_.run.t_meas, engine_->counts().total()});
   if ((tick_ <= eq_ticks_ || block_closed) && hooks.checkpoint_due && hooks.checkpoint_due()) {
     hooks.write_checkpoint(checkpoint());
     if (hooks.stop_requested && hooks.stop_requested()) stop = true;
@@ -243,7 +244,7 @@ double Simulation::energy_balance_error() const {
 
 void Simulation::fill_record_attributes() {
   const auto& c = engine_->counts();
-  record_.events = {{"pair", c.pair}, {"floor", c.floor}, {"cell", c.cell},
+  record_.events = {{"pair", c.pair},   {"floor", c.floor},           {"cell", c.cell},
                     {"stale", c.stale}, {"elastic_tc", c.elastic_tc}, {"total", c.total()}};
   record_.t_end = static_cast<double>(tick_) * dt_tick_;
   record_.energy_balance_rel_err = energy_balance_error();
@@ -286,8 +287,8 @@ std::vector<char> Simulation::checkpoint() const {
   w.put(p.block_t0);
   w.put(p.block_duration);
   w.put(p.block_samples);
-  for (const auto* v : {&p.volume, &p.volume_v, &p.volume_v2, &p.centre_mass, &p.kinetic_flux,
-                        &p.collision_flux})
+  for (const auto* v :
+       {&p.volume, &p.volume_v, &p.volume_v2, &p.centre_mass, &p.kinetic_flux, &p.collision_flux})
     w.put(*v);
   w.put(p.samples_above_top);
   return std::move(w.bytes());
@@ -340,8 +341,8 @@ void Simulation::restore(const std::vector<char>& bytes) {
   rd.get(p.block_t0);
   rd.get(p.block_duration);
   rd.get(p.block_samples);
-  for (auto* v : {&p.volume, &p.volume_v, &p.volume_v2, &p.centre_mass, &p.kinetic_flux,
-                  &p.collision_flux})
+  for (auto* v :
+       {&p.volume, &p.volume_v, &p.volume_v2, &p.centre_mass, &p.kinetic_flux, &p.collision_flux})
     rd.get(*v);
   rd.get(p.samples_above_top);
   if (!rd.done()) throw std::runtime_error("checkpoint has trailing data");

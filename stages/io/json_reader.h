@@ -39,7 +39,8 @@ class JsonObject {
   bool boolean(const std::string& key) const;
   std::string string(const std::string& key, const std::vector<std::string>& allowed = {}) const;
   std::vector<double> numbers(const std::string& key, Range range) const;
-  std::vector<std::int64_t> integers(const std::string& key, std::int64_t lo, std::int64_t hi) const;
+  std::vector<std::int64_t> integers(const std::string& key, std::int64_t lo,
+                                     std::int64_t hi) const;
   JsonObject object(const std::string& key) const;
   const nlohmann::json& raw(const std::string& key) const;  // any value, marked as read
   std::vector<std::string> keys() const;

@@ -107,8 +107,8 @@ Study read_study(const std::string& file) {
       by_d.finish();
     }
     if (s.lfo_segment > run.t_meas)
-      o.fail("lfo_segment", "must not exceed the t_meas = " + std::to_string(run.t_meas) +
-                                " of family " + fam);
+      o.fail("lfo_segment",
+             "must not exceed the t_meas = " + std::to_string(run.t_meas) + " of family " + fam);
     s.family_run[fam] = run;
     f.finish();
   }

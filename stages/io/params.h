@@ -30,9 +30,9 @@ struct Study {
     const auto it = seeds_override.find({family, i});
     return it == seeds_override.end() ? seeds : it->second;
   }
-  std::vector<std::uint64_t> seeds;                      // one run per seed and S_d
-  core::RunSettings run;                                 // durations and sampling (seed unused)
-  double lfo_segment = 100;  // Welch segment length for the lfo stage [sqrt(d_1/g)]
+  std::vector<std::uint64_t> seeds;  // one run per seed and S_d
+  core::RunSettings run;             // durations and sampling (seed unused)
+  double lfo_segment = 100;          // Welch segment length for the lfo stage [sqrt(d_1/g)]
   // The paper's Fig. 1 variant: base not scaled (l = fig1_base), one seed, a short run.
   bool has_fig1 = false;
   std::string fig1_family;

@@ -27,7 +27,9 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 std::atomic<int> g_signal{0};
-extern "C" void on_signal(int sig) { g_signal = sig; }
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+}
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -86,10 +88,12 @@ int main(int argc, char** argv) {
     if (resume && fs::exists(ckpt)) {
       try {
         sim->restore(io::read_bytes(ckpt));
-        std::cerr << "simulate: resumed from " << ckpt.string() << " at t = " << sim->time() << "\n";
+        std::cerr << "simulate: resumed from " << ckpt.string() << " at t = " << sim->time()
+                  << "\n";
       } catch (const std::runtime_error& e) {
         // A checkpoint of other parameters (or a damaged one) is not ours to continue.
-        std::cerr << "simulate: ignoring " << ckpt.string() << " (" << e.what() << "); starting anew\n";
+        std::cerr << "simulate: ignoring " << ckpt.string() << " (" << e.what()
+                  << "); starting anew\n";
         sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate);
       }
     }

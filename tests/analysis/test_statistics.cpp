@@ -17,7 +17,9 @@ struct Normal {
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
     return (static_cast<double>((z ^ (z >> 31)) >> 11) + 0.5) * 0x1.0p-53;
   }
-  double operator()() { return std::sqrt(-2 * std::log(uniform())) * std::cos(2 * M_PI * uniform()); }
+  double operator()() {
+    return std::sqrt(-2 * std::log(uniform())) * std::cos(2 * M_PI * uniform());
+  }
 };
 
 TEST(Statistics, MeanVarianceExact) {

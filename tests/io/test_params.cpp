@@ -74,7 +74,8 @@ struct BadCase {
 
 TEST(Params, BadRunInputNamesKeyAndRange) {
   const std::vector<BadCase> cases = {
-      {"r above 1", "/system/r"_json_pointer, 1.2, "system.r: value 1.2 is outside the allowed range (0, 1]"},
+      {"r above 1", "/system/r"_json_pointer, 1.2,
+       "system.r: value 1.2 is outside the allowed range (0, 1]"},
       {"r zero", "/system/r"_json_pointer, 0.0, "system.r"},
       {"d negative", "/system/d"_json_pointer, -1.0, "system.d"},
       {"d zero", "/system/d"_json_pointer, 0.0, "(0, inf)"},

@@ -54,7 +54,8 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
   const std::array<std::tuple<const char*, double, double>, 2> fams = {
       std::tuple{"dissipative", 0.9, 12.0}, std::tuple{"quasi_elastic", 0.99, 32.0}};
   const std::array<std::pair<const char*, double>, 6> ds = {
-      std::pair{"d2", 2.0}, {"d1", 1.0}, {"d1_2", 0.5}, {"d1_4", 0.25}, {"d1_8", 0.125}, {"d1_16", 0.0625}};
+      std::pair{"d2", 2.0}, {"d1", 1.0},     {"d1_2", 0.5},
+      {"d1_4", 0.25},       {"d1_8", 0.125}, {"d1_16", 0.0625}};
   for (const auto& [fam, r1, F1] : fams) {
     for (const auto& [tag, d] : ds) {
       // The paper study takes the quasi-elastic family down to d = 1/4 (cost, see params).
@@ -160,7 +161,8 @@ TEST(ScaleStage, BadInputExitsTwoNamesTheProblemAndWritesNothing) {
                        c.study.string() + " --out " + out.string());
     EXPECT_EQ(r.code, 2) << c.what << ": " << r.out;
     EXPECT_NE(r.out.find(c.fragment), std::string::npos) << c.what << ": " << r.out;
-    const auto named = c.what == std::string("missing file") ? c.ref : (c.ref == good_ref ? c.study : c.ref);
+    const auto named =
+        c.what == std::string("missing file") ? c.ref : (c.ref == good_ref ? c.study : c.ref);
     EXPECT_NE(r.out.find(named.filename().string()), std::string::npos) << c.what << ": " << r.out;
     EXPECT_FALSE(fs::exists(out)) << c.what << ": output written despite bad input";
   }
