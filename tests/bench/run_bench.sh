@@ -3,7 +3,7 @@
 #   tests/bench/run_bench.sh BIN_DIR OUT.md
 # Elastic hard spheres in the box scene (N = 10976, FCC start, kT = m = d = 1) at phi = 0.30 and
 # 0.45, with the pressure each run measured, and the Leidenfrost S_d at d = 1/8 of both families
-# (a short window of the paper study's run files). Runs one at a time; numbers vary with load.
+# (params/bench/leidenfrost_d1_8.json: the paper's S_1/8, t = 0..30). Runs one at a time; numbers vary with load.
 set -euo pipefail
 bin=$1
 out=$2
@@ -19,14 +19,9 @@ for phi in 030 045; do
   rows+="| box, phi = 0.${phi:1}, N = 10976 | $(field $s events_per_s) | $($py -c "import json;d=json.load(open('$s'));print(d['collisions_pair']/d['wall_s'])") | Z = $(field $s Z) +- $(field $s Z_err) | $(field $s wall_s) |"$'\n'
 done
 for fam in dissipative quasi_elastic; do
-  "$bin/scale" --reference params/reference/$fam.json --study params/study/paper.json --out "$work/study" > /dev/null
+  "$bin/scale" --reference params/reference/$fam.json --study params/bench/leidenfrost_d1_8.json \
+    --out "$work/study" > /dev/null
   run="$work/study/$fam/d1_8/seed1/RUN.json"
-  $py - "$run" <<'PY'
-import json, sys
-p = sys.argv[1]; j = json.load(open(p))
-j["run"].update(t_eq=10, t_meas=20, dt_snap=0)
-json.dump(j, open(p, "w"), indent=2)
-PY
   "$bin/simulate" --quiet --params "$run" --out "$work/$fam.h5" > "$work/$fam.json"
   s="$work/$fam.json"
   rows+="| leidenfrost $fam, d = 1/8, t = 0..30 | $(field $s events_per_s) | $($py -c "import json;d=json.load(open('$s'));print(d['collisions_pair']/d['wall_s'])") | energy balance $(field $s energy_balance_rel_err) | $(field $s wall_s) |"$'\n'
