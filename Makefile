@@ -15,6 +15,9 @@ STUDY ?= paper
 FAMILIES ?= dissipative quasi_elastic
 R := results/$(STUDY)
 CMAKE_FLAGS ?=
+# LAUNCH=local (default) or LAUNCH=slurm: how simulate jobs are started (mk/launch.mk).
+LAUNCH ?= local
+-include mk/launch.mk
 
 # ---------------------------------------------------------------------------------------------
 # Debian packages: installed with apt-get when run as root, otherwise the exact command is shown.
@@ -101,8 +104,9 @@ $(R)/%/runs.mk: params/study/$(STUDY).json params/reference/%.json | $(BIN)/scal
 include $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)
 
 # simulate: one RUN.h5 per RUN.json; an interrupted run resumes from its checkpoint.
+# $(LAUNCH_SIMULATE) runs it where the launcher says (mk/launch.mk; empty = here).
 $(R)/%/RUN.h5: $(R)/%/RUN.json $(BIN)/simulate
-	$(call timed,simulate,$@,$(BIN)/simulate --params $< --out $@ --resume > $(R)/$*/simulate.json)
+	$(call timed,simulate,$@,$(LAUNCH_SIMULATE) $(BIN)/simulate --params $< --out $@ --resume > $(R)/$*/simulate.json)
 
 # coarsegrain and lfo: one FIELDS.h5 and one LFO.h5 per S_d, over its seeds.
 define SD_RULES

@@ -5,6 +5,12 @@
 add_subdirectory(core)
 add_subdirectory(analysis)
 add_subdirectory(io)
+# Optional libraries owned by later issues, added once their folder exists.
+foreach(lib hydro)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
+    add_subdirectory(${lib})
+  endif()
+endforeach()
 
 # add_stage(name [extra sources...]): build/bin/<name> from <name>/main.cpp.
 function(add_stage name)
@@ -13,7 +19,7 @@ function(add_stage name)
   add_project_warnings(${name})
 endfunction()
 
-foreach(stage scale simulate coarsegrain lfo render)
+foreach(stage scale simulate coarsegrain lfo render continuum)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/main.cpp)
     add_stage(${stage})
   endif()

@@ -16,7 +16,7 @@ add_subdirectory(io)
 add_subdirectory(analysis)
 add_subdirectory(stages)
 # Suites owned by other areas, added once their folder exists.
-foreach(area h5 lfo fields engine render)
+foreach(area h5 lfo fields engine render hydro reliability slurm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
