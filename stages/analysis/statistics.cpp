@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace analysis {
 
@@ -38,6 +39,12 @@ Estimate mean_blocked(std::span<const double> x) {
   }
   out.err = best;
   return out;
+}
+
+double quarter_drift(std::span<const double> x) {
+  const std::size_t q = x.size() / 4;
+  if (q == 0) throw std::invalid_argument("quarter_drift needs at least 4 values");
+  return mean(x.subspan(x.size() - q)) - mean(x.first(q));
 }
 
 }  // namespace analysis

@@ -20,4 +20,8 @@ Estimate mean_over_replicas(std::span<const double> x);
 // the returned error is the largest plateau value seen over blocking levels with >= 8 blocks.
 Estimate mean_blocked(std::span<const double> x);
 
+// Steadiness of a series: mean of its last quarter minus mean of its first quarter. A run still
+// relaxing towards its steady state shows a drift larger than its fluctuations.
+double quarter_drift(std::span<const double> x);
+
 }  // namespace analysis

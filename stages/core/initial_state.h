@@ -8,10 +8,24 @@
 
 namespace core {
 
+// A coarse-grained steady profile to start from (the FIELDS.h5 of a larger S_d of the same
+// family): slab centres z [d_1], packing fraction phi and temperature T [g d_1] per slab.
+struct StartProfile {
+  std::vector<double> z, phi, T;
+};
+
 // leidenfrost: a jittered square lattice column above the floor's highest point, velocities
 // Maxwellian at T0 with zero lateral mean. box: an FCC lattice (N = 4 m^3) or a simple cubic
 // one, velocities Maxwellian with zero total momentum rescaled to exactly T0. ball: particles
 // spread over the base at heights between 1 and 2 diameters above the floor.
-std::vector<Particle> initial_state(const RunParams& params);
+// With a StartProfile (leidenfrost only), particles are stacked instead so that the number per
+// unit height follows phi(z) and velocities are Maxwellian at the local T(z): the start sits
+// near the steady state, whose slow relaxation (heat diffusion through the dense bed, a time
+// growing like 1/d) a lattice start would have to wait out. Throws std::invalid_argument when
+// the profile is unusable.
+std::vector<Particle> initial_state(const RunParams& params, const StartProfile* start = nullptr);
+
+// The smallest distance between two particle centres (periodic in x, y with side l; O(N^2)).
+double min_pair_distance(const std::vector<Particle>& p, double l);
 
 }  // namespace core

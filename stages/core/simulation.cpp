@@ -59,7 +59,8 @@ double wrap(double x, double L) {
 
 }  // namespace
 
-Simulation::Simulation(const RunParams& params, std::string run_json, bool validate)
+Simulation::Simulation(const RunParams& params, std::string run_json, bool validate,
+                       const StartProfile* start)
     : prm_(params), validate_(validate) {
   const auto& r = prm_.run;
   dt_tick_ = r.dt_tick;
@@ -69,7 +70,7 @@ Simulation::Simulation(const RunParams& params, std::string run_json, bool valid
   n_ts_ = static_cast<long>(std::floor((r.t_eq + r.t_meas) / r.dt_ts + 1e-9)) + 1;
   n_prof_ = prm_.scene == Scene::leidenfrost ? std::lround(r.t_meas / r.dt_prof) : 0;
 
-  engine_ = std::make_unique<Engine>(engine_config(prm_), initial_state(prm_));
+  engine_ = std::make_unique<Engine>(engine_config(prm_), initial_state(prm_, start));
   engine_->set_validation(validate_);
   if (prm_.scene == Scene::leidenfrost)
     sampler_ = std::make_unique<ProfileSampler>(prm_.system.d, engine_->config().mass, r.dz,

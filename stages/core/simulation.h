@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/engine.h"
+#include "core/initial_state.h"
 #include "core/profile_sampler.h"
 #include "core/run_params.h"
 #include "core/run_record.h"
@@ -30,8 +31,10 @@ struct Progress {
 
 class Simulation {
  public:
-  // Throws std::invalid_argument when the schedule does not fit the tick grid.
-  Simulation(const RunParams& params, std::string run_json, bool validate = false);
+  // Throws std::invalid_argument when the schedule does not fit the tick grid. With `start`,
+  // the initial state follows that profile (initial_state.h) instead of the lattice column.
+  Simulation(const RunParams& params, std::string run_json, bool validate = false,
+             const StartProfile* start = nullptr);
 
   struct Hooks {
     std::function<void(const Progress&)> progress;  // called at every tick

@@ -87,6 +87,7 @@ Study read_study(const std::string& file) {
     s.seeds.push_back(static_cast<std::uint64_t>(seed));
   s.run = read_settings(o.object("run"), false);
   s.lfo_segment = o.number_or("lfo_segment", Range::positive(), s.lfo_segment);
+  if (o.has("start")) s.start = o.string("start", {"lattice", "chained"});
   const auto fams = o.object("families");
   for (const auto& fam : fams.keys()) {
     const auto f = fams.object(fam);
@@ -156,6 +157,14 @@ RunFile parse_run_json(const nlohmann::json& j, const std::string& file) {
   }
   sys.finish();
   p.run = read_settings(o.object("run"), true);
+  if (o.has("start")) {
+    const auto st = o.object("start");
+    out.start_profile = st.string("profile");
+    if (out.start_profile.empty()) st.fail("profile", "must name a FIELDS.h5 file");
+    st.finish();
+    if (p.scene != core::Scene::leidenfrost)
+      o.fail("start", "a start profile applies to the leidenfrost scene only");
+  }
   if (o.has("provenance")) out.provenance = o.raw("provenance");
   o.finish();
   validate_run(p, file);
@@ -206,10 +215,12 @@ nlohmann::json to_json(const RunFile& run) {
     sys["l"] = s.l;
     sys["floor"] = {{"A", s.floor.A}, {"omega", s.floor.omega}, {"phase", s.floor.phase}};
   }
-  return {{"scene", core::scene_name(p.scene)},
-          {"system", sys},
-          {"run", settings_json(p.run, true)},
-          {"provenance", run.provenance}};
+  nlohmann::json j = {{"scene", core::scene_name(p.scene)},
+                      {"system", sys},
+                      {"run", settings_json(p.run, true)},
+                      {"provenance", run.provenance}};
+  if (!run.start_profile.empty()) j["start"] = {{"profile", run.start_profile}};
+  return j;
 }
 
 std::string diameter_tag(double d) {

@@ -33,6 +33,9 @@ struct Study {
   std::vector<std::uint64_t> seeds;  // one run per seed and S_d
   core::RunSettings run;             // durations and sampling (seed unused)
   double lfo_segment = 100;          // Welch segment length for the lfo stage [sqrt(d_1/g)]
+  // "lattice": every run starts from the lattice column; "chained": each S_d but a family's
+  // first (largest) starts from the FIELDS.h5 of the S_d before it in the family's list.
+  std::string start = "lattice";
   // The paper's Fig. 1 variant: base not scaled (l = fig1_base), one seed, a short run.
   bool has_fig1 = false;
   std::string fig1_family;
@@ -47,6 +50,9 @@ Study read_study(const std::string& file);
 // RUN.json: the scene, system and run sections, plus free-form provenance.
 struct RunFile {
   core::RunParams params;
+  // `start.profile`: a FIELDS.h5 (relative to the RUN.json's folder) whose coarse-grained
+  // profile the initial state follows; empty = the lattice column.
+  std::string start_profile;
   nlohmann::json provenance = nlohmann::json::object();
 };
 RunFile read_run_file(const std::string& file);

@@ -3,4 +3,4 @@ target_sources(granular_io PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/h5_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/csv.cpp
 )
-target_sources(granular_io PRIVATE ${CMAKE_CURRENT_LIST_DIR}/run_h5.cpp)
+target_sources(granular_io PRIVATE ${CMAKE_CURRENT_LIST_DIR}/run_h5.cpp ${CMAKE_CURRENT_LIST_DIR}/start_profile.cpp)

@@ -28,13 +28,16 @@
 //     omega_0_mean_spectrum, fwhm_mean_spectrum,
 //     Q_mean_spectrum (the peak of the seed-averaged spectrum), peaks_resolved (the number of
 //     runs whose peak is resolved and was interpolated), inputs (the RUN.h5 paths),
-//     code_version, error_kind ("replicas" or "single seed: blocking for a_0, none for the rest").
+//     code_version, error_kind ("replicas" or "single seed: blocking for a_0, none for the rest"),
+//     drift_over_a0, drift_over_a0_err (mean over seeds of runs/drift / runs/a_0 and its standard
+//     error, NaN with one seed: the steadiness check), drift_max_over_a0 (max of |that| per seed).
 //   spectrum/omega [B], spectrum/psd [B], spectrum/psd_err [B] (mean over seeds and its
 //     standard error), spectrum/psd_runs [R][B]; bins k = 0 .. B-1 up to
 //     max(omega_hi, 1.25 omega_d), capped at the Nyquist frequency pi / dt.
 //   runs/seed [R] (int64), runs/a_0, runs/a_0_err_blocked, runs/omega_0, runs/fwhm, runs/Q,
 //   runs/psd_peak,
-//     runs/z_mean, runs/t_window (duration of the window) [R], runs/resolved,
+//     runs/z_mean, runs/t_window (duration of the window) [R], runs/drift (z_cm mean of the
+//     window's last quarter minus its first quarter's) [R], runs/resolved,
 //     runs/interpolated [R] (int64 0/1, see analysis::Peak), runs/file [R] (strings).
 //   Beside it, in DIR/lfo/: spectrum.csv (omega, psd, psd_err) and summary.csv (one row).
 //
@@ -94,6 +97,7 @@ struct RunLfo {
   double d = 0, l = 0, omega_d = 0, dt = 0, z_mean = 0, t_window = 0;
   std::int64_t N = 0;
   double a_0 = 0, a_0_err_blocked = 0;
+  double drift = 0;  // z_cm mean of the window's last quarter minus its first quarter's
   analysis::Spectrum spectrum;
   analysis::Peak peak;
   double omega_hi = 0;
@@ -168,6 +172,7 @@ RunLfo analyse_run(const std::string& file, const Options& opt) {
   std::vector<double> dev2(n);
   for (std::size_t i = 0; i < n; ++i) dev2[i] = (x[i] - r.z_mean) * (x[i] - r.z_mean);
   r.a_0_err_blocked = analysis::mean_blocked(dev2).err / (2 * r.a_0);
+  r.drift = analysis::quarter_drift(x);
 
   r.omega_hi = opt.omega_hi > 0 ? opt.omega_hi : r.omega_d / 2;
   if (!(r.omega_hi > 0))
@@ -249,6 +254,8 @@ int run_sd(const std::vector<std::string>& inputs, const std::string& out, const
   w0.err = std::max(w0.err, omega_err_floor);
   const auto fw = over_seeds(runs, [](const RunLfo& r) { return r.peak.fwhm; });
   const auto Q = over_seeds(runs, [](const RunLfo& r) { return r.peak.Q; });
+  // A relaxing bed drifts the same way in every seed; noise averages out over seeds.
+  const auto drift = over_seeds(runs, [](const RunLfo& r) { return r.drift / r.a_0; });
   analysis::Estimate a0e = a0;
   std::string error_kind = "replicas";
   if (R == 1) {
@@ -343,6 +350,11 @@ int run_sd(const std::vector<std::string>& inputs, const std::string& out, const
   std::int64_t n_resolved = 0;
   for (const auto& r : runs) n_resolved += (r.peak.resolved && r.peak.interpolated) ? 1 : 0;
   h5.attr("/", "peaks_resolved", n_resolved);
+  double drift_max = 0;
+  for (const auto& r : runs) drift_max = std::max(drift_max, std::abs(r.drift) / r.a_0);
+  h5.attr("/", "drift_max_over_a0", drift_max);
+  h5.attr("/", "drift_over_a0", drift.value);
+  h5.attr("/", "drift_over_a0_err", R > 1 ? drift.err : std::nan(""));
   h5.attr("/", "inputs", files);
   h5.attr("/", "code_version", io::code_version());
   h5.attr("/", "error_kind", error_kind);
@@ -373,17 +385,29 @@ int run_sd(const std::vector<std::string>& inputs, const std::string& out, const
   h5.write("runs/z_mean", rzm);
   h5.write("runs/t_window", rtw);
   std::vector<double> rbe;
-  for (const auto& r : runs) rbe.push_back(r.a_0_err_blocked);
+  std::vector<double> rdr;
+  for (const auto& r : runs) rbe.push_back(r.a_0_err_blocked), rdr.push_back(r.drift);
   h5.write("runs/a_0_err_blocked", rbe);
+  h5.write("runs/drift", rdr);
   h5.write("runs/resolved", resolved);
   h5.write("runs/interpolated", interpolated);
   h5.write_strings("runs/file", files);
   h5.commit();
 
-  std::cout << nlohmann::json{{"d", first.d},          {"N", first.N},       {"n_seeds", R},
-                              {"a_0", a0e.value},      {"a_0_err", a0e.err}, {"omega_0", w0.value},
-                              {"omega_0_err", w0.err}, {"fwhm", fw.value},   {"fwhm_err", fw.err},
-                              {"Q", Q.value},          {"Q_err", Q.err},     {"out", out}}
+  std::cout << nlohmann::json{{"d", first.d},
+                              {"N", first.N},
+                              {"n_seeds", R},
+                              {"a_0", a0e.value},
+                              {"a_0_err", a0e.err},
+                              {"omega_0", w0.value},
+                              {"omega_0_err", w0.err},
+                              {"fwhm", fw.value},
+                              {"fwhm_err", fw.err},
+                              {"Q", Q.value},
+                              {"Q_err", Q.err},
+                              {"out", out},
+                              {"drift_over_a0", drift.value},
+                              {"drift_over_a0_err", R > 1 ? drift.err : std::nan("")}}
                    .dump()
             << "\n";
   return 0;

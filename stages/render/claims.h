@@ -36,6 +36,16 @@ inline constexpr double kDecadesNl2 = 4.0;
 // "In steady states the injected energy is equal to the total dissipated energy": the largest
 // energy closure |J_in - I_d| / I_d over the S_d at most 5 %.
 inline constexpr double kClosureMax = 0.05;
+// Every claim assumes steady states. lfo measures each run's drift, the z_cm mean of the last
+// quarter of its window minus that of the first, in units of its a_0; an S_d is steady when the
+// mean over seeds is within kDriftMax of zero, or within kSigmas standard errors of it. (For a
+// stationary series one run's drift is ~0.5 a_0 of noise with quarters of 50 time units; the
+// lattice-started small-d runs of the first paper run drifted by 2 to 3 a_0, all seeds alike.)
+inline constexpr double kDriftMax = 0.5;
+
+inline bool steady(double drift, double err) {
+  return std::abs(drift) <= kDriftMax || (std::isfinite(err) && std::abs(drift) <= kSigmas * err);
+}
 // T*(z) differences are compared only where both profiles have phi >= kPhiMinForT (above the
 // column T* is undefined and very noisy).
 inline constexpr double kPhiMinForT = 0.01;

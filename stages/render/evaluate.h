@@ -289,6 +289,31 @@ inline Claim claim_decades(const Family& f) {
   return c;
 }
 
+inline Claim claim_steady(const Family& f) {
+  Claim c;
+  c.id = "steady_state";
+  c.title = "runs are steady (no z_cm drift)";
+  c.family = f.name;
+  c.sentence = "\"In steady states ...\" (every profile and LFO of the paper is of a steady state)";
+  c.criterion =
+      "for every S_d, the drift (mean z_cm of the window's last quarter minus its first "
+      "quarter's, over seeds, in a_0) is within " +
+      fmt(kDriftMax) + " a_0 of zero or within " + fmt(kSigmas) + " standard errors of it";
+  const Sd* worst = nullptr;
+  bool all = true;
+  for (const auto& s : f.sds) {
+    if (std::isnan(s.drift.v)) return c;  // an LFO file without the check: inconclusive
+    all = all && steady(s.drift.v, s.drift.err);
+    if (!worst || std::abs(s.drift.v) > std::abs(worst->drift.v)) worst = &s;
+  }
+  if (!worst) return c;
+  c.value = worst->drift.v;
+  c.measured =
+      "largest drift " + pm(worst->drift.v, worst->drift.err, 3) + " a_0 at d = " + fmt(worst->d);
+  c.verdict = all ? Verdict::supported : Verdict::not_supported;
+  return c;
+}
+
 inline Claim claim_closure(const Family& f) {
   Claim c;
   c.id = "energy_closure";
@@ -413,6 +438,7 @@ inline std::vector<Claim> evaluate_claims(const Study& s) {
   for (const auto& f : s.families) out.push_back(claim_peaks_sharpen(f));
   for (const auto& f : s.families) out.push_back(claim_decades(f));
   for (const auto& f : s.families) out.push_back(claim_closure(f));
+  for (const auto& f : s.families) out.push_back(claim_steady(f));
   return out;
 }
 

@@ -132,12 +132,16 @@ inline std::string section_fig4(const Study& s, const Figure& f, const std::vect
        "(gray); (b) omega_0, the highest peak of the z_cm spectrum, vs d with the weighted mean "
        "(dashed). a_0 ~ d^(1/2): " +
        verdicts_for(claims, "a0_sqrt_d") +
-       "; omega_0 constant: " + verdicts_for(claims, "omega0_constant") + ".\n\n";
-  Table t({"family", "d [d_1]", "a_0 [d_1]", "omega_0 [sqrt(g/d_1)]", "seeds"});
+       "; omega_0 constant: " + verdicts_for(claims, "omega0_constant") +
+       ". The last column is the steadiness check (z_cm mean of the window's last quarter minus "
+       "its first quarter's, in units of a_0, mean over seeds): " +
+       verdicts_for(claims, "steady_state") + ".\n\n";
+  Table t({"family", "d [d_1]", "a_0 [d_1]", "omega_0 [sqrt(g/d_1)]", "seeds", "z_cm drift [a_0]"});
   for (const auto& fam : s.families)
     for (const auto& sd : fam.sds)
       t.row({family_label(fam.name), fmt(sd.d), pm(sd.a_0.v, sd.a_0.err),
-             pm(sd.omega_0.v, sd.omega_0.err), std::to_string(sd.lfo_seeds)});
+             pm(sd.omega_0.v, sd.omega_0.err), std::to_string(sd.lfo_seeds),
+             pm(sd.drift.v, sd.drift.err, 3)});
   o += t.str();
   Table ft({"family", "C (a_0 = C d^1/2)", "chi2/dof", "beta, all d", "chi2/dof",
             "beta, d <= " + fmt(kSmallD), "mean omega_0", "omega_0 slope"});

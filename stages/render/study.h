@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -47,6 +48,9 @@ struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   Value I_d, J_in, I_d_over_d, T_tot, I_d_over_dT, closure, N_recovered;
   Value a_0, omega_0, fwhm, Q;
   double Q_mean_spectrum = 0, omega_d = 0;
+  // mean over seeds of the z_cm drift / a_0 (lfo's steadiness check; NaN in older LFO.h5 files
+  // and, for the error, with one seed)
+  Value drift{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   std::int64_t lfo_seeds = 0;
   std::int64_t peaks_resolved = 0;  // runs whose LFO peak lfo resolved (a local maximum)
   std::vector<double> omega, psd, psd_err;
@@ -173,6 +177,8 @@ inline void read_lfo(const fs::path& file, Sd& sd) {
   sd.Q = read_value(h, "/", "Q");
   sd.Q_mean_spectrum = h.attr_double("/", "Q_mean_spectrum");
   sd.omega_d = h.attr_double("/", "omega_d");
+  if (h.has_attr("/", "drift_over_a0"))
+    sd.drift = {h.attr_double("/", "drift_over_a0"), h.attr_double("/", "drift_over_a0_err")};
   sd.lfo_seeds = h.attr_int("/", "n_seeds");
   // (LFO.h5 files written before lfo flagged unresolved peaks count as resolved)
   sd.peaks_resolved =

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "analysis/statistics.h"
 #include "core/simulation.h"
@@ -20,6 +21,7 @@
 #include "io/errors.h"
 #include "io/params.h"
 #include "io/run_h5.h"
+#include "io/start_profile.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -79,9 +81,17 @@ int main(int argc, char** argv) {
     const auto run = io::read_run_file(params_file);
     io::require_writable_parent(out_file);
     const fs::path ckpt = out_file + ".ckpt";
+    std::optional<core::StartProfile> start;
+    std::string start_file;
+    if (!run.start_profile.empty()) {
+      start_file = io::start_profile_path(run, params_file);
+      start = io::read_start_profile(start_file, params_file);
+    }
+    const core::StartProfile* start_ptr = start ? &*start : nullptr;
     std::unique_ptr<core::Simulation> sim;
     try {
-      sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate);
+      sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate,
+                                               start_ptr);
     } catch (const std::invalid_argument& e) {
       throw io::InputError(params_file + ": " + e.what());
     }
@@ -94,7 +104,8 @@ int main(int argc, char** argv) {
         // A checkpoint of other parameters (or a damaged one) is not ours to continue.
         std::cerr << "simulate: ignoring " << ckpt.string() << " (" << e.what()
                   << "); starting anew\n";
-        sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate);
+        sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate,
+                                                 start_ptr);
       }
     }
     std::signal(SIGTERM, on_signal);
@@ -144,7 +155,8 @@ int main(int argc, char** argv) {
                               {"wall_s", wall},
                               {"events_per_s", static_cast<double>(c.total() - events0) / wall},
                               {"t_end", rec.t_end},
-                              {"energy_balance_rel_err", rec.energy_balance_rel_err}};
+                              {"energy_balance_rel_err", rec.energy_balance_rel_err},
+                              {"start_profile", start_file}};
     if (run.params.scene == core::Scene::box) add_box_summary(*sim, summary);
     std::cout << summary.dump() << "\n";
     return 0;

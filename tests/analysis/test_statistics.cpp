@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "analysis/statistics.h"
@@ -44,6 +45,18 @@ TEST(Statistics, BlockedErrorOfAR1MatchesTheory) {
   EXPECT_NEAR(e.err / exact, 1.0, 0.25);
   // The naive error ignores the correlation and is ~sqrt(19) = 4.4 times too small.
   EXPECT_LT(std::sqrt(analysis::variance(x) / static_cast<double>(n)), 0.4 * exact);
+}
+
+TEST(QuarterDrift, ZeroForAStationaryPatternAndTheRampForALinearTrend) {
+  // a periodic series whose quarters hold whole periods: no drift
+  std::vector<double> x;
+  for (int i = 0; i < 400; ++i) x.push_back(std::sin(2 * M_PI * i / 25.0));
+  EXPECT_NEAR(analysis::quarter_drift(x), 0, 1e-12);
+  // x_i = i: last quarter mean 349.5, first quarter mean 49.5
+  std::vector<double> ramp;
+  for (int i = 0; i < 400; ++i) ramp.push_back(i);
+  EXPECT_DOUBLE_EQ(analysis::quarter_drift(ramp), 300.0);
+  EXPECT_THROW(analysis::quarter_drift(std::vector<double>{1, 2, 3}), std::invalid_argument);
 }
 
 }  // namespace

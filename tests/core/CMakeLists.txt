@@ -1,1 +1,2 @@
 add_test_suite(test_scaling test_scaling.cpp)
+add_test_suite(test_initial_state test_initial_state.cpp)

@@ -7,7 +7,8 @@
 //   phi_d(z) = Phi(z) (1 + phi_shift(d)) (1 + 1e-3 e_s sin z), Phi(z) = 0.5 exp(-((z - 10)/5)^2)
 //   T_d(z)   = Theta(z) (1 + T_shift(d)),                        Theta(z) = 1 + 4 exp(-z/3)
 //   D(t) = I_over_d(d) d l^2 t (1 + 2e-3 e_s), W(t) = (1 + closure) D(t)
-//   z_cm(t) = 5 + d^beta A_s (sin(omega_s(d) t + s) + 0.3 noise), A_s = 0.05 (1 + 0.1 s),
+//   z_cm(t) = 5 + d^beta A_s (sin(omega_s(d) t + s) + 0.3 noise + drift (t - t_eq)_+ / t_meas),
+//   A_s = 0.05 (1 + 0.1 s),
 //   omega_s(d) = 1.1 (1 + 0.02 s) d^omega_slope
 // so that I_d/d, the energy closure, a_0 ~ d^beta and omega_0 ~ d^omega_slope are known.
 #pragma once
@@ -42,6 +43,8 @@ struct FamilySpec {
   double closure = 0.0;
   double beta = 0.5;
   double omega_slope = 0.0;
+  // a linear z_cm ramp over the window of drift * d^beta A_s: a run still relaxing
+  double drift = 0.0;
   std::vector<double> fig1;  // diameters of fig1 runs (base l = 5), none by default
 };
 
@@ -114,7 +117,9 @@ inline core::RunRecord record(const FamilySpec& f, double d, std::uint64_t seed,
     auto& s = r.series;
     s.time.push_back(t);
     s.step.push_back(static_cast<std::int64_t>(i) * 10);
-    s.z_cm.push_back(5 + amp * (std::sin(w * t + static_cast<double>(seed)) + 0.3 * rng.normal()));
+    const double ramp = t > kTeq ? f.drift * (t - kTeq) / kTmeas : 0.0;
+    s.z_cm.push_back(
+        5 + amp * (std::sin(w * t + static_cast<double>(seed)) + 0.3 * rng.normal() + ramp));
     s.kinetic_energy.push_back(1);
     s.potential_energy.push_back(1);
     s.dissipated_energy.push_back(I * l * l * t);

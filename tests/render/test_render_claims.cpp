@@ -149,4 +149,13 @@ TEST(RenderClaims, OmegaSlopeAndUnresolvedPeaks) {
   EXPECT_NE(c.measured.find("d = 1 (2/3)"), std::string::npos) << c.measured;
 }
 
+TEST(RenderClaims, SteadyWhenTheDriftIsSmallOrWithinItsErrors) {
+  EXPECT_TRUE(render::steady(0.4, std::nan("")));  // small: steady with any error
+  EXPECT_TRUE(render::steady(-0.5, 0.01));
+  EXPECT_FALSE(render::steady(0.6, 0.2));           // 3 sigma and above kDriftMax
+  EXPECT_TRUE(render::steady(0.6, 0.4));            // within 2 sigma
+  EXPECT_FALSE(render::steady(-2.4, 0.3));          // the lattice start's small-d drift
+  EXPECT_FALSE(render::steady(0.8, std::nan("")));  // one seed: no error to hide behind
+}
+
 }  // namespace

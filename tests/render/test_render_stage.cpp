@@ -61,6 +61,7 @@ FamilySpec quasi_elastic() {
   f.closure = 0.2;
   f.beta = 1.0;
   f.omega_slope = 0.2;
+  f.drift = 2;  // quarter means 1.5 A_s apart, a_0 ~ 0.96 A_s: about 1.6 a_0, all seeds alike
   return f;
 }
 
@@ -187,7 +188,9 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
       {"N_per_area_four_decades/dissipative", "not supported"},
       {"N_per_area_four_decades/quasi_elastic", "supported"},
       {"energy_closure/dissipative", "supported"},
-      {"energy_closure/quasi_elastic", "not supported"}};
+      {"energy_closure/quasi_elastic", "not supported"},
+      {"steady_state/dissipative", "supported"},
+      {"steady_state/quasi_elastic", "not supported"}};
   for (const auto& [k, want] : expected) {
     ASSERT_TRUE(v.count(k)) << k;
     EXPECT_EQ(v.at(k), want) << k;
@@ -206,6 +209,8 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
               1e-12);
   EXPECT_NEAR(claim_value(j, "omega0_constant", "quasi_elastic"), 0.2, 0.02);
   EXPECT_NEAR(claim_value(j, "omega0_constant", "dissipative"), 0.0, 1e-9);
+  EXPECT_LT(std::abs(claim_value(j, "steady_state", "dissipative")), 0.4);
+  EXPECT_NEAR(claim_value(j, "steady_state", "quasi_elastic"), 1.6, 0.3);
 
   // the report: a row per claim with its verdict, the summary, the provenance
   int rows = 0;
@@ -215,7 +220,7 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
     if (line.rfind("| ", 0) == 0 && line.find("| **") != std::string::npos) ++rows;
   EXPECT_EQ(rows, static_cast<int>(v.size()));
   EXPECT_NE(
-      report.find("18 claims tested: " + std::to_string(j["supported"].get<int>()) + " supported"),
+      report.find("20 claims tested: " + std::to_string(j["supported"].get<int>()) + " supported"),
       std::string::npos);
   EXPECT_NE(report.find("`synthetic-v1`"), std::string::npos);  // code version of the runs
   EXPECT_NE(report.find("{\"name\": \"synthetic\"}"), std::string::npos);  // params file

@@ -84,9 +84,18 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
       }
     }
   }
-  // The manifest the Makefile includes lists every run.
+  // Chained starts: each S_d but the largest starts from the FIELDS.h5 of the one before it.
+  EXPECT_FALSE(read_json(out / "dissipative" / "d2" / "seed1" / "RUN.json").contains("start"));
+  EXPECT_EQ(read_json(out / "dissipative" / "d1_16" / "seed2" / "RUN.json")["start"]["profile"],
+            "../../d1_8/FIELDS.h5");
+  EXPECT_EQ(read_json(out / "quasi_elastic" / "d1" / "seed3" / "RUN.json")["start"]["profile"],
+            "../../d2/FIELDS.h5");
+  // The manifest the Makefile includes lists every run, and makes the parent a prerequisite.
   std::ifstream mk(out / "dissipative" / "runs.mk");
   const std::string text((std::istreambuf_iterator<char>(mk)), {});
+  EXPECT_NE(text.find("$(R)/dissipative/d1_16/seed1/RUN.h5: $(R)/dissipative/d1_8/FIELDS.h5\n"),
+            std::string::npos);
+  EXPECT_EQ(text.find("$(R)/dissipative/d2/seed1/RUN.h5:"), std::string::npos);
   EXPECT_NE(text.find("dissipative/d1_16/seed2"), std::string::npos);
   EXPECT_EQ(text.find("dissipative/d1_16/seed3"), std::string::npos);
   EXPECT_NE(text.find("FIG1_DIRS := fig1/d1 fig1/d1_2 fig1/d1_4"), std::string::npos);
@@ -150,6 +159,11 @@ TEST(ScaleStage, BadInputExitsTwoNamesTheProblemAndWritesNothing) {
        variant(dir, study, "fam.json", "/families/granite"_json_pointer,
                nlohmann::json{{"diameters", {1}}}),
        "families.granite: unknown family"},
+      {"chained start with increasing diameters", good_ref,
+       variant(dir, study, "chain_up.json", "/families/dissipative/diameters"_json_pointer, {1, 2}),
+       "families.dissipative.diameters: must decrease when start is \"chained\""},
+      {"unknown start", good_ref,
+       variant(dir, study, "start.json", "/start"_json_pointer, "crystal"), "key start"},
       {"malformed json", good_ref, dir / "broken.json", "malformed JSON"},
       {"missing file", dir / "nope.json", good_study, "cannot open"},
   };
