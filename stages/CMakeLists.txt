@@ -16,9 +16,6 @@ endforeach()
 function(add_stage name)
   add_executable(${name} ${name}/main.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE granular_io granular_analysis granular_core CLI11::CLI11)
-  if(TARGET granular_hydro)
-    target_link_libraries(${name} PRIVATE granular_hydro)
-  endif()
   add_project_warnings(${name})
 endfunction()
 
@@ -27,3 +24,8 @@ foreach(stage scale simulate coarsegrain lfo render continuum)
     add_stage(${stage})
   endif()
 endforeach()
+# Only the continuum stage uses the hydrodynamics library: a change there must not relink (and
+# so rerun) the simulations.
+if(TARGET continuum AND TARGET granular_hydro)
+  target_link_libraries(continuum PRIVATE granular_hydro)
+endif()
