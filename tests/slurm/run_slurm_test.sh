@@ -23,15 +23,18 @@
 #     foreground as background jobs of this script; every exit path cancels the test cluster's
 #     jobs and stops the three daemons by their PIDs (trap);
 #  2. the local reference: make ci R=<local tree>;
-#  3. make ci LAUNCH=slurm R=<temporary tree>, every simulate one SLURM job, while a monitor
+#  3. make ci LAUNCH=slurm R=<temporary tree>, every simulate one SLURM job: first interrupted
+#     (SIGINT to make's process group, as Ctrl-C) once a job has run 3 s, which must cancel the
+#     running jobs with checkpoints and leave the queue empty; then make again, while a monitor
 #     a) scancels the job quasi_elastic/d1_2/seed1 3 s after it started (as a preemption
 #        would: SIGTERM, then SIGKILL after KillWait), and
 #     b) sets the time limit of quasi_elastic/d1_2/seed2 to 1 minute 3 s after it started and
 #        stops (SIGSTOP) its process, so that SLURM's time limit ends it (SIGCONT, SIGTERM);
-#     the wrapper must resubmit both and they must resume from their checkpoints;
-#  4. checks on the logs: one SLURM job per run plus the two resubmissions, the estimated
-#     resources (--time=5, --mem=256M, 1 CPU) in the job record, "DUE TO TIME LIMIT", two
-#     "stopped by signal 15" and two "resumed from ... at t = X > 0";
+#     the wrapper must resubmit both and they must resume from their checkpoints, as must the
+#     runs the interrupt stopped;
+#  4. checks on the logs: one SLURM job per run not done plus the two resubmissions, the
+#     estimated resources (--time=5, --mem=256M, 1 CPU) in the job record, "DUE TO TIME
+#     LIMIT", two "stopped by signal 15", a "resumed from ... at t > 0" per checkpoint;
 #  5. tests/slurm/compare_trees.py: every RUN.h5, FIELDS.h5, LFO.h5, FIT.h5 (all datasets and
 #     attributes but wall_s), every CSV and every simulate.json summary identical;
 #  6. a negative control: the comparison must fail on a copy with one changed value.
@@ -229,9 +232,41 @@ monitor() {
     sleep 0.5
   done
 }
+count() { grep -E -c "$1" "$2" || true; }
+t=$(date +%s)
+# 3a. Ctrl-C on make (SIGINT to its process group) once a job has run 3 s; rerunning make must
+# resume the interrupted runs.
+# (Job control on: make gets a process group of its own, and SIGINT is not ignored in it as it
+# would be for a background job of a script.)
+set -m
+nice -n 19 make -j"$jobs" ci LAUNCH=slurm BUILD="$build" R="$slurm_r" > "$tmp/interrupt.log" 2>&1 &
+make_pid=$!
+set +m
+for i in $(seq 600); do
+  [ -n "$(squeue -h -t RUNNING -o %M 2> /dev/null | awk -F: '$NF + 0 >= 3 || NF > 1 && $1 + 0 > 0')" ] && break
+  kill -0 "$make_pid" 2> /dev/null || fail "make ended before a job ran 3 s ($tmp/interrupt.log)"
+  [ "$i" = 600 ] && fail "no job ran 3 s within 300 s ($tmp/interrupt.log)"
+  sleep 0.5
+done
+kill -INT -- -"$make_pid"
+wait "$make_pid" && fail "make ci LAUNCH=slurm ended successfully after SIGINT"
+make_pid=
+for i in $(seq 20); do # completing jobs may show for a moment
+  [ -z "$(squeue -h -o %i)" ] && break
+  [ "$i" = 20 ] && fail "jobs left in the queue 10 s after the interrupt: $(squeue)"
+  sleep 0.5
+done
+ckpts_a=$(find "$slurm_r" -name 'RUN.h5.ckpt' | wc -l)
+done_a=$(find "$slurm_r" -name 'RUN.h5' | wc -l)
+[ "$ckpts_a" -ge 1 ] || fail "no checkpoint after the interrupt ($tmp/interrupt.log)"
+[ "$(count 'simulate: stopped by signal 15' "$tmp/interrupt.log")" = "$ckpts_a" ] ||
+  fail "interrupt: not every stopped simulate left a checkpoint ($tmp/interrupt.log)"
+say "interrupt: SIGINT to make after $(($(date +%s) - t)) s: $ckpts_a jobs cancelled with" \
+  "checkpoints (SIGTERM), queue empty; runs already done: $done_a"
+
+# 3b. make again, the monitor at work.
 monitor > "$tmp/monitor.log" 2>&1 &
 monitor_pid=$!
-t=$(date +%s)
 nice -n 19 make -j"$jobs" ci LAUNCH=slurm BUILD="$build" R="$slurm_r" > "$tmp/slurm.log" 2>&1 &
 make_pid=$!
 wait "$make_pid" || { tail -n 40 "$tmp/slurm.log" >&2; fail "make ci LAUNCH=slurm failed; log $tmp/slurm.log"; }
@@ -239,26 +274,29 @@ make_pid=
 slurm_s=$(($(date +%s) - t))
 kill "$monitor_pid" 2> /dev/null || true
 monitor_pid=
-say "SLURM run: make ci LAUNCH=slurm R=$slurm_r, $slurm_s s"
+say "SLURM run: make ci LAUNCH=slurm R=$slurm_r, interrupted and rerun, $slurm_s s in all"
 cat "$tmp/monitor.log"
 
 # --- 4. What the logs must show. --------------------------------------------------------------
 runs=$(find "$slurm_r" -name RUN.json | wc -l)
-submitted=$(grep -c '^srun_simulate: sim-.*: N = ' "$tmp/slurm.log" || true)
-resubmitted=$(grep -c 'resubmitting (1 of' "$tmp/slurm.log" || true)
-allocated=$(grep -c '_slurm_rpc_allocate_resources JobId=' "$tmp/log/slurmctld.log" || true)
-stopped=$(grep -c 'simulate: stopped by signal 15' "$tmp/slurm.log" || true)
-resumed=$(grep -E -c 'simulate: resumed from .* at t = [0-9.]*[1-9]' "$tmp/slurm.log" || true)
+submitted_a=$(count '^srun_simulate: sim-.*: N = ' "$tmp/interrupt.log")
+submitted=$(count '^srun_simulate: sim-.*: N = ' "$tmp/slurm.log")
+resubmitted=$(count 'resubmitting \(1 of' "$tmp/slurm.log")
+allocated=$(count '_slurm_rpc_allocate_resources JobId=' "$tmp/log/slurmctld.log")
+stopped=$(count 'simulate: stopped by signal 15' "$tmp/slurm.log")
+resumed=$(count 'simulate: resumed from .* at t = [0-9.]*[1-9]' "$tmp/slurm.log")
 check() { # what, got, want
   [ "$2" = "$3" ] || fail "$1: $2, expected $3 (logs: $tmp/slurm.log, $tmp/log/slurmctld.log)"
   say "  $1: $2"
 }
 [ "$runs" -gt 0 ] || fail "no runs under $slurm_r"
-check "simulate runs through the wrapper" "$submitted" "$runs"
-check "SLURM jobs allocated (runs + 2 resubmissions)" "$allocated" $((runs + 2))
+check "simulate runs through the wrapper after the interrupt (runs not done)" "$submitted" \
+  $((runs - done_a))
+check "SLURM jobs allocated (both makes, + 2 resubmissions)" "$allocated" \
+  $((submitted_a + submitted + 2))
 check "jobs resubmitted by the wrapper" "$resubmitted" 2
 check "simulate stopped by SIGTERM (scancel, time limit)" "$stopped" 2
-check "simulate resumed from a checkpoint at t > 0" "$resumed" 2
+check "simulate resumed from a checkpoint at t > 0 (interrupted + 2)" "$resumed" $((ckpts_a + 2))
 grep -q 'CANCELLED AT .* DUE TO TIME LIMIT' "$tmp/slurm.log" ||
   fail "no job ended by its time limit (monitor: $(cat "$tmp/monitor.log"))"
 say "  a job ended by SLURM's time limit: yes"

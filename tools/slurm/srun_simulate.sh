@@ -146,18 +146,35 @@ command -v srun > /dev/null || die "srun not found (install the SLURM client, e.
 
 # Inode, mtime and size: simulate rewrites the checkpoint by rename, so each save changes them.
 stamp() { stat -c %i.%Y.%s "$1" 2> /dev/null || echo none; }
+# On SIGINT/SIGTERM/SIGHUP (Ctrl-C on make, make killed) the job is cancelled the gentle way, as
+# SLURM does at a time limit (SIGCONT, SIGTERM, SIGKILL after KillWait), so simulate saves its
+# checkpoint. (srun itself turns a SIGTERM, or a second SIGINT, into SIGKILL for the job.) The
+# job is found by its name: a job of its own, or a step of the allocation srun runs inside;
+# if it is not found, srun gets SIGTERM.
 interrupted=0
 child=
+user=$(id -un)
 on_signal() {
   interrupted=1
-  [ -n "$child" ] && kill -TERM "$child" 2> /dev/null
+  [ -n "$child" ] || return 0
+  local id
+  id=$(squeue -h -u "$user" -n "$name" -o %i 2> /dev/null | head -n 1)
+  [ -n "$id" ] || id=$(squeue -h -s -u "$user" -o '%i %j' 2> /dev/null |
+    awk -v n="$name" '$2 == n {print $1; exit}')
+  if [ -n "$id" ]; then
+    log "$name: interrupted; cancelling job $id (simulate saves its checkpoint)"
+    scancel "$id" 2> /dev/null && return 0
+  fi
+  kill -TERM "$child" 2> /dev/null
 }
 trap on_signal INT TERM HUP
 
 attempt=0
 while true; do
   before=$(stamp "$ckpt")
-  "${cmd[@]}" &
+  # In a session of its own: a Ctrl-C on make reaches this script (which cancels the job
+  # gently, above) but not srun, which would turn it into SIGKILL for the job.
+  setsid --wait "${cmd[@]}" &
   child=$!
   # wait returns early when a trapped signal arrives; wait again until srun has ended.
   while true; do
