@@ -56,6 +56,17 @@ void require_writable_parent(const std::filesystem::path& target) {
   if (ec || ::access(parent.c_str(), W_OK) != 0)
     throw InputError(target.string() + ": output directory " + parent.string() +
                      " cannot be created or written");
+  // access() says yes to root everywhere (e.g. /proc): create the temporary for real, so that an
+  // output that cannot be written is bad input now, not a failure after hours of work.
+  const auto probe = temporary_path(target).string() + ".probe";
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+  if (fd < 0) {
+    const std::string why = std::strerror(errno);
+    throw InputError(target.string() + ": output directory " + parent.string() +
+                     " cannot be created or written (" + why + ")");
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 }  // namespace io

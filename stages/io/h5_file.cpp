@@ -1,8 +1,12 @@
 #include "io/h5_file.h"
 
+#include <fcntl.h>
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <type_traits>
@@ -124,7 +128,18 @@ H5Writer::H5Writer(const std::string& path) : path_(path) {
   temporary_ = temporary_path(path).string();
   Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
   H5Pset_obj_track_times(fcpl.get(), 0);  // the root group has no time stamps either
-  file_ = H5Fcreate(temporary_.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT);
+  // The file is built in memory (core driver, no backing store) and written by commit() with
+  // checked POSIX writes: a full disk is then one clear error, never a half-flushed HDF5 file
+  // (HDF5 1.10 can crash at exit after a failed flush of a file on disk).
+  // The temporary is created now (empty), so an output that cannot be written fails here.
+  const int fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0)
+    throw RunError("cannot create HDF5 file " + path_ + " (temporary " + temporary_ +
+                   "): " + std::strerror(errno));
+  ::close(fd);
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_core(fapl.get(), 1 << 20, 0);
+  file_ = H5Fcreate(temporary_.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
   if (file_ < 0) {
     const std::string detail = hdf5_detail();
     std::error_code ec;
@@ -300,10 +315,35 @@ void H5Writer::attr(const std::string& object, const std::string& name,
 
 void H5Writer::commit() {
   require_open();
-  const bool flushed = H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0;
-  const bool closed = H5Fclose(file_) >= 0;
+  bool ok = H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0;
+  const ssize_t size = ok ? H5Fget_file_image(file_, nullptr, 0) : -1;
+  std::vector<char> image(size > 0 ? static_cast<std::size_t>(size) : 0);
+  ok = size > 0 && H5Fget_file_image(file_, image.data(), image.size()) == size;
+  const std::string detail = ok ? std::string() : hdf5_detail();
+  ok = H5Fclose(file_) >= 0 && ok;
   file_ = -1;
-  if (!flushed || !closed) fail("cannot flush and close the file (disk full?)");
+  if (!ok) throw RunError("cannot write " + path_ + ": cannot build the file image" + detail);
+  // Write the image to the temporary with checked writes; remove it on any failure.
+  const int fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::size_t done = 0;
+  int err = fd < 0 ? errno : 0;
+  while (fd >= 0 && done < image.size()) {
+    const ssize_t n = ::write(fd, image.data() + done, image.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      err = n < 0 ? errno : EIO;
+      break;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (fd >= 0 && ::close(fd) != 0 && err == 0) err = errno;
+  if (err != 0) {
+    std::error_code ec;
+    std::filesystem::remove(temporary_, ec);
+    throw RunError("cannot write " + path_ + " (disk full or not writable): " + std::strerror(err) +
+                   " after " + std::to_string(done) + " of " + std::to_string(image.size()) +
+                   " bytes");
+  }
   commit_file(temporary_, path_);  // fsync + rename; removes the temporary on failure
   committed_ = true;
 }
