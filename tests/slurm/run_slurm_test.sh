@@ -220,12 +220,15 @@ monitor() {
       elif [ "$name" = "$limit_job" ] && [ $limit_done = 0 ]; then
         limit_t0=${limit_t0:-$now}
         if [ $((now - limit_t0)) -ge 3 ]; then
-          scontrol update JobId="$id" TimeLimit=1
-          local p
-          for p in $(scontrol listpids "$id" | awk 'NR > 1 && $1 ~ /^[0-9]+$/ {print $1}'); do
-            kill -STOP "$p" && echo "monitor: job $id ($name): time limit 1 min, pid $p stopped"
-          done
-          limit_done=1
+          local p pids_of_job
+          pids_of_job=$(scontrol listpids "$id" 2> /dev/null | awk 'NR > 1 && $1 ~ /^[0-9]+$/ {print $1}')
+          if [ -n "$pids_of_job" ]; then # else: not started yet, next round
+            scontrol update JobId="$id" TimeLimit=1
+            for p in $pids_of_job; do
+              kill -STOP "$p" && echo "monitor: job $id ($name): time limit 1 min, pid $p stopped"
+            done
+            limit_done=1
+          fi
         fi
       fi
     done < <(squeue -h -o '%i %j %T' 2> /dev/null)
