@@ -185,7 +185,8 @@ for i in $(seq 120); do
   [ "$i" = 120 ] && fail "node $host not idle after 60 s (state '$state'; logs in $tmp/log)"
   sleep 0.5
 done
-say "munged, slurmctld, slurmd running (PIDs ${pids[*]}), node $host idle after $(elapsed) s"
+cluster_s=$(elapsed)
+say "munged, slurmctld, slurmd running (PIDs ${pids[*]}), node $host idle after $cluster_s s"
 if [ -n "$exec_cmd" ]; then
   say "SLURM_CONF=$SLURM_CONF; running: $exec_cmd"
   bash -c "$exec_cmd"
@@ -343,4 +344,4 @@ grep -q "RUN.h5:$dataset: contents differ" "$tmp/negative.log" ||
   fail "negative control: more than the one difference: $(cat "$tmp/negative.log")"
 cp -p "$tmp/RUN.h5.orig" "$victim"
 say "negative control: a one-ulp change of one element of $dataset is detected"
-say "times: cluster start, local run $local_s s, SLURM run $slurm_s s, total $(elapsed) s"
+say "times: cluster start $cluster_s s, local run $local_s s, SLURM run $slurm_s s, total $(elapsed) s"
