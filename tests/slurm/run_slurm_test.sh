@@ -164,20 +164,22 @@ KillWait=30
 NodeName=$host NodeAddr=127.0.0.1 CPUs=2 RealMemory=$mem_mb State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
+# The daemons run in sessions of their own, so that a Ctrl-C (in --exec mode) reaches the make
+# and its jobs, which need the daemons to cancel gently, and not the daemons; the trap stops them.
 # Nothing of an outer SLURM job or cluster may leak in.
 while read -r v; do unset "$v"; done < <(compgen -e | grep '^SLURM_' || true)
 export SLURM_CONF="$tmp/slurm.conf"
 
-munged -F --socket="$tmp/run/munge.sock" --key-file="$tmp/munge/munge.key" \
+setsid munged -F --socket="$tmp/run/munge.sock" --key-file="$tmp/munge/munge.key" \
   --pid-file="$tmp/run/munged.pid" --seed-file="$tmp/munge/seed" \
   --log-file="$tmp/log/munged.log" > "$tmp/log/munged.out" 2>&1 &
 pids+=($!)
 for _ in $(seq 40); do [ -S "$tmp/run/munge.sock" ] && break; sleep 0.25; done
 munge -S "$tmp/run/munge.sock" -n | unmunge -S "$tmp/run/munge.sock" > /dev/null ||
   fail "munged does not answer ($tmp/log/munged.out)"
-slurmctld -D -i > "$tmp/log/slurmctld.out" 2>&1 &
+setsid slurmctld -D -i > "$tmp/log/slurmctld.out" 2>&1 &
 pids+=($!)
-slurmd -D > "$tmp/log/slurmd.out" 2>&1 &
+setsid slurmd -D > "$tmp/log/slurmd.out" 2>&1 &
 pids+=($!)
 for i in $(seq 120); do
   state=$(sinfo -h -n "$host" -o %T 2> /dev/null || true)
