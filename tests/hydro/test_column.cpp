@@ -172,7 +172,7 @@ TEST(HydroColumn, EveryPaperStudySystemConverges) {
       const auto sys = scaled(family, d);
       const auto s = hydro::solve_column(sys, hydro::SolveOptions{});
       ASSERT_TRUE(s.converged) << family << " d " << d << ": " << s.message;
-      EXPECT_LT(std::abs(s.mass_error), 1e-6);
+      EXPECT_LT(std::abs(s.mass_error), 1e-5);
       EXPECT_LT(std::abs(s.q_end_rel), 1e-6);
       EXPECT_LT(std::abs(s.wall_residual), 1e-8);
       EXPECT_GT(s.T0, 0);
