@@ -18,3 +18,8 @@ if(TARGET simulate AND NOT SANITIZE)
                    ${CMAKE_SOURCE_DIR})
   set_tests_properties(reliability_make_concurrent PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
+# The soak harness (issue 8, part 3): built with the tests, run by hand or by tools, not by ctest.
+add_executable(reliability_soak soak.cpp)
+target_link_libraries(reliability_soak PRIVATE granular_io granular_core)
+add_project_warnings(reliability_soak)
+set_target_properties(reliability_soak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,26 @@
+// libFuzzer harness (issue 8, part 4): io::read_run_h5 on arbitrary bytes written to a file.
+// The bytes must either be read as a valid RUN.h5 or give io::InputError; anything else is a
+// finding. The corpus starts from small real RUN.h5 files (run_fuzz.sh), so the fuzzer mutates
+// real HDF5 structure, not only the signature.
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+#include "io/errors.h"
+#include "io/run_h5.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string f = "/tmp/fuzz_run_h5_" + std::to_string(::getpid()) + ".h5";
+  if (FILE* out = std::fopen(f.c_str(), "wb")) {
+    std::fwrite(data, 1, size, out);
+    std::fclose(out);
+  }
+  try {
+    (void)io::read_run_h5(f);
+  } catch (const io::InputError&) {
+  }
+  std::remove(f.c_str());
+  return 0;
+}
