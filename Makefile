@@ -44,7 +44,7 @@ help:
 	@echo "make all    - paper study: every figure and report/REPORT.md (see README for run time)"
 	@echo "make quick  - a smaller study (about 15 minutes); make ci - the CI subset"
 	@echo "make test   - all tests, Release and ASan+UBSan builds"
-	@echo "make build | bench | clean | format | scale | simulate | coarsegrain | lfo | fit | render"
+	@echo "make build | bench | clean | format | scale | simulate | coarsegrain | lfo | fit | continuum | render"
 
 deps: $(DEPS_STAMP)
 
@@ -90,7 +90,7 @@ $(BIN)/%: build
 	@test -x $@
 
 # Only pipeline goals read the run manifests (so `make test` never runs the scale stage).
-PIPELINE_GOALS := pipeline scale simulate coarsegrain lfo fit render
+PIPELINE_GOALS := pipeline scale simulate coarsegrain lfo fit continuum render
 ifneq ($(filter $(PIPELINE_GOALS),$(MAKECMDGOALS)),)
 
 # Appends "<stage> <target> <wall seconds>" to the study's timing.log (read by render).
@@ -108,12 +108,15 @@ include $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)
 $(R)/%/RUN.h5: $(R)/%/RUN.json $(BIN)/simulate
 	$(call timed,simulate,$@,$(LAUNCH_SIMULATE) $(BIN)/simulate --params $< --out $@ --resume > $(R)/$*/simulate.json)
 
-# coarsegrain and lfo: one FIELDS.h5 and one LFO.h5 per S_d, over its seeds.
+# coarsegrain and lfo: one FIELDS.h5 and one LFO.h5 per S_d, over its seeds; continuum: the
+# steady hydrodynamic solution of each S_d beside its FIELDS.h5 (docs/CONTINUUM.md).
 define SD_RULES
 $(R)/$(1)/FIELDS.h5: $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) $(BIN)/coarsegrain
 	$$(call timed,coarsegrain,$$@,$(BIN)/coarsegrain --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) > $(R)/$(1)/coarsegrain.json)
 $(R)/$(1)/LFO.h5: $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) $(BIN)/lfo
 	$$(call timed,lfo,$$@,$(BIN)/lfo --segment $(LFO_SEGMENT) --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) > $(R)/$(1)/lfo.json)
+$(R)/$(1)/CONTINUUM.h5: $(R)/$(1)/FIELDS.h5 $(BIN)/continuum
+	$$(call timed,continuum,$$@,$(BIN)/continuum --run $(R)/$(firstword $($(1)_RUNS))/RUN.json --fields $(R)/$(1)/FIELDS.h5 --out $$@ > $(R)/$(1)/continuum.json)
 endef
 $(foreach sd,$(SD_DIRS),$(eval $(call SD_RULES,$(sd))))
 
@@ -128,20 +131,22 @@ RUN_FILES := $(foreach r,$(RUN_DIRS),$(R)/$(r)/RUN.h5)
 FIG1_FILES := $(foreach r,$(FIG1_DIRS),$(R)/$(r)/RUN.h5)
 FIELDS_FILES := $(foreach sd,$(SD_DIRS),$(R)/$(sd)/FIELDS.h5)
 LFO_FILES := $(foreach sd,$(SD_DIRS),$(R)/$(sd)/LFO.h5)
+CONTINUUM_FILES := $(foreach sd,$(SD_DIRS),$(R)/$(sd)/CONTINUUM.h5)
 FIT_FILES := $(foreach f,$(FAMILIES),$(R)/$(f)/FIT.h5)
 
 # render: every figure (CSV, PNG, SVG) and REPORT.md; the paper study's report is report/.
 REPORT_DIR := $(if $(filter paper,$(STUDY)),report,$(R)/report)
-$(REPORT_DIR)/REPORT.md: $(FIELDS_FILES) $(LFO_FILES) $(FIT_FILES) $(FIG1_FILES) $(BIN)/render \
+$(REPORT_DIR)/REPORT.md: $(FIELDS_FILES) $(LFO_FILES) $(FIT_FILES) $(CONTINUUM_FILES) $(FIG1_FILES) $(BIN)/render \
                          $(wildcard stages/render/gnuplot/*.gp)
 	$(call timed,render,$@,$(BIN)/render --study $(R) --out $(REPORT_DIR) --params params/study/$(STUDY).json > $(R)/render.json)
 
-.PHONY: scale simulate coarsegrain lfo fit render
+.PHONY: scale simulate coarsegrain lfo fit continuum render
 scale: $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)
 simulate: $(RUN_FILES) $(FIG1_FILES)
 coarsegrain: $(FIELDS_FILES)
 lfo: $(LFO_FILES)
 fit: $(FIT_FILES)
+continuum: $(CONTINUUM_FILES)
 render: $(REPORT_DIR)/REPORT.md
 pipeline: render
 

@@ -29,6 +29,25 @@ inline std::vector<SdDistance> convergence(const Family& f) {
   return out;
 }
 
+// Each S_d's distance from its own continuum solution (CONTINUUM.h5), per converged mode.
+struct ContinuumDistance {
+  double d = 0;
+  std::string mode;
+  double T_floor = 0;
+  Distance phi, T;
+};
+inline std::vector<ContinuumDistance> continuum_distances(const Family& f) {
+  std::vector<ContinuumDistance> out;
+  for (const auto& s : f.sds)
+    for (const auto& m : s.continuum) {
+      if (!m.converged) continue;
+      const auto mask = dense_mask(s.phi, m.phi);
+      out.push_back({s.d, m.name, m.T_floor, profile_distance(s.phi, m.phi),
+                     profile_distance(s.T, m.T, &mask)});
+    }
+  return out;
+}
+
 // a_0 = C d^beta over the diameters d <= kSmallD (needs two with positive errors).
 struct SmallDFit {
   bool ok = false;
@@ -314,6 +333,39 @@ inline Claim claim_steady(const Family& f) {
   return c;
 }
 
+// Beyond the paper (issue 10): the phi distance from the continuum solution (floor-temperature
+// mode) at the smallest d against the largest d.
+inline Claim claim_approaches_continuum(const Family& f) {
+  Claim c;
+  c.id = "approaches_continuum";
+  c.title = "profiles approach the continuum solution";
+  c.family = f.name;
+  c.sentence =
+      "(beyond the paper) the profiles tend to the solution of the hydrodynamic "
+      "equations (the paper's eqs. 3) as d -> 0";
+  c.criterion =
+      "the L2 distance of <phi(z)> from the continuum solution (measured floor T) at "
+      "the smallest d is below the largest d's by more than " +
+      fmt(kSigmas) + " standard errors (not supported when above by as much)";
+  std::vector<Point> p;
+  for (const auto& x : continuum_distances(f))
+    if (x.mode == "floor_T") p.push_back({x.d, x.phi.l2, x.phi.l2_err});
+  if (p.size() < 2) {
+    c.measured = std::to_string(p.size()) + " S_d with a converged continuum solution";
+    return c;
+  }
+  const auto ch = change_to_small_d(p);
+  c.value = ch.value;
+  c.measured = "distance " + fmt(p.front().value, 3) + " at d = " + fmt(p.front().d) + ", " +
+               fmt(p.back().value, 3) + " at d = " + fmt(p.back().d) + " (change " +
+               pm(ch.value, ch.err, 3) + ")";
+  if (!std::isfinite(ch.value) || !std::isfinite(ch.err)) return c;
+  c.verdict = ch.value < -kSigmas * ch.err  ? Verdict::supported
+              : ch.value > kSigmas * ch.err ? Verdict::not_supported
+                                            : Verdict::inconclusive;
+  return c;
+}
+
 inline Claim claim_closure(const Family& f) {
   Claim c;
   c.id = "energy_closure";
@@ -439,6 +491,9 @@ inline std::vector<Claim> evaluate_claims(const Study& s) {
   for (const auto& f : s.families) out.push_back(claim_decades(f));
   for (const auto& f : s.families) out.push_back(claim_closure(f));
   for (const auto& f : s.families) out.push_back(claim_steady(f));
+  for (const auto& f : s.families)  // only where the study ran the continuum stage
+    if (std::any_of(f.sds.begin(), f.sds.end(), [](const Sd& x) { return !x.continuum.empty(); }))
+      out.push_back(claim_approaches_continuum(f));
   return out;
 }
 

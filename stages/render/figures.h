@@ -103,6 +103,29 @@ inline Figure fig2_csv(const Study& s, const fs::path& dir) {
       (dir / "fig2.csv").string(),
       {"family [1]", "d [d_1]", "z [d_1]", "phi [1]", "phi_err [1]", "T [g d_1]", "T_err [g d_1]"},
       c, provenance(s, "Fig. 2: <phi(z)>_t and <T*(z)>_t per S_d (coarsegrain)"));
+  // The continuum solutions of each family's smallest d (the limit the S_d approach), when the
+  // study has CONTINUUM.h5 files.
+  Columns cc(6);
+  for (std::size_t k = 0; k < s.families.size(); ++k) {
+    if (s.families[k].sds.empty()) continue;
+    const auto& sd = s.families[k].sds.back();
+    for (std::size_t m = 0; m < sd.continuum.size(); ++m) {
+      const auto& mode = sd.continuum[m];
+      if (!mode.converged) continue;
+      const double code = mode.name == "floor_T" ? 0 : 1;
+      for (std::size_t i = 0; i < mode.phi.z.size(); ++i) {
+        const double row[6] = {static_cast<double>(k), sd.d,          code,
+                               mode.phi.z[i],          mode.phi.y[i], mode.T.y[i]};
+        for (int j = 0; j < 6; ++j) cc[static_cast<std::size_t>(j)].push_back(row[j]);
+      }
+    }
+  }
+  if (cc[0].empty()) return f;  // no continuum stage in this study: fig2.gp draws without it
+  io::write_csv((dir / "fig2_continuum.csv").string(),
+                {"family [1]", "d [d_1]", "mode (0 floor_T; 1 wall_input) [1]", "z [d_1]",
+                 "phi [1]", "T [g d_1]"},
+                cc, provenance(s, "Fig. 2: continuum solutions of each family's smallest d"));
+  f.csvs.push_back("fig2_continuum.csv");
   return f;
 }
 

@@ -201,6 +201,35 @@ inline std::string section_fig6(const Study& s, const Figure& f, const std::vect
   return o + t.str();
 }
 
+inline std::string section_continuum(const Study& s, const std::vector<Claim>& claims) {
+  bool any = false;
+  for (const auto& f : s.families)
+    for (const auto& sd : f.sds) any = any || !sd.continuum.empty();
+  if (!any) return "";
+  std::string o = "## The continuum limit (beyond the paper)\n\n";
+  o += "Each S_d's profiles against the steady solution of the 1D hydrodynamic equations for "
+       "that S_d (`build/bin/continuum`, docs/CONTINUUM.md: Revised Enskog closures; at the floor "
+       "either the floor temperature measured in the simulation or the vibrating-wall energy "
+       "input). Fig. 2 draws the solutions of each family's smallest d in black. Distances as in "
+       "Fig. 6 (relative L2, noise floor removed; T* only where both phi >= " +
+       fmt(kPhiMinForT) + "). Approach as d -> 0: " + verdicts_for(claims, "approaches_continuum") +
+       ".\n\n";
+  Table t({"family", "d [d_1]", "floor mode", "converged", "T_floor [g d_1]", "L2 distance phi",
+           "measured", "L2 distance T*", "measured"});
+  for (const auto& fam : s.families) {
+    for (const auto& sd : fam.sds)
+      for (const auto& m : sd.continuum)
+        if (!m.converged)
+          t.row({family_label(fam.name), fmt(sd.d), m.name, "no: " + m.message, fmt(m.T_floor, 3),
+                 "", "", "", ""});
+    for (const auto& x : continuum_distances(fam))
+      t.row({family_label(fam.name), fmt(x.d), x.mode, "yes", fmt(x.T_floor, 3),
+             pm(x.phi.l2, x.phi.l2_err, 3), fmt(x.phi.l2_raw, 3), pm(x.T.l2, x.T.l2_err, 3),
+             fmt(x.T.l2_raw, 3)});
+  }
+  return o + t.str();
+}
+
 inline std::string section_claims(const std::vector<Claim>& claims) {
   std::string o = "## The paper's claims\n\n";
   o += "Each criterion was fixed before the data were seen (constants in "
@@ -332,6 +361,7 @@ inline std::string report_markdown(const Study& s, const std::vector<Figure>& fi
   o += section_fig4(s, *find("fig4"), claims);
   o += section_fig5(s, *find("fig5"), claims);
   o += section_fig6(s, *find("fig6"), claims);
+  o += section_continuum(s, claims);
   o += section_claims(claims);
   o += section_provenance(s);
   return o;

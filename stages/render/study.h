@@ -40,6 +40,16 @@ struct RunInfo {  // one seed of one S_d, from RUN.h5's root attributes
   std::int64_t N = 0, events = 0, pair = 0, floor = 0;
 };
 
+// The continuum (steady hydrodynamics) solution of one S_d, from CONTINUUM.h5 (continuum stage,
+// optional): per floor boundary mode, its phi(z) and T(z) on the FIELDS slabs.
+struct ContinuumMode {
+  std::string name;  // "floor_T" (floor temperature from the simulation) or "wall_input"
+  bool converged = false;
+  std::string message;
+  double T_floor = 0;
+  Profile phi, T;  // errors zero: a solution, not a measurement
+};
+
 struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   std::string family, tag, dir;
   double d = 0, l = 0;
@@ -56,6 +66,7 @@ struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   std::vector<double> omega, psd, psd_err;
   std::vector<RunInfo> runs;
   std::string fields_version, lfo_version;
+  std::vector<ContinuumMode> continuum;  // empty when the S_d has no CONTINUUM.h5
   double n_per_area() const { return static_cast<double>(N) / (l * l); }
 };
 
@@ -189,6 +200,32 @@ inline void read_lfo(const fs::path& file, Sd& sd) {
   if (sd.omega.size() < 2) throw io::InputError(h.path() + ": spectrum/omega: fewer than 2 bins");
 }
 
+// CONTINUUM.h5 of an S_d when it exists (the continuum stage is optional for a study).
+inline void read_continuum(const fs::path& file, Sd& sd) {
+  if (!fs::exists(file)) return;
+  const io::H5Reader h(file.string());
+  check_d(h.path(), h.attr_double("/", "d"), sd.d);
+  for (const char* name : {"floor_T", "wall_input"}) {
+    if (!h.exists(name)) continue;
+    ContinuumMode m;
+    m.name = name;
+    const std::string g = name;
+    m.converged = h.attr_int(g, "converged") != 0;
+    m.message = h.attr_string(g, "message");
+    m.T_floor = h.attr_double(g, "T_floor");
+    if (!m.converged) {  // kept for the report's table, without profiles
+      sd.continuum.push_back(m);
+      continue;
+    }
+    const auto z = read_column(h, g + "/z", 0);
+    const auto phi = read_column(h, g + "/phi", z.size());
+    const auto T = read_column(h, g + "/T", z.size());
+    m.phi = {z, phi, std::vector<double>(z.size(), 0.0)};
+    m.T = {z, T, std::vector<double>(z.size(), 0.0)};
+    sd.continuum.push_back(m);
+  }
+}
+
 inline Fit read_fit(const fs::path& file, std::size_t n_sd) {
   require_file(file, "lfo --fit output");
   const io::H5Reader h(file.string());
@@ -314,6 +351,7 @@ inline Family read_family(const fs::path& study, const std::string& name,
   for (auto& sd : fam.sds) {
     read_fields(study / sd.dir / "FIELDS.h5", sd);
     read_lfo(study / sd.dir / "LFO.h5", sd);
+    read_continuum(study / sd.dir / "CONTINUUM.h5", sd);
   }
   fam.fit = read_fit(study / name / "FIT.h5", fam.sds.size());
   if (m.contains("fig1")) {
