@@ -2,7 +2,8 @@
 # Fuzzing (issue 8, part 4): builds the two libFuzzer harnesses with Debian's clang
 # (-fsanitize=fuzzer,address,undefined) straight from the sources they need, seeds their corpora
 # from the repository's own JSON files and from small RUN.h5 files, and runs each for SECONDS.
-# Crashes are written to OUT/crash-*; a non-zero exit means a harness found one.
+# Crashes are written to OUT/<harness>_crash-*; a non-zero exit means a harness found one (or a
+# kept regression input in fuzz/regressions/ still fails).
 # usage: run_fuzz.sh OUT [SECONDS=180] [BIN_DIR=build/bin]
 set -euo pipefail
 OUT=$1 SECONDS_EACH=${2:-180} BIN=${3:-build/bin}
@@ -27,10 +28,20 @@ for f in mda_box mda_leidenfrost; do
     "$BIN/simulate" --params "$SRC/tests/engine/$f.json" --out "$OUT/corpus_run_h5/$f.h5" --quiet > /dev/null
 done
 status=0
+# The inputs of crashes found before, once each (they pass once the bug is fixed).
+for f in "$SRC"/tests/reliability/fuzz/regressions/*; do
+  h=params; case "$f" in *.h5) h=run_h5 ;; esac
+  if ! (cd "$OUT" && ./fuzz_$h "$f" > "$OUT/regression.log" 2>&1); then
+    echo "run_fuzz: regression input $(basename "$f") still fails:"
+    grep -m1 -E "what\(\)|SUMMARY" "$OUT/regression.log"
+    status=1
+  fi
+done
 for h in params run_h5; do
   echo "run_fuzz: fuzz_$h for $SECONDS_EACH s"
-  dict=(); [ $h = params ] && dict=(-dict="$SRC/tests/reliability/fuzz/json.dict")
-  (cd "$OUT" && ./fuzz_$h "${dict[@]}" -max_total_time="$SECONDS_EACH" -max_len=65536 -timeout=20 \
+  opts=(-max_len=300000)
+  [ $h = params ] && opts=(-max_len=8192 -dict="$SRC/tests/reliability/fuzz/json.dict")
+  (cd "$OUT" && ./fuzz_$h "${opts[@]}" -max_total_time="$SECONDS_EACH" -timeout=20 \
      -artifact_prefix="$OUT/${h}_" "$OUT/corpus_$h" > "$OUT/fuzz_$h.log" 2>&1) || status=1
   grep -E "^#[0-9]+ *DONE|Done [0-9]+ runs|ERROR|SUMMARY" "$OUT/fuzz_$h.log" | tail -3
 done
