@@ -1,0 +1,115 @@
+// simulate with a chained start (RUN.json `start.profile`, issue 6): the profile file is read,
+// named in the summary and recorded in RUN.h5; a missing or malformed one is bad input (exit 2,
+// the message names the RUN.json, the key and the FIELDS.h5, and nothing is written).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "io/h5_file.h"
+#include "io/run_h5.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kRoot = PROJECT_SOURCE_DIR;
+const std::string kBin = BIN_DIR;
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
+  return {WEXITSTATUS(pclose(p)), out};
+}
+
+class SimulateStart : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / "simulate_start_test";
+  void SetUp() override {
+    fs::remove_all(dir);
+    fs::create_directories(dir / "parent");
+    fs::create_directories(dir / "child");
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  // The short d = 1 run of tests/fields, shortened further, starting from ../parent/FIELDS.h5.
+  fs::path run_json() {
+    std::ifstream in(kRoot + "/tests/fields/leidenfrost_short.json");
+    auto j = nlohmann::json::parse(in);
+    j["run"]["t_eq"] = 2;
+    j["run"]["t_meas"] = 4;
+    j["start"] = {{"profile", "../parent/FIELDS.h5"}};
+    const auto p = dir / "child" / "RUN.json";
+    std::ofstream(p) << j.dump(2);
+    return p;
+  }
+  // A FIELDS.h5 with a dense bed (phi 0.6, T 0.5) between z = 3 and 3 + 300 (pi/6)/(25 0.6).
+  void write_fields(double phi_bed) {
+    std::vector<double> z, phi, T;
+    for (int k = 0; k < 400; ++k) {
+      z.push_back(0.025 + 0.05 * k);
+      const bool bed = z.back() > 3 && z.back() < 3 + 300 * M_PI / 6 / (25 * 0.6);
+      phi.push_back(bed ? phi_bed : 0.0);
+      T.push_back(bed ? 0.5 : 0.0);
+    }
+    io::H5Writer w((dir / "parent" / "FIELDS.h5").string());
+    w.write("profiles/z", z);
+    w.write("profiles/phi", phi);
+    w.write("profiles/T", T);
+    w.commit();
+  }
+  Result simulate(const fs::path& params) {
+    return run(kBin + "/simulate --quiet --params " + params.string() + " --out " +
+               (dir / "child" / "RUN.h5").string());
+  }
+};
+
+TEST_F(SimulateStart, RunsFromTheProfileAndRecordsIt) {
+  write_fields(0.6);
+  const auto r = simulate(run_json());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto last = r.out.substr(r.out.rfind('{'));
+  const auto j = nlohmann::json::parse(last);
+  EXPECT_NE(j["start_profile"].get<std::string>().find("parent/FIELDS.h5"), std::string::npos);
+  EXPECT_LT(j["energy_balance_rel_err"].get<double>(), 1e-9);
+  const auto rec = io::read_run_h5_series((dir / "child" / "RUN.h5").string());
+  EXPECT_NE(rec.run_json.find("\"profile\""), std::string::npos);  // RUN.json kept in RUN.h5
+  // the bed starts where the profile puts it: z_cm(0) = 3 + half the bed height, within a layer
+  const double bed = 300 * M_PI / 6 / (25 * 0.6);
+  EXPECT_NEAR(rec.series.z_cm.front(), 3 + bed / 2, 0.5);
+}
+
+TEST_F(SimulateStart, MissingOrMalformedProfileIsBadInputAndWritesNothing) {
+  const auto params = run_json();
+  auto r = simulate(params);  // no parent FIELDS.h5 yet
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("RUN.json: key start.profile"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no such file"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "child" / "RUN.h5"));
+
+  write_fields(-0.1);  // a negative packing fraction
+  r = simulate(params);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("profiles/phi"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "child" / "RUN.h5"));
+
+  auto j = nlohmann::json::parse(std::ifstream(params));  // start.profile of the wrong type
+  j["start"]["profile"] = 3;
+  std::ofstream(params) << j.dump(2);
+  r = simulate(params);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("key start.profile: must be a string"), std::string::npos) << r.out;
+}
+
+}  // namespace
