@@ -85,7 +85,11 @@ Fields read_fields(const std::string& file) {
     if (v->size() != K)
       throw io::InputError(file + ": dataset profiles/" + name + ": " + std::to_string(v->size()) +
                            " values, profiles/z has " + std::to_string(K));
+  // T = (1/3)(<v^2> - |<v>|^2) can come out a few ulps below 0 in a slab of one resting
+  // particle; such round-off (|T| <= 1e-9 max T) is read as 0, anything more negative is bad input.
+  const double T_max = f.T.empty() ? 0 : *std::max_element(f.T.begin(), f.T.end());
   for (std::size_t k = 0; k < K; ++k) {
+    if (f.T[k] < 0 && f.T[k] >= -1e-9 * T_max) f.T[k] = 0;
     if (!std::isfinite(f.z[k]) || (k > 0 && !(f.z[k] > f.z[k - 1])))
       throw io::InputError(file + ": dataset profiles/z: must be finite and increasing (index " +
                            std::to_string(k) + ")");

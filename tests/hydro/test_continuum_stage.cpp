@@ -149,6 +149,13 @@ TEST_F(ContinuumStage, ReproducesItsOwnSolutionAndWritesTheLayout) {
   EXPECT_EQ(csv.columns[0], z);
 }
 
+TEST_F(ContinuumStage, AcceptsRoundOffBelowZeroInT) {
+  // coarsegrain's T = (1/3)(<v^2> - |<v>|^2) can be -3e-16 in a slab of resting particles
+  write_fields(dir / "ulp.h5", [](auto& f) { f.T[400] = -3e-16; });
+  const auto r = run(args(dir / "ulp.h5", dir / "C.h5") + " --floor-T 6.5", dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
 TEST_F(ContinuumStage, MeasuresTheFloorTemperatureNextToTheFloor) {
   const auto out = dir / "CONTINUUM.h5";
   const auto r = run(args(dir / "FIELDS.h5", out), dir);
@@ -179,6 +186,8 @@ TEST_F(ContinuumStage, BadInputExitsTwoAndWritesNothing) {
   expect_bad(args(dir / "noT.h5", out), "profiles/T");
   write_fields(dir / "neg.h5", [](auto& f) { f.phi[10] = -0.1; });
   expect_bad(args(dir / "neg.h5", out), "outside [0, 1)");
+  write_fields(dir / "negT.h5", [](auto& f) { f.T[100] = -0.01; });
+  expect_bad(args(dir / "negT.h5", out), "profiles/T");
   write_fields(dir / "empty.h5", [](auto& f) {
     for (auto& x : f.phi) x = 0;
   });
