@@ -20,6 +20,9 @@
 //                mass_quadrature, mass_error, energy_residual, min_well_posed,
 //                outer_iterations, inner_iterations, integrations, and the distances to the
 //                simulation phi_L2, phi_Linf, phi_rel_L2, T_L2, T_Linf, T_rel_L2, n_compared
+//                (over z >= 0) and their twins <name>_zd over z >= d only (the first layer
+//                above the floor excluded: there the simulated phi is depleted by excluded
+//                volume at the wall, which eqs. 3 do not contain)
 // DIR/continuum.csv: z, phi and T of both modes and of the simulation (with errors), q of both.
 // Stdout: one JSON line with, per mode, the distances, mass error, T_floor, q0 and iterations.
 // Bad input (missing or malformed files, FIELDS of another S_d, bad options) exits 2 with a
@@ -117,13 +120,13 @@ struct Distance {
   long n = 0;
 };
 
-// Over the slabs z >= 0 where the simulation has phi >= mask_phi: RMS (L2), max (Linf) and
+// Over the slabs z >= z_min where the simulation has phi >= mask_phi: RMS (L2), max (Linf) and
 // relative (|delta|_2 / |sim|_2) differences of phi and T.
-Distance distance(const Fields& f, const hydro::ColumnSample& s, double mask_phi) {
+Distance distance(const Fields& f, const hydro::ColumnSample& s, double mask_phi, double z_min) {
   Distance d;
   double sp = 0, sT = 0, np = 0, nT = 0;
   for (std::size_t k = 0; k < f.z.size(); ++k) {
-    if (f.z[k] < 0 || f.phi[k] < mask_phi) continue;
+    if (f.z[k] < z_min || f.phi[k] < mask_phi) continue;
     const double dp = s.phi[k] - f.phi[k], dT = s.T[k] - f.T[k];
     sp += dp * dp, sT += dT * dT, np += f.phi[k] * f.phi[k], nT += f.T[k] * f.T[k];
     d.phi_Linf = std::max(d.phi_Linf, std::abs(dp));
@@ -158,7 +161,9 @@ struct Mode {
   std::string name;
   hydro::ColumnSolution sol;
   hydro::ColumnSample sample;
-  Distance dist;
+  Distance dist;     // over z >= 0
+  Distance dist_zd;  // over z >= d: without the floor layer, where the simulated phi is depleted
+                     // by the particles' size (excluded volume at the wall, absent from eqs. 3)
   std::string T_source;
 };
 
@@ -260,14 +265,16 @@ int main(int argc, char** argv) {
       if (!md.sol.converged)
         throw io::RunError(md.name + " mode did not converge: " + md.sol.message);
       md.sample = hydro::sample_column(md.sol, f.z);
-      md.dist = distance(f, md.sample, mask_phi);
+      md.dist = distance(f, md.sample, mask_phi, 0);
+      md.dist_zd = distance(f, md.sample, mask_phi, sp.d);
       md.T_source =
           m == 0 ? "solved: wall energy input balances the column's dissipation" : T_source;
     }
 
     const std::string comparison =
         "over slabs z >= 0 with simulated phi >= " + num(mask_phi) +
-        ": L2 = RMS difference, Linf = max |difference|, rel_L2 = |difference|_2 / |sim|_2";
+        ": L2 = RMS difference, Linf = max |difference|, rel_L2 = |difference|_2 / |sim|_2; "
+        "the _zd twins only over z >= d (without the floor layer)";
     std::vector<std::string> comment = {std::string("continuum ") + io::code_version() +
                                             ": d = " + num(sp.d) + ", N = " + std::to_string(sp.N) +
                                             ", l = " + num(sp.l) + ", r = " + num(sp.r) +
@@ -336,7 +343,13 @@ int main(int argc, char** argv) {
                                                       {"phi_rel_L2", md.dist.phi_rel_L2},
                                                       {"T_L2", md.dist.T_L2},
                                                       {"T_Linf", md.dist.T_Linf},
-                                                      {"T_rel_L2", md.dist.T_rel_L2}};
+                                                      {"T_rel_L2", md.dist.T_rel_L2},
+                                                      {"phi_L2_zd", md.dist_zd.phi_L2},
+                                                      {"phi_Linf_zd", md.dist_zd.phi_Linf},
+                                                      {"phi_rel_L2_zd", md.dist_zd.phi_rel_L2},
+                                                      {"T_L2_zd", md.dist_zd.T_L2},
+                                                      {"T_Linf_zd", md.dist_zd.T_Linf},
+                                                      {"T_rel_L2_zd", md.dist_zd.T_rel_L2}};
       for (const auto& [k, v] : attrs) w.attr(g, k, v);
       w.attr(g, "end_reason", s.end_reason);
       w.attr(g, "n_compared", static_cast<std::int64_t>(md.dist.n));
@@ -350,6 +363,12 @@ int main(int argc, char** argv) {
                     {"T_Linf", md.dist.T_Linf},
                     {"T_rel_L2", md.dist.T_rel_L2},
                     {"n_compared", md.dist.n},
+                    {"phi_L2_zd", md.dist_zd.phi_L2},
+                    {"phi_Linf_zd", md.dist_zd.phi_Linf},
+                    {"phi_rel_L2_zd", md.dist_zd.phi_rel_L2},
+                    {"T_L2_zd", md.dist_zd.T_L2},
+                    {"T_Linf_zd", md.dist_zd.T_Linf},
+                    {"T_rel_L2_zd", md.dist_zd.T_rel_L2},
                     {"mass_error", s.mass_error},
                     {"q_end_rel", s.q_end_rel},
                     {"T_floor", s.T0},

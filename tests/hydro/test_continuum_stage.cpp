@@ -125,6 +125,8 @@ TEST_F(ContinuumStage, ReproducesItsOwnSolutionAndWritesTheLayout) {
   EXPECT_LT(j["floor_T"]["phi_Linf"].get<double>(), 1e-6);
   EXPECT_LT(j["floor_T"]["T_Linf"].get<double>(), 1e-6);
   EXPECT_GT(j["floor_T"]["n_compared"].get<long>(), 100);
+  EXPECT_LT(j["floor_T"]["T_Linf_zd"].get<double>(), 1e-6);
+  EXPECT_LE(j["wall_input"]["T_Linf_zd"].get<double>(), j["wall_input"]["T_Linf"].get<double>());
   EXPECT_NEAR(j["floor_T"]["T_floor"].get<double>(), 6.5, 1e-12);
   EXPECT_NEAR(j["floor_T"]["q0"].get<double>(), truth.q0, 1e-9 * truth.q0);
   // the wall_input mode solves its own T(0) and differs from the truth
