@@ -333,8 +333,8 @@ inline Claim claim_steady(const Family& f) {
   return c;
 }
 
-// Beyond the paper (issue 10): the phi distance from the continuum solution (floor-temperature
-// mode) at the smallest d against the largest d.
+// Beyond the paper (issue 10): the phi distance of each S_d from its continuum solution
+// (floor-temperature mode) keeps falling as d -> 0 (the test of the Fig. 6 convergence claims).
 inline Claim claim_approaches_continuum(const Family& f) {
   Claim c;
   c.id = "approaches_continuum";
@@ -344,9 +344,9 @@ inline Claim claim_approaches_continuum(const Family& f) {
       "(beyond the paper) the profiles tend to the solution of the hydrodynamic "
       "equations (the paper's eqs. 3) as d -> 0";
   c.criterion =
-      "the L2 distance of <phi(z)> from the continuum solution (measured floor T) at "
-      "the smallest d is below the largest d's by more than " +
-      fmt(kSigmas) + " standard errors (not supported when above by as much)";
+      "the L2 distance of <phi(z)> from the continuum solution (measured floor T) does "
+      "not grow by more than " +
+      fmt(kSigmas) + " standard errors at any step towards smaller d";
   std::vector<Point> p;
   for (const auto& x : continuum_distances(f))
     if (x.mode == "floor_T") p.push_back({x.d, x.phi.l2, x.phi.l2_err});
@@ -354,15 +354,11 @@ inline Claim claim_approaches_continuum(const Family& f) {
     c.measured = std::to_string(p.size()) + " S_d with a converged continuum solution";
     return c;
   }
-  const auto ch = change_to_small_d(p);
-  c.value = ch.value;
+  std::string worst;
+  c.verdict = converges(p, &worst);
+  c.value = p.back().value;
   c.measured = "distance " + fmt(p.front().value, 3) + " at d = " + fmt(p.front().d) + ", " +
-               fmt(p.back().value, 3) + " at d = " + fmt(p.back().d) + " (change " +
-               pm(ch.value, ch.err, 3) + ")";
-  if (!std::isfinite(ch.value) || !std::isfinite(ch.err)) return c;
-  c.verdict = ch.value < -kSigmas * ch.err  ? Verdict::supported
-              : ch.value > kSigmas * ch.err ? Verdict::not_supported
-                                            : Verdict::inconclusive;
+               fmt(p.back().value, 3) + " at d = " + fmt(p.back().d) + "; " + worst;
   return c;
 }
 
