@@ -4,6 +4,7 @@
 // the order given) and d. gnuplot draws PNG (pngcairo) and SVG from the CSVs alone with the
 // scripts in stages/render/gnuplot/; the command line passes only file names and legend text.
 #pragma once
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -73,7 +74,12 @@ inline Figure fig1_csv(const Study& s, const fs::path& dir) {
   std::string titles;
   for (std::size_t i = 0; i < s.fig1.size(); ++i) {
     const auto& r = s.fig1[i];
-    for (std::size_t p = 0; p < r.x.size(); ++p) {
+    // back to front (decreasing y): a viewer at y = -inf sees the front spheres on top
+    std::vector<std::size_t> order(r.x.size());
+    for (std::size_t p = 0; p < order.size(); ++p) order[p] = p;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return r.y[a] > r.y[b]; });
+    for (std::size_t p : order) {
       const double row[8] = {
           static_cast<double>(i + 1), r.d, r.l, r.x[p], r.y[p], r.z[p], r.d / 2, r.speed[p]};
       for (int k = 0; k < 8; ++k) c[static_cast<std::size_t>(k)].push_back(row[k]);

@@ -71,8 +71,9 @@ inline std::string section_fig1(const Study& s, const Figure* f) {
   if (!f) return o + "The study has no fig1 runs (no `fig1` in its manifests): no Fig. 1.\n\n";
   o += image("fig1", "Fig. 1") + data_files(*f);
   o += "Side views (x-z) of the last snapshot of each fig1 run, every sphere a circle of radius "
-       "d/2 at equal axis scales, coloured by speed. As in the paper, the base of these runs "
-       "is not scaled with d.\n\n";
+       "d/2 at equal axis scales, coloured by speed; drawn are the spheres of the front slice "
+       "y < 3 d, back to front (those behind are hidden; the CSV holds every particle). As in "
+       "the paper, the base of these runs is not scaled with d.\n\n";
   Table t({"d [d_1]", "N", "l [d_1]", "t [sqrt(d_1/g)]", "max z [d_1]", "mean speed [sqrt(g d_1)]",
            "file"});
   for (const auto& r : s.fig1) {
