@@ -6,7 +6,8 @@ usage: compare_trees.py LOCAL_ROOT SLURM_ROOT
 LOCAL_ROOT and SLURM_ROOT are the R= values the two `make` runs used (e.g. results/ci and
 /tmp/x/slurm/ci); the stages write these paths into their outputs (FIELDS.h5 "inputs", the
 "# input:" lines of the CSVs), so in every string each root is replaced by "<R>" before
-comparing -- the only normalization. Then:
+comparing (also in the simulate summaries' strings, e.g. start_profile) -- the only
+normalization. Then:
   - the same set of HDF5 files (RUN.h5, FIELDS.h5, LFO.h5, FIT.h5) and CSV files in both trees;
   - every HDF5 file: the same groups and datasets, each with the same dtype, shape and bytes,
     and the same attributes on every object (name, dtype, bytes), except the wall-time
@@ -134,9 +135,12 @@ def main(argv):
             failures.append(f"{rel}: CSV text differs")
     for rel in sorted(suma & sumb):
         sa, sb = last_json(os.path.join(ra, rel)), last_json(os.path.join(rb, rel))
-        for s in (sa, sb):
+        for s, n in ((sa, na), (sb, nb)):
             for k in VOLATILE_SUMMARY:
                 s.pop(k, None)
+            for k, v in s.items():
+                if isinstance(v, str):  # paths, e.g. start_profile
+                    s[k] = n.text(v)
         if sa != sb:
             keys = sorted(k for k in set(sa) | set(sb) if sa.get(k) != sb.get(k))
             failures.append(f"{rel}: summary differs in {keys}")
