@@ -34,7 +34,7 @@ nlohmann::json parse_json_file(const std::string& file) {
   if (!in) throw InputError(file + ": cannot open file");
   try {
     return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw InputError(file + ": malformed JSON: " + e.what());
   }
 }

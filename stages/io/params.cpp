@@ -38,6 +38,7 @@ core::RunSettings read_settings(const JsonObject& o, bool with_seed) {
   r.dt_tick = o.number_or("dt_tick", Range::positive(), r.dt_tick);
   if (r.dt_prof > r.dt_block)
     o.fail("dt_prof", "must not exceed dt_block = " + std::to_string(r.dt_block));
+  o.finish();  // a typo such as dt_tik must not silently fall back to the default
   return r;
 }
 

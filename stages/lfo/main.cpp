@@ -106,6 +106,9 @@ struct RunLfo {
 RunLfo analyse_run(const std::string& file, const Options& opt) {
   if (!fs::exists(file)) throw io::InputError(file + ": no such file");
   const core::RunRecord rec = io::read_run_h5_series(file);
+  if (rec.scene != "leidenfrost")
+    throw io::InputError(file + ": attribute scene = \"" + rec.scene +
+                         "\": lfo needs a leidenfrost run (a floor drive and z_cm)");
   RunLfo r;
   r.file = file;
   r.seed = rec.seed;

@@ -177,10 +177,19 @@ inline void read_fields(const fs::path& file, Sd& sd) {
   sd.N_recovered = read_value(h, "totals", "N_recovered");
 }
 
+// An LFO.h5 or FIT.h5 of another family in this family's folder must not be judged as ours.
+inline void check_family(const io::H5Reader& h, const std::string& family) {
+  const auto f = h.attr_string("/", "family");
+  if (f != family)
+    throw io::InputError(h.path() + ": attribute family = \"" + f +
+                         "\" but the manifest is of family \"" + family + "\"");
+}
+
 inline void read_lfo(const fs::path& file, Sd& sd) {
   require_file(file, "lfo output of " + sd.dir);
   const io::H5Reader h(file.string());
   check_d(h.path(), h.attr_double("/", "d"), sd.d);
+  check_family(h, sd.family);
   sd.lfo_version = h.attr_string("/", "code_version");
   sd.a_0 = read_value(h, "/", "a_0");
   sd.omega_0 = read_value(h, "/", "omega_0");
@@ -226,9 +235,10 @@ inline void read_continuum(const fs::path& file, Sd& sd) {
   }
 }
 
-inline Fit read_fit(const fs::path& file, std::size_t n_sd) {
+inline Fit read_fit(const fs::path& file, std::size_t n_sd, const std::string& family) {
   require_file(file, "lfo --fit output");
   const io::H5Reader h(file.string());
+  check_family(h, family);
   Fit f;
   f.n_diameters = h.attr_int("/", "n_diameters");
   if (f.n_diameters != static_cast<std::int64_t>(n_sd))
@@ -353,7 +363,7 @@ inline Family read_family(const fs::path& study, const std::string& name,
     read_lfo(study / sd.dir / "LFO.h5", sd);
     read_continuum(study / sd.dir / "CONTINUUM.h5", sd);
   }
-  fam.fit = read_fit(study / name / "FIT.h5", fam.sds.size());
+  fam.fit = read_fit(study / name / "FIT.h5", fam.sds.size(), name);
   if (m.contains("fig1")) {
     const auto f1 = m["fig1"];
     if (!f1.is_array()) throw io::InputError(mf.string() + ": key fig1: must be an array");

@@ -186,22 +186,6 @@ const std::string kFit = "--fit --out @O/FIT.h5 ";
 const std::string kRender = "--gnuplot-dir " + kRoot +
                             "/stages/render/gnuplot --families dissipative --out @O/report "
                             "--study @C/study";
-const std::string kNeedsJsonFix =
-    "needs fix: stages/io/json_reader.cpp parse_json_file catches only json::parse_error; a "
-    "number beyond the double range (1e400) throws json::out_of_range (406), which run_stage "
-    "reports as exit 1 'failed' without the file name. Catch nlohmann::json::exception there "
-    "and throw InputError(file + \": malformed JSON: \" + e.what())";
-
-const std::string kNeedsRunFinish =
-    "needs fix: stages/io/params.cpp read_settings() never calls o.finish(), so an unknown key "
-    "in the \"run\" object of RUN.json or of a study (a typo such as t_meaz, dt_tik) is "
-    "silently ignored and the default is used; add o.finish() before its return";
-const std::string kNeedsRenderFamily =
-    "needs fix: stages/render/study.h read_lfo() and read_fit() check the attribute d but not "
-    "the attribute family, so an LFO.h5 or FIT.h5 of the other family in this family's folder "
-    "is plotted as this family's; compare h.attr_string(\"/\", \"family\") with the "
-    "family's name (sd.family / the manifest's family) and throw InputError(file + \": "
-    "attribute family = ... but the manifest is of family ...\")";
 
 std::vector<Case> cases() {
   std::vector<Case> v;
@@ -243,7 +227,7 @@ std::vector<Case> cases() {
              fs::copy_file(kRoot + "/params/reference/quasi_elastic.json",
                            C / "quasi_elastic.json");
            }),
-      "", "", kNeedsJsonFix);
+      "", "");
   // ---- scale: the study file
   add("scale_study_malformed_json", "scale", study_args("@C/study.json"), 2,
       {"@C/study.json", "malformed JSON"}, text_file("study.json", "{\"name\": \"ci\", "));
@@ -266,8 +250,7 @@ std::vector<Case> cases() {
       json_variant("params/study/ci.json", "study.json", set("/lfo_segment", 1000)));
   add("scale_study_unknown_key_in_run", "scale", study_args("@C/study.json"), 2,
       {"@C/study.json", "key run.dt_tik: unknown key"},
-      json_variant("params/study/ci.json", "study.json", set("/run/dt_tik", 1)), "", "",
-      kNeedsRunFinish);
+      json_variant("params/study/ci.json", "study.json", set("/run/dt_tik", 1)), "", "");
   add("scale_study_no_family", "scale", study_args("@C/study.json"), 2,
       {"@C/study.json", "key families: must name at least one family"},
       json_variant("params/study/ci.json", "study.json",
@@ -324,8 +307,7 @@ std::vector<Case> cases() {
       {"@C/RUN.json", "key run.dt_prof: must not exceed dt_block"},
       run_variant(set("/run/dt_prof", 2)));
   add("simulate_unknown_key_in_run", "simulate", kSim, 2,
-      {"@C/RUN.json", "key run.t_meaz: unknown key"}, run_variant(set("/run/t_meaz", 8)), "", "",
-      kNeedsRunFinish);
+      {"@C/RUN.json", "key run.t_meaz: unknown key"}, run_variant(set("/run/t_meaz", 8)), "", "");
   add("simulate_unknown_key_in_system", "simulate", kSim, 2,
       {"@C/RUN.json", "key system.floor.omgea: unknown key"},
       run_variant(set("/system/floor/omgea", 30)));
@@ -339,7 +321,7 @@ std::vector<Case> cases() {
   add("simulate_T0_string", "simulate", kSim, 2,
       {"@C/RUN.json", "key run.T0: must be a number, got \"1\""}, run_variant(set("/run/T0", "1")));
   add("simulate_number_overflow", "simulate", kSim, 2, {"@C/RUN.json", "1e400"},
-      text_variant(kLeid, "RUN.json", "\"t_meas\": 8", "\"t_meas\": 1e400"), "", "", kNeedsJsonFix);
+      text_variant(kLeid, "RUN.json", "\"t_meas\": 8", "\"t_meas\": 1e400"), "", "");
   add("simulate_box_with_gravity", "simulate", kSim, 2,
       {"@C/RUN.json", "key system.g: the box scene has no gravity: g must be 0"},
       run_variant(set("/system/g", 1), kBox));
@@ -440,12 +422,7 @@ std::vector<Case> cases() {
                 j["system"]["r"] = 2;
                 e.set_attr("/", "run_json", j.dump());
               })));
-  add("lfo_box_scene", "lfo", kLfo + "@C/RUN.h5", 2, {"@C/RUN.h5", "leidenfrost"}, make_box_run, "",
-      "",
-      "needs fix: stages/lfo/main.cpp analyse_run accepts a box-scene RUN.h5 and fails later "
-      "(omega_d = 0 'gives no default search band'); it should check rec.scene == "
-      "\"leidenfrost\" first and throw InputError(file + \": scene \\\"box\\\": lfo needs a "
-      "leidenfrost run\")");
+  add("lfo_box_scene", "lfo", kLfo + "@C/RUN.h5", 2, {"@C/RUN.h5", "leidenfrost"}, make_box_run);
   add("lfo_fields_file_as_input", "lfo", kLfo + kFieldsD1, 2, {kFieldsD1}, nullptr);
   add("lfo_output_below_a_file", "lfo", "--segment 50 --out @C/file/LFO.h5 " + kD1s1, 2,
       {"@C/file/LFO.h5", "cannot be created or written"}, blocker());
@@ -519,7 +496,7 @@ std::vector<Case> cases() {
              fs::copy_file(F / "study/quasi_elastic/d1/LFO.h5", C / "study/dissipative/d1/LFO.h5",
                            fs::copy_options::overwrite_existing);
            }),
-      "", "", kNeedsRenderFamily);
+      "", "");
   add("render_fit_of_another_family", "render", kRender, 2,
       {"@C/study/dissipative/FIT.h5", "family"},
       both(study_copy(nullptr),
@@ -527,7 +504,7 @@ std::vector<Case> cases() {
              fs::copy_file(F / "study/quasi_elastic/FIT.h5", C / "study/dissipative/FIT.h5",
                            fs::copy_options::overwrite_existing);
            }),
-      "", "", kNeedsRenderFamily);
+      "", "");
   add("render_unknown_family", "render",
       "--gnuplot-dir " + kRoot +
           "/stages/render/gnuplot --families dissipative,granite --out @O/report --study @C/study",

@@ -35,7 +35,10 @@ Result run(const std::string& cmd) {
 
 class SimulateStart : public ::testing::Test {
  protected:
-  fs::path dir = fs::temp_directory_path() / "simulate_start_test";
+  // one folder per test: ctest -j runs the cases of this fixture in parallel processes
+  fs::path dir = fs::temp_directory_path() /
+                 (std::string("simulate_start_") +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
   void SetUp() override {
     fs::remove_all(dir);
     fs::create_directories(dir / "parent");
