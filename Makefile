@@ -39,11 +39,13 @@ $(DEPS_STAMP):
 	fi
 	@mkdir -p $(BUILD) && touch $@
 
-.PHONY: help deps build build-asan test test-release test-asan all quick ci pipeline clean format bench
+.PHONY: help deps build build-asan test test-release test-asan all quick ci pipeline clean format bench \
+        soak fuzz
 help:
 	@echo "make all    - paper study: every figure and report/REPORT.md (see README for run time)"
 	@echo "make quick  - a smaller study (about 15 minutes); make ci - the CI subset"
 	@echo "make test   - all tests, Release and ASan+UBSan builds"
+	@echo "make soak | fuzz (docs/RELIABILITY.md)"
 	@echo "make build | bench | clean | format | scale | simulate | coarsegrain | lfo | fit | continuum | render"
 
 deps: $(DEPS_STAMP)
@@ -74,6 +76,14 @@ clean:
 # d = 1/8), written to report/bench.md with the machine and the code version.
 bench: build
 	tests/bench/run_bench.sh $(BIN) report/bench.md
+
+# soak: 10^9 events at d = 1/16 with a validation pass every 10^7 (about 25 min; not in CI);
+# fuzz: the libFuzzer harnesses, 3 minutes each (needs Debian's clang). docs/RELIABILITY.md.
+soak: build
+	tests/reliability/soak.sh $(BIN) results/soak report/soak.json
+fuzz: build
+	@command -v clang++ > /dev/null || { echo "make fuzz needs clang++: apt-get install -y clang"; exit 1; }
+	tests/reliability/fuzz/run_fuzz.sh $(BUILD)/fuzz 180 $(BIN)
 
 # ---------------------------------------------------------------------------------------------
 # Studies: `make all` = the paper study; quick and ci are smaller studies through the same rules.
