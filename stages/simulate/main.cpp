@@ -5,8 +5,10 @@
 // SIGTERM/SIGINT (which then end the run with exit 1); --resume continues from it and gives
 // datasets bit-identical to an uninterrupted run. Progress goes to stderr at most once a
 // second; the last stdout line is the JSON summary.
+#include <signal.h>
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -31,6 +33,24 @@ namespace {
 std::atomic<int> g_signal{0};
 extern "C" void on_signal(int sig) {
   g_signal = sig;
+}
+
+// Temporaries "<target>.tmp<pid>" of a simulate killed by SIGKILL mid-write (io::temporary_path)
+// are never renamed into place; remove those whose pid is no live process on this host before a
+// (re)run. On a file system shared by several hosts a pid could be alive elsewhere: the files are
+// only ever partial outputs, never targets, so removing them at most fails that other writer.
+void remove_dead_temporaries(const fs::path& target) {
+  const auto dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const std::string prefix = target.filename().string() + ".tmp";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const auto name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const auto digits = name.substr(prefix.size());
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const auto pid = static_cast<pid_t>(std::stol(digits));
+    if (::kill(pid, 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
+  }
 }
 
 double seconds_since(Clock::time_point t0) {
@@ -81,6 +101,8 @@ int main(int argc, char** argv) {
     const auto run = io::read_run_file(params_file);
     io::require_writable_parent(out_file);
     const fs::path ckpt = out_file + ".ckpt";
+    remove_dead_temporaries(out_file);
+    remove_dead_temporaries(ckpt);
     std::optional<core::StartProfile> start;
     std::string start_file;
     if (!run.start_profile.empty()) {

@@ -4,7 +4,7 @@ if(TARGET scale AND TARGET simulate AND TARGET coarsegrain AND TARGET lfo AND TA
   foreach(suite bad_input faults)
     add_test_suite(test_reliability_${suite} test_${suite}.cpp)
     target_include_directories(test_reliability_${suite} PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
-    add_dependencies(test_reliability_${suite} scale simulate coarsegrain lfo render)
+    add_dependencies(test_reliability_${suite} scale simulate coarsegrain lfo continuum render)
     if(SANITIZE)
       target_compile_definitions(test_reliability_${suite} PRIVATE RELIABILITY_SANITIZE=1)
     endif()

@@ -24,7 +24,7 @@ mkdir -p "$W/params/study" "$W/build/bin"
 cp "$SRC/Makefile" "$W/"
 cp -r "$SRC/params/reference" "$W/params/"
 [ -d "$SRC/mk" ] && cp -r "$SRC/mk" "$W/"
-for b in scale simulate coarsegrain lfo render; do ln -s "$BIN/$b" "$W/build/bin/$b"; done
+for b in scale simulate coarsegrain lfo continuum render; do ln -s "$BIN/$b" "$W/build/bin/$b"; done
 touch "$W/build/.deps-ok"
 # `build` would run cmake on the scratch tree: the binaries are given, so it does nothing here.
 printf 'build:\n\t@true\n' > "$W/no_build.mk"
