@@ -55,7 +55,9 @@ build: $(DEPS_STAMP)
 	cmake --build $(BUILD) -j2
 
 build-asan: $(DEPS_STAMP)
-	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSANITIZE=ON $(CMAKE_FLAGS) > /dev/null
+	@# -O1 -g1: half the compile time of RelWithDebInfo's -O2 -g, with line numbers in reports.
+	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSANITIZE=ON \
+	    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" $(CMAKE_FLAGS) > /dev/null
 	cmake --build $(ASAN_BUILD) -j2
 
 test-release: build

@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 
 #include "io/h5_file.h"
@@ -131,9 +131,11 @@ class Faults : public ::testing::Test {
 
 // "resumed from ... at t = X" -> X, or -1.
 double resumed_at(const std::string& err) {
-  std::smatch m;
-  static const std::regex re("resumed from .* at t = ([0-9.eE+-]+)");
-  return std::regex_search(err, m, re) ? std::stod(m[1]) : -1;
+  // Plain string search: std::regex trips GCC 12's -Wmaybe-uninitialized under ASan.
+  const auto from = err.find("resumed from ");
+  if (from == std::string::npos) return -1;
+  const auto at = err.find(" at t = ", from);
+  return at == std::string::npos ? -1 : std::stod(err.substr(at + 8));
 }
 
 TEST_F(Faults, ComparisonDetectsAOneUlpChange) {
@@ -160,12 +162,16 @@ TEST_F(Faults, ComparisonDetectsAOneUlpChange) {
 TEST_F(Faults, SigkillAtTenMomentsEachResumedEndsBitIdentical) {
   const int checkpoints[10] = {1, 2, 1, 3, 1, 2, 1, 1, 2, 1};
   const double extra_ms[10] = {0, 7, 13, 3, 21, 0.5, 11, 17, 5, 29};
+  // The kills need 15 checkpoint intervals of progress: checkpoint ~60 times per reference run
+  // (wall-clock checkpoints; a fixed interval failed on a machine faster than the one it was
+  // tuned on). A delay longer than an interval only lets one more checkpoint through.
+  const std::string every = std::to_string(std::clamp(reference_wall_ / 60, 0.005, 0.05));
   std::vector<double> resumed;
   for (int k = 0; k < 10; ++k) {
     ino_t last = inode(ckpt_);
     int seen = 0;
     double t_seen = -1;
-    const auto o = simulate(args(k > 0), dir_, [&](pid_t pid, double t) {
+    const auto o = simulate(args(k > 0, every), dir_, [&](pid_t pid, double t) {
       if (t_seen < 0) {
         const ino_t now = inode(ckpt_);
         if (now != 0 && now != last) {
