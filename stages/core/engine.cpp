@@ -38,7 +38,8 @@ Engine::Engine(const EngineConfig& config, std::vector<Particle> particles)
   const int N = size();
   sigma2_ = cfg_.d * cfg_.d;
   if (cfg_.has_floor)
-    floor_ = Floor(cfg_.floor_A, cfg_.floor_omega, cfg_.floor_phase, cfg_.d / 2, cfg_.g);
+    floor_ = Floor(cfg_.floor_A, cfg_.floor_omega, cfg_.floor_phase, cfg_.d / 2, cfg_.g,
+                   cfg_.flat_floor);
   if (cfg_.pairs) {
     n_[0] = cells_along(cfg_.box.x, cfg_.d);
     n_[1] = cells_along(cfg_.box.y, cfg_.d);
@@ -294,7 +295,10 @@ void Engine::process(int i) {
       const bool elastic = now_ - a.t_last < cfg_.t_c;
       const double rw = elastic ? 1.0 : cfg_.r_wall;
       const double vz = a.v.z;
-      const double vz_new = vw - rw * (vz - vw);
+      double vz_new = vw - rw * (vz - vw);
+      // Flat floor: where the real floor would recede faster than the sphere falls, the rule
+      // above sends it down through the plane; it is reflected as by a floor at rest instead.
+      if (floor_.flat() && vz_new <= 0) vz_new = -rw * vz;
       floor_work_.add(0.5 * cfg_.mass * (vz_new * vz_new - vz * vz));
       a.v.z = vz_new;
       a.t_last = now_;
@@ -370,11 +374,11 @@ void Engine::predict_all(double t_limit) {
 void Engine::check_particle(int i) const {
   const auto ri = position_at(i, now_);
   const double tol = 1e-10 * cfg_.d;
-  if (cfg_.has_floor && ri.z - 0.5 * cfg_.d - floor_.z(now_) < -tol) {
+  if (cfg_.has_floor && ri.z - 0.5 * cfg_.d - floor_.surface(now_) < -tol) {
     std::ostringstream s;
     s.precision(17);
     s << "validation: particle " << i << " below the floor at t = " << now_ << " (gap "
-      << ri.z - 0.5 * cfg_.d - floor_.z(now_) << ")";
+      << ri.z - 0.5 * cfg_.d - floor_.surface(now_) << ")";
     throw std::logic_error(s.str());
   }
   if (!cfg_.pairs) return;
@@ -394,7 +398,7 @@ std::string Engine::validate_all(double t) const {
   const double tol = 1e-10 * cfg_.d;
   for (int i = 0; i < size(); ++i) {
     const auto ri = position_at(i, t);
-    if (cfg_.has_floor && ri.z - 0.5 * cfg_.d - floor_.z(t) < -tol)
+    if (cfg_.has_floor && ri.z - 0.5 * cfg_.d - floor_.surface(t) < -tol)
       return "particle " + std::to_string(i) + " below the floor";
     if (!cfg_.pairs) continue;
     std::string err;

@@ -34,7 +34,8 @@ struct EngineConfig {
   bool pairs = true;  // pair collisions (off in the ball scene)
   bool has_floor = false;
   double floor_A = 0, floor_omega = 0, floor_phase = 0;
-  double z_top = 0;  // top of the cell grid (leidenfrost); cells above are open-ended
+  bool flat_floor = false;  // Floor's flat approximation (issue 7's speed-error study)
+  double z_top = 0;         // top of the cell grid (leidenfrost); cells above are open-ended
 };
 
 struct Particle {

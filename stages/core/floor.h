@@ -7,14 +7,18 @@ namespace core {
 class Floor {
  public:
   Floor() = default;
-  Floor(double A, double omega, double phase, double radius, double g);
+  // flat: the cheap approximation of speed-error studies (issue 7): contacts with a plane fixed
+  // at z = 0 that gives particles the exact floor's velocity (see contact_time and Engine).
+  Floor(double A, double omega, double phase, double radius, double g, bool flat = false);
 
   // Re-bases local time: t_local = 0 is global time t_epoch. The phase is reduced modulo
   // 2 pi in long double, so z_w keeps full precision in long runs (t ~ 1e5, omega ~ 170).
   void set_epoch(double t_epoch);
 
-  double z(double t) const;  // floor height at local time t
+  double z(double t) const;  // floor height at local time t (of the drive, also when flat)
   double v(double t) const;  // floor velocity at local time t
+  double surface(double t) const { return flat_ ? 0 : z(t); }  // where spheres touch it
+  bool flat() const { return flat_; }
   double A() const { return A_; }
   double omega() const { return omega_; }
   bool moving() const { return A_ > 0 && omega_ > 0; }
@@ -35,6 +39,8 @@ class Floor {
   double phase0_ = 0;  // omega t_epoch + phase, reduced to [0, 2 pi)
   double bound_ = 1;   // M = g + A omega^2
   double tol_ = 1e-12;
+  bool flat_ = false;
+  double flat_contact_time(double t0, double z0, double vz, double t_max) const;
 };
 
 }  // namespace core

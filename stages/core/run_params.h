@@ -14,6 +14,7 @@ struct FloorParams {
   double A = 0;      // amplitude [d_1]; 0 is a static floor
   double omega = 0;  // angular frequency [sqrt(g/d_1)]
   double phase = 0;  // z_w(t) = A sin(omega t + phase)
+  bool flat = false;  // "model": "flat" approximation instead of "exact" (core/floor.h)
 };
 
 struct SystemParams {

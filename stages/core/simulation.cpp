@@ -44,6 +44,7 @@ EngineConfig engine_config(const RunParams& p) {
       c.floor_A = s.floor.A;
       c.floor_omega = s.floor.omega;
       c.floor_phase = s.floor.phase;
+      c.flat_floor = s.floor.flat;
       c.pairs = p.scene == Scene::leidenfrost;
       c.z_top = p.run.z_top;
       break;

@@ -154,6 +154,7 @@ RunFile parse_run_json(const nlohmann::json& j, const std::string& file) {
     s.floor.A = fl.number("A", Range::non_negative());
     s.floor.omega = fl.number("omega", Range::non_negative());
     s.floor.phase = fl.number("phase", Range{-kInf, kInf, true, true});
+    if (fl.has("model")) s.floor.flat = fl.string("model", {"exact", "flat"}) == "flat";
     fl.finish();
   }
   sys.finish();
@@ -215,6 +216,7 @@ nlohmann::json to_json(const RunFile& run) {
   } else {
     sys["l"] = s.l;
     sys["floor"] = {{"A", s.floor.A}, {"omega", s.floor.omega}, {"phase", s.floor.phase}};
+    if (s.floor.flat) sys["floor"]["model"] = "flat";  // "exact" is the default
   }
   nlohmann::json j = {{"scene", core::scene_name(p.scene)},
                       {"system", sys},

@@ -43,6 +43,21 @@ TEST(Params, RunJsonRoundTrip) {
   EXPECT_EQ(b.provenance["family"], "dissipative");
 }
 
+// The flat-floor approximation is opt-in; "exact" (the default) is not written back, so
+// existing RUN.json files keep their content and their runs.
+TEST(Params, FloorModel) {
+  EXPECT_FALSE(io::parse_run_json(sample_run(), "RUN.json").params.system.floor.flat);
+  auto j = sample_run();
+  j["system"]["floor"]["model"] = "exact";
+  const auto exact = io::parse_run_json(j, "RUN.json");
+  EXPECT_FALSE(exact.params.system.floor.flat);
+  EXPECT_EQ(io::to_json(exact), io::to_json(io::parse_run_json(sample_run(), "RUN.json")));
+  j["system"]["floor"]["model"] = "flat";
+  const auto flat = io::parse_run_json(j, "RUN.json");
+  EXPECT_TRUE(flat.params.system.floor.flat);
+  EXPECT_EQ(io::to_json(flat)["system"]["floor"]["model"], "flat");
+}
+
 TEST(Params, ReferenceFilesReadAndRoundTrip) {
   for (const char* fam : {"dissipative", "quasi_elastic"}) {
     const auto file = kRoot + "/params/reference/" + fam + ".json";
@@ -86,6 +101,7 @@ TEST(Params, BadRunInputNamesKeyAndRange) {
       {"unknown scene", "/scene"_json_pointer, "lava", "is not one of"},
       {"aliasing dt_ts", "/run/dt_ts"_json_pointer, 0.1, "Nyquist"},
       {"negative seed", "/run/seed"_json_pointer, -3, "run.seed"},
+      {"unknown floor model", "/system/floor/model"_json_pointer, "wavy", "system.floor.model"},
   };
   for (const auto& c : cases) {
     auto j = sample_run();
