@@ -1,0 +1,33 @@
+# make speed-error: issue 7's speed-against-error study (report/SPEED_ERROR.md).
+# Runs the pipeline's own stages ($(BIN)/scale, simulate, coarsegrain, lfo) over the plan in
+# params/speed_error/plan.json, one simulation at a time under `nice -n 10`; the tables and
+# figures go to report/speed_error/, the runs to results/speed_error/ (a finished run whose
+# RUN.json is unchanged is reused; `make speed-error-clean` starts afresh).
+# About 20 minutes of single-core simulation on an idle machine (report/SPEED_ERROR.md says how
+# long the last one took). Needs /usr/bin/python3 with h5py and numpy, and gnuplot.
+SE_PLAN ?= params/speed_error/plan.json
+SE_OUT ?= results/speed_error
+SE_REPORT ?= report/speed_error
+SE_MD ?= report/SPEED_ERROR.md
+SE_PY := /usr/bin/python3
+# SE_BIN=DIR: use the stage binaries in DIR instead of building $(BIN) (e.g. a build of a clean
+# export of a commit while the working tree holds someone's unfinished engine).
+SE_BIN ?=
+SE_STAGES := $(or $(SE_BIN),$(BIN))
+
+.PHONY: speed-error speed-error-report speed-error-clean
+speed-error: $(if $(SE_BIN),,build)
+	@s=$$(date +%s); \
+	$(SE_PY) tools/speed_error/speed_error.py --bin $(SE_STAGES) --plan $(SE_PLAN) --out $(SE_OUT) \
+	    --csv $(SE_REPORT) && \
+	echo "{\"make_wall_s\": $$(( $$(date +%s) - s ))}" > $(SE_REPORT)/make_time.json && \
+	$(SE_PY) tools/speed_error/report.py --csv $(SE_REPORT) --plan $(SE_PLAN) --md $(SE_MD) \
+	    --plotdir $(SE_OUT)/plot --make-args "make speed-error$(if $(SE_BIN), SE_BIN=$(SE_BIN), BUILD=$(BUILD))"
+
+# Tables and figures again from the CSVs of the last run (no simulation).
+speed-error-report:
+	$(SE_PY) tools/speed_error/report.py --csv $(SE_REPORT) --plan $(SE_PLAN) --md $(SE_MD) \
+	    --plotdir $(SE_OUT)/plot --make-args "make speed-error$(if $(SE_BIN), SE_BIN=$(SE_BIN), BUILD=$(BUILD))"
+
+speed-error-clean:
+	rm -rf $(SE_OUT)
