@@ -6,6 +6,7 @@
 # Needs Debian's lammps package (apt-get install -y lammps); not part of CI.
 LMP ?= $(firstword $(shell command -v lmp lmp_serial 2>/dev/null))
 LAMMPS_OUT ?= results/lammps
+LAMMPS_SDS ?= d1 d1_2
 
 .PHONY: lammps lammps-check
 lammps-check:
@@ -17,4 +18,4 @@ lammps-check:
 	@command -v gnuplot > /dev/null || { echo "make lammps: needs gnuplot (apt-get install -y gnuplot-nox)"; exit 1; }
 
 lammps: lammps-check $(BIN)/scale $(BIN)/simulate $(BIN)/coarsegrain $(BIN)/lfo
-	/usr/bin/python3 tools/lammps/pipeline.py --bin $(BIN) --lmp $(LMP) --out $(LAMMPS_OUT) --report report
+	/usr/bin/python3 tools/lammps/pipeline.py --bin $(BIN) --lmp $(LMP) --out $(LAMMPS_OUT) --report report --sds "$(LAMMPS_SDS)"

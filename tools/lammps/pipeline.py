@@ -6,7 +6,7 @@ granular, analysed by the same coarsegrain and lfo stages, and report/LAMMPS.md 
 
 Runs one job at a time (the machine is shared): scale; for each S_d and seed our simulate and
 LAMMPS (contact time t_c = TC1 d) and, for S_1, LAMMPS again with t_c halved (the contact-time
-convergence check); coarsegrain and lfo over the seeds of each (code, S_d); then report.py.
+convergence check, seed 1 only); coarsegrain and lfo over the seeds of each (code, S_d); then report.py.
 A run whose summary is newer than its RUN.json and than the program that made it is not redone.
 """
 import argparse
@@ -45,21 +45,27 @@ def main():
     ap.add_argument("--report", default="report")
     ap.add_argument("--study", default=os.path.join(HERE, "study.json"))
     ap.add_argument("--reference", default="params/reference/dissipative.json")
+    ap.add_argument("--sds", default="d1 d1_2", help="the S_d to run (d1, d1_2)")
     a = ap.parse_args()
     with open(a.study) as f:
         study = json.load(f)
     fam = "dissipative"
-    sds = ["d1", "d1_2"]
-    seeds = study["seeds"]
+    sds = a.sds.split()
     runpy = os.path.join(HERE, "lmp_run.py")
     sh([os.path.join(a.bin, "scale"), "--reference", a.reference, "--study", a.study, "--out", a.out],
        stdout=subprocess.DEVNULL)
     variants = {"ours": sds, "lammps": sds, "lammps_half": ["d1"]}
     simulate = os.path.join(a.bin, "simulate")
+    with open(os.path.join(a.out, fam, "manifest.json")) as f:
+        manifest = json.load(f)
+    seeds_of = {sd: sorted(r["seed"] for r in manifest["runs"] if r["tag"] == sd) for sd in sds}
+    seeds_of_variant = {(v, sd): (seeds_of[sd][:1] if v == "lammps_half" else seeds_of[sd])
+                        for v in variants for sd in sds}
     for sd in sds:
         for v in ("lammps", "lammps_half", "ours"):
             if sd not in variants[v]:
                 continue
+            seeds = seeds_of_variant[(v, sd)]
             for k in seeds:
                 rj = os.path.join(a.out, fam, sd, f"seed{k}", "RUN.json")
                 h5 = os.path.join(a.out, v, sd, f"seed{k}", "RUN.h5")
@@ -82,7 +88,7 @@ def main():
     for v, vs in variants.items():
         for sd in vs:
             d = os.path.join(a.out, v, sd)
-            runs = [os.path.join(d, f"seed{k}", "RUN.h5") for k in seeds]
+            runs = [os.path.join(d, f"seed{k}", "RUN.h5") for k in seeds_of_variant[(v, sd)]]
             if not fresh(os.path.join(d, "coarsegrain.json"), runs + [os.path.join(a.bin, "coarsegrain")]):
                 with open(os.path.join(d, "coarsegrain.json"), "w") as o:
                     sh([os.path.join(a.bin, "coarsegrain"), "--out", os.path.join(d, "FIELDS.h5")] + runs, stdout=o)
