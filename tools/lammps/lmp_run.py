@@ -301,7 +301,7 @@ def read_dump(path, N):
 
 def h5_write(out, text, p, c, ts, prof, snaps, wall_s, version):
     tmp = out + ".tmp"
-    with h5py.File(tmp, "w") as f:
+    with h5py.File(tmp, "w", libver="latest") as f:
         f.create_group("h5md").attrs["version"] = np.array([1, 1], dtype=np.int64)
         f.create_group("h5md/author").attrs["name"] = "granular-leidenfrost tools/lammps"
         cr = f.create_group("h5md/creator")
@@ -354,6 +354,18 @@ def h5_write(out, text, p, c, ts, prof, snaps, wall_s, version):
             a[k] = np.float64(v)
         a["events_steps"] = np.int64(ts["step"][-1])
     os.replace(tmp, out)
+
+
+def reformat(path):
+    """Rewrites an HDF5 file with the newest format (superblock >= 2, with metadata checksums,
+    which our io layer requires); the content is unchanged."""
+    tmp = path + ".tmp"
+    with h5py.File(path, "r") as src, h5py.File(tmp, "w", libver="latest") as dst:
+        for k, v in src.attrs.items():
+            dst.attrs[k] = v
+        for k in src:
+            src.copy(src[k], dst, name=k)
+    os.replace(tmp, path)
 
 
 def run_lammps(args):
@@ -463,7 +475,7 @@ def run_lammps(args):
                    max_pair_overlap_over_d=float(max(0.0, (p["d"] - dmin.min()) / p["d"])),
                    max_floor_overlap_over_d=float(max(0.0, ow.max()) / p["d"]),
                    mean_drift_K_U=float((K[-1] + U[-1]) - (K[meas][0] + U[meas][0])),
-                   profile_samples=n_prof, profile_blocks=len(prof.blocks))
+                   profile_samples=n_prof, profile_blocks=len(prof.blocks), h5_libver="latest")
     if args.bare > 0:
         n_bare = int(round(args.bare / c["dt"]))
         with open(os.path.join(work, "in.bare"), "w") as f:
@@ -525,10 +537,22 @@ def main():
     ap.add_argument("--bare", type=float, default=0.0,
                     help="then time this many time units of the same system from its final state "
                          "with nothing measured")
+    ap.add_argument("--reformat", action="store_true",
+                    help="only rewrite OUT (a RUN.h5 of an earlier version of this script) in the "
+                         "newest HDF5 format")
     ap.add_argument("--keep", action="store_true", help="keep the LAMMPS working folder")
     args = ap.parse_args()
     if not os.path.exists(args.run):
         fail(args.run + ": no such file")
+    if args.reformat:
+        reformat(args.out)
+        summ = os.path.splitext(args.out)[0] + ".json"
+        with open(summ) as f:
+            s = json.load(f)
+        s["h5_libver"] = "latest"
+        with open(summ, "w") as f:
+            json.dump(s, f, indent=1)
+        return
     if args.ours:
         run_ours(args)
     elif args.lmp:

@@ -77,7 +77,12 @@ def main():
                     sh([PY, runpy, "--ours", simulate, "--run", rj, "--out", h5],
                        stdout=subprocess.DEVNULL)
                 else:
-                    if fresh(summ, [rj, runpy]):
+                    # a LAMMPS run is redone when its RUN.json changes (lmp_run.py's edits after
+                    # the run are format-only: see --reformat)
+                    if fresh(summ, [rj]):
+                        with open(summ) as f:
+                            if json.load(f).get("h5_libver") != "latest":
+                                sh([PY, runpy, "--reformat", "--run", rj, "--out", h5])
                         continue
                     tc1 = TC1 if v == "lammps" else TC1 / 2
                     cmd = [PY, runpy, "--lmp", a.lmp, "--run", rj, "--out", h5, "--tc1", str(tc1),
