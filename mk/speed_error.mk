@@ -14,12 +14,13 @@ SE_PY := /usr/bin/python3
 # export of a commit while the working tree holds someone's unfinished engine).
 SE_BIN ?=
 SE_STAGES := $(or $(SE_BIN),$(BIN))
+SE_BIN_NOTE ?= $(if $(SE_BIN),binaries from $(SE_BIN),$(BIN) built from this checkout)
 
 .PHONY: speed-error speed-error-report speed-error-clean
 speed-error: $(if $(SE_BIN),,build)
 	@s=$$(date +%s); \
 	$(SE_PY) tools/speed_error/speed_error.py --bin $(SE_STAGES) --plan $(SE_PLAN) --out $(SE_OUT) \
-	    --csv $(SE_REPORT) && \
+	    --csv $(SE_REPORT) --bin-note "$(SE_BIN_NOTE)" && \
 	echo "{\"make_wall_s\": $$(( $$(date +%s) - s ))}" > $(SE_REPORT)/make_time.json && \
 	$(SE_PY) tools/speed_error/report.py --csv $(SE_REPORT) --plan $(SE_PLAN) --md $(SE_MD) \
 	    --plotdir $(SE_OUT)/plot --make-args "make speed-error$(if $(SE_BIN), SE_BIN=$(SE_BIN), BUILD=$(BUILD))"

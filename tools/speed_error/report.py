@@ -101,6 +101,28 @@ def fit_C(points, key, floor):
     return C, b, berr, len(pts)
 
 
+def t_required(pts, col, target):
+    """Smallest measured t_total with RMS error <= target; else extrapolated."""
+    if not target:
+        return float("nan"), ""
+    good = [p for p in pts if not math.isnan(p[col])]
+    if not good:
+        return float("nan"), ""
+    ok = sorted(p["t_total"] for p in good if p[col] <= target)
+    if ok:
+        tmin = min(p["t_total"] for p in good)
+        return ok[0], " (< min)" if ok[0] <= tmin else ""
+    # extrapolate from the longest measurement(s) with the free slope, clamped to [-0.5, -0.05]
+    tmax = max(p["t_total"] for p in good)
+    last = [p for p in good if p["t_total"] == tmax]
+    e = math.sqrt(sum(p[col] ** 2 for p in last) / len(last))
+    lx = np.log([p["t_total"] for p in good])
+    ly = np.log([p[col] for p in good])
+    b = np.polyfit(lx, ly, 1)[0] if len(set(lx)) > 1 else -0.5
+    b = min(max(b, -0.5), -0.25)
+    return tmax * (target / e) ** (1 / b), " (extrap.)"
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--csv", required=True)
@@ -213,6 +235,12 @@ def main():
     # ---------------------------------------------------------------- figure 3: floor
     fds = sorted({r["d"] for r in floor}, reverse=True)
     plots = []
+    zmax = 0.0
+    for d in fds:
+        for kind in ("exact", "flat"):
+            pr = read(os.path.join(C, "floor_profiles_%s_%s.csv" % (tagd(d), kind)))
+            zs = [r["z"] for r in pr if r["phi"] > 1e-3]
+            zmax = max(zmax, max(zs) if zs else 0.0)
     for d in fds:
         fe = os.path.join(C, "floor_profiles_%s_exact.csv" % tagd(d))
         ff = os.path.join(C, "floor_profiles_%s_flat.csv" % tagd(d))
@@ -224,8 +252,9 @@ def main():
                 (dname(d), lab, lab, fe, col, ff, col))
     gnuplot("set terminal pngcairo size 1400,%d font 'sans,10'\nset output '%s'\n"
             "set datafile separator ','\nset grid\nset key top right\n"
-            "set xrange [0:*]\nset multiplot layout %d,2\n%sunset multiplot\n" %
-            (330 * len(fds), os.path.join(C, "floor.png"), len(fds), "".join(plots)),
+            "set xrange [-0.2:%g]\nset multiplot layout %d,2\n%sunset multiplot\n" %
+            (330 * len(fds), os.path.join(C, "floor.png"), 1.15 * zmax, len(fds),
+             "".join(plots)),
             os.path.join(a.plotdir, "floor.gp"))
     figs.append("floor.png")
 
@@ -334,7 +363,9 @@ def main():
     L.append(table(["family", "d", "t_meas", "noise phi", "noise T*", "I_d", "a_0", "omega_0",
                     "Q", "CPU s"], rows))
     # fits with slope -1/2
-    fitrows, Cs = [], {}
+    fitrows, Cs, Treq = [], {}, {}
+    alltargets = dict(targets)
+    alltargets.update(plan.get("targets_reported_only", {}))
     for fam in fams:
         ds = sorted({r["d"] for r in agg if r["family"] == fam}, reverse=True)
         for d in ds:
@@ -355,22 +386,49 @@ def main():
                 p4 = [{"t_total": r["t_total"], "e": r[col]} for r in pts if r["seeds"] == 4]
                 C4, _, _, _ = fit_C(p4, "e", fl)
                 Cs[(fam, d, key)] = Cv
-                treq = (Cv / targets[key]) ** 2 if key in targets and Cv == Cv else float("nan")
+                tg = alltargets.get(key)
+                treq, how = t_required(pts, col, tg)
+                Treq[(fam, d, key)] = (treq, how)
                 fitrows.append([fam, dname(d), label, npts, "%.3g" % Cv,
                                 "%.3g" % C1 if C1 == C1 else "n/a",
                                 "%.3g" % C4 if C4 == C4 else "n/a",
                                 "%.2f +- %.2f" % (b1, b1err) if b1 == b1 else "n/a",
                                 "%.2f +- %.2f" % (b, berr) if b == b else "n/a",
-                                pct(targets.get(key, float("nan")), 0),
-                                "%.0f" % treq if treq == treq else "n/a",
+                                pct(tg if tg else float("nan"), 0),
+                                ("n/a" if treq != treq else "> 1e5" if treq > 1e5 else
+                                 "%.0f" % treq) + how,
                                 "%.0f" % (treq * cpt) if treq == treq else "n/a"])
     L.append("\nFits. C: err = C (n t)^-1/2 fitted to the points above twice the reference's "
              "noise (C_1: one seed only, C_4: four seeds only; C_1 = C_4 means a seed and a "
              "window are worth the same simulated time); slope: the free log-log slope against "
-             "n t (1/sqrt(t) is -0.5); t_req: the simulated time n t (all seeds together) for "
-             "the target error, t_req = (C / target)^2, and its CPU seconds at that d:\n\n")
+             "n t (1/sqrt(t) is -0.5); t_req: the smallest measured simulated time n t (all "
+             "seeds together, any n) whose RMS error is at or below the target; '(extrap.)' "
+             "where no measured point reaches it: then t_req is extrapolated from the longest "
+             "measurement with the measured slope (clamped to -0.5 .. -0.25; shown as > 1e5 beyond that), '(< min)' "
+             "where the shortest already does; and its CPU seconds at that d:\n\n")
     L.append(table(["family", "d", "observable", "points", "C", "C_1", "C_4", "slope (n=1)",
                     "slope (all)", "target", "t_req", "CPU s for t_req"], fitrows))
+    werr = read(os.path.join(C, "window_errors.csv"))
+    rows = []
+    for fam in fams:
+        for d in sorted({r["d"] for r in werr if r["family"] == fam}, reverse=True):
+            for tw in sorted({r["t_window"] for r in werr if r["family"] == fam and
+                              r["d"] == d and not math.isnan(r["err_omega_0"])}):
+                sel = [r for r in werr if r["family"] == fam and r["d"] == d and
+                       r["t_window"] == tw and r["seeds"] == 1]
+                if not sel:
+                    continue
+                ew = [r["err_omega_0"] for r in sel]
+                ea = [r["err_a_0"] for r in sel]
+                rows.append([FAM_SHORT.get(fam, fam), dname(d), "%g" % tw, len(sel),
+                             pct(float(np.median(ew)), 1), pct(max(ew), 0),
+                             "%d / %d" % (sum(1 for x in ew if x > 0.3), len(ew)),
+                             pct(float(np.median(ea)), 1), pct(max(ea), 0)])
+    L.append("\nLFO errors of single-seed windows: median and largest, and how often omega_0 "
+             "is off by more than 30 % (the Welch peak of a short window jumps to another "
+             "bump of a broad spectrum; the RMS errors above are dominated by such jumps):\n\n")
+    L.append(table(["fam.", "d", "window", "windows", "omega_0 median", "omega_0 max",
+                    "omega_0 > 30 %", "a_0 median", "a_0 max"], rows))
     teq = {(fam, c["d"]): c["t_eq"] for fam, cs in plan["error"].items() for c in cs}
     L.append("\nEach extra seed costs its equilibration as well: t_eq = %s time units from "
              "the chain's profile of the same d here (the studies use t_eq = 100-200 from the "
@@ -473,7 +531,7 @@ def main():
         rows.append([r["family"], dname(r["d"]), "%d" % r["N"], "%g" % r["t_end"],
                      "%.4g" % r["events_per_t"], "%.3g" % r["cpu_per_t"],
                      "%.3g" % r["wall_per_t"], "%.3g" % r["events_per_cpu_s"],
-                     "yes" if r["in_fit"] else "no (check)"])
+                     "yes" if r["in_fit"] else "no: tests the extrapolation"])
     L.append(table(["family", "d", "N", "t_end", "events / time unit", "CPU s / time unit",
                     "wall s / time unit", "events / CPU s", "in fit"], rows))
     rows = []
@@ -501,7 +559,7 @@ def main():
     # ---- 5. recommendation
     L.append("\n## 5. Recommendation\n")
     L.append("Targets (fixed before the runs, params/speed_error/plan.json): %s. From section "
-             "1, the simulated time n t a measurement needs is t_req = (C / target)^2; "
+             "1, the simulated time n t a measurement needs (t_req, the fit table); "
              "the recommendation takes the largest t_req over the observables and diameters "
              "measured per family (the smallest d measured stands for the smaller ones, whose "
              "relative errors the scaling keeps similar; that is an assumption, checked only "
@@ -511,12 +569,11 @@ def main():
     rec_rows, proposal = [], {}
     for fam in fams:
         worst, worst_key = 0.0, ""
-        for (f, d, key), Cv in Cs.items():
-            if f != fam or key not in targets or Cv != Cv:
+        for (f, d, key), (t, how) in Treq.items():
+            if f != fam or key not in targets or t != t:
                 continue
-            t = (Cv / targets[key]) ** 2
             if t > worst:
-                worst, worst_key = t, "%s at d = %s" % (key, dname(d))
+                worst, worst_key = t, "%s at d = %s%s" % (key, dname(d), how)
         seeds = max(plan["quick"]["min_seeds"], 1)
         seg = plan["lfo_segment"]
         per_seed = max(2 * seg, math.ceil(worst / seeds / seg) * seg)

@@ -277,12 +277,13 @@ def main():
     ap.add_argument("--plan", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--csv", required=True)
+    ap.add_argument("--bin-note", default="", help="where the binaries come from (report)")
     args = ap.parse_args()
     plan = json.load(open(args.plan))
     os.makedirs(args.csv, exist_ok=True)
     R = Runner(args.bin, args.out, plan)
     t_start = time.time()
-    meta = {"plan": args.plan, "bin": args.bin, "out": args.out,
+    meta = {"plan": args.plan, "bin": args.bin, "bin_note": args.bin_note, "out": args.out,
             "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
 
     # scale: the base RUN.json of every S_d (one seed; variants are written from it).
@@ -316,7 +317,8 @@ def main():
             for s in c["seeds"]:
                 tests[(fam, d)].append(R.simulate(fam, d, "seed%d" % s, s, c["t_eq"],
                                                   c["t_meas"], start))
-                if fam == plan["floor"]["family"] and d in floor_ds:
+                fseeds = plan["floor"].get("seeds_by_d", {}).get("%g" % d, c["seeds"])
+                if fam == plan["floor"]["family"] and d in floor_ds and s in fseeds:
                     flats[(fam, d)].append(R.simulate(fam, d, "flat_seed%d" % s, s, c["t_eq"],
                                                       c["t_meas"], start, floor_model="flat"))
     tcs = []
@@ -434,7 +436,8 @@ def main():
         if not fl:
             continue
         fam, d = key
-        ex = tests[key]
+        fs_ = {r["seed"] for r in fl}
+        ex = [r for r in tests[key] if r["seed"] in fs_]
         rv = refval[key]
         cge = R.coarsegrain([r["h5"] for r in ex], keep=os.path.join(args.out, fam, tag(d),
                                                                        "exact_pooled"))
@@ -547,7 +550,7 @@ def main():
                "cpu_s [s]", "events_per_t", "wall_per_t [s]", "cpu_per_t [s]",
                "events_per_wall_s [1/s]", "events_per_cpu_s [1/s]", "in_fit"], cost_rows)
     write_csv(os.path.join(args.csv, "cost_fit.csv"),
-              ["family", "quantity", "n_points", "d_min", "d_max", "C (value at d = 1)",
+              ["family", "quantity", "n_points", "d_min", "d_max", "C [value at d = 1]",
                "exponent b", "exponent_err", "predicted_d1_16", "predicted_d1_32",
                "predicted_d1_64", "measured_d1_16"], cfit_rows)
 
@@ -566,7 +569,7 @@ def main():
                 cost = len(seeds) * (t_eq + t_meas) * math.exp(a) * d ** b
                 total += cost
                 study_rows.append([sname, fam, d, len(seeds), t_eq + t_meas, cost])
-            for dx in (1 / 32, 1 / 64):
+            for dx in ((1 / 32, 1 / 64) if sname == "paper" else ()):
                 cost = len(st["seeds"]) * (t_eq + t_meas) * math.exp(a) * dx ** b
                 study_rows.append([sname + "+extension", fam, dx, len(st["seeds"]),
                                    t_eq + t_meas, cost])
