@@ -108,8 +108,13 @@ $(BIN)/%: build
 PIPELINE_GOALS := pipeline scale simulate coarsegrain lfo fit continuum render
 ifneq ($(filter $(PIPELINE_GOALS),$(MAKECMDGOALS)),)
 
-# Appends "<stage> <target> <wall seconds>" to the study's timing.log (read by render).
-timed = s=$$(date +%s.%N); $(3) && echo "$(1) $(2) $$(awk "BEGIN{print $$(date +%s.%N) - $$s}")" >> $(R)/timing.log
+# Runs stage $(1) for target $(2) (command $(3)) with its JSON summary (stdout) written to a
+# temporary renamed to $(4) on success, so a summary is never seen half written (temporaries of
+# dead recipe shells are removed); then appends "<stage> <target> <wall seconds>" to the
+# study's timing.log in one write (render keeps the last line of each target).
+timed = s=$$(date +%s.%N); for f in $(4).tmp*; do [ -e "$$f" ] && ! kill -0 "$${f/*.tmp/}" 2> /dev/null && rm -f "$$f"; done; \
+  { $(3); } > $(4).tmp$$$$ || { e=$$?; rm -f $(4).tmp$$$$; exit $$e; }; \
+  mv -f $(4).tmp$$$$ $(4) && echo "$(1) $(2) $$(awk "BEGIN{print $$(date +%s.%N) - $$s}")" >> $(R)/timing.log
 
 # scale: one family's run files and its manifest runs.mk (listing the runs for the rules below).
 # scale rewrites a RUN.json only when its content changes, so only changed runs rerun.
@@ -121,24 +126,24 @@ include $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)
 # simulate: one RUN.h5 per RUN.json; an interrupted run resumes from its checkpoint.
 # $(LAUNCH_SIMULATE) runs it where the launcher says (mk/launch.mk; empty = here).
 $(R)/%/RUN.h5: $(R)/%/RUN.json $(BIN)/simulate
-	$(call timed,simulate,$@,$(LAUNCH_SIMULATE) $(BIN)/simulate --params $< --out $@ --resume > $(R)/$*/simulate.json)
+	$(call timed,simulate,$@,$(LAUNCH_SIMULATE) $(BIN)/simulate --params $< --out $@ --resume,$(R)/$*/simulate.json)
 
 # coarsegrain and lfo: one FIELDS.h5 and one LFO.h5 per S_d, over its seeds; continuum: the
 # steady hydrodynamic solution of each S_d beside its FIELDS.h5 (docs/CONTINUUM.md).
 define SD_RULES
 $(R)/$(1)/FIELDS.h5: $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) $(BIN)/coarsegrain
-	$$(call timed,coarsegrain,$$@,$(BIN)/coarsegrain --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) > $(R)/$(1)/coarsegrain.json)
+	$$(call timed,coarsegrain,$$@,$(BIN)/coarsegrain --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5),$(R)/$(1)/coarsegrain.json)
 $(R)/$(1)/LFO.h5: $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) $(BIN)/lfo
-	$$(call timed,lfo,$$@,$(BIN)/lfo --segment $(LFO_SEGMENT) --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) > $(R)/$(1)/lfo.json)
+	$$(call timed,lfo,$$@,$(BIN)/lfo --segment $(LFO_SEGMENT) --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5),$(R)/$(1)/lfo.json)
 $(R)/$(1)/CONTINUUM.h5: $(R)/$(1)/FIELDS.h5 $(BIN)/continuum
-	$$(call timed,continuum,$$@,$(BIN)/continuum --run $(R)/$(firstword $($(1)_RUNS))/RUN.json --fields $(R)/$(1)/FIELDS.h5 --out $$@ > $(R)/$(1)/continuum.json)
+	$$(call timed,continuum,$$@,$(BIN)/continuum --run $(R)/$(firstword $($(1)_RUNS))/RUN.json --fields $(R)/$(1)/FIELDS.h5 --out $$@,$(R)/$(1)/continuum.json)
 endef
 $(foreach sd,$(SD_DIRS),$(eval $(call SD_RULES,$(sd))))
 
 # fit: the a_0 ~ d^beta and omega_0 ~ d^s fits of one family, over its S_d.
 define FAMILY_RULES
 $(R)/$(1)/FIT.h5: $(foreach sd,$($(1)_SDS),$(R)/$(sd)/LFO.h5) $(BIN)/lfo
-	$$(call timed,fit,$$@,$(BIN)/lfo --fit --out $$@ $(foreach sd,$($(1)_SDS),$(R)/$(sd)/LFO.h5) > $(R)/$(1)/fit.json)
+	$$(call timed,fit,$$@,$(BIN)/lfo --fit --out $$@ $(foreach sd,$($(1)_SDS),$(R)/$(sd)/LFO.h5),$(R)/$(1)/fit.json)
 endef
 $(foreach f,$(FAMILIES),$(eval $(call FAMILY_RULES,$(f))))
 
@@ -153,7 +158,7 @@ FIT_FILES := $(foreach f,$(FAMILIES),$(R)/$(f)/FIT.h5)
 REPORT_DIR := $(if $(filter paper,$(STUDY)),report,$(R)/report)
 $(REPORT_DIR)/REPORT.md: $(FIELDS_FILES) $(LFO_FILES) $(FIT_FILES) $(CONTINUUM_FILES) $(FIG1_FILES) $(BIN)/render \
                          $(wildcard stages/render/gnuplot/*.gp)
-	$(call timed,render,$@,$(BIN)/render --study $(R) --out $(REPORT_DIR) --params params/study/$(STUDY).json > $(R)/render.json)
+	$(call timed,render,$@,$(BIN)/render --study $(R) --out $(REPORT_DIR) --params params/study/$(STUDY).json,$(R)/render.json)
 
 .PHONY: scale simulate coarsegrain lfo fit continuum render
 scale: $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)

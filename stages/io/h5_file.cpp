@@ -115,6 +115,64 @@ std::string read_int64(hid_t type, std::size_t count, std::int64_t* out, Read re
   return {};
 }
 
+// The oldest file format written (H5Writer) and the oldest superblock and object header
+// versions read (H5Reader): superblock versions 2 and 3 and version-2 object headers are
+// checksummed.
+constexpr H5F_libver_t kFormat = H5F_LIBVER_V110;
+constexpr unsigned kMinSuperblockVersion = 2;
+constexpr unsigned kMinObjectHeaderVersion = 2;
+
+// Bob Jenkins' lookup3 hash (hashlittle, byte-wise), HDF5's metadata checksum
+// (H5_checksum_metadata with initval 0, which libhdf5 does not declare publicly).
+std::uint32_t lookup3(const unsigned char* k, std::size_t length) {
+  const auto rot = [](std::uint32_t x, int n) { return (x << n) | (x >> (32 - n)); };
+  const auto word = [](const unsigned char* p, std::size_t n) {
+    std::uint32_t w = 0;
+    for (std::size_t i = 0; i < n; ++i) w |= static_cast<std::uint32_t>(p[i]) << (8 * i);
+    return w;
+  };
+  std::uint32_t a = 0xdeadbeefu + static_cast<std::uint32_t>(length), b = a, c = a;
+  while (length > 12) {
+    a += word(k, 4);
+    b += word(k + 4, 4);
+    c += word(k + 8, 4);
+    a -= c, a ^= rot(c, 4), c += b;
+    b -= a, b ^= rot(a, 6), a += c;
+    c -= b, c ^= rot(b, 8), b += a;
+    a -= c, a ^= rot(c, 16), c += b;
+    b -= a, b ^= rot(a, 19), a += c;
+    c -= b, c ^= rot(b, 4), b += a;
+    length -= 12;
+    k += 12;
+  }
+  if (length == 0) return c;
+  a += word(k, std::min<std::size_t>(length, 4));
+  if (length > 4) b += word(k + 4, std::min<std::size_t>(length - 4, 4));
+  if (length > 8) c += word(k + 8, length - 8);
+  c ^= b, c -= rot(b, 14);
+  a ^= c, a -= rot(c, 11);
+  b ^= a, b -= rot(a, 25);
+  c ^= b, c -= rot(b, 16);
+  a ^= c, a -= rot(c, 4);
+  b ^= a, b -= rot(a, 14);
+  c ^= b, c -= rot(b, 24);
+  return c;
+}
+
+// H5Fget_file_image (libhdf5 1.10.8) clears the status flags of a version 2 or 3 superblock in
+// the image (an open file has its write-access flag set) but keeps the checksum computed with
+// the flag: the image would fail its superblock checksum. Recomputes that checksum.
+void fix_superblock_checksum(std::vector<char>& image) {
+  static constexpr unsigned char kSignature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+  auto* u = reinterpret_cast<unsigned char*>(image.data());
+  if (image.size() < 12 || std::memcmp(u, kSignature, 8) != 0 || (u[8] != 2 && u[8] != 3)) return;
+  // signature, version, sizes of offsets and lengths, flags, then four addresses
+  const std::size_t n = 12 + 4 * static_cast<std::size_t>(u[9]);
+  if (image.size() < n + 4) return;
+  const std::uint32_t sum = lookup3(u, n);
+  for (std::size_t i = 0; i < 4; ++i) u[n + i] = static_cast<unsigned char>(sum >> (8 * i));
+}
+
 constexpr std::size_t kChunkThresholdBytes = 64 * 1024;
 constexpr std::size_t kChunkTargetBytes = 256 * 1024;
 
@@ -139,6 +197,17 @@ H5Writer::H5Writer(const std::string& path) : path_(path) {
   ::close(fd);
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5Pset_fapl_core(fapl.get(), 1 << 20, 0);
+  // The HDF5 1.10 file format: the superblock (version 3), every object header (version 2,
+  // with its attributes and links), the dense link and attribute indexes and the chunk indexes
+  // carry checksums, so damaged metadata fails a checksum before libhdf5 parses it (H5Reader
+  // refuses files without them; docs/RELIABILITY.md, section 5). Readable by HDF5 >= 1.10
+  // (h5py and MDAnalysis with Debian's HDF5 1.10.8).
+  if (H5Pset_libver_bounds(fapl.get(), kFormat, kFormat) < 0) {
+    std::error_code ec;
+    std::filesystem::remove(temporary_, ec);
+    throw RunError("cannot create HDF5 file " + path_ + ": cannot select the file format" +
+                   hdf5_detail());
+  }
   file_ = H5Fcreate(temporary_.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
   if (file_ < 0) {
     const std::string detail = hdf5_detail();
@@ -323,6 +392,7 @@ void H5Writer::commit() {
   ok = H5Fclose(file_) >= 0 && ok;
   file_ = -1;
   if (!ok) throw RunError("cannot write " + path_ + ": cannot build the file image" + detail);
+  fix_superblock_checksum(image);
   // Write the image to the temporary with checked writes; remove it on any failure.
   const int fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   std::size_t done = 0;
@@ -365,6 +435,21 @@ H5Reader::H5Reader(const std::string& path) : path_(path) {
   if (file_ < 0) {
     const std::string detail = hdf5_detail();
     throw InputError(path + ": cannot open as HDF5 (truncated or corrupt)" + detail);
+  }
+  // Only checksummed files are read: libhdf5 1.10 can crash on damaged metadata it cannot
+  // check (a damaged attribute message of a version-1 object header crashes H5Aiterate2).
+  H5F_info2_t info{};
+  if (H5Fget_info2(file_, &info) < 0 || info.super.version < kMinSuperblockVersion) {
+    const unsigned version = info.super.version;
+    H5Fclose(file_);
+    file_ = -1;
+    H5Eclear2(H5E_DEFAULT);
+    throw InputError(
+        path + ": HDF5 superblock version " + std::to_string(version) +
+        " has no metadata checksums (need version >= " + std::to_string(kMinSuperblockVersion) +
+        ", the HDF5 1.10 format this pipeline writes; a file written by an older "
+        "version of the pipeline or by another program: rerun the stage that "
+        "makes it)");
   }
 }
 
@@ -630,6 +715,14 @@ std::vector<std::string> H5Reader::attr_names(const std::string& object) const {
   if (!exists(obj)) fail(obj, "object missing");
   Handle o(H5Oopen(file_, obj.c_str(), H5P_DEFAULT), H5Oclose);
   if (!o.ok()) fail(obj, "cannot open");
+  // H5Aiterate2 decodes every attribute message; only a checksummed (version 2) header is
+  // known to be undamaged (an object added to the file by another program may have version 1).
+  H5O_info_t info{};
+  if (H5Oget_info2(o.get(), &info, H5O_INFO_HDR) < 0) fail(obj, "cannot read the object header");
+  if (info.hdr.version < kMinObjectHeaderVersion)
+    fail(obj, "object header version " + std::to_string(info.hdr.version) +
+                  " has no checksum (need version >= " + std::to_string(kMinObjectHeaderVersion) +
+                  "); cannot list its attributes safely");
   std::vector<std::string> names;
   if (H5Aiterate2(
           o.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr,

@@ -391,21 +391,30 @@ inline std::vector<std::string> discover_families(const fs::path& study) {
   return names;
 }
 
+// One entry per target: a target made again (a rerun, or two makes at once that both ran it)
+// keeps its last line. A last line without its newline (a write cut short) is not complete and
+// counts as a bad line, as does any line not of the form "<stage> <target> <seconds>".
 inline void read_timing(const fs::path& file, Study& s) {
   if (!fs::exists(file)) return;
   s.has_timing = true;
   std::ifstream in(file);
   std::string line;
+  std::map<std::string, std::size_t> index;  // target -> its entry in s.timing
   while (std::getline(in, line)) {
+    const bool complete = !in.eof();
     std::istringstream ls(line);
     TimingEntry t;
     std::string rest;
-    if (!(ls >> t.stage >> t.target >> t.seconds) || (ls >> rest) || !std::isfinite(t.seconds) ||
-        t.seconds < 0) {
+    if (!complete || !(ls >> t.stage >> t.target >> t.seconds) || (ls >> rest) ||
+        !std::isfinite(t.seconds) || t.seconds < 0) {
       if (!line.empty()) ++s.timing_bad_lines;
       continue;
     }
-    s.timing.push_back(t);
+    const auto [at, added] = index.emplace(t.target, s.timing.size());
+    if (added)
+      s.timing.push_back(t);
+    else
+      s.timing[at->second] = t;
   }
 }
 

@@ -140,6 +140,14 @@ auto h5_edit(std::function<void(H5Edit&)> edit) {
     edit(e);
   };
 }
+// The kept fuzz input: an old-format RUN.h5 with one damaged attribute message.
+auto old_format_damaged() {
+  return [](const fs::path&, const fs::path& C) {
+    fs::create_directories(C);
+    fs::copy_file(kRoot + "/tests/reliability/fuzz/regressions/run_h5_crash_in_H5Aiterate.h5",
+                  C / "RUN.h5");
+  };
+}
 // A file where the output folder should be: no output can be created below it.
 auto blocker() {
   return text_file("file", "a regular file, not a folder\n");
@@ -352,6 +360,11 @@ std::vector<Case> cases() {
       {"@C/RUN.h5", "not an HDF5 file"}, text_file("RUN.h5", "this is not an HDF5 file\n"));
   add("coarsegrain_empty_file", "coarsegrain", kCg + "@C/RUN.h5", 2,
       {"@C/RUN.h5", "not an HDF5 file"}, text_file("RUN.h5", ""));
+  // The fuzzer's RUN.h5 of the old format (no metadata checksums) with a damaged attribute
+  // message that crashes libhdf5 1.10.8 in H5Aiterate2 (docs/RELIABILITY.md, section 5):
+  // refused when opened, before libhdf5 parses any attribute.
+  add("coarsegrain_unchecksummed_damaged_file", "coarsegrain", kCg + "@C/RUN.h5", 2,
+      {"@C/RUN.h5", "superblock version 0 has no metadata checksums"}, old_format_damaged());
   add("coarsegrain_two_diameters", "coarsegrain", kCg + kD2s1 + " " + kD1s2, 2,
       {kD1s2, "one S_d", kD2s1}, nullptr);
   add("coarsegrain_same_seed_twice", "coarsegrain", kCg + kD1s1 + " @C/RUN.h5", 2,
@@ -387,6 +400,8 @@ std::vector<Case> cases() {
       {"@C/RUN.h5", "truncated or corrupt"}, truncated(kD1s2, "RUN.h5"));
   add("lfo_not_hdf5", "lfo", kLfo + "@C/RUN.h5", 2, {"@C/RUN.h5", "not an HDF5 file"},
       text_file("RUN.h5", "{\"scene\": \"leidenfrost\"}\n"));
+  add("lfo_unchecksummed_damaged_file", "lfo", kLfo + kD1s1 + " @C/RUN.h5", 2,
+      {"@C/RUN.h5", "superblock version 0 has no metadata checksums"}, old_format_damaged());
   add("lfo_two_diameters", "lfo", kLfo + kD2s1 + " " + kD1s2, 2, {kD1s2, "one S_d", kD2s1},
       nullptr);
   add("lfo_repeated_seed", "lfo", kLfo + kD1s1 + " @C/RUN.h5", 2,

@@ -1,11 +1,14 @@
 // libFuzzer harness (issue 8, part 4): io::read_run_h5 on arbitrary bytes written to a file.
 // The bytes must either be read as a valid RUN.h5 or give io::InputError; anything else is a
 // finding. The corpus starts from small real RUN.h5 files (run_fuzz.sh), so the fuzzer mutates
-// real HDF5 structure, not only the signature.
+// real HDF5 structure, not only the signature. With FUZZ_EXPECT_VALID set, an InputError
+// aborts (run_fuzz.sh checks this way that the seeds are read, so the fuzzer starts from files
+// the reader accepts and not only from rejected ones).
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "io/errors.h"
@@ -19,7 +22,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     (void)io::read_run_h5(f);
-  } catch (const io::InputError&) {
+  } catch (const io::InputError& e) {
+    if (std::getenv("FUZZ_EXPECT_VALID") != nullptr) {
+      std::fprintf(stderr, "fuzz_run_h5: a seed is rejected: %s\n", e.what());
+      std::abort();
+    }
   }
   std::remove(f.c_str());
   return 0;

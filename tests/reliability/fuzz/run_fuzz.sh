@@ -7,7 +7,7 @@
 # usage: run_fuzz.sh OUT [SECONDS=180] [BIN_DIR=build/bin]
 set -euo pipefail
 OUT=$1 SECONDS_EACH=${2:-180} BIN=${3:-build/bin}
-SRC=$(cd "$(dirname "$0")/../.." && pwd)
+SRC=$(cd "$(dirname "$0")/../../.." && pwd)
 mkdir -p "$OUT/corpus_params" "$OUT/corpus_run_h5"
 CXX=${CXX:-clang++}
 FLAGS=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
@@ -22,12 +22,28 @@ echo "run_fuzz: building the harnesses with $CXX"
   -o "$OUT/fuzz_run_h5"
 cp "$SRC"/params/reference/*.json "$SRC"/params/study/*.json "$SRC"/tests/engine/*.json \
    "$SRC"/tests/fields/*.json "$OUT/corpus_params/"
-# Seeds of the RUN.h5 reader: two tiny real runs (60 particles; a box and a leidenfrost run).
+# Seeds of the RUN.h5 reader: two tiny real runs (60 particles; a box and a leidenfrost run),
+# made again (and the corpus grown from older ones dropped) when simulate is newer than they are:
+# a corpus of files of an older format would only test the reader's refusal of that format.
+for f in mda_box mda_leidenfrost; do
+  if [ ! -e "$OUT/corpus_run_h5/$f.h5" ] || [ "$BIN/simulate" -nt "$OUT/corpus_run_h5/$f.h5" ]; then
+    find "$OUT/corpus_run_h5" -type f -delete
+    break
+  fi
+done
 for f in mda_box mda_leidenfrost; do
   [ -e "$OUT/corpus_run_h5/$f.h5" ] ||
     "$BIN/simulate" --params "$SRC/tests/engine/$f.json" --out "$OUT/corpus_run_h5/$f.h5" --quiet > /dev/null
 done
 status=0
+# The seeds must be read without error (FUZZ_EXPECT_VALID makes the harness abort otherwise).
+for f in mda_box mda_leidenfrost; do
+  if ! (cd "$OUT" && FUZZ_EXPECT_VALID=1 ./fuzz_run_h5 "$OUT/corpus_run_h5/$f.h5" > "$OUT/seed.log" 2>&1); then
+    echo "run_fuzz: seed $f.h5 is not read by io::read_run_h5:"
+    grep -m1 "rejected" "$OUT/seed.log"
+    status=1
+  fi
+done
 # The inputs of crashes found before, once each (they pass once the bug is fixed).
 for f in "$SRC"/tests/reliability/fuzz/regressions/*; do
   h=params; case "$f" in *.h5) h=run_h5 ;; esac
