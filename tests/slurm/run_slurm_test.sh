@@ -240,8 +240,11 @@ monitor() {
 }
 count() { grep -E -c "$1" "$2" || true; }
 t=$(date +%s)
-# 3a. Ctrl-C on make (SIGINT to its process group) once a job has run 3 s; rerunning make must
-# resume the interrupted runs.
+# 3a. Ctrl-C on make (SIGINT to its process group) once the job $interrupt_job (one of the
+# longest, and not the last to start) has run 1 s; rerunning make must resume the interrupted
+# runs. (Waiting for any job to run 3 s raced with the end of make on a loaded machine: the
+# first job seen that old was one of the last, and make finished before the SIGINT.)
+interrupt_job=sim-ci-dissipative-d1_2-seed1
 # (Job control on: make gets a process group of its own, and SIGINT is not ignored in it as it
 # would be for a background job of a script.)
 set -m
@@ -249,9 +252,9 @@ nice -n 19 make -j"$jobs" ci LAUNCH=slurm BUILD="$build" R="$slurm_r" > "$tmp/in
 make_pid=$!
 set +m
 for i in $(seq 600); do
-  [ -n "$(squeue -h -t RUNNING -o %M 2> /dev/null | awk -F: '$NF + 0 >= 3 || NF > 1 && $1 + 0 > 0')" ] && break
-  kill -0 "$make_pid" 2> /dev/null || fail "make ended before a job ran 3 s ($tmp/interrupt.log)"
-  [ "$i" = 600 ] && fail "no job ran 3 s within 300 s ($tmp/interrupt.log)"
+  [ -n "$(squeue -h -t RUNNING -n "$interrupt_job" -o %M 2> /dev/null | awk -F: '$NF + 0 >= 1 || NF > 1 && $1 + 0 > 0')" ] && break
+  kill -0 "$make_pid" 2> /dev/null || fail "make ended before $interrupt_job ran 1 s ($tmp/interrupt.log)"
+  [ "$i" = 600 ] && fail "$interrupt_job did not run 1 s within 300 s ($tmp/interrupt.log)"
   sleep 0.5
 done
 kill -INT -- -"$make_pid"
