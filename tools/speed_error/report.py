@@ -176,6 +176,12 @@ def main():
                     title = ("d = %s, %d seed%s" % (dname(d), n, "s" if n > 1 else ""))
                     lines.append("'%s' u 1:2 w lp lw 1.5 pt %d ps 1.1 lc rgb '%s' t '%s'" %
                                  (f, pt, COLORS[i % 6], title))
+                rf = [r for r in refs if r["family"] == fam and r["d"] == d]
+                if rf and key in ("phi", "T", "a_0"):
+                    fl = (rf[0]["noise_" + key] if key != "a_0" else
+                          rf[0]["a_0_err"] / rf[0]["a_0"])
+                    lines.append("%g w l dt 3 lw 1 lc rgb '%s' t 'd = %s: reference noise'" %
+                                 (fl, COLORS[i % 6], dname(d)))
                 n1 = sorted([r for r in pts if r["seeds"] == 1], key=lambda r: r["cpu_meas"])
                 if n1:
                     x0, y0 = n1[0]["cpu_meas"], n1[0][col]
@@ -184,8 +190,8 @@ def main():
             plots.append("set title '%s: relative error of %s vs CPU (dashed: 1/sqrt)'\n"
                          "plot %s\n" % (fam.replace("_", "-"), label, ", \\\n  ".join(lines)))
         png = "error_vs_cpu_%s.png" % fam
-        gnuplot("set terminal pngcairo size 1400,1000 font 'sans,10'\n"
-                "set output '%s'\nset logscale xy\nset grid\nset key left bottom font ',8'\n"
+        gnuplot("set terminal pngcairo size 1700,1000 font 'sans,10'\n"
+                "set output '%s'\nset logscale xy\nset grid\nset key outside right top font ',8'\n"
                 "set xlabel 'CPU seconds of the measurement (seeds x window)'\n"
                 "set ylabel 'RMS relative error vs reference'\n"
                 "set multiplot layout 2,2\n%sunset multiplot\n" %
@@ -219,7 +225,8 @@ def main():
                    (f, c, dname(d)),
                    "'%s' u 1:8 axes x1y2 w lp pt 9 dt 2 lc rgb '%s' t 'TC-elastic / pair "
                    "collisions (right)'" % (f, c)]
-    gnuplot("set terminal pngcairo size 1400,560 font 'sans,10'\nset output '%s'\n"
+    if tc:
+      gnuplot("set terminal pngcairo size 1400,560 font 'sans,10'\nset output '%s'\n"
             "set logscale x\nset grid\nset key top left font ',8'\n"
             "set xlabel 't_c / default t_c'\nset multiplot layout 1,2\n"
             "set logscale y\nset ylabel 'relative error vs reference'\n"
@@ -230,7 +237,7 @@ def main():
             "unset multiplot\n" % (os.path.join(C, "tc.png"), ", \\\n  ".join(lines1),
                                     ", \\\n  ".join(lines2)),
             os.path.join(a.plotdir, "tc.gp"))
-    figs.append("tc.png")
+      figs.append("tc.png")
 
     # ---------------------------------------------------------------- figure 3: floor
     fds = sorted({r["d"] for r in floor}, reverse=True)
@@ -388,6 +395,9 @@ def main():
                 Cs[(fam, d, key)] = Cv
                 tg = alltargets.get(key)
                 treq, how = t_required(pts, col, tg)
+                tfit = (Cv / tg) ** 2 if tg and Cv == Cv else float("nan")
+                if tfit == tfit and (treq != treq or tfit > treq):
+                    treq, how = tfit, how + " (fit)"
                 Treq[(fam, d, key)] = (treq, how)
                 fitrows.append([fam, dname(d), label, npts, "%.3g" % Cv,
                                 "%.3g" % C1 if C1 == C1 else "n/a",
@@ -405,7 +415,9 @@ def main():
              "seeds together, any n) whose RMS error is at or below the target; '(extrap.)' "
              "where no measured point reaches it: then t_req is extrapolated from the longest "
              "measurement with the measured slope (clamped to -0.5 .. -0.25; shown as > 1e5 beyond that), '(< min)' "
-             "where the shortest already does; and its CPU seconds at that d:\n\n")
+             "where the shortest already does; '(fit)' where (C / target)^2 from the fit is larger "
+             "and is used instead (the conservative of the two); and its CPU seconds at that "
+             "d:\n\n")
     L.append(table(["family", "d", "observable", "points", "C", "C_1", "C_4", "slope (n=1)",
                     "slope (all)", "target", "t_req", "CPU s for t_req"], fitrows))
     werr = read(os.path.join(C, "window_errors.csv"))
