@@ -14,12 +14,24 @@
 #include "io/errors.h"
 #include "io/run_h5.h"
 
+namespace {
+// FUZZ_SELFTEST_LEAK: leaks a block the way a reader bug would; run_fuzz.sh expects
+// LeakSanitizer to report it with the suppressions of lsan.supp in use (they must not hide
+// leaks that do not come from libhdf5's metadata cache).
+void leak_a_block(std::size_t size) {
+  auto* volatile p = static_cast<char*>(std::malloc(size + 1));
+  p[0] = 'x';
+  std::fprintf(stderr, "fuzz_run_h5: self-test: leaking %zu bytes\n", size + 1);
+}
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string f = "/tmp/fuzz_run_h5_" + std::to_string(::getpid()) + ".h5";
   if (FILE* out = std::fopen(f.c_str(), "wb")) {
     std::fwrite(data, 1, size, out);
     std::fclose(out);
   }
+  if (std::getenv("FUZZ_SELFTEST_LEAK") != nullptr) leak_a_block(size);
   try {
     (void)io::read_run_h5(f);
   } catch (const io::InputError& e) {

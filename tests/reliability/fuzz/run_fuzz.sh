@@ -36,6 +36,15 @@ for f in mda_box mda_leidenfrost; do
     "$BIN/simulate" --params "$SRC/tests/engine/$f.json" --out "$OUT/corpus_run_h5/$f.h5" --quiet > /dev/null
 done
 status=0
+# LeakSanitizer: full malloc stacks (libhdf5 has no frame pointers) and the suppression of a
+# leak inside libhdf5 (lsan.supp); first a check that a leak of ours is still reported.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-fast_unwind_on_malloc=0}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$SRC/tests/reliability/fuzz/lsan.supp}
+if (cd "$OUT" && FUZZ_SELFTEST_LEAK=1 ./fuzz_run_h5 "$OUT/corpus_run_h5/mda_box.h5" > "$OUT/selftest.log" 2>&1) ||
+   ! grep -q "detected memory leaks" "$OUT/selftest.log"; then
+  echo "run_fuzz: a leaked variable-length string was not reported by LeakSanitizer (lsan.supp too broad?)"
+  status=1
+fi
 # The seeds must be read without error (FUZZ_EXPECT_VALID makes the harness abort otherwise).
 for f in mda_box mda_leidenfrost; do
   if ! (cd "$OUT" && FUZZ_EXPECT_VALID=1 ./fuzz_run_h5 "$OUT/corpus_run_h5/$f.h5" > "$OUT/seed.log" 2>&1); then
