@@ -6,7 +6,7 @@ granular, analysed by the same coarsegrain and lfo stages, and report/LAMMPS.md 
 
 Runs one job at a time (the machine is shared): scale; for each S_d and seed our simulate and
 LAMMPS (contact time t_c = TC1 d) and, for S_1, LAMMPS again with t_c halved (the contact-time
-convergence check, seed 1 only); coarsegrain and lfo over the seeds of each (code, S_d); then report.py.
+convergence check); coarsegrain and lfo over the seeds of each (code, S_d); then report.py.
 A run whose summary is newer than its RUN.json and than the program that made it is not redone.
 """
 import argparse
@@ -59,8 +59,7 @@ def main():
     with open(os.path.join(a.out, fam, "manifest.json")) as f:
         manifest = json.load(f)
     seeds_of = {sd: sorted(r["seed"] for r in manifest["runs"] if r["tag"] == sd) for sd in sds}
-    seeds_of_variant = {(v, sd): (seeds_of[sd][:1] if v == "lammps_half" else seeds_of[sd])
-                        for v in variants for sd in sds}
+    seeds_of_variant = {(v, sd): seeds_of[sd] for v in variants for sd in sds}
     for sd in sds:
         for v in ("lammps", "lammps_half", "ours"):
             if sd not in variants[v]:

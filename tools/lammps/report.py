@@ -187,7 +187,7 @@ def main():
         cols = {"ours": "#000000", "lammps": "#d62728", "lammps_half": "#1f77b4"}
         names = dict(VARIANTS)
         plot_phi = ", ".join(
-            f"'{out}/profiles_{sd}.csv' skip 2 using 1:{2 + 4 * i} with lines lw 2 lc rgb '{cols[v]}' title '{names[v]}'"
+            f"'{out}/profiles_{sd}.csv' skip 2 using 1:{2 + 4 * i} with lines lw 2 lc rgb '{cols[v]}' title '{names[v]}' noenhanced"
             for i, v in enumerate(vs))
         plot_T = ", ".join(
             f"'{out}/profiles_{sd}.csv' skip 2 using 1:{4 + 4 * i} with lines lw 2 lc rgb '{cols[v]}' notitle"
@@ -218,12 +218,12 @@ unset multiplot
                         f.write(f"{w:.6g},{p:.6g},{e:.6g}\n")
                 dash = 1 if sd == "d1" else 2
                 col = {"ours": "#000000", "lammps": "#d62728", "lammps_half": "#1f77b4"}[v]
-                lines.append(f"'{fn}' skip 2 using 1:2 with lines lw 2 dt {dash} lc rgb '{col}' title '{v} {SD_NAME[sd]}'")
+                lines.append(f"'{fn}' skip 2 using 1:2 with lines lw 2 dt {dash} lc rgb '{col}' title '{v} {SD_NAME[sd]}' noenhanced")
     gnuplot(f"""set terminal pngcairo size 800,500 font ',11'
 set output '{out}/spectra.png'
 set datafile separator ','
 set title 'z_cm power spectra (lfo: Welch, Hann, segment {study.get("lfo_segment", 50)})'
-set xlabel 'omega [sqrt(g/d_1)]'; set ylabel 'PSD [d_1^2 sqrt(d_1/g)]'; set logscale y; set xrange [0:6]
+set xlabel 'omega [sqrt(g/d_1)]'; set ylabel 'PSD [d_1^2 sqrt(d_1/g)]'; set logscale y; set xrange [0:4]; set format y '10^{{%L}}'
 plot {", ".join(lines)}
 """)
 
@@ -312,8 +312,11 @@ plot {", ".join(lines)}
     w("")
     w("## Profiles, totals and the low-frequency oscillation")
     w("")
-    w("| S_d | code | I_d | J_in | T*_tot | I_d/(d T*_tot) | a_0 | omega_0 | Q |")
-    w("|---|---|---|---|---|---|---|---|---|")
+    w("drift/a_0: lfo's steadiness measure, z_cm of the window's last quarter minus its first, "
+      "over a_0 (a steady run gives |drift/a_0| well below 1).")
+    w("")
+    w("| S_d | code | I_d | J_in | T*_tot | I_d/(d T*_tot) | a_0 | omega_0 | Q | drift/a_0 |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
     for sd in ("d1", "d1_2"):
         for v, name in VARIANTS:
             if (v, sd) not in tot:
@@ -321,7 +324,8 @@ plot {", ".join(lines)}
             cg, lf = tot[(v, sd)]["cg"], tot[(v, sd)]["lfo"]
             w(f"| {SD_NAME[sd]} | {name} | {fmt(cg['I_d'], cg['I_d_err'])} | {fmt(cg['J_in'], cg['J_in_err'])} | "
               f"{fmt(cg['T_tot'], cg['T_tot_err'])} | {fmt(cg['I_d_over_dT'], cg['I_d_over_dT_err'])} | "
-              f"{fmt(lf['a_0'], lf['a_0_err'])} | {fmt(lf['omega_0'], lf['omega_0_err'])} | {fmt(lf['Q'], lf['Q_err'])} |")
+              f"{fmt(lf['a_0'], lf['a_0_err'])} | {fmt(lf['omega_0'], lf['omega_0_err'])} | {fmt(lf['Q'], lf['Q_err'])} | "
+              f"{fmt(lf.get('drift_over_a0'), lf.get('drift_over_a0_err'))} |")
     w("")
     w("Differences in units of the combined standard error (pull = (a - b)/sqrt(err_a^2 + err_b^2)):")
     w("")
@@ -367,6 +371,12 @@ plot {", ".join(lines)}
     w(f"- Code version (git describe of the working tree when the report was written): {code_version}; "
       f"our runs' code_version: {', '.join(sorted(set(load_h5_version(p) for p in glob.glob(os.path.join(R, 'ours', '*', 'seed*', 'RUN.h5')))))}.")
     w(f"- LAMMPS: {ver}.")
+    import time as _t
+    made = sorted((os.path.getmtime(os.path.join(R, r["variant"], r["sd"], f"seed{r['seed']}", "RUN.json")),
+                   f"{r['variant']}/{r['sd']}/seed{r['seed']}") for r in runs)
+    w("- `make lammps` reuses a run whose summary is newer than its RUN.json (tools/lammps/pipeline.py); "
+      "summaries of the runs behind this report last written (UTC; a --reformat, which rewrites an older RUN.h5 in the newer HDF5 format, also rewrites it): " +
+      "; ".join(f"{name} {_t.strftime('%Y-%m-%d %H:%M', _t.gmtime(t))}" for t, name in made) + ".")
     w("- Per-run wall and CPU times: report/lammps/speed.csv; totals: report/lammps/totals.csv; "
       "profiles: report/lammps/profiles_*.csv; spectra: report/lammps/spectrum_*.csv.")
     with open(os.path.join(a.report, "LAMMPS.md"), "w") as f:
@@ -412,9 +422,10 @@ def reading(runs, tot, dist, pairs, speed):
     out.append("Caveats: LAMMPS's I_d is J_in minus the drift of K + U (its dashpot losses are not "
                "reported), so agreement of I_d is agreement of the energy input; the soft contacts "
                "have no TC model but last t_c, so in the dense bed a particle can touch several "
-               "others at once; with a single seed lfo gives omega_0 no replica error, and the "
-               "errors of a 100-time-unit window with few seeds are themselves uncertain by tens of "
-               "per cent, so pulls of 2-3 are weak evidence.")
+               "others at once; the errors of a 100-time-unit window with two seeds are themselves "
+               "uncertain by tens of per cent, so pulls of 2-3 are weak evidence; the runs start "
+               "from lattices (different ones in the two codes) and discard t_eq, and drift/a_0 "
+               "shows how steady each window was.")
     return out
 
 
