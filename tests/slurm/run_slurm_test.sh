@@ -251,10 +251,10 @@ set -m
 nice -n 19 make -j"$jobs" ci LAUNCH=slurm BUILD="$build" R="$slurm_r" > "$tmp/interrupt.log" 2>&1 &
 make_pid=$!
 set +m
-for i in $(seq 600); do
+for i in $(seq 2400); do # 20 minutes: it comes after the d = 2 and d = 1 runs of its family
   [ -n "$(squeue -h -t RUNNING -n "$interrupt_job" -o %M 2> /dev/null | awk -F: '$NF + 0 >= 1 || NF > 1 && $1 + 0 > 0')" ] && break
   kill -0 "$make_pid" 2> /dev/null || fail "make ended before $interrupt_job ran 1 s ($tmp/interrupt.log)"
-  [ "$i" = 600 ] && fail "$interrupt_job did not run 1 s within 300 s ($tmp/interrupt.log)"
+  [ "$i" = 2400 ] && fail "$interrupt_job did not run 1 s within 1200 s ($tmp/interrupt.log)"
   sleep 0.5
 done
 kill -INT -- -"$make_pid"
