@@ -308,6 +308,8 @@ def main():
               ", ".join("`%s`" % v for v in meta["code_versions"]),
               " Uncommitted changes under stages/ at report time: `%s`." %
               dirty.replace("\n", "; ") if dirty else ""))
+    if meta.get("bin_note"):
+        L.append("- Stage binaries: %s (`%s`).\n" % (meta["bin_note"], meta["bin"]))
     L.append("- Started %s; %d simulations, one at a time under `nice -n 10`: %.0f s of wall "
              "time, %.0f CPU s (user + sys from `/usr/bin/time`); %d coarsegrain/lfo calls "
              "took %.0f s; `make speed-error` took %s s of wall time after the build."
@@ -397,7 +399,7 @@ def main():
                 treq, how = t_required(pts, col, tg)
                 tfit = (Cv / tg) ** 2 if tg and Cv == Cv else float("nan")
                 if tfit == tfit and (treq != treq or tfit > treq):
-                    treq, how = tfit, how + " (fit)"
+                    treq, how = tfit, " (fit)"
                 Treq[(fam, d, key)] = (treq, how)
                 fitrows.append([fam, dname(d), label, npts, "%.3g" % Cv,
                                 "%.3g" % C1 if C1 == C1 else "n/a",
@@ -557,6 +559,8 @@ def main():
                     "fit d = 1/32", "fit d = 1/64"], rows))
     rows = []
     for r in scost:
+        if r["study"] == "quick+extension":
+            continue
         if r["family"] == "total":
             rows.append([r["study"], "**total**", "", "", "", "**%.0f s = %.2f h**" % (
                 r["predicted_cpu_s"], r["predicted_cpu_s"] / 3600)])
@@ -567,6 +571,62 @@ def main():
              "'+extension' rows: what adding d = 1/32 and 1/64 with the study's windows and "
              "seeds would cost):\n\n")
     L.append(table(["study", "family", "d", "seeds", "t_eq + t_meas", "predicted CPU s"], rows))
+
+    small = {}
+    for fam in cfams:
+        sel = [r for r in cost if r["family"] == fam and r["d"] <= 0.5 + 1e-12 and r["in_fit"]]
+        if len(sel) >= 2:
+            lx = np.log([r["d"] for r in sel])
+            ly = np.log([r["cpu_per_t"] for r in sel])
+            b, lc = np.polyfit(lx, ly, 1)
+            small[fam] = (math.exp(lc), b, len(sel), min(r["d"] for r in sel))
+    def price(fam, d):
+        m = [r for r in cost if r["family"] == fam and abs(r["d"] - d) < 1e-12]
+        if m:
+            return m[0]["cpu_per_t"], "measured"
+        c, b, _, _ = small[fam]
+        return c * d ** b, "fit d <= 1/2"
+    rows = []
+    for fam, (c, b, n, dmin) in small.items():
+        m16 = [r["cpu_per_t"] for r in cost if r["family"] == fam and abs(r["d"] - 1 / 16) < 1e-12]
+        rows.append([fam, n, "%s .. 1/2" % dname(dmin), "%.3g" % c, "%.2f" % b,
+                     g3(m16[0]) if m16 else "n/a", g3(c / 16 ** b), g3(c / 32 ** b),
+                     g3(c / 64 ** b)])
+    L.append("\nThe fit over d = 2 .. 1/8 is pulled flat by d = 2 and 1 (dilute, few layers); "
+             "over the small diameters alone (d <= 1/2, CPU s per time unit) the exponent is "
+             "closer to the predicted -2, and it is the one used to extrapolate below:\n\n")
+    L.append(table(["family", "points", "d range", "C", "b", "measured d = 1/16",
+                    "fit d = 1/16", "fit d = 1/32", "fit d = 1/64"], rows))
+    def study_price(st):
+        tot, parts = 0.0, []
+        for fam, f in st["families"].items():
+            t_eq = f.get("t_eq", st["run"]["t_eq"])
+            t_meas = f.get("t_meas", st["run"]["t_meas"])
+            for d in f["diameters"]:
+                seeds = f.get("seeds_by_d", {}).get("%g" % d, st["seeds"])
+                c, how = price(fam, d)
+                tot += len(seeds) * (t_eq + t_meas) * c
+        return tot
+    paper = json.load(open(os.path.join(ROOT, "params", "study", "paper.json")))
+    rows = [["paper (params/study/paper.json)", "%.0f" % study_price(paper)]]
+    for dx in (1 / 32, 1 / 64):
+        ext = json.loads(json.dumps(paper))
+        for fam in ext["families"]:
+            if fam in small:
+                ext["families"][fam]["diameters"] = ext["families"][fam]["diameters"] + [dx]
+        rows.append(["paper + d = %s appended to each family (its seeds and windows)" % dname(dx),
+                     "%.0f" % study_price(ext)])
+        ext2 = json.loads(json.dumps(paper))
+        ext2["families"] = {"dissipative": dict(paper["families"]["dissipative"])}
+        ext2["families"]["dissipative"]["diameters"] = [dx]
+        ext2["families"]["dissipative"].pop("seeds_by_d", None)
+        ext2["seeds"] = paper["seeds"][:2]
+        rows.append(["dissipative d = %s alone, 2 seeds x 300" % dname(dx),
+                     "%.0f" % study_price(ext2)])
+    L.append("\nPriced with the measured CPU s per time unit of each d where it was measured "
+             "and the small-d fit beyond (one core; `make -j2` halves the wall time at best):\n\n")
+    L.append(table(["study", "CPU s"], [[r[0], "%s (%.2f h)" % (r[1], float(r[1]) / 3600)]
+                                         for r in rows]))
 
     # ---- 5. recommendation
     L.append("\n## 5. Recommendation\n")
@@ -638,6 +698,19 @@ def main():
     nseeds = max(p[0] for p in proposal.values())
     prop["seeds"] = list(range(1, nseeds + 1))
     L.append("```json\n" + json.dumps(prop, indent=2) + "\n```\n")
+    L.append("\nPriced as in section 4: the current quick study %.0f CPU s, the proposal %.0f "
+             "CPU s (one core).\n" % (study_price(qstudy), study_price(prop)))
+    om = [(f, d, t) for (f, d, k), (t, how) in Treq.items() if k == "omega_0"]
+    if om:
+        L.append("\nNot covered by these targets: omega_0. Its t_req for 20 %% is %s; a "
+                 "window of a few hundred time units does not pin omega_0 down at Q ~ 2-3, so "
+                 "the quick study cannot test the omega_0 claims; the paper study needs its "
+                 "longer windows for them.\n" % ", ".join(
+                     "%s at %s d = %s" % ("n/a" if t != t else "> 1e5" if t > 1e5 else
+                                         "%.0f" % t, FAM_SHORT.get(f, f), dname(d))
+                     for f, d, t in om))
+    L.append("\nNot measured here: t_eq (every run here starts from a profile of its own d; "
+             "the proposal keeps the quick study's t_eq), and quasi-elastic d < 1.\n")
     missing = [f for f in prop["families"] if f not in proposal]
     L.append("\nPer-family t_meas overrides the study's run.t_meas (scale reads "
              "families.<f>.t_meas). %s t_c and the floor model stay at their defaults unless "
