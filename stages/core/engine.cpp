@@ -215,7 +215,7 @@ void Engine::predict(int i) {
       Vec3 dr = a.r - rb;
       for (int axis = 0; axis < 3; ++axis)
         if (wrap[axis] != 0) component(dr, axis) -= wrap[axis] * component(cfg_.box, axis);
-      const double dt = pair_contact_time(dr, a.v - vb, sigma2_);
+      const double dt = pair_contact_time_before(dr, a.v - vb, sigma2_, best.t - now_);
       if (now_ + dt < best.t) best = {now_ + dt, j, b.counter, EventKind::pair, 0, 0};
     });
   }

@@ -24,6 +24,21 @@ inline double pair_contact_time(const Vec3& dr, const Vec3& dv, double sigma2) {
   return c / (-b + std::sqrt(disc));
 }
 
+// pair_contact_time, or kNever when that time is provably not below dt_max: since
+// sqrt(disc) <= -b, the time is at least c / (-2 b), so c >= -2 b dt_max needs no root (most
+// candidates of a prediction, which only wants the earliest event).
+inline double pair_contact_time_before(const Vec3& dr, const Vec3& dv, double sigma2,
+                                       double dt_max) {
+  const double b = dot(dr, dv);
+  if (b >= 0) return kNever;
+  const double c = norm2(dr) - sigma2;
+  if (c <= 0) return 0;
+  if (c >= -2 * b * dt_max) return kNever;
+  const double disc = b * b - norm2(dv) * c;
+  if (disc <= 0) return kNever;
+  return c / (-b + std::sqrt(disc));
+}
+
 // Smooth inelastic collision of equal masses m: n is the unit vector from 2 to 1 at contact.
 // v1' = v1 - (1+r)/2 (n.v12) n, v2' = v2 + (1+r)/2 (n.v12) n. Returns the kinetic energy lost,
 // (1 - r^2) mu v_n^2 / 2 with mu = m/2; `dv1n` receives the normal velocity change of 1.

@@ -29,6 +29,29 @@ void expect_near_vec(const Vec3& a, const Vec3& b, double tol, const char* what)
   EXPECT_NEAR(a.z, b.z, tol) << what;
 }
 
+// The bounded contact time (the engine's prediction loop) gives the exact root whenever the root
+// is below the bound, and kNever only when it is not: over random approaching and receding
+// pairs, overlapping pairs and bounds from 1e-3 to 10 collision times.
+TEST(PairContactTime, BoundedRootAgreesWithTheFullOne) {
+  core::Rng rng(12, core::RngStream::test);
+  long skipped = 0, kept = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const Vec3 dr = random_vec(rng, 1.5), dv = random_vec(rng);
+    const double t = core::pair_contact_time(dr, dv, 1.0);
+    const double bound = std::isfinite(t) ? t * std::exp(rng.normal() * 3) : rng.uniform() * 5;
+    const double tb = core::pair_contact_time_before(dr, dv, 1.0, bound);
+    if (t < bound) {
+      ASSERT_EQ(tb, t) << k;
+      ++kept;
+    } else {
+      ASSERT_TRUE(tb == core::kNever || tb == t) << k;
+      skipped += tb == core::kNever;
+    }
+  }
+  EXPECT_GT(kept, 3000);
+  EXPECT_GT(skipped, 10000);  // the cheap rejection does happen
+}
+
 TEST(CollidePair, MomentumEnergyAndTangentialVelocity) {
   core::Rng rng(11, core::RngStream::test);
   for (int k = 0; k < 10000; ++k) {
