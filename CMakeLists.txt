@@ -40,9 +40,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # The code version (git describe) is regenerated at every build, not only at configure.
 add_custom_target(code_version ALL
-  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/code_version.cpp
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/code_version.txt
           -P ${CMAKE_SOURCE_DIR}/cmake/code_version.cmake
-  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/code_version.cpp)
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/code_version.txt)
 
 add_subdirectory(stages)
 if(BUILD_TESTS)

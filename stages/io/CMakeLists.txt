@@ -3,7 +3,7 @@ add_library(granular_io STATIC
   json_reader.cpp
   atomic_file.cpp
   params.cpp
-  ${CMAKE_BINARY_DIR}/generated/code_version.cpp
+  code_version.cpp
 )
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources_hdf5.cmake OPTIONAL)
 add_dependencies(granular_io code_version)
