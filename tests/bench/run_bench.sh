@@ -26,6 +26,30 @@ for fam in dissipative quasi_elastic; do
   s="$work/$fam.json"
   rows+="| leidenfrost $fam, d = 1/8, t = 0..30 | $(field $s events_per_s) | $($py -c "import json;d=json.load(open('$s'));print(d['collisions_pair']/d['wall_s'])") | energy balance $(field $s energy_balance_rel_err) | $(field $s wall_s) |"$'\n'
 done
+# Cost per event against N (box, phi = 0.30, FCC start N = 4 k^3, about 9 events per particle
+# and time unit: t_meas ~ 2.5e5 / N, at least 1, for 2-9 million events per run; the tick stays
+# 1, as in the studies: every tick re-predicts all N), and peak memory per particle (max RSS / N).
+scan=""
+for k in 7 14 28 64; do
+  n=$((4 * k * k * k))
+  tm=$($py -c "print(max(1, round(2.5e5 / $n)))")
+  $py - "$n" "$tm" "$work/scan$n.json" <<'PY'
+import json, math, sys
+n, tm, out = int(sys.argv[1]), float(sys.argv[2]), sys.argv[3]
+j = json.load(open("params/bench/box_phi030.json"))
+j["system"]["N"] = n
+j["system"]["L"] = (n * math.pi / 6 / 0.30) ** (1 / 3)
+j["run"].update(t_eq=0, t_meas=tm, dt_ts=0.5, dt_prof=0.5, dt_block=1)
+j["provenance"]["purpose"] = "make bench: cost per event against N"
+json.dump(j, open(out, "w"), indent=2)
+PY
+  /usr/bin/time -f "%M" -o "$work/rss$n" "$bin/simulate" --quiet --params "$work/scan$n.json" \
+    --out "$work/scan$n.h5" > "$work/scan$n.out"
+  s="$work/scan$n.out"
+  rss_kb=$(cat "$work/rss$n")
+  scan+="| $n | $(field $s events_per_s) | $($py -c "import json;d=json.loads(open('$s').read().splitlines()[-1]);print(f\"{1e9 * d['wall_s'] / d['events']:.0f}\")") | $($py -c "print(f'{$rss_kb * 1024 / $n:.0f}')") | $(field $s wall_s) |"$'\n'
+  rm -f "$work/scan$n.h5"
+done
 {
   echo "# Benchmark (make bench)"
   echo
@@ -36,6 +60,13 @@ done
   echo "| case | events/s | pair collisions/s | physics check | wall s |"
   echo "|---|---|---|---|---|"
   printf "%s" "$rows"
+  echo
+  echo "Cost per event against N: elastic box, phi = 0.30, FCC start, t_meas ~ 2.5e5 / N; peak RSS"
+  echo "(max resident set of the whole process, so small N is dominated by the program itself)."
+  echo
+  echo "| N | events/s | ns per event | peak RSS bytes per particle | wall s |"
+  echo "|---|---|---|---|---|"
+  printf "%s" "$scan"
 } > "$out.tmp"
 mv "$out.tmp" "$out"
 cat "$out"
