@@ -11,9 +11,9 @@ enum class Scene { leidenfrost, box, ball };
 const char* scene_name(Scene scene);
 
 struct FloorParams {
-  double A = 0;      // amplitude [d_1]; 0 is a static floor
-  double omega = 0;  // angular frequency [sqrt(g/d_1)]
-  double phase = 0;  // z_w(t) = A sin(omega t + phase)
+  double A = 0;       // amplitude [d_1]; 0 is a static floor
+  double omega = 0;   // angular frequency [sqrt(g/d_1)]
+  double phase = 0;   // z_w(t) = A sin(omega t + phase)
   bool flat = false;  // "model": "flat" approximation instead of "exact" (core/floor.h)
 };
 

@@ -36,9 +36,9 @@ Result run(const std::string& cmd) {
 class SimulateStart : public ::testing::Test {
  protected:
   // one folder per test: ctest -j runs the cases of this fixture in parallel processes
-  fs::path dir = fs::temp_directory_path() /
-                 (std::string("simulate_start_") +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path dir =
+      fs::temp_directory_path() / (std::string("simulate_start_") +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   void SetUp() override {
     fs::remove_all(dir);
     fs::create_directories(dir / "parent");
