@@ -1,6 +1,6 @@
 # The study pipeline. Set-up and use (README.md):
 #   make all     the paper study end to end (figures and report/REPORT.md); `make quick` is the
-#                15-minute version, `make ci` the small subset CI runs
+#                smaller version (d >= 1/4, 2 seeds), `make ci` the small subset CI runs
 #   make test    the unit, physics and stage tests, in a Release and an ASan+UBSan build
 # Stages can be run by hand (README.md); each rule below names what produces what.
 
@@ -46,7 +46,7 @@ $(DEPS_STAMP):
         soak fuzz
 help:
 	@echo "make all    - paper study: every figure and report/REPORT.md (see README for run time)"
-	@echo "make quick  - a smaller study (about 15 minutes); make ci - the CI subset"
+	@echo "make quick  - a smaller study (d down to 1/4, 2 seeds); make ci - the CI subset"
 	@echo "make test   - all tests, Release and ASan+UBSan builds"
 	@echo "make soak | fuzz (docs/RELIABILITY.md)"
 	@echo "make build | bench | clean | format | scale | simulate | coarsegrain | lfo | fit | continuum | render"
