@@ -84,7 +84,9 @@ TEST(FlatFloor, LeidenfrostEnergyBalanceCloses) {
   core::Simulation sim(p, "{}", true);  // validation on: no sphere below the plane
   ASSERT_TRUE(sim.run({}));
   const auto& s = sim.record().series;
-  EXPECT_GT(s.floor_work.back(), 10 * (s.kinetic_energy[0] + s.potential_energy[0]));
+  // The floor did work: several times the initial energy (twice in the short sanitized run).
+  const double e0 = s.kinetic_energy[0] + s.potential_energy[0];
+  EXPECT_GT(s.floor_work.back(), (enginetest::kSanitized ? 2 : 10) * e0);
   EXPECT_LT(sim.energy_balance_error(), 1e-9);
   // The column is lifted: its centre of mass stays well above the plane.
   EXPECT_GT(s.z_cm.back(), 1.0);

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -128,6 +129,17 @@ class Faults : public ::testing::Test {
   static inline double reference_wall_ = 0;
   fs::path dir_, out_, ckpt_;
 };
+
+// Whether process pid has a handler for signal sig (the SigCgt mask of /proc/<pid>/status): a
+// stop signal sent before simulate installs its handler kills it instead (seen under ASan on a
+// loaded machine, where start-up took more than a third of the run).
+bool catches(pid_t pid, int sig) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("SigCgt:", 0) == 0)
+      return (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1)) & 1;
+  return false;
+}
 
 // "resumed from ... at t = X" -> X, or -1.
 double resumed_at(const std::string& err) {
@@ -254,10 +266,11 @@ class StopSignal : public Faults, public ::testing::WithParamInterface<int> {};
 TEST_P(StopSignal, WritesACheckpointExitsOneAndResumeIsBitIdentical) {
   const int sig = GetParam();
   // No timed checkpoints (--checkpoint-every 1000): the only checkpoint is the one the signal
-  // asks for. The signal comes at a third of the reference run's wall time.
+  // asks for. The signal comes at a third of the reference run's wall time, once the handler is
+  // in place.
   const double at = reference_wall_ / 3;
   const auto o = simulate(args(false, "1000"), dir_, [&](pid_t pid, double t) {
-    if (t < at) return false;
+    if (t < at || !catches(pid, sig)) return false;
     kill(pid, sig);
     return true;
   });
