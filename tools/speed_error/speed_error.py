@@ -158,7 +158,7 @@ def copy_attrs(src, dst):
 def window_run(src, dst, t0, t1):
     """RUN.h5 restricted to the measurement window [t0, t1] (see the module docstring)."""
     tol = 1e-9 * max(1.0, t1)
-    with h5py.File(src, "r") as f, h5py.File(dst + ".part", "w") as g:
+    with h5py.File(src, "r") as f, h5py.File(dst + ".part", "w", libver="latest") as g:
         copy_attrs(f, g)
         g.attrs.modify("t_eq", float(t0))
         g.attrs.modify("t_meas", float(t1 - t0))
