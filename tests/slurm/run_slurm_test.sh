@@ -247,8 +247,11 @@ t=$(date +%s)
 interrupt_job=sim-ci-dissipative-d1_2-seed1
 # (Job control on: make gets a process group of its own, and SIGINT is not ignored in it as it
 # would be for a background job of a script.)
+# env --default-signal=INT: a shell started without job control (CI, setsid) passes SIGINT to
+# its background jobs as ignored, and make then ran to the end through the Ctrl-C.
 set -m
-nice -n 19 make -j"$jobs" ci LAUNCH=slurm BUILD="$build" R="$slurm_r" > "$tmp/interrupt.log" 2>&1 &
+env --default-signal=INT nice -n 19 make -j"$jobs" ci LAUNCH=slurm BUILD="$build" R="$slurm_r" \
+  > "$tmp/interrupt.log" 2>&1 &
 make_pid=$!
 set +m
 for i in $(seq 2400); do # 20 minutes: it comes after the d = 2 and d = 1 runs of its family
