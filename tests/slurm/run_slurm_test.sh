@@ -245,10 +245,9 @@ t=$(date +%s)
 # runs. (Waiting for any job to run 3 s raced with the end of make on a loaded machine: the
 # first job seen that old was one of the last, and make finished before the SIGINT.)
 interrupt_job=sim-ci-dissipative-d1_2-seed1
-# (Job control on: make gets a process group of its own, and SIGINT is not ignored in it as it
-# would be for a background job of a script.)
-# env --default-signal=INT: a shell started without job control (CI, setsid) passes SIGINT to
-# its background jobs as ignored, and make then ran to the end through the Ctrl-C.
+# Job control on (set -m) gives make a process group of its own; env --default-signal=INT undoes
+# the SIGINT-ignored disposition a shell without job control (CI, setsid) hands its background
+# jobs, with which make ran to the end through the Ctrl-C.
 set -m
 env --default-signal=INT nice -n 19 make -j"$jobs" ci LAUNCH=slurm BUILD="$build" R="$slurm_r" \
   > "$tmp/interrupt.log" 2>&1 &
