@@ -58,14 +58,16 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
       {"d1_4", 0.25},       {"d1_8", 0.125}, {"d1_16", 0.0625}};
   for (const auto& [fam, r1, F1] : fams) {
     for (const auto& [tag, d] : ds) {
-      // The paper study takes the quasi-elastic family down to d = 1/4 (cost, see params).
-      if (fam == std::string("quasi_elastic") && d < 0.2) {
+      // The paper study takes the quasi-elastic family down to d = 1/8 (cost, see params).
+      const bool quasi = fam == std::string("quasi_elastic");
+      if (quasi && d < 0.1) {
         EXPECT_FALSE(fs::exists(out / fam / tag));
         continue;
       }
       for (int seed : {1, 2, 3}) {
-        // seeds_by_d: the costliest S_d (dissipative d = 1/16) has seeds 1 and 2 only.
-        if (d < 0.1 && seed == 3) {
+        // seeds_by_d: the costliest S_d of each family (dissipative d = 1/16, quasi-elastic
+        // d = 1/8) has seeds 1 and 2 only.
+        if ((d < 0.1 || (quasi && d < 0.2)) && seed == 3) {
           EXPECT_FALSE(fs::exists(out / fam / tag / "seed3"));
           continue;
         }
