@@ -88,11 +88,26 @@ std::string shape_text(const std::vector<std::uint64_t>& shape) {
   return s + "]";
 }
 
-hid_t vlen_string_type() {
+// Strings are written fixed-length (null-padded to the longest, at least one byte): a
+// variable-length string lives in the global heap, the one piece of HDF5 metadata without a
+// checksum, and libhdf5 1.10 can spin forever reading a damaged one (a fuzz finding,
+// docs/RELIABILITY.md). A fixed-length string lives in the checksummed object header.
+hid_t fixed_string_type(std::size_t size) {
   const hid_t t = H5Tcopy(H5T_C_S1);
-  H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_size(t, std::max<std::size_t>(size, 1));
+  H5Tset_strpad(t, H5T_STR_NULLPAD);
   H5Tset_cset(t, H5T_CSET_UTF8);
   return t;
+}
+
+// The strings back to back, each null-padded to the longest; `size` receives that width.
+std::vector<char> pack_strings(const std::vector<std::string>& strings, std::size_t& size) {
+  size = 1;
+  for (const auto& s : strings) size = std::max(size, s.size());
+  std::vector<char> buffer(size * strings.size(), '\0');
+  for (std::size_t i = 0; i < strings.size(); ++i)
+    std::copy(strings[i].begin(), strings[i].end(), buffer.begin() + static_cast<long>(i * size));
+  return buffer;
 }
 
 // Reads `count` integers of file type `type` as int64 through `read(mem_type, buffer)`.
@@ -312,11 +327,10 @@ void H5Writer::write(const std::string& dataset, const std::vector<std::int64_t>
 }
 
 void H5Writer::write_strings(const std::string& dataset, const std::vector<std::string>& data) {
-  std::vector<const char*> ptrs;
-  ptrs.reserve(data.size());
-  for (const auto& s : data) ptrs.push_back(s.c_str());
-  Handle type(vlen_string_type(), H5Tclose);
-  write_any(dataset, ptrs.data(), type.get(), type.get(), sizeof(char*), ptrs.size(), {});
+  std::size_t size = 0;
+  const auto buffer = pack_strings(data, size);
+  Handle type(fixed_string_type(size), H5Tclose);
+  write_any(dataset, buffer.data(), type.get(), type.get(), size, data.size(), {});
 }
 
 void H5Writer::put_attr(const std::string& object, const std::string& name, std::int64_t file_type,
@@ -359,9 +373,10 @@ void H5Writer::attr(const std::string& object, const std::string& name, std::uin
 }
 
 void H5Writer::attr(const std::string& object, const std::string& name, const std::string& value) {
-  Handle type(vlen_string_type(), H5Tclose);
-  const char* p = value.c_str();
-  put_attr(object, name, type.get(), type.get(), &p, {});
+  std::size_t size = 0;
+  const auto buffer = pack_strings({value}, size);
+  Handle type(fixed_string_type(size), H5Tclose);
+  put_attr(object, name, type.get(), type.get(), buffer.data(), {});
 }
 
 void H5Writer::attr(const std::string& object, const std::string& name,
@@ -376,10 +391,10 @@ void H5Writer::attr_ints(const std::string& object, const std::string& name,
 
 void H5Writer::attr(const std::string& object, const std::string& name,
                     const std::vector<std::string>& value) {
-  std::vector<const char*> ptrs;
-  for (const auto& s : value) ptrs.push_back(s.c_str());
-  Handle type(vlen_string_type(), H5Tclose);
-  put_attr(object, name, type.get(), type.get(), ptrs.data(), {value.size()});
+  std::size_t size = 0;
+  const auto buffer = pack_strings(value, size);
+  Handle type(fixed_string_type(size), H5Tclose);
+  put_attr(object, name, type.get(), type.get(), buffer.data(), {value.size()});
 }
 
 void H5Writer::commit() {
@@ -549,25 +564,24 @@ std::vector<std::int64_t> H5Reader::int64s(const std::string& dataset,
 
 namespace {
 
-// Reads strings from a dataset or attribute `id` whose type is `type` and extent `count`.
-// `read(mem_type, buffer)` performs the H5Dread / H5Aread. Returns false on failure.
+// Why variable-length strings are refused (see fixed_string_type): the type is read from the
+// checksummed header, so the refusal comes before libhdf5 touches the global heap.
+constexpr const char* kVariableStringRefusal =
+    "is a variable-length string; only fixed-length strings are accepted (variable-length ones "
+    "live in HDF5's unchecksummed global heap; files written since the fourth session use "
+    "fixed-length strings: regenerate this one)";
+
+// Reads fixed-length strings from a dataset or attribute whose type is `type` and extent
+// `count`. `read(mem_type, buffer)` performs the H5Dread / H5Aread. Returns false on failure.
 template <class Read>
 bool read_strings(hid_t type, std::size_t count, std::vector<std::string>& out, Read read) {
   out.clear();
-  if (H5Tis_variable_str(type) > 0) {
-    std::vector<char*> ptrs(count, nullptr);
-    Handle mem(vlen_string_type(), H5Tclose);
-    if (count > 0 && read(mem.get(), ptrs.data()) < 0) return false;
-    for (char* p : ptrs) out.emplace_back(p ? p : "");
-    // Frees the library-allocated strings.
-    for (char* p : ptrs) H5free_memory(p);
-    return true;
-  }
   const std::size_t size = H5Tget_size(type);
-  if (size == 0) return false;
+  if (size == 0 || H5Tis_variable_str(type) != 0) return false;
   Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(mem.get(), size);
   H5Tset_strpad(mem.get(), H5T_STR_NULLPAD);
+  H5Tset_cset(mem.get(), H5Tget_cset(type));  // HDF5 converts no string between character sets
   std::vector<char> buffer(size * count);
   if (count > 0 && read(mem.get(), buffer.data()) < 0) return false;
   for (std::size_t i = 0; i < count; ++i) {
@@ -588,6 +602,7 @@ std::vector<std::string> H5Reader::strings(const std::string& dataset) const {
   if (!d.ok()) fail(name, "cannot open as a dataset");
   Handle type(H5Dget_type(d.get()), H5Tclose);
   if (H5Tget_class(type.get()) != H5T_STRING) fail(name, "expected a string dataset");
+  if (H5Tis_variable_str(type.get()) > 0) fail(name, kVariableStringRefusal);
   Handle space(H5Dget_space(d.get()), H5Sclose);
   const hssize_t count = H5Sget_simple_extent_npoints(space.get());
   if (count < 0) fail(name, "cannot read the dataspace");
@@ -656,6 +671,8 @@ std::vector<std::string> H5Reader::attr_strings(const std::string& object,
   Handle type(H5Aget_type(a.get()), H5Tclose);
   if (H5Tget_class(type.get()) != H5T_STRING)
     fail(absolute(object), "attribute " + name + " is not a string");
+  if (H5Tis_variable_str(type.get()) > 0)
+    fail(absolute(object), "attribute " + name + " " + kVariableStringRefusal);
   const hssize_t n = attr_count(a.get());
   if (n < 0) fail(absolute(object), "attribute " + name + ": cannot read the dataspace");
   std::vector<std::string> out;

@@ -117,6 +117,63 @@ TEST(H5File, RoundTripsEveryType) {
   fs::remove_all(dir);
 }
 
+// Whether `type` is a fixed-length string type; closes it.
+static bool fixed_length_string(hid_t type) {
+  const bool fixed = H5Tget_class(type) == H5T_STRING && H5Tis_variable_str(type) == 0;
+  H5Tclose(type);
+  return fixed;
+}
+
+TEST(H5File, StringsAreWrittenFixedLength) {
+  // Variable-length strings would live in the unchecksummed global heap (see h5_file.cpp).
+  const auto dir = scratch("fixed_strings");
+  const auto path = dir / "x.h5";
+  write_sample(path);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, "/names", H5P_DEFAULT);
+  EXPECT_TRUE(fixed_length_string(H5Dget_type(d)));
+  H5Dclose(d);
+  for (const auto& [obj, name] : {std::pair{"/", "text"}, {"/new/group", "boundary"},
+                                  {"/a/b/matrix", "unit"}}) {
+    const hid_t a = H5Aopen_by_name(f, obj, name, H5P_DEFAULT, H5P_DEFAULT);
+    EXPECT_TRUE(fixed_length_string(H5Aget_type(a))) << obj << " " << name;
+    H5Aclose(a);
+  }
+  H5Fclose(f);
+  fs::remove_all(dir);
+}
+
+TEST(H5File, VariableLengthStringsAreRefusedNamingTheObject) {
+  const auto dir = scratch("vlen_strings");
+  const auto path = dir / "x.h5";
+  write_sample(path);
+  {  // Add a variable-length string attribute and dataset, as h5py writes them by default.
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, H5T_VARIABLE);
+    const hid_t scalar = H5Screate(H5S_SCALAR);
+    const char* text = "written by someone else";
+    const hid_t a = H5Acreate2(f, "vlen", t, scalar, H5P_DEFAULT, H5P_DEFAULT);
+    EXPECT_GE(H5Awrite(a, t, &text), 0);
+    H5Aclose(a);
+    const hid_t ds = H5Dcreate2(f, "vlen_names", t, scalar, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    EXPECT_GE(H5Dwrite(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), 0);
+    H5Dclose(ds);
+    H5Sclose(scalar);
+    H5Tclose(t);
+    H5Fclose(f);
+  }
+  io::H5Reader r(path.string());
+  EXPECT_INPUT_ERROR(r.attr_string("/", "vlen"), path.string(), "attribute vlen",
+                     "variable-length string", "fixed-length");
+  EXPECT_INPUT_ERROR(r.strings("vlen_names"), path.string(), "/vlen_names",
+                     "variable-length string");
+  EXPECT_EQ(r.attr_string("/", "text"), "line one\nline two");  // the file's own strings still read
+  fs::remove_all(dir);
+}
+
 TEST(H5File, LargeDatasetsAreChunkedAndCompressedSmallOnesNot) {
   const auto dir = scratch("chunk");
   const auto path = dir / "x.h5";

@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -220,21 +221,14 @@ class H5Edit {
     if (a < 0 || H5Awrite(a, H5T_NATIVE_DOUBLE, &v) < 0) fail("write attribute " + name);
     H5Aclose(a);
   }
-  // Replaces an attribute by a scalar variable-length UTF-8 string.
+  // Replaces an attribute by a scalar fixed-length UTF-8 string (as the stages write them).
   void set_attr(const std::string& object, const std::string& name, const std::string& v) {
-    H5Adelete_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT);
-    const hid_t t = H5Tcopy(H5T_C_S1);
-    H5Tset_size(t, H5T_VARIABLE);
-    H5Tset_cset(t, H5T_CSET_UTF8);
-    const hid_t s = H5Screate(H5S_SCALAR);
-    const hid_t a = H5Acreate_by_name(id_, object.c_str(), name.c_str(), t, s, H5P_DEFAULT,
-                                      H5P_DEFAULT, H5P_DEFAULT);
-    const char* p = v.c_str();
-    const bool ok = a >= 0 && H5Awrite(a, t, &p) >= 0;
-    if (a >= 0) H5Aclose(a);
-    H5Sclose(s);
-    H5Tclose(t);
-    if (!ok) fail("write attribute " + name);
+    put_string_attr(object, name, v, false);
+  }
+  // Replaces an attribute by a scalar variable-length string (which the readers refuse).
+  void set_attr_variable_length(const std::string& object, const std::string& name,
+                                const std::string& v) {
+    put_string_attr(object, name, v, true);
   }
   // Sets element `index` (flat) of a double dataset (to the next double up with nudge).
   void nudge_element(const std::string& dataset, std::size_t index) {
@@ -271,6 +265,25 @@ class H5Edit {
   }
 
  private:
+  void put_string_attr(const std::string& object, const std::string& name, const std::string& v,
+                       bool variable) {
+    H5Adelete_by_name(id_, object.c_str(), name.c_str(), H5P_DEFAULT);
+    const hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, variable ? H5T_VARIABLE : std::max<std::size_t>(v.size(), 1));
+    H5Tset_cset(t, H5T_CSET_UTF8);
+    const hid_t s = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate_by_name(id_, object.c_str(), name.c_str(), t, s, H5P_DEFAULT,
+                                      H5P_DEFAULT, H5P_DEFAULT);
+    const char* p = v.c_str();
+    std::string padded = v;
+    padded.resize(std::max<std::size_t>(v.size(), 1), '\0');
+    const bool ok = a >= 0 && H5Awrite(a, t, variable ? static_cast<const void*>(&p)
+                                                       : static_cast<const void*>(padded.data())) >= 0;
+    if (a >= 0) H5Aclose(a);
+    H5Sclose(s);
+    H5Tclose(t);
+    if (!ok) fail("write attribute " + name);
+  }
   [[noreturn]] void fail(const std::string& what) const {
     throw std::runtime_error("H5Edit " + file_.string() + ": cannot " + what);
   }

@@ -140,14 +140,18 @@ auto h5_edit(std::function<void(H5Edit&)> edit) {
     edit(e);
   };
 }
-// The kept fuzz input: an old-format RUN.h5 with one damaged attribute message.
-auto old_format_damaged() {
-  return [](const fs::path&, const fs::path& C) {
+// A kept fuzz input (tests/reliability/fuzz/regressions/`name`), as C/RUN.h5.
+auto fuzz_input(std::string name) {
+  return [=](const fs::path&, const fs::path& C) {
     fs::create_directories(C);
-    fs::copy_file(kRoot + "/tests/reliability/fuzz/regressions/run_h5_crash_in_H5Aiterate.h5",
-                  C / "RUN.h5");
+    fs::copy_file(kRoot + "/tests/reliability/fuzz/regressions/" + name, C / "RUN.h5");
   };
 }
+// The kept fuzz input: an old-format RUN.h5 with one damaged attribute message.
+auto old_format_damaged() { return fuzz_input("run_h5_crash_in_H5Aiterate.h5"); }
+// The kept fuzz input: a checksummed RUN.h5 whose global heap (variable-length strings) is
+// damaged; libhdf5 1.10.8 spins forever reading its strings.
+auto damaged_global_heap() { return fuzz_input("run_h5_hang_in_global_heap.h5"); }
 // A file where the output folder should be: no output can be created below it.
 auto blocker() {
   return text_file("file", "a regular file, not a folder\n");
@@ -365,6 +369,16 @@ std::vector<Case> cases() {
   // refused when opened, before libhdf5 parses any attribute.
   add("coarsegrain_unchecksummed_damaged_file", "coarsegrain", kCg + "@C/RUN.h5", 2,
       {"@C/RUN.h5", "superblock version 0 has no metadata checksums"}, old_format_damaged());
+  // Variable-length strings live in HDF5's unchecksummed global heap: refused from their type
+  // (in the checksummed header) before libhdf5 reads the heap. The fuzzer's damaged-heap file
+  // hung libhdf5 before this refusal.
+  add("coarsegrain_damaged_global_heap", "coarsegrain", kCg + "@C/RUN.h5", 2,
+      {"@C/RUN.h5", "variable-length string", "fixed-length"}, damaged_global_heap());
+  add("coarsegrain_variable_length_string", "coarsegrain", kCg + "@C/RUN.h5", 2,
+      {"@C/RUN.h5", "run_json", "variable-length string"},
+      h5_copy(kD1s1, "RUN.h5", h5_edit([](H5Edit& e) {
+                e.set_attr_variable_length("/", "run_json", "{}");
+              })));
   add("coarsegrain_two_diameters", "coarsegrain", kCg + kD2s1 + " " + kD1s2, 2,
       {kD1s2, "one S_d", kD2s1}, nullptr);
   add("coarsegrain_same_seed_twice", "coarsegrain", kCg + kD1s1 + " @C/RUN.h5", 2,
@@ -402,6 +416,8 @@ std::vector<Case> cases() {
       text_file("RUN.h5", "{\"scene\": \"leidenfrost\"}\n"));
   add("lfo_unchecksummed_damaged_file", "lfo", kLfo + kD1s1 + " @C/RUN.h5", 2,
       {"@C/RUN.h5", "superblock version 0 has no metadata checksums"}, old_format_damaged());
+  add("lfo_damaged_global_heap", "lfo", kLfo + kD1s1 + " @C/RUN.h5", 2,
+      {"@C/RUN.h5", "variable-length string"}, damaged_global_heap());
   add("lfo_two_diameters", "lfo", kLfo + kD2s1 + " " + kD1s2, 2, {kD1s2, "one S_d", kD2s1},
       nullptr);
   add("lfo_repeated_seed", "lfo", kLfo + kD1s1 + " @C/RUN.h5", 2,

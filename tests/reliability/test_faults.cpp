@@ -385,9 +385,9 @@ TEST_F(Faults, FullDiskInScaleCoarsegrainLfoFitAndRender) {
        "--out " + (o / "cg2" / "FIELDS.h5").string() + " " + runs, o / "cg2" / "FIELDS.h5",
        study / "dissipative" / "d1" / "FIELDS.h5",
        largest(study / "dissipative" / "d1" / "fields")},
-      {"lfo at LFO.h5", "lfo", "--out " + (o / "lfo2" / "LFO.h5").string() + " " + runs,
-       o / "lfo2" / "LFO.h5", study / "dissipative" / "d1" / "LFO.h5",
-       largest(study / "dissipative" / "d1" / "lfo")},
+      // No "lfo at LFO.h5" twin: LFO.h5 (38 kB since strings are fixed-length) is smaller than
+      // its spectrum.csv, so no file-size limit fails it alone; its final write goes through
+      // the same H5Writer::commit as FIELDS.h5 above.
       {"lfo", "lfo", "--out " + (o / "lfo" / "LFO.h5").string() + " " + runs, o / "lfo" / "LFO.h5",
        study / "dissipative" / "d1" / "LFO.h5",
        static_cast<long>(fs::file_size(study / "dissipative" / "d1" / "LFO.h5") / 2)},

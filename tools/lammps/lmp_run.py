@@ -290,17 +290,43 @@ def read_dump(path, N):
             yield step, block
 
 
+def fixed(v):
+    """A string (or an array of them) as fixed-length bytes: h5py writes Python strings as
+    variable-length strings, which our readers refuse (they live in HDF5's unchecksummed
+    global heap, docs/RELIABILITY.md)."""
+    if isinstance(v, bytes):
+        return np.bytes_(v)
+    if isinstance(v, str):
+        return np.bytes_(v.encode())
+    a = np.asarray(v)
+    if a.dtype.kind in "OUS":
+        return np.array([x.encode() if isinstance(x, str) else bytes(x) for x in a.flat]).reshape(a.shape)
+    return v
+
+
+def fix_string_attrs(f):
+    """Rewrites every variable-length string attribute of file f as fixed-length."""
+    objects = [f]
+    f.visit(lambda name: objects.append(f[name]))
+    for o in objects:
+        for k in list(o.attrs):
+            t = o.attrs.get_id(k).dtype
+            info = h5py.check_string_dtype(t)
+            if info is not None and info.length is None:
+                o.attrs[k] = fixed(o.attrs[k])
+
+
 def h5_write(out, text, p, c, ts, prof, snaps, wall_s, version):
     tmp = out + ".tmp"
     with h5py.File(tmp, "w", libver="latest") as f:
         f.create_group("h5md").attrs["version"] = np.array([1, 1], dtype=np.int64)
-        f.create_group("h5md/author").attrs["name"] = "granular-leidenfrost tools/lammps"
+        f.create_group("h5md/author").attrs["name"] = fixed("granular-leidenfrost tools/lammps")
         cr = f.create_group("h5md/creator")
-        cr.attrs["name"] = "LAMMPS via tools/lammps/lmp_run.py"
-        cr.attrs["version"] = version
+        cr.attrs["name"] = fixed("LAMMPS via tools/lammps/lmp_run.py")
+        cr.attrs["version"] = fixed(version)
         box = f.create_group("particles/all/box")
         box.attrs["dimension"] = np.int64(3)
-        box.attrs["boundary"] = np.array(["periodic", "periodic", "none"], dtype=h5py.string_dtype())
+        box.attrs["boundary"] = fixed(np.array(["periodic", "periodic", "none"]))
         T = len(snaps)
         st = np.array([s[0] for s in snaps], dtype=np.int64)
         tt = np.array([s[1] for s in snaps], dtype=np.float64)
@@ -333,10 +359,10 @@ def h5_write(out, text, p, c, ts, prof, snaps, wall_s, version):
             pr.create_dataset(name, data=np.array([b[i] for b in B]), compression="gzip")
         pr.create_dataset("collision_flux", data=np.zeros((len(B), prof.K)), compression="gzip")
         a = f.attrs
-        a["run_json"] = text
-        a["scene"] = "leidenfrost"
+        a["run_json"] = fixed(text)
+        a["scene"] = fixed("leidenfrost")
         a["seed"] = np.uint64(p["seed"])
-        a["code_version"] = version
+        a["code_version"] = fixed(version)
         a["N"] = np.int64(p["N"])
         for k, v in (("d", p["d"]), ("l", p["l"]), ("L", 0.0), ("z_top", p["z_top"]),
                      ("mass", c["m"]), ("g", p["g"]), ("t_eq", p["t_eq"]), ("t_meas", p["t_meas"]),
@@ -349,13 +375,14 @@ def h5_write(out, text, p, c, ts, prof, snaps, wall_s, version):
 
 def reformat(path):
     """Rewrites an HDF5 file with the newest format (superblock >= 2, with metadata checksums,
-    which our io layer requires); the content is unchanged."""
+    which our io layer requires) and fixed-length strings; the content is unchanged."""
     tmp = path + ".tmp"
     with h5py.File(path, "r") as src, h5py.File(tmp, "w", libver="latest") as dst:
         for k, v in src.attrs.items():
             dst.attrs[k] = v
         for k in src:
             src.copy(src[k], dst, name=k)
+        fix_string_attrs(dst)
     os.replace(tmp, path)
 
 
