@@ -9,6 +9,8 @@ set -euo pipefail
 OUT=$1 SECONDS_EACH=${2:-180} BIN=${3:-build/bin}
 SRC=$(cd "$(dirname "$0")/../../.." && pwd)
 mkdir -p "$OUT/corpus_params" "$OUT/corpus_run_h5"
+# Absolute paths: the harnesses run inside OUT (make fuzz passes build/fuzz and build/bin).
+OUT=$(cd "$OUT" && pwd) BIN=$(cd "$BIN" && pwd)
 CXX=${CXX:-clang++}
 FLAGS=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
        -I"$SRC/stages" -I/usr/include/hdf5/serial)
