@@ -1,6 +1,7 @@
 // From the study's numbers to the convergence distances and the claims' verdicts (criteria in
 // render/claims.h). No I/O.
 #pragma once
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -26,6 +27,13 @@ inline std::vector<SdDistance> convergence(const Family& f) {
     const auto mask = dense_mask(s.phi, ref.phi);
     out.push_back({s.d, profile_distance(s.phi, ref.phi), profile_distance(s.T, ref.T, &mask)});
   }
+  return out;
+}
+
+// The family without its S_d smaller than d_min.
+inline Family down_to(const Family& f, double d_min) {
+  Family out = f;
+  std::erase_if(out.sds, [&](const Sd& s) { return s.d < d_min; });
   return out;
 }
 
@@ -152,17 +160,22 @@ inline Claim claim_qe_faster(const Family* diss, const Family* qe) {
       "\"quasi-elastic systems show a much higher agreement as d is varied\"; \"the convergence "
       "considerably faster for lower energy dissipation\"";
   c.criterion =
-      "at every d the two families share (same reference d), the quasi-elastic (noise-corrected) "
-      "relative L2 "
-      "distances of phi and T* are below the dissipative ones (supported); above them by more "
-      "than " +
+      "at every d the two families share, both measured from the smallest d they share (same "
+      "reference d), the quasi-elastic (noise-corrected) relative L2 distances of phi and T* are "
+      "below the dissipative ones (supported); above them by more than " +
       fmt(kSigmas) + " combined standard errors at some d (not supported); otherwise inconclusive";
-  if (!diss || !qe || diss->sds.size() < 2 || qe->sds.size() < 2 ||
-      diss->sds.back().d != qe->sds.back().d) {
-    c.measured = "needs both families with the same smallest d";
+  // The common reference: the larger of the two smallest d, if both families have it.
+  const double ref = diss && qe && !diss->sds.empty() && !qe->sds.empty()
+                         ? std::max(diss->sds.back().d, qe->sds.back().d)
+                         : 0;
+  const auto has = [&](const Family* f) {
+    return std::any_of(f->sds.begin(), f->sds.end(), [&](const Sd& s) { return s.d == ref; });
+  };
+  if (ref == 0 || !has(diss) || !has(qe)) {
+    c.measured = "needs a smallest d that both families share";
     return c;
   }
-  const auto a = convergence(*diss), b = convergence(*qe);
+  const auto a = convergence(down_to(*diss, ref)), b = convergence(down_to(*qe, ref));
   bool all_below = true, any_above = false;
   int common = 0;
   double worst = -1e300;
@@ -186,7 +199,7 @@ inline Claim claim_qe_faster(const Family* diss, const Family* qe) {
     c.measured = "no common diameter";
     return c;
   }
-  c.measured += " (quasi-elastic vs dissipative)";
+  c.measured += " (quasi-elastic vs dissipative; reference d = " + fmt(ref) + ")";
   c.value = worst;
   c.verdict = all_below   ? Verdict::supported
               : any_above ? Verdict::not_supported

@@ -134,8 +134,8 @@ TEST(H5File, StringsAreWrittenFixedLength) {
   const hid_t d = H5Dopen2(f, "/names", H5P_DEFAULT);
   EXPECT_TRUE(fixed_length_string(H5Dget_type(d)));
   H5Dclose(d);
-  for (const auto& [obj, name] : {std::pair{"/", "text"}, {"/new/group", "boundary"},
-                                  {"/a/b/matrix", "unit"}}) {
+  for (const auto& [obj, name] :
+       {std::pair{"/", "text"}, {"/new/group", "boundary"}, {"/a/b/matrix", "unit"}}) {
     const hid_t a = H5Aopen_by_name(f, obj, name, H5P_DEFAULT, H5P_DEFAULT);
     EXPECT_TRUE(fixed_length_string(H5Aget_type(a))) << obj << " " << name;
     H5Aclose(a);

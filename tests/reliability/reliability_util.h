@@ -277,8 +277,9 @@ class H5Edit {
     const char* p = v.c_str();
     std::string padded = v;
     padded.resize(std::max<std::size_t>(v.size(), 1), '\0');
-    const bool ok = a >= 0 && H5Awrite(a, t, variable ? static_cast<const void*>(&p)
-                                                       : static_cast<const void*>(padded.data())) >= 0;
+    const bool ok = a >= 0 && H5Awrite(a, t,
+                                       variable ? static_cast<const void*>(&p)
+                                                : static_cast<const void*>(padded.data())) >= 0;
     if (a >= 0) H5Aclose(a);
     H5Sclose(s);
     H5Tclose(t);

@@ -148,10 +148,14 @@ auto fuzz_input(std::string name) {
   };
 }
 // The kept fuzz input: an old-format RUN.h5 with one damaged attribute message.
-auto old_format_damaged() { return fuzz_input("run_h5_crash_in_H5Aiterate.h5"); }
+auto old_format_damaged() {
+  return fuzz_input("run_h5_crash_in_H5Aiterate.h5");
+}
 // The kept fuzz input: a checksummed RUN.h5 whose global heap (variable-length strings) is
 // damaged; libhdf5 1.10.8 spins forever reading its strings.
-auto damaged_global_heap() { return fuzz_input("run_h5_hang_in_global_heap.h5"); }
+auto damaged_global_heap() {
+  return fuzz_input("run_h5_hang_in_global_heap.h5");
+}
 // A file where the output folder should be: no output can be created below it.
 auto blocker() {
   return text_file("file", "a regular file, not a folder\n");
@@ -376,9 +380,8 @@ std::vector<Case> cases() {
       {"@C/RUN.h5", "variable-length string", "fixed-length"}, damaged_global_heap());
   add("coarsegrain_variable_length_string", "coarsegrain", kCg + "@C/RUN.h5", 2,
       {"@C/RUN.h5", "run_json", "variable-length string"},
-      h5_copy(kD1s1, "RUN.h5", h5_edit([](H5Edit& e) {
-                e.set_attr_variable_length("/", "run_json", "{}");
-              })));
+      h5_copy(kD1s1, "RUN.h5",
+              h5_edit([](H5Edit& e) { e.set_attr_variable_length("/", "run_json", "{}"); })));
   add("coarsegrain_two_diameters", "coarsegrain", kCg + kD2s1 + " " + kD1s2, 2,
       {kD1s2, "one S_d", kD2s1}, nullptr);
   add("coarsegrain_same_seed_twice", "coarsegrain", kCg + kD1s1 + " @C/RUN.h5", 2,

@@ -109,6 +109,17 @@ TEST(RenderClaims, QuasiElasticFasterFlipsWithTheDistances) {
   EXPECT_EQ(render::claim_qe_faster(&far, &close).verdict, Verdict::supported);
   EXPECT_EQ(render::claim_qe_faster(&close, &far).verdict, Verdict::not_supported);
   EXPECT_EQ(render::claim_qe_faster(&far, nullptr).verdict, Verdict::inconclusive);
+  // Different smallest d: both measured from the smallest d they share (here 0.5), so the
+  // extra quasi-elastic S_0.1 (far off) does not enter.
+  const auto close_deeper = family("quasi_elastic", {2, 1, 0.5, 0.1},
+                                   [](double d) { return d < 0.2 ? 0.9 : 0.5 + 0.01 * d; });
+  const auto c = render::claim_qe_faster(&far, &close_deeper);
+  EXPECT_EQ(c.verdict, Verdict::supported) << c.measured;
+  EXPECT_NE(c.measured.find("reference d = 0.5"), std::string::npos) << c.measured;
+  EXPECT_EQ(render::claim_qe_faster(&close_deeper, &far).verdict, Verdict::not_supported);
+  // no shared smallest d: inconclusive
+  const auto other = family("quasi_elastic", {2, 1, 0.3}, [](double d) { return 0.5 + 0.01 * d; });
+  EXPECT_EQ(render::claim_qe_faster(&far, &other).verdict, Verdict::inconclusive);
   EXPECT_EQ(render::claim_convergence(far).verdict, Verdict::supported);
   // distances from d = 1/4 (phi 0.575): 0.025, 0.075, 0.025: growing from d = 2 to d = 1
   const auto growing = family("dissipative", {2, 1, 0.5, 0.25},

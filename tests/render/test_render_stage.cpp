@@ -175,7 +175,9 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
   const std::map<std::string, std::string> expected = {
       {"profiles_converge/dissipative", "supported"},
       {"profiles_converge/quasi_elastic", "not supported"},
-      {"quasi_elastic_converges_faster/both", "inconclusive"},  // different smallest d
+      // from the shared d = 0.5: quasi-elastic phi 0.05, 0.05 and T* 0, 0 vs dissipative
+      // phi 0.375, 0.075 and T* 0.15, 0.05 (shifts) at d = 2, 1
+      {"quasi_elastic_converges_faster/both", "supported"},
       {"I_d_over_d_variation/dissipative", "supported"},
       {"I_d_over_d_variation/quasi_elastic", "not supported"},
       {"I_d_over_d_variation_smaller_quasi_elastic/both", "not supported"},
