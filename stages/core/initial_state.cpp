@@ -145,9 +145,9 @@ void check_profile(const StartProfile& p) {
     throw std::invalid_argument("start profile: z, phi and T need equal lengths of at least 2");
   for (std::size_t j = 0; j < p.z.size(); ++j)
     if (!std::isfinite(p.z[j]) || !std::isfinite(p.phi[j]) || !std::isfinite(p.T[j]) ||
-        p.phi[j] < 0 || p.phi[j] > 0.75 || p.T[j] < 0)
+        p.phi[j] < 0 || p.phi[j] > kMaxSlabPhi || p.T[j] < 0)
       throw std::invalid_argument("start profile: slab " + std::to_string(j) +
-                                  " has z, phi or T out of range (phi in [0, 0.75], T >= 0)");
+                                  " has z, phi or T out of range (phi in [0, 0.9069], T >= 0)");
 }
 
 std::vector<Particle> leidenfrost_from_profile(const RunParams& prm, const StartProfile& prof) {

@@ -14,6 +14,12 @@ struct StartProfile {
   std::vector<double> z, phi, T;
 };
 
+// The largest packing fraction a slab can hold: a thin slab through the centres of one
+// hexagonally packed layer covers pi / (2 sqrt 3) = 0.9069 of its area. Slab-resolved profiles
+// of a layered dense bed exceed the bulk random close packing (0.64) and even 0.74 there (the
+// quick study's S_2 reached 0.7504 at a layer), so only this bound marks a profile unphysical.
+inline constexpr double kMaxSlabPhi = 0.90689968211710892;
+
 // leidenfrost: a jittered square lattice column above the floor's highest point, velocities
 // Maxwellian at T0 with zero lateral mean. box: an FCC lattice (N = 4 m^3) or a simple cubic
 // one, velocities Maxwellian with zero total momentum rescaled to exactly T0. ball: particles

@@ -30,10 +30,10 @@ core::StartProfile read_start_profile(const std::string& fields_file, const std:
     if (!(std::abs(p.z[j] - p.z[j - 1] - dz) <= 1e-9 * std::max(1.0, std::abs(p.z[j]))))
       throw InputError(where + ": dataset profiles/z must be evenly spaced");
   for (std::size_t j = 0; j < p.z.size(); ++j)
-    if (!std::isfinite(p.phi[j]) || p.phi[j] < 0 || p.phi[j] > 0.75 || !std::isfinite(p.T[j]) ||
-        p.T[j] < 0)
+    if (!std::isfinite(p.phi[j]) || p.phi[j] < 0 || p.phi[j] > core::kMaxSlabPhi ||
+        !std::isfinite(p.T[j]) || p.T[j] < 0)
       throw InputError(where + ": profiles/phi and T at slab " + std::to_string(j) +
-                       " must be finite with phi in [0, 0.75] and T >= 0");
+                       " must be finite with phi in [0, 0.9069] (one hexagonal layer) and T >= 0");
   double sum = 0;
   for (double x : p.phi) sum += x;
   if (!(sum > 0)) throw InputError(where + ": dataset profiles/phi holds no particles");

@@ -142,6 +142,12 @@ TEST(ProfileStart, UnusableProfilesAreRejected) {
   auto short_T = prof;
   short_T.T.pop_back();
   EXPECT_THROW(core::initial_state(p, &short_T), std::invalid_argument);
+  auto too_dense = prof;  // above one hexagonal layer's pi / (2 sqrt 3)
+  too_dense.phi[3] = 0.91;
+  EXPECT_THROW(core::initial_state(p, &too_dense), std::invalid_argument);
+  auto layered = prof;  // a layer peak above close packing, below the hexagonal bound
+  layered.phi[3] = 0.9;
+  EXPECT_NO_THROW(core::initial_state(p, &layered));
   auto box = p;
   box.scene = core::Scene::box;
   EXPECT_THROW(core::initial_state(box, &prof), std::invalid_argument);

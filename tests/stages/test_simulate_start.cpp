@@ -57,13 +57,15 @@ class SimulateStart : public ::testing::Test {
     std::ofstream(p) << j.dump(2);
     return p;
   }
-  // A FIELDS.h5 with a dense bed (phi 0.6, T 0.5) between z = 3 and 3 + 300 (pi/6)/(25 0.6).
-  void write_fields(double phi_bed) {
+  // A FIELDS.h5 with a dense bed (phi 0.6, T 0.5) between z = 3 and 3 + 300 (pi/6)/(25 0.6);
+  // with layer_peak, every 20th slab of the bed holds that packing fraction instead (the
+  // slab-resolved peaks of a layered bed).
+  void write_fields(double phi_bed, double layer_peak = 0) {
     std::vector<double> z, phi, T;
     for (int k = 0; k < 400; ++k) {
       z.push_back(0.025 + 0.05 * k);
       const bool bed = z.back() > 3 && z.back() < 3 + 300 * M_PI / 6 / (25 * 0.6);
-      phi.push_back(bed ? phi_bed : 0.0);
+      phi.push_back(!bed ? 0.0 : layer_peak > 0 && k % 20 == 0 ? layer_peak : phi_bed);
       T.push_back(bed ? 0.5 : 0.0);
     }
     io::H5Writer w((dir / "parent" / "FIELDS.h5").string());
@@ -93,6 +95,14 @@ TEST_F(SimulateStart, RunsFromTheProfileAndRecordsIt) {
   EXPECT_NEAR(rec.series.z_cm.front(), 3 + bed / 2, 0.5);
 }
 
+TEST_F(SimulateStart, LayerPeaksAboveClosePackingAreAccepted) {
+  // The quick study's S_2 profile peaks at phi = 0.7504 in a layer (a slab through the
+  // centres of a hexagonal layer can hold up to 0.9069); its S_1 must start from it.
+  write_fields(0.6, 0.76);
+  const auto r = simulate(run_json());
+  ASSERT_EQ(r.code, 0) << r.out;
+}
+
 TEST_F(SimulateStart, MissingOrMalformedProfileIsBadInputAndWritesNothing) {
   const auto params = run_json();
   auto r = simulate(params);  // no parent FIELDS.h5 yet
@@ -105,6 +115,12 @@ TEST_F(SimulateStart, MissingOrMalformedProfileIsBadInputAndWritesNothing) {
   r = simulate(params);
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("profiles/phi"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "child" / "RUN.h5"));
+
+  write_fields(0.6, 0.95);  // denser than one hexagonal layer: not a packing fraction
+  r = simulate(params);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("phi in [0, 0.9069]"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "child" / "RUN.h5"));
 
   auto j = nlohmann::json::parse(std::ifstream(params));  // start.profile of the wrong type
