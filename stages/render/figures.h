@@ -160,11 +160,15 @@ inline Figure fig3_csv(const Study& s, const fs::path& dir) {
 
 inline Figure fig4_csv(const Study& s, const fs::path& dir) {
   Figure f{"fig4", "fig4.gp", {"fig4.csv"}, family_legend(s)};
-  Columns c(10);
+  Columns c(12);
   for (std::size_t k = 0; k < s.families.size(); ++k) {
     const auto& fam = s.families[k];
+    // The free fit over d <= kSmallD that the a_0 ~ d^(1/2) claim tests (the lfo --fit lines
+    // span every d); drawn only over its own diameters (last column).
+    const auto small = small_d_fit(fam);
     for (const auto& sd : fam.sds) {
-      const double row[10] = {static_cast<double>(k),
+      const bool in_small = small.ok && sd.d <= kSmallD * (1 + 1e-12);
+      const double row[12] = {static_cast<double>(k),
                               sd.d,
                               sd.a_0.v,
                               sd.a_0.err,
@@ -173,18 +177,24 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
                               sd.omega_0.v,
                               sd.omega_0.err,
                               fam.fit.omega_mean.v,
-                              fam.fit.omega_amp.v * std::pow(sd.d, fam.fit.omega_slope.v)};
-      for (int j = 0; j < 10; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
+                              fam.fit.omega_amp.v * std::pow(sd.d, fam.fit.omega_slope.v),
+                              small.ok ? small.fit.C * std::pow(sd.d, small.fit.beta) : 0.0,
+                              in_small ? 1.0 : 0.0};
+      for (int j = 0; j < 12; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
     }
   }
   io::write_csv((dir / "fig4.csv").string(),
                 {"family [1]", "d [d_1]", "a_0 [d_1]", "a_0_err [d_1]", "a_0_fit_half [d_1]",
                  "a_0_fit_beta [d_1]", "omega_0 [sqrt(g/d_1)]", "omega_0_err [sqrt(g/d_1)]",
-                 "omega_0_mean [sqrt(g/d_1)]", "omega_0_fit_slope [sqrt(g/d_1)]"},
+                 "omega_0_mean [sqrt(g/d_1)]", "omega_0_fit_slope [sqrt(g/d_1)]",
+                 "a_0_fit_small_d [d_1]", "in_small_d_fit [1]"},
                 c,
                 provenance(s,
                            "Fig. 4: LFO amplitude and frequency per S_d (lfo), fits (lfo --fit): "
-                           "a_0 = C_half d^(1/2), a_0 = C d^beta, omega_0 = C_w d^slope"));
+                           "a_0 = C_half d^(1/2), a_0 = C d^beta, omega_0 = C_w d^slope; "
+                           "a_0_fit_small_d: a_0 = C_s d^beta_s over the S_d with "
+                           "in_small_d_fit = 1 (d <= " +
+                               fmt(kSmallD) + ", the claim's fit)"));
   return f;
 }
 

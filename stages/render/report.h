@@ -130,7 +130,10 @@ inline std::string section_fig4(const Study& s, const Figure& f, const std::vect
   std::string o = "## Fig. 4: amplitude and frequency of the low-frequency oscillations\n\n";
   o += image("fig4", "Fig. 4") + data_files(f);
   o += "(a) a_0 = sigma(z_cm) vs d, log-log, with the one-parameter fit a_0 = C d^(1/2) "
-       "(gray); (b) omega_0, the highest peak of the z_cm spectrum, vs d with the weighted mean "
+       "(gray) and the free fits a_0 = C d^beta over every d (dashed) and over d <= " +
+       fmt(kSmallD) +
+       ", the fit the claim tests (dotted); (b) omega_0, the highest peak of the z_cm spectrum, vs "
+       "d with the weighted mean "
        "(dashed). a_0 ~ d^(1/2): " +
        verdicts_for(claims, "a0_sqrt_d") +
        "; omega_0 constant: " + verdicts_for(claims, "omega0_constant") +

@@ -157,6 +157,18 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
   for (std::size_t i = 0; i < f1.columns[0].size(); ++i)
     ASSERT_DOUBLE_EQ(f1.columns[6][i], f1.columns[1][i] / 2);
 
+  // fig4.csv: the small-d fit line (the claim's fit) is drawn over d <= 1 only, and passes
+  // through the constructed a_0 = 0.1 d^(1/2) of the dissipative family there
+  const auto f4 = io::read_csv((figs / "fig4.csv").string());
+  ASSERT_EQ(f4.header.size(), 12u);
+  EXPECT_EQ(f4.header[11], "in_small_d_fit [1]");
+  for (std::size_t i = 0; i < f4.columns[0].size(); ++i) {
+    EXPECT_EQ(f4.columns[11][i], f4.columns[1][i] <= 1 ? 1.0 : 0.0) << "row " << i;
+    if (f4.columns[0][i] == 0 && f4.columns[11][i] == 1) {
+      EXPECT_NEAR(f4.columns[10][i], f4.columns[2][i], 0.05 * f4.columns[2][i]) << "row " << i;
+    }
+  }
+
   // every image: PNG signature, SVG text, non-empty; the report embeds each
   const auto report = slurp(dir / "report" / "REPORT.md");
   for (int n = 1; n <= 6; ++n) {

@@ -1,9 +1,10 @@
 # Fig. 4 of the paper: (a) LFO amplitude a_0 = sigma(z_cm) against d, log-log, with the
-# one-parameter fits a_0 = C d^(1/2) (gray) and the free fits C d^beta (dashed); (b) the LFO
+# one-parameter fits a_0 = C d^(1/2) (gray), the free fits C d^beta over every d (dashed) and
+# over the small d of the a_0 ~ d^(1/2) claim (dotted, drawn over those d only); (b) the LFO
 # frequency omega_0 against d with the weighted mean (dashed). Error bars: one standard error.
 # gnuplot -e 'csv1="fig4.csv"; nfam=2; fam1=...; out_png=...; out_svg=...' fig4.gp
 # fig4.csv columns: family, d, a_0, a_0_err, a_0_fit_half, a_0_fit_beta, omega_0, omega_0_err,
-#                   omega_0_mean, omega_0_fit_slope
+#                   omega_0_mean, omega_0_fit_slope, a_0_fit_small_d, in_small_d_fit
 set datafile separator comma
 set datafile columnheaders
 famcolors = "#1F4E9C #C0392B #2CA02C #9467BD"
@@ -30,11 +31,13 @@ do for [fmt in "png svg"] {
   set logscale y
   set format y "%g"
   set ylabel "a_0 = {/Symbol s}(z_{cm}) [d_1]"
-  set title "(a) amplitude; gray: C d^{1/2}, dashed: C d^{/Symbol b}"
+  set title "(a) amplitude; gray: C d^{1/2}; C d^{/Symbol b}: dashed all d, dotted small d"
   plot for [k = 1:nfam] csv1 using ($1 == k - 1 ? $2 : NaN):5 with lines lw 3 lc rgb "#999999" \
          title (k == 1 ? "C d^{1/2} fits" : ""), \
        for [k = 1:nfam] csv1 using ($1 == k - 1 ? $2 : NaN):6 with lines lw 1.5 dt 2 \
          lc rgb word(famcolors, k) notitle, \
+       for [k = 1:nfam] csv1 using ($1 == k - 1 && $12 == 1 ? $2 : NaN):11 with lines lw 2.5 \
+         dt 3 lc rgb word(famcolors, k) notitle, \
        for [k = 1:nfam] csv1 using ($1 == k - 1 ? $2 : NaN):3:4 with yerrorbars \
          pt real(word(famtypes, k)) ps 1.4 lw 2 lc rgb word(famcolors, k) title fam(k)
   unset logscale y
