@@ -9,9 +9,10 @@ LOCAL_ROOT and SLURM_ROOT are the R= values the two `make` runs used (e.g. resul
 comparing (also in the simulate summaries' strings, e.g. start_profile) -- the only
 normalization. Then:
   - the same set of HDF5 files (RUN.h5, FIELDS.h5, LFO.h5, FIT.h5) and CSV files in both trees;
-  - every HDF5 file: the same groups and datasets, each with the same dtype, shape and bytes,
-    and the same attributes on every object (name, dtype, bytes), except the wall-time
-    attribute wall_s;
+  - every HDF5 file: the same groups and datasets, each with the same dtype, shape and bytes
+    (string datasets: the same shape and normalized text; their fixed-length width follows the
+    length of the root in the paths they hold), and the same attributes on every object (name,
+    dtype, bytes; strings by normalized text), except the wall-time attribute wall_s;
   - every CSV file: the same text;
   - every simulate.json summary: the same values except wall_s, events_per_s and out;
   - no checkpoint (*.ckpt) left in either tree.
@@ -71,7 +72,10 @@ def compare_h5(pa, pb, na, nb, h5py, np, failures):
                 failures.append(f"{pa}:{name}: group vs dataset")
                 continue
             if isinstance(a, h5py.Dataset):
-                if a.dtype != b.dtype or a.shape != b.shape:
+                # Strings are fixed-length: a dataset of paths is as wide as its longest path,
+                # which differs with the root; its text is compared after normalization.
+                strings = a.dtype.kind in "OSU" and b.dtype.kind in "OSU"
+                if a.shape != b.shape or (a.dtype != b.dtype and not strings):
                     failures.append(f"{pa}:{name}: {a.dtype}{a.shape} vs {b.dtype}{b.shape}")
                 else:
                     va, vb = a[()], b[()]
