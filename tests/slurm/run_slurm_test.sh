@@ -24,7 +24,8 @@
 #     jobs and stops the three daemons by their PIDs (trap);
 #  2. the local reference: make ci R=<local tree>;
 #  3. make ci LAUNCH=slurm R=<temporary tree>, every simulate one SLURM job: first interrupted
-#     (SIGINT to make's process group, as Ctrl-C) once a job has run 3 s, which must cancel the
+#     (SIGINT to make's process group, as Ctrl-C) once the job dissipative/d1_2/seed1 has run
+#     1 s (see below), which must cancel the
 #     running jobs with checkpoints and leave the queue empty; then make again, while a monitor
 #     a) scancels the job quasi_elastic/d1_2/seed1 3 s after it started (as a preemption
 #        would: SIGTERM, then SIGKILL after KillWait), and
