@@ -11,22 +11,12 @@ namespace core {
 inline constexpr double kNever = std::numeric_limits<double>::infinity();
 
 // First time two spheres with relative position dr and relative velocity dv are at distance
-// sigma (sigma2 = sigma^2). Relative motion is linear even under gravity, since both partners
-// fall alike. Round-off safe (Bannerman et al. 2014): an overlapping pair that approaches
-// collides now, one that recedes has no event; the root uses the cancellation-free form.
-inline double pair_contact_time(const Vec3& dr, const Vec3& dv, double sigma2) {
-  const double b = dot(dr, dv);
-  if (b >= 0) return kNever;
-  const double c = norm2(dr) - sigma2;
-  if (c <= 0) return 0;
-  const double disc = b * b - norm2(dv) * c;
-  if (disc <= 0) return kNever;
-  return c / (-b + std::sqrt(disc));
-}
-
-// pair_contact_time, or kNever when that time is provably not below dt_max: since
-// sqrt(disc) <= -b, the time is at least c / (-2 b), so c >= -2 b dt_max needs no root (most
-// candidates of a prediction, which only wants the earliest event).
+// sigma (sigma2 = sigma^2), or kNever when that time is provably not below dt_max. Relative
+// motion is linear even under gravity, since both partners fall alike. Round-off safe
+// (Bannerman et al. 2014): an overlapping pair that approaches collides now, one that recedes
+// has no event; the root uses the cancellation-free form. Since sqrt(disc) <= -b, the time is
+// at least c / (-2 b), so c >= -2 b dt_max needs no root (most candidates of a prediction,
+// which only wants the earliest event).
 inline double pair_contact_time_before(const Vec3& dr, const Vec3& dv, double sigma2,
                                        double dt_max) {
   const double b = dot(dr, dv);
@@ -37,6 +27,11 @@ inline double pair_contact_time_before(const Vec3& dr, const Vec3& dv, double si
   const double disc = b * b - norm2(dv) * c;
   if (disc <= 0) return kNever;
   return c / (-b + std::sqrt(disc));
+}
+
+// The contact time without a bound (dt_max = kNever: -2 b dt_max is +inf, never reached).
+inline double pair_contact_time(const Vec3& dr, const Vec3& dv, double sigma2) {
+  return pair_contact_time_before(dr, dv, sigma2, kNever);
 }
 
 // Smooth inelastic collision of equal masses m: n is the unit vector from 2 to 1 at contact.

@@ -38,6 +38,9 @@ TEST(PairContactTime, BoundedRootAgreesWithTheFullOne) {
   for (int k = 0; k < 200000; ++k) {
     const Vec3 dr = random_vec(rng, 1.5), dv = random_vec(rng);
     const double t = core::pair_contact_time(dr, dv, 1.0);
+    if (std::isfinite(t) && t > 0) {  // the root: at contact, distance sigma = 1
+      ASSERT_NEAR(core::norm2(dr + t * dv), 1.0, 1e-9) << k;
+    }
     const double bound = std::isfinite(t) ? t * std::exp(rng.normal() * 3) : rng.uniform() * 5;
     const double tb = core::pair_contact_time_before(dr, dv, 1.0, bound);
     if (t < bound) {
@@ -50,6 +53,8 @@ TEST(PairContactTime, BoundedRootAgreesWithTheFullOne) {
   }
   EXPECT_GT(kept, 3000);
   EXPECT_GT(skipped, 10000);  // the cheap rejection does happen
+  // head-on from distance 2 at closing speed 1: contact after exactly 1
+  EXPECT_EQ(core::pair_contact_time({2, 0, 0}, {-1, 0, 0}, 1.0), 1.0);
 }
 
 TEST(CollidePair, MomentumEnergyAndTangentialVelocity) {
