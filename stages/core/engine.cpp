@@ -1,7 +1,7 @@
 #include "core/engine.h"
 
 #include <algorithm>
-#include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -25,45 +25,52 @@ const char* event_kind_name(EventKind kind) {
 }
 
 namespace {
-// Number of cells of width >= min_width that fit in length.
-int cells_along(double length, double min_width) {
-  int n = std::max(1, static_cast<int>(std::floor(length / min_width)));
-  while (n > 1 && length / n < min_width) --n;
-  return n;
+GridConfig grid_config(const EngineConfig& c) {
+  GridConfig g;
+  g.box = c.box;
+  g.periodic_z = c.periodic_z;
+  g.d = c.d;
+  // The lowest layer starts at the floor's lowest point and is tall enough that only its
+  // particles can reach the floor (a centre touching the floor is at most 2A + d/2 above that
+  // point); the top layer is open-ended.
+  g.z0 = -c.floor_A;
+  g.z_top = c.z_top;
+  g.min_height = 2 * c.floor_A + c.d / 2;
+  return g;
 }
 }  // namespace
 
-Engine::Engine(const EngineConfig& config, std::vector<Particle> particles)
-    : cfg_(config), p_(std::move(particles)) {
-  const int N = size();
+Engine::Engine(const EngineConfig& config, const std::vector<Particle>& particles) : cfg_(config) {
+  const int N = static_cast<int>(particles.size());
   sigma2_ = cfg_.d * cfg_.d;
   if (cfg_.has_floor)
     floor_ = Floor(cfg_.floor_A, cfg_.floor_omega, cfg_.floor_phase, cfg_.d / 2, cfg_.g,
                    cfg_.flat_floor);
-  if (cfg_.pairs) {
-    n_[0] = cells_along(cfg_.box.x, cfg_.d);
-    n_[1] = cells_along(cfg_.box.y, cfg_.d);
-    w_[0] = cfg_.box.x / n_[0];
-    w_[1] = cfg_.box.y / n_[1];
-    if (cfg_.periodic_z) {
-      n_[2] = cells_along(cfg_.box.z, cfg_.d);
-      w_[2] = cfg_.box.z / n_[2];
-    } else {
-      // The lowest layer starts at the floor's lowest point and is tall enough that only its
-      // particles can reach the floor (a centre touching the floor is at most 2A + d/2 above
-      // that point); the top layer is open-ended.
-      z0_ = -cfg_.floor_A;
-      const double height = cfg_.z_top - z0_;
-      n_[2] = cells_along(height, std::max(cfg_.d, 2 * cfg_.floor_A + cfg_.d / 2));
-      w_[2] = height / n_[2];
-    }
-    if (n_[0] < 3 || n_[1] < 3 || (cfg_.periodic_z && n_[2] < 3))
-      throw std::invalid_argument("the periodic box must be at least 3 diameters wide");
+  if (cfg_.pairs) grid_ = CellGrid(grid_config(cfg_));
+  grid_.reset_slots(N);
+  cand_.slot.resize(static_cast<std::size_t>(27 * grid_.capacity() + 64));
+  cand_.code.resize(cand_.slot.size());
+  cand_.pass.resize(cand_.slot.size());
+  s_.assign(N, SlotState{});
+  for (auto* v : {&t_last_, &t_cell_, &t_floor_}) v->assign(N, 0.0);
+  id_.resize(N);
+  slot_.resize(N);
+  axis_.assign(N, 0);
+  side_.assign(N, 0);
+  pairs_.assign(static_cast<std::size_t>(N) * kPairEntries, PairEntry{});
+  for (int k = 0; k < N; ++k) {
+    const auto& p = particles[k];
+    s_[k].x = p.r.x;
+    s_[k].y = p.r.y;
+    s_[k].z = p.r.z;
+    s_[k].vx = p.v.x;
+    s_[k].vy = p.v.y;
+    s_[k].vz = p.v.z;
+    s_[k].t = p.t;
+    t_last_[k] = p.t_last;
+    s_[k].counter = p.counter;
+    id_[k] = slot_[k] = k;
   }
-  head_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2], -1);
-  next_.assign(N, -1);
-  prev_.assign(N, -1);
-  ev_.assign(N, Event{});
   queue_.reset(N + 1);
 }
 
@@ -74,29 +81,51 @@ void Engine::set_accumulators(const Accumulators& a) {
   counts_ = a.counts;
 }
 
-Vec3 Engine::position_at(int i, double t) const {
-  const auto& a = p_[i];
-  const double tau = t - a.t;
-  Vec3 r = a.r + tau * a.v;
+// ---------------------------------------------------------------------------------------------
+// State.
+
+Vec3 Engine::position_of_slot(int k, double t) const {
+  const double tau = t - s_[k].t;
+  Vec3 r{s_[k].x + tau * s_[k].vx, s_[k].y + tau * s_[k].vy, s_[k].z + tau * s_[k].vz};
   r.z -= 0.5 * cfg_.g * tau * tau;
   return r;
 }
 
-Vec3 Engine::velocity_at(int i, double t) const {
-  Vec3 v = p_[i].v;
-  v.z -= cfg_.g * (t - p_[i].t);
-  return v;
+Vec3 Engine::position_at(int id, double t) const {
+  return position_of_slot(slot_[id], t);
 }
 
-void Engine::advance(int i, double t) {
-  auto& a = p_[i];
-  const double tau = t - a.t;
+Vec3 Engine::velocity_at(int id, double t) const {
+  const int k = slot_[id];
+  return {s_[k].vx, s_[k].vy, s_[k].vz - cfg_.g * (t - s_[k].t)};
+}
+
+Particle Engine::particle(int id) const {
+  const int k = slot_[id];
+  Particle p;
+  p.r = position(k);
+  p.v = velocity(k);
+  p.t = s_[k].t;
+  p.t_last = t_last_[k];
+  p.counter = s_[k].counter;
+  p.cell = s_[k].cell;
+  return p;
+}
+
+std::vector<Particle> Engine::particles() const {
+  std::vector<Particle> p(size());
+  for (int id = 0; id < size(); ++id) p[id] = particle(id);
+  return p;
+}
+
+void Engine::advance(int k, double t) {
+  const double tau = t - s_[k].t;
   if (tau == 0) return;
-  a.r.x += tau * a.v.x;
-  a.r.y += tau * a.v.y;
-  a.r.z += tau * a.v.z - 0.5 * cfg_.g * tau * tau;
-  a.v.z -= cfg_.g * tau;
-  a.t = t;
+  s_[k].x += tau * s_[k].vx;
+  s_[k].y += tau * s_[k].vy;
+  s_[k].z += tau * s_[k].vz - 0.5 * cfg_.g * tau * tau;
+  s_[k].vz -= cfg_.g * tau;
+  s_[k].t = t;
 }
 
 Vec3 Engine::separation(const Vec3& a, const Vec3& b) const {
@@ -113,223 +142,356 @@ Vec3 Engine::separation(const Vec3& a, const Vec3& b) const {
   return dr;
 }
 
-int Engine::cell_of(const Vec3& r) const {
-  const auto index = [](double x, double lo, double w, int n) {
-    const int c = static_cast<int>(std::floor((x - lo) / w));
-    return std::clamp(c, 0, n - 1);
-  };
-  const int cx = index(r.x, 0, w_[0], n_[0]);
-  const int cy = index(r.y, 0, w_[1], n_[1]);
-  const int cz = index(r.z, cfg_.periodic_z ? 0 : z0_, w_[2], n_[2]);
-  return (cz * n_[1] + cy) * n_[0] + cx;
-}
-
-void Engine::insert_cell(int i, int cell) {
-  p_[i].cell = cell;
-  prev_[i] = -1;
-  next_[i] = head_[cell];
-  if (head_[cell] >= 0) prev_[head_[cell]] = i;
-  head_[cell] = i;
-}
-
-void Engine::remove_cell(int i) {
-  if (prev_[i] >= 0)
-    next_[prev_[i]] = next_[i];
-  else
-    head_[p_[i].cell] = next_[i];
-  if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
-}
-
-// f(j, wrap): wrap[a] = +1 when the neighbouring cell is reached across the upper periodic
-// face along axis a (j's image sits one box length up), -1 across the lower face, else 0.
 template <class F>
-void Engine::for_each_neighbour(int i, F&& f) const {
-  const int c = p_[i].cell;
-  const int cx = c % n_[0], cy = (c / n_[0]) % n_[1], cz = c / (n_[0] * n_[1]);
-  const auto wrapped = [](int k, int n) { return k < 0 ? -1 : (k >= n ? 1 : 0); };
-  int wrap[3] = {0, 0, 0};
-  for (int dz = -1; dz <= 1; ++dz) {
-    int z = cz + dz;
-    if (cfg_.periodic_z) {
-      wrap[2] = wrapped(z, n_[2]);
-      z = (z + n_[2]) % n_[2];
-    } else if (z < 0 || z >= n_[2]) {
-      continue;
-    }
-    for (int dy = -1; dy <= 1; ++dy) {
-      wrap[1] = wrapped(cy + dy, n_[1]);
-      const int y = (cy + dy + n_[1]) % n_[1];
-      for (int dx = -1; dx <= 1; ++dx) {
-        wrap[0] = wrapped(cx + dx, n_[0]);
-        const int x = (cx + dx + n_[0]) % n_[0];
-        for (int j = head_[(z * n_[1] + y) * n_[0] + x]; j >= 0; j = next_[j])
-          if (j != i) f(j, wrap);
-      }
-    }
-  }
-}
-
-void Engine::predict(int i) {
-  const auto& a = p_[i];  // already at now_
-  Event best;
-  best.t = t_limit_;
-  if (cfg_.pairs) {
-    // Cell crossings.
-    const int c = a.cell;
-    const int cell_index[3] = {c % n_[0], (c / n_[0]) % n_[1], c / (n_[0] * n_[1])};
-    for (int axis = 0; axis < 3; ++axis) {
-      const int k = cell_index[axis];
-      const double x = component(a.r, axis), v = component(a.v, axis);
-      int side = 0;
-      double dt;
-      if (axis < 2 || cfg_.periodic_z) {
-        dt = linear_exit_time(x, v, k * w_[axis], (k + 1) * w_[axis], side);
-      } else {
-        const double lo = k == 0 ? -kNever : z0_ + k * w_[2];
-        const double hi = k == n_[2] - 1 ? kNever : z0_ + (k + 1) * w_[2];
-        dt = cfg_.g > 0 ? parabolic_exit_time(x, v, cfg_.g, lo, hi, side)
-                        : linear_exit_time(x, v, lo, hi, side);
-      }
-      if (now_ + dt < best.t) {
-        best = {now_ + dt,
-                -1,
-                0,
-                EventKind::cell,
-                static_cast<std::int8_t>(axis),
-                static_cast<std::int8_t>(side)};
-      }
-    }
-    // Pair collisions with the particles of the 27 neighbouring cells. The image of j is the
-    // one in the neighbouring cell, not the minimum image: with 3 cells along an axis
-    // (3 d <= L < 4 d) the two differ, and the minimum image now need not be the image that
-    // collides before either particle leaves its cell (found by tests/engine/test_oracle.cpp:
-    // collisions across the periodic faces were missed in boxes of 3 cells). With 4 or more
-    // cells the two images coincide and this is the same arithmetic as separation().
-    for_each_neighbour(i, [&](int j, const int* wrap) {
-      const auto& b = p_[j];
-      const double tau = now_ - b.t;
-      Vec3 rb = b.r + tau * b.v;
-      rb.z -= 0.5 * cfg_.g * tau * tau;
-      Vec3 vb = b.v;
-      vb.z -= cfg_.g * tau;
-      Vec3 dr = a.r - rb;
-      for (int axis = 0; axis < 3; ++axis)
-        if (wrap[axis] != 0) component(dr, axis) -= wrap[axis] * component(cfg_.box, axis);
-      const double dt = pair_contact_time_before(dr, a.v - vb, sigma2_, best.t - now_);
-      if (now_ + dt < best.t) best = {now_ + dt, j, b.counter, EventKind::pair, 0, 0};
+void Engine::for_each_neighbour(int k, F&& f) const {
+  grid_.for_each_stencil_cell(s_[k].cell, [&](int c, const Vec3& shift) {
+    grid_.for_each_member(c, [&](int j) {
+      if (j != k) f(j, shift);
     });
-  }
-  if (cfg_.has_floor && (!cfg_.pairs || a.cell < n_[0] * n_[1])) {
-    const double tf = floor_.contact_time(now_, a.r.z, a.v.z, best.t);
-    if (tf < best.t) best = {tf, -1, 0, EventKind::floor, 0, 0};
-  }
-  if (best.kind == EventKind::none) best.t = kNever;
-  ev_[i] = best;
-  queue_.update(i, best.t);
+  });
 }
 
-void Engine::move_cell(int i, int axis, int side) {
-  auto& a = p_[i];
-  const int c = a.cell;
-  int k[3] = {c % n_[0], (c / n_[0]) % n_[1], c / (n_[0] * n_[1])};
-  k[axis] += side;
-  const bool periodic = axis < 2 || cfg_.periodic_z;
-  if (periodic && k[axis] == n_[axis]) {
-    k[axis] = 0;
-    component(a.r, axis) -= component(cfg_.box, axis);
-  } else if (periodic && k[axis] < 0) {
-    k[axis] = n_[axis] - 1;
-    component(a.r, axis) += component(cfg_.box, axis);
-  }
-  remove_cell(i);
-  insert_cell(i, (k[2] * n_[1] + k[1]) * n_[0] + k[0]);
+// ---------------------------------------------------------------------------------------------
+// The schedule of one particle: the earliest of its crossing, floor contact and first pair entry.
+
+double Engine::next_time(int k) const {
+  return std::min({t_floor_[k], pairs_[k * kPairEntries].t, t_cell_[k]});
 }
 
-void Engine::process(int i) {
-  const Event e = ev_[i];
-  now_ = e.t;
-  switch (e.kind) {
-    case EventKind::pair: {
-      const int j = e.partner;
-      if (p_[j].counter != e.partner_counter) {  // the partner moved on: predict again
-        ++counts_.stale;
-        advance(i, now_);
-        predict(i);
-        return;
-      }
-      advance(i, now_);
-      advance(j, now_);
-      auto& a = p_[i];
-      auto& b = p_[j];
-      const Vec3 dr = separation(a.r, b.r);
-      const double dist = norm(dr);
-      const Vec3 n = (1 / dist) * dr;
-      const bool elastic = now_ - a.t_last < cfg_.t_c || now_ - b.t_last < cfg_.t_c;
-      double dv1n = 0;
-      dissipated_.add(collide_pair(a.v, b.v, n, elastic ? 1.0 : cfg_.r, cfg_.mass, dv1n));
-      virial_.add(cfg_.mass * dv1n * dist);
-      if (sampler_) sampler_->add_collision(a.r.z, b.r.z, cfg_.mass * dv1n * n.z);
-      a.t_last = b.t_last = now_;
-      ++a.counter;
-      ++b.counter;
-      ++counts_.pair;
-      if (elastic && cfg_.r < 1) ++counts_.elastic_tc;
-      if (validate_) {
-        check_particle(i);
-        check_particle(j);
-      }
-      predict(i);
-      predict(j);
-      return;
+EventKind Engine::next_kind(int k) const {
+  const double tp = pairs_[k * kPairEntries].t;
+  if (t_floor_[k] <= tp && t_floor_[k] <= t_cell_[k] && t_floor_[k] < kNever)
+    return EventKind::floor;
+  if (tp <= t_cell_[k] && tp < kNever) return EventKind::pair;
+  if (t_cell_[k] < kNever) return EventKind::cell;
+  return EventKind::none;
+}
+
+Event Engine::event(int id) const {
+  const int k = slot_[id];
+  Event e;
+  e.kind = next_kind(k);
+  e.t = next_time(k);
+  if (e.kind == EventKind::pair) {
+    e.partner = id_[pairs_[k * kPairEntries].partner];
+    e.partner_counter = pairs_[k * kPairEntries].counter;
+  } else if (e.kind == EventKind::cell) {
+    e.axis = axis_[k];
+    e.side = side_[k];
+  }
+  return e;
+}
+
+int Engine::top() const {
+  const int k = queue_.top();
+  return k == size() ? size() : id_[k];
+}
+
+// Pair entries later than this are not kept: the last entry when the list is full, else the
+// floor contact (after it the velocity changes and everything is predicted anew) or the limit.
+double Engine::pair_bound(int k) const {
+  const double last = pairs_[k * kPairEntries + kPairEntries - 1].t;
+  return std::min({last, t_floor_[k], t_limit_});
+}
+
+// ---------------------------------------------------------------------------------------------
+// Prediction.
+
+void Engine::predict_crossing(int k) {
+  t_cell_[k] = kNever;
+  if (!cfg_.pairs) return;
+  const auto c = grid_.coords(s_[k].cell);
+  const Vec3 r = position(k), v = velocity(k);
+  for (int axis = 0; axis < 3; ++axis) {
+    const double lo = grid_.lower_face(axis, c[axis]), hi = grid_.upper_face(axis, c[axis]);
+    const double x = component(r, axis), vel = component(v, axis);
+    int side = 0;
+    const double dt = axis == 2 && cfg_.g > 0 ? parabolic_exit_time(x, vel, cfg_.g, lo, hi, side)
+                                              : linear_exit_time(x, vel, lo, hi, side);
+    if (now_ + dt < t_cell_[k]) {
+      t_cell_[k] = now_ + dt;
+      axis_[k] = static_cast<std::int8_t>(axis);
+      side_[k] = static_cast<std::int8_t>(side);
     }
+  }
+  if (t_cell_[k] >= t_limit_) t_cell_[k] = kNever;
+}
+
+// The floor contact is searched up to the next crossing only: a particle that leaves the
+// bottom layer cannot touch the floor before it returns, and every crossing searches again.
+void Engine::predict_floor(int k) {
+  t_floor_[k] = kNever;
+  if (!cfg_.has_floor || (cfg_.pairs && !grid_.bottom_layer(s_[k].cell))) return;
+  const double bound = std::min(t_cell_[k], t_limit_);
+  const double tf = floor_.contact_time(now_, s_[k].z, s_[k].vz, bound);
+  if (tf < bound) t_floor_[k] = tf;
+}
+
+// Candidates: the slots of the searched cells, each with the code of its cell's image shift.
+void Engine::gather_cell(int c, const Vec3& shift) {
+  const auto code = static_cast<std::uint8_t>(cand_.cells++);
+  cand_.shift[code] = shift;
+  const std::size_t need = static_cast<std::size_t>(cand_.n + grid_.capacity()) +
+                           (grid_.spilled(c) ? grid_.spill(c).size() : 0);
+  if (need > cand_.slot.size()) {
+    cand_.slot.resize(2 * need);
+    cand_.code.resize(2 * need);
+  }
+  cand_.n += grid_.gather(c, &cand_.slot[cand_.n], &cand_.code[cand_.n], code);
+  if (grid_.spilled(c))
+    for (const int j : grid_.spill(c)) {
+      cand_.slot[cand_.n] = j;
+      cand_.code[cand_.n++] = code;
+    }
+}
+
+// The 27-cell stencil of `cell`, or (face_axis >= 0) the 9 cells that became adjacent after
+// a move along face_axis by face_side. Interior cells (no wrap, no spilled cell: the usual
+// case) take the short path through fixed offsets.
+void Engine::gather(int cell, int face_axis, int face_side) {
+  cand_.n = cand_.cells = 0;
+  cand_.shifted = true;
+  if (grid_.interior(cell) && !grid_.any_spill() && grid_.capacity() == 8) {
+    cand_.shifted = false;
+    const int* blocks = grid_.member_blocks();
+    const int* count = grid_.counts();
+    int* out = cand_.slot.data();
+    int n = 0;
+    const auto take = [&](int c) {
+      std::memcpy(out + n, blocks + 8 * c, 8 * sizeof(int));  // the whole block: no branch
+      n += std::min(count[c], 8);
+    };
+    if (face_axis < 0)
+      for (int q = 0; q < 27; ++q) take(cell + grid_.stencil_offset(q));
+    else
+      for (int q = 0; q < 9; ++q) take(cell + grid_.face_offset(face_axis, face_side, q));
+    cand_.n = n;
+    return;
+  }
+  const auto add = [&](int c, const Vec3& shift) { gather_cell(c, shift); };
+  if (face_axis < 0)
+    grid_.for_each_stencil_cell(cell, add);
+  else
+    grid_.for_each_face_cell(cell, face_axis, face_side, add);
+}
+
+// Relative position and velocity of slot k and candidate m (j advanced to now in registers).
+template <bool Gravity>
+inline void Engine::relative(int k, int m, Vec3& dr, Vec3& dv) const {
+  const auto& a = s_[k];
+  const auto& b = s_[cand_.slot[m]];
+  const Vec3 sh = cand_.shifted ? cand_.shift[cand_.code[m]] : Vec3{0, 0, 0};
+  const double tau = now_ - b.t;
+  double dz = (a.z - sh.z) - (b.z + tau * b.vz);
+  double dvz = a.vz - b.vz;
+  if constexpr (Gravity) {
+    dz += 0.5 * cfg_.g * tau * tau;  // b's free fall since its stored time
+    dvz += cfg_.g * tau;
+  }
+  dr = {(a.x - sh.x) - (b.x + tau * b.vx), (a.y - sh.y) - (b.y + tau * b.vy), dz};
+  dv = {a.vx - b.vx, a.vy - b.vy, dvz};
+}
+
+// Keeps the kPairEntries earliest collisions of slot k with the gathered candidates in its
+// sorted list. First pass, with no branch per candidate: the cheap rejection (receding, or no
+// contact before the bound, see pair_contact_time_before) keeps the indices of the rest. Second
+// pass: their contact times, against the bound that tightens as the list fills.
+template <bool Gravity, bool Shifted>
+void Engine::search_candidates(int k) {
+  const int n = cand_.n;
+  work_.pair_tests += n;
+  if (cand_.pass.size() < static_cast<std::size_t>(n)) cand_.pass.resize(cand_.slot.size());
+  double bound = pair_bound(k);
+  const double horizon = bound - now_;
+  const SlotState a = s_[k];
+  const double now = now_, g = cfg_.g, sigma2 = sigma2_;
+  const SlotState* __restrict st = s_.data();
+  const int* __restrict slot = cand_.slot.data();
+  const std::uint8_t* __restrict code = cand_.code.data();
+  const Vec3* __restrict shift = cand_.shift;
+  int* __restrict pass = cand_.pass.data();
+  int np = 0;
+  for (int m = 0; m < n; ++m) {
+    // The same arithmetic as relative(), written out so that nothing is reloaded.
+    const SlotState& b = st[slot[m]];
+    const Vec3 sh = Shifted ? shift[code[m]] : Vec3{0, 0, 0};
+    const double tau = now - b.t;
+    double dz = (a.z - sh.z) - (b.z + tau * b.vz);
+    double dvz = a.vz - b.vz;
+    if constexpr (Gravity) {
+      dz += 0.5 * g * tau * tau;
+      dvz += g * tau;
+    }
+    const double dx = (a.x - sh.x) - (b.x + tau * b.vx);
+    const double dy = (a.y - sh.y) - (b.y + tau * b.vy);
+    const double dvx = a.vx - b.vx, dvy = a.vy - b.vy;
+    const double bb = dx * dvx + dy * dvy + dz * dvz;
+    const double c = dx * dx + dy * dy + dz * dz - sigma2;
+    pass[np] = m;
+    np += (bb < 0) & (c < -2 * bb * horizon);  // j == k (bb = 0) never passes
+  }
+  work_.roots += np;
+  PairEntry* list = &pairs_[k * kPairEntries];
+  for (int q = 0; q < np; ++q) {
+    const int m = cand_.pass[q];
+    Vec3 dr, dv;
+    relative<Gravity>(k, m, dr, dv);
+    const double dt = pair_contact_time_before(dr, dv, sigma2_, bound - now_);
+    if (!(now_ + dt < bound)) continue;
+    // Insert in the sorted list; an equal time keeps the earlier entry first.
+    const int j = cand_.slot[m];
+    const PairEntry e{now_ + dt, j, s_[j].counter};
+    int at = kPairEntries - 1;
+    while (at > 0 && e.t < list[at - 1].t) {
+      list[at] = list[at - 1];
+      --at;
+    }
+    list[at] = e;
+    bound = pair_bound(k);
+  }
+}
+
+void Engine::search(int k) {
+  const bool sh = cand_.shifted;
+  if (cfg_.g != 0)
+    sh ? search_candidates<true, true>(k) : search_candidates<true, false>(k);
+  else
+    sh ? search_candidates<false, true>(k) : search_candidates<false, false>(k);
+}
+
+void Engine::predict(int k) {
+  ++work_.predictions;
+  predict_crossing(k);
+  predict_floor(k);
+  PairEntry* list = &pairs_[k * kPairEntries];
+  for (int e = 0; e < kPairEntries; ++e) list[e] = PairEntry{};
+  if (cfg_.pairs) {
+    gather(s_[k].cell, -1, 0);
+    search(k);
+  }
+  schedule(k);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Processing.
+
+void Engine::process(int k) {
+  now_ = next_time(k);
+  switch (next_kind(k)) {
+    case EventKind::pair:
+      process_pair(k);
+      return;
     case EventKind::cell:
-      advance(i, now_);
-      move_cell(i, e.axis, e.side);
-      ++counts_.cell;
-      predict(i);
+      process_cell(k);
       return;
-    case EventKind::floor: {
-      advance(i, now_);
-      auto& a = p_[i];
-      const double vw = floor_.v(now_);
-      const bool elastic = now_ - a.t_last < cfg_.t_c;
-      const double rw = elastic ? 1.0 : cfg_.r_wall;
-      const double vz = a.v.z;
-      double vz_new = vw - rw * (vz - vw);
-      // Flat floor: where the real floor would recede faster than the sphere falls, the rule
-      // above sends it down through the plane; it is reflected as by a floor at rest instead.
-      if (floor_.flat() && vz_new <= 0) vz_new = -rw * vz;
-      floor_work_.add(0.5 * cfg_.mass * (vz_new * vz_new - vz * vz));
-      a.v.z = vz_new;
-      a.t_last = now_;
-      ++a.counter;
-      ++counts_.floor;
-      if (elastic && cfg_.r_wall < 1) ++counts_.elastic_tc;
-      if (validate_) check_particle(i);
-      predict(i);
+    case EventKind::floor:
+      process_floor(k);
       return;
-    }
     case EventKind::none:
       throw std::logic_error("engine: a particle without event reached the top of the queue");
   }
 }
 
+void Engine::process_pair(int k) {
+  PairEntry* list = &pairs_[k * kPairEntries];
+  const int j = list[0].partner;
+  if (s_[j].counter != list[0].counter) {
+    // The partner moved on: the next entry (if still valid) is the earliest of the rest.
+    ++counts_.stale;
+    int keep = 0;
+    for (int e = 1; e < kPairEntries; ++e)
+      if (list[e].partner >= 0 && s_[list[e].partner].counter == list[e].counter)
+        list[keep++] = list[e];
+    for (int e = keep; e < kPairEntries; ++e) list[e] = PairEntry{};
+    if (keep == 0) {
+      advance(k, now_);
+      predict(k);
+    } else {
+      schedule(k);
+    }
+    return;
+  }
+  advance(k, now_);
+  advance(j, now_);
+  const Vec3 dr = separation(position(k), position(j));
+  const double dist = norm(dr);
+  const Vec3 n = (1 / dist) * dr;
+  const bool elastic = now_ - t_last_[k] < cfg_.t_c || now_ - t_last_[j] < cfg_.t_c;
+  Vec3 va = velocity(k), vb = velocity(j);
+  double dv1n = 0;
+  dissipated_.add(collide_pair(va, vb, n, elastic ? 1.0 : cfg_.r, cfg_.mass, dv1n));
+  s_[k].vx = va.x, s_[k].vy = va.y, s_[k].vz = va.z;
+  s_[j].vx = vb.x, s_[j].vy = vb.y, s_[j].vz = vb.z;
+  virial_.add(cfg_.mass * dv1n * dist);
+  if (sampler_) sampler_->add_collision(s_[k].z, s_[j].z, cfg_.mass * dv1n * n.z);
+  t_last_[k] = t_last_[j] = now_;
+  ++s_[k].counter;
+  ++s_[j].counter;
+  ++counts_.pair;
+  if (elastic && cfg_.r < 1) ++counts_.elastic_tc;
+  if (validate_) {
+    check_slot(k);
+    check_slot(j);
+  }
+  predict(k);
+  predict(j);
+}
+
+void Engine::process_cell(int k) {
+  advance(k, now_);
+  const int axis = axis_[k], side = side_[k];
+  double shift = 0;
+  const int to = grid_.neighbour(s_[k].cell, axis, side, shift);
+  if (axis == 0) s_[k].x += shift;
+  if (axis == 1) s_[k].y += shift;
+  if (axis == 2) s_[k].z += shift;
+  grid_.remove(k, s_[k].cell);
+  grid_.insert(k, to);
+  s_[k].cell = to;
+  ++counts_.cell;
+  predict_crossing(k);
+  predict_floor(k);
+  ++work_.face_searches;
+  gather(to, axis, side);
+  search(k);
+  schedule(k);
+}
+
+void Engine::process_floor(int k) {
+  advance(k, now_);
+  const bool elastic = now_ - t_last_[k] < cfg_.t_c;
+  const double vz = s_[k].vz;
+  const double vz_new = floor_.bounce(now_, vz, elastic ? 1.0 : cfg_.r_wall);
+  floor_work_.add(0.5 * cfg_.mass * (vz_new * vz_new - vz * vz));
+  s_[k].vz = vz_new;
+  t_last_[k] = now_;
+  ++s_[k].counter;
+  ++counts_.floor;
+  if (elastic && cfg_.r_wall < 1) ++counts_.elastic_tc;
+  if (validate_) check_slot(k);
+  predict(k);
+}
+
 void Engine::run_until(double t_sys) {
   const int system_slot = size();
   queue_.update(system_slot, t_sys);
-  for (int i = queue_.top(); i != system_slot; i = queue_.top()) process(i);
+  for (int k = queue_.top(); k != system_slot; k = queue_.top()) process(k);
   now_ = t_sys;
 }
 
 int Engine::step() {
-  const int i = queue_.top();
-  if (i == size() || queue_.top_time() == kNever) return -1;
-  process(i);
-  return i;
+  const int k = queue_.top();
+  if (k == size() || queue_.top_time() == kNever) return -1;
+  const int id = id_[k];
+  process(k);
+  return id;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Ticks.
+
 void Engine::synchronise(double t) {
-  for (int i = 0; i < size(); ++i) advance(i, t);
+  for (int k = 0; k < size(); ++k) advance(k, t);
   now_ = t;
 }
 
@@ -343,52 +505,90 @@ void Engine::rebase(double shift, double t_epoch) {
     if (x < 0) x += L;
     if (x >= L) x -= L;
   };
-  for (auto& a : p_) {
-    a.t -= shift;
-    a.t_last -= shift;
+  for (int k = 0; k < size(); ++k) {
+    s_[k].t -= shift;
+    t_last_[k] -= shift;
     if (!cfg_.pairs && cfg_.box.x > 0 && cfg_.box.y > 0) {
-      reduce(a.r.x, cfg_.box.x);
-      reduce(a.r.y, cfg_.box.y);
+      reduce(s_[k].x, cfg_.box.x);
+      reduce(s_[k].y, cfg_.box.y);
     }
   }
   now_ -= shift;
   if (cfg_.has_floor) floor_.set_epoch(t_epoch);
 }
 
+namespace {
+template <class T>
+void permute(std::vector<T>& a, const std::vector<int>& from) {
+  std::vector<T> out(a.size());
+  for (std::size_t s = 0; s < a.size(); ++s) out[s] = a[from[s]];
+  a.swap(out);
+}
+}  // namespace
+
+// Slots sorted by (cell, particle id): a counting sort over the ids in increasing order.
+void Engine::sort_slots() {
+  const int N = size();
+  std::vector<int> start(grid_.cells() + 1, 0);
+  for (int k = 0; k < N; ++k) ++start[s_[k].cell + 1];
+  for (int c = 0; c < grid_.cells(); ++c) start[c + 1] += start[c];
+  std::vector<int> from(N);
+  for (int id = 0; id < N; ++id) from[start[s_[slot_[id]].cell]++] = slot_[id];
+  permute(s_, from);
+  permute(t_last_, from);
+  permute(id_, from);
+  for (int k = 0; k < N; ++k) slot_[id_[k]] = k;
+}
+
 void Engine::predict_all(double t_limit) {
   t_limit_ = t_limit;
-  std::fill(head_.begin(), head_.end(), -1);
-  // Insert in reverse so that each cell lists its particles in increasing index order.
-  if (cfg_.pairs)
-    for (int i = size() - 1; i >= 0; --i) insert_cell(i, cell_of(position_at(i, p_[i].t)));
-  for (int i = 0; i < size(); ++i) {
-    advance(i, now_);
-    predict(i);
+  const int N = size();
+  for (int k = 0; k < N; ++k) advance(k, now_);
+  if (cfg_.pairs) {
+    for (int k = 0; k < N; ++k) s_[k].cell = grid_.cell_of(position(k));
+    sort_slots();
+    grid_.clear();
+    // Insert in reverse so that each cell lists its slots in increasing order.
+    for (int k = N - 1; k >= 0; --k) grid_.insert(k, s_[k].cell);
   }
-  std::vector<double> times(size() + 1);
-  for (int i = 0; i < size(); ++i) times[i] = ev_[i].t;
-  times[size()] = queue_.time(size());
+  for (int k = 0; k < N; ++k) predict(k);
+  std::vector<double> times(N + 1);
+  for (int k = 0; k < N; ++k) times[k] = next_time(k);
+  times[N] = queue_.time(N);
   queue_.rebuild(times);
 }
 
-void Engine::check_particle(int i) const {
-  const auto ri = position_at(i, now_);
+double Engine::bytes_per_particle() const {
+  if (size() == 0) return 0;
+  const double per_slot = sizeof(SlotState) + 3 * sizeof(double) + 2 * sizeof(int) +
+                          2 * sizeof(std::int8_t) + kPairEntries * sizeof(PairEntry);
+  const double total = per_slot * size() + static_cast<double>(grid_.bytes()) +
+                       static_cast<double>(cand_.slot.capacity() * (2 * sizeof(int) + 1)) +
+                       static_cast<double>(queue_.bytes());
+  return total / size();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Validation.
+
+void Engine::check_slot(int k) const {
+  const auto ri = position_of_slot(k, now_);
   const double tol = 1e-10 * cfg_.d;
   if (cfg_.has_floor && ri.z - 0.5 * cfg_.d - floor_.surface(now_) < -tol) {
     std::ostringstream s;
     s.precision(17);
-    s << "validation: particle " << i << " below the floor at t = " << now_ << " (gap "
+    s << "validation: particle " << id_[k] << " below the floor at t = " << now_ << " (gap "
       << ri.z - 0.5 * cfg_.d - floor_.surface(now_) << ")";
     throw std::logic_error(s.str());
   }
   if (!cfg_.pairs) return;
-  for_each_neighbour(i, [&](int j, const int*) {
-    const double dist = norm(separation(ri, position_at(j, now_)));
+  for_each_neighbour(k, [&](int j, const Vec3&) {
+    const double dist = norm(separation(ri, position_of_slot(j, now_)));
     if (dist < cfg_.d - tol) {
       std::ostringstream s;
       s.precision(17);
-      s << "validation: particles " << i << " and " << j << " overlap by " << cfg_.d - dist
-        << " at t = " << now_;
+      s << "validation: particles " << id_[k] << " and " << id_[j] << " overlap by "
+        << cfg_.d - dist << " at t = " << now_;
       throw std::logic_error(s.str());
     }
   });
@@ -396,17 +596,20 @@ void Engine::check_particle(int i) const {
 
 std::string Engine::validate_all(double t) const {
   const double tol = 1e-10 * cfg_.d;
-  for (int i = 0; i < size(); ++i) {
-    const auto ri = position_at(i, t);
+  for (int id = 0; id < size(); ++id) {
+    const int k = slot_[id];
+    const auto ri = position_of_slot(k, t);
     if (cfg_.has_floor && ri.z - 0.5 * cfg_.d - floor_.surface(t) < -tol)
-      return "particle " + std::to_string(i) + " below the floor";
+      return "particle " + std::to_string(id) + " below the floor";
     if (!cfg_.pairs) continue;
-    std::string err;
-    for_each_neighbour(i, [&](int j, const int*) {
-      if (j > i && norm(separation(ri, position_at(j, t))) < cfg_.d - tol)
-        err = "particles " + std::to_string(i) + " and " + std::to_string(j) + " overlap";
+    int partner = -1;
+    for_each_neighbour(k, [&](int j, const Vec3&) {
+      if (id_[j] > id && (partner < 0 || id_[j] < partner) &&
+          norm(separation(ri, position_of_slot(j, t))) < cfg_.d - tol)
+        partner = id_[j];
     });
-    if (!err.empty()) return err;
+    if (partner >= 0)
+      return "particles " + std::to_string(id) + " and " + std::to_string(partner) + " overlap";
   }
   return "";
 }

@@ -1,19 +1,32 @@
-// The event-driven engine for smooth inelastic hard spheres (SPEC section 3).
+// The event-driven engine for smooth inelastic hard spheres (docs/PHYSICS.md, the engine).
 //
 // Composed per scene from the parts it uses: gravity (parabolic flight along -z), periodic x and
-// y (and z in the box), the exact sinusoidal floor, pair collisions through a cell list, the TC
-// model. Lazy updates: each particle keeps the time of its stored state; each owns one event
-// slot (its earliest pair collision, cell crossing or floor contact) in an indexed heap, and a
-// pair event carries the partner's collision counter, so events made stale by the partner's
-// later collisions are recognised in O(1) when they come up. Slot N belongs to the caller
-// (sampling, ticks): run_until(t) processes events until that slot is due.
+// y (and z in the box), the exact sinusoidal floor, pair collisions through a cell grid, the TC
+// model. Lazy updates: each particle keeps the time of its stored state.
+//
+// Events. Each particle keeps its next cell crossing, its next floor contact and the two
+// earliest pair collisions found with its candidates; the earliest of these is its key in an
+// indexed heap. A pair entry carries the partner's collision counter, so an entry made stale
+// by the partner's later collision is dropped in O(1) and the next entry takes its place: only
+// when both are gone is the particle predicted anew. A cell crossing changes no velocity, so
+// the pair entries stay valid across it and only the 9 newly adjacent cells are searched.
+// Slot N of the heap belongs to the caller (sampling, ticks): run_until(t) processes events
+// until that slot is due.
+//
+// Memory. Particle state is kept in arrays of "slots" that are sorted by
+// cell at every predict_all (by cell, then by particle id, so the order is a function of the
+// state alone and a restored checkpoint sorts exactly as the uninterrupted run did); a cell's
+// particles are then neighbours in memory. The public interface speaks of particle ids (the
+// input order) only.
 //
 // Times here are local: the caller re-bases them at every tick (rebase) so they stay small.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "core/cell_grid.h"
 #include "core/event_queue.h"
 #include "core/floor.h"
 #include "core/vec3.h"
@@ -34,10 +47,11 @@ struct EngineConfig {
   bool pairs = true;  // pair collisions (off in the ball scene)
   bool has_floor = false;
   double floor_A = 0, floor_omega = 0, floor_phase = 0;
-  bool flat_floor = false;  // Floor's flat approximation (issue 7's speed-error study)
+  bool flat_floor = false;  // Floor's flat approximation (the speed-error study)
   double z_top = 0;         // top of the cell grid (leidenfrost); cells above are open-ended
 };
 
+// One particle's state as the engine's callers see it (initial states, checkpoints, tests).
 struct Particle {
   Vec3 r, v;                  // state at local time t
   double t = 0;               // time of the stored state (lazy update)
@@ -49,6 +63,7 @@ struct Particle {
 enum class EventKind : std::uint8_t { none, pair, cell, floor };
 const char* event_kind_name(EventKind kind);
 
+// A particle's scheduled event as the callers see it (partner as a particle id).
 struct Event {
   double t = kNever;
   int partner = -1;
@@ -60,6 +75,14 @@ struct Event {
 struct EventCounts {
   std::int64_t pair = 0, floor = 0, cell = 0, stale = 0, elastic_tc = 0;
   std::int64_t total() const { return pair + floor + cell + stale; }
+};
+
+// What the engine did, for the benchmark (not part of the state: a resumed run counts anew).
+struct WorkCounts {
+  std::int64_t pair_tests = 0;     // candidate partners tested
+  std::int64_t roots = 0;          // candidates that passed the cheap rejection
+  std::int64_t predictions = 0;    // full predictions (after a velocity change, at ticks)
+  std::int64_t face_searches = 0;  // searches of the 9 new cells after a crossing
 };
 
 // Compensated (Neumaier) sum: cumulative energies stay exact to round-off over 1e9 terms.
@@ -75,9 +98,9 @@ struct CompensatedSum {
 
 class Engine {
  public:
-  Engine(const EngineConfig& config, std::vector<Particle> particles);
+  Engine(const EngineConfig& config, const std::vector<Particle>& particles);
 
-  int size() const { return static_cast<int>(p_.size()); }
+  int size() const { return static_cast<int>(id_.size()); }
   double now() const { return now_; }
   const EngineConfig& config() const { return cfg_; }
   const Floor& floor() const { return floor_; }
@@ -85,9 +108,11 @@ class Engine {
   // Processes events until the caller's slot (time t_sys) is the earliest; then now() = t_sys.
   void run_until(double t_sys);
 
-  // Processes the single earliest event (for tests and debugging); returns its slot, or -1
-  // when the earliest entry is the caller's slot.
+  // Processes the single earliest event (for tests and debugging); returns its particle id,
+  // or -1 when the earliest entry is the caller's slot.
   int step();
+  // The particle id whose event is the earliest, or size() for the caller's slot.
+  int top() const;
   // Puts the caller's slot at local time t_sys without processing anything, so that step()
   // can walk the events before it (the slot starts at time 0, where step() would stop at once).
   void schedule_caller(double t_sys) { queue_.update(size(), t_sys); }
@@ -96,17 +121,20 @@ class Engine {
   void synchronise(double t);
   // Shifts all local times by -shift (after synchronise(shift)) and sets the floor's epoch.
   void rebase(double shift, double t_epoch);
-  // Rebuilds the cell lists in index order and predicts every event anew, none beyond t_limit.
+  // Sorts the slots by cell, rebuilds the cell lists and predicts every event anew, none
+  // beyond t_limit.
   void predict_all(double t_limit);
 
-  Vec3 position_at(int i, double t) const;
-  Vec3 velocity_at(int i, double t) const;
-  const std::vector<Particle>& particles() const { return p_; }
+  Vec3 position_at(int id, double t) const;
+  Vec3 velocity_at(int id, double t) const;
+  Particle particle(int id) const;
+  std::vector<Particle> particles() const;  // in id order
 
   double dissipated() const { return dissipated_.value(); }  // D: lost in pair collisions
   double floor_work() const { return floor_work_.value(); }  // W: net work of the floor
   double virial() const { return virial_.value(); }          // sum of r_ij . dp_i (box pressure)
   const EventCounts& counts() const { return counts_; }
+  const WorkCounts& work() const { return work_; }
 
   // Compensated sums and counts are part of the state (checkpoints restore them).
   struct Accumulators {
@@ -123,37 +151,83 @@ class Engine {
   // Checks every particle against its neighbours and the floor at local time t; "" when valid.
   std::string validate_all(double t) const;
 
-  const Event& event(int i) const { return ev_[i]; }
-  const EventQueue& queue() const { return queue_; }
+  Event event(int id) const;
+  // Bytes of engine state per particle (arrays, events, heap, cell lists), for the benchmark.
+  double bytes_per_particle() const;
 
  private:
-  void process(int i);
-  void advance(int i, double t);
-  void predict(int i);
-  void move_cell(int i, int axis, int side);
-  void insert_cell(int i, int cell);
-  void remove_cell(int i);
-  int cell_of(const Vec3& r) const;
+  // A pair entry: collision with the particle in slot `partner` at time t, valid while that
+  // particle's counter is still `counter`.
+  struct PairEntry {
+    double t = kNever;
+    int partner = -1;
+    std::uint32_t counter = 0;
+  };
+  static constexpr int kPairEntries = 2;
+
+  void process(int k);
+  void process_pair(int k);
+  void process_cell(int k);
+  void process_floor(int k);
+  void advance(int k, double t);
+  void predict(int k);                                  // everything anew (after a velocity change)
+  void predict_crossing(int k);                         // t_cell_, axis_, side_
+  void predict_floor(int k);                            // t_floor_, bounded by the crossing
+  void gather(int cell, int face_axis, int face_side);  // fills cand_
+  void gather_cell(int cell, const Vec3& shift);        // appends a cell's slots to cand_
+  void search(int k);                                   // pair entries with the gathered cand_
+  template <bool Gravity, bool Shifted>
+  void search_candidates(int k);
+  template <bool Gravity>
+  void relative(int k, int m, Vec3& dr, Vec3& dv) const;
+  void schedule(int k) { queue_.update(k, next_time(k)); }
+  double next_time(int k) const;
+  EventKind next_kind(int k) const;
+  double pair_bound(int k) const;
+  void sort_slots();
+  Vec3 position(int k) const { return {s_[k].x, s_[k].y, s_[k].z}; }
+  Vec3 velocity(int k) const { return {s_[k].vx, s_[k].vy, s_[k].vz}; }
+  Vec3 position_of_slot(int k, double t) const;
   Vec3 separation(const Vec3& a, const Vec3& b) const;  // minimum image of a - b
-  void check_particle(int i) const;
+  void check_slot(int k) const;
   template <class F>
-  void for_each_neighbour(int i, F&& f) const;
+  void for_each_neighbour(int k, F&& f) const;  // f(slot j, shift of j's image)
 
   EngineConfig cfg_;
-  std::vector<Particle> p_;
-  std::vector<Event> ev_;
-  EventQueue queue_;
   Floor floor_;
+  CellGrid grid_;
+  EventQueue queue_;
   double now_ = 0;
   double t_limit_ = kNever;
   double sigma2_ = 1;
-  // Cell grid: n_[a] cells of width w_[a] along axis a; z starts at z0_ (leidenfrost).
-  int n_[3] = {1, 1, 1};
-  double w_[3] = {1, 1, 1};
-  double z0_ = 0;
-  std::vector<int> head_, next_, prev_;
+
+  // Slot arrays: state. What a pair test reads of a candidate is one 64-byte record (one
+  // cache line), and the slots of a cell follow one another after each sort.
+  struct alignas(64) SlotState {
+    double x = 0, y = 0, z = 0, vx = 0, vy = 0, vz = 0, t = 0;
+    std::uint32_t counter = 0;
+    int cell = 0;
+  };
+  std::vector<SlotState> s_;
+  std::vector<double> t_last_;
+  std::vector<int> id_;    // id_[k]: the particle in slot k
+  std::vector<int> slot_;  // slot_[id]: the slot of particle id
+  // Slot arrays: events.
+  std::vector<double> t_cell_, t_floor_;
+  std::vector<std::int8_t> axis_, side_;
+  std::vector<PairEntry> pairs_;  // kPairEntries per slot, sorted by time
+  // Scratch of one search: the candidates' slots and the codes of their image shifts.
+  struct Candidates {
+    std::vector<int> slot, pass;
+    std::vector<std::uint8_t> code;
+    Vec3 shift[27];
+    int n = 0, cells = 0;
+    bool shifted = true;  // false: every candidate unshifted, codes not written
+  } cand_;
+
   CompensatedSum dissipated_, floor_work_, virial_;
   EventCounts counts_;
+  WorkCounts work_;
   ProfileSampler* sampler_ = nullptr;
   bool validate_ = false;
 };

@@ -32,6 +32,10 @@ class EventQueue {
       sift_down(pos_[slot]);
   }
 
+  std::size_t bytes() const {
+    return time_.capacity() * sizeof(double) + (heap_.capacity() + pos_.capacity()) * sizeof(int);
+  }
+
   // Sets all keys at once and rebuilds the heap in O(n) (Floyd).
   void rebuild(const std::vector<double>& times) {
     time_ = times;

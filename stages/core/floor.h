@@ -1,4 +1,5 @@
-// The vibrating floor z_w(t) = A sin(omega t + phase) and its exact contact search.
+// The vibrating floor z_w(t) = A sin(omega t + phase): its exact contact search and its
+// collision rule.
 #pragma once
 #include "core/geometry.h"
 
@@ -7,7 +8,7 @@ namespace core {
 class Floor {
  public:
   Floor() = default;
-  // flat: the cheap approximation of speed-error studies (issue 7): contacts with a plane fixed
+  // flat: the cheap approximation of the speed-error study: contacts with a plane fixed
   // at z = 0 that gives particles the exact floor's velocity (see contact_time and Engine).
   Floor(double A, double omega, double phase, double radius, double g, bool flat = false);
 
@@ -30,6 +31,16 @@ class Floor {
   // near a transversal root and the search ends when f < tol (gap below 1e-12 diameters).
   // Touching without approaching (grazing, or just after a collision) is not a contact.
   double contact_time(double t0, double z0, double vz, double t_max) const;
+
+  // The floor's collision rule: the normal velocity after a contact at local time t of a
+  // sphere arriving with vz, restitution rw, in the frame of the moving floor. Flat floor:
+  // where the real floor would recede faster than the sphere falls, the rule would send it
+  // down through the plane; it is reflected as by a floor at rest instead.
+  double bounce(double t, double vz, double rw) const {
+    const double vw = v(t);
+    const double vz_new = vw - rw * (vz - vw);
+    return flat_ && vz_new <= 0 ? -rw * vz : vz_new;
+  }
 
   // Search iterations of all contact_time calls (for the benchmark and tests).
   mutable long iterations = 0;

@@ -29,6 +29,12 @@ class ByteWriter {
     buf_.insert(buf_.end(), s.begin(), s.end());
   }
   std::vector<char>& bytes() { return buf_; }
+  // Archive interface (Simulation::checkpoint_fields): ar(a, b, ...) writes each in order.
+  static constexpr bool reading = false;
+  template <class... T>
+  void operator()(T&... v) {
+    (put(v), ...);
+  }
 
  private:
   std::vector<char> buf_;
@@ -61,6 +67,12 @@ class ByteReader {
     pos_ += n;
   }
   bool done() const { return pos_ == buf_.size(); }
+  // Archive interface: ar(a, b, ...) reads each in order.
+  static constexpr bool reading = true;
+  template <class... T>
+  void operator()(T&... v) {
+    (get(v), ...);
+  }
 
  private:
   void need(std::uint64_t n) const {

@@ -11,7 +11,7 @@ namespace core {
 
 namespace {
 
-constexpr std::uint64_t kCheckpointMagic = 0x31304B43504C4752ULL;  // "RGLPCK01"
+constexpr std::uint64_t kCheckpointMagic = 0x32304B43504C4752ULL;  // "RGLPCK02"
 
 // n such that x = n * unit within 1e-9 relative; throws otherwise.
 long ticks_in(double x, double unit, const char* what) {
@@ -252,47 +252,35 @@ void Simulation::fill_record_attributes() {
   record_.energy_balance_rel_err = energy_balance_error();
 }
 
+// A checkpoint is taken right after a tick: the particles at local time 0 (events are
+// predicted anew from them), the engine's sums and counts, the schedule and the record so
+// far. This is the one list of its fields, in order, for both writing and reading.
+template <class Archive>
+void Simulation::checkpoint_fields(Archive& ar, std::vector<Particle>& particles,
+                                   Engine::Accumulators& acc) {
+  ar(tick_, k_ts_, k_prof_, k_snap_, block_start_tick_, e0_, box_virial0_, box_pairs0_);
+  ar(box_.duration, box_.virial, box_.pairs, box_.kinetic);
+  ar(particles, acc);
+  auto& s = record_.series;
+  ar(s.time, s.z_cm, s.kinetic_energy, s.potential_energy, s.dissipated_energy, s.floor_work,
+     s.floor_z, s.step);
+  auto n_snap = static_cast<std::uint64_t>(record_.snapshots.size());
+  ar(n_snap);
+  if constexpr (Archive::reading) record_.snapshots.assign(n_snap, {});
+  for (auto& snap : record_.snapshots) ar(snap.time, snap.step, snap.position, snap.velocity);
+  auto& p = record_.profiles;
+  ar(p.z_lo, p.dz, p.n_slabs, p.block_t0, p.block_duration, p.block_samples, p.volume, p.volume_v,
+     p.volume_v2, p.centre_mass, p.kinetic_flux, p.collision_flux, p.samples_above_top);
+}
+
 std::vector<char> Simulation::checkpoint() const {
   ByteWriter w;
   w.put(kCheckpointMagic);
   w.put(record_.run_json);
-  w.put(tick_);
-  w.put(k_ts_);
-  w.put(k_prof_);
-  w.put(k_snap_);
-  w.put(block_start_tick_);
-  w.put(e0_);
-  w.put(box_virial0_);
-  w.put(box_pairs0_);
-  w.put(box_.duration);
-  w.put(box_.virial);
-  w.put(box_.pairs);
-  w.put(box_.kinetic);
-  w.put(engine_->particles());
-  w.put(engine_->accumulators());
-  const auto& s = record_.series;
-  for (const auto* v : {&s.time, &s.z_cm, &s.kinetic_energy, &s.potential_energy,
-                        &s.dissipated_energy, &s.floor_work, &s.floor_z})
-    w.put(*v);
-  w.put(s.step);
-  w.put(static_cast<std::uint64_t>(record_.snapshots.size()));
-  for (const auto& snap : record_.snapshots) {
-    w.put(snap.time);
-    w.put(snap.step);
-    w.put(snap.position);
-    w.put(snap.velocity);
-  }
-  const auto& p = record_.profiles;
-  w.put(p.z_lo);
-  w.put(p.dz);
-  w.put(p.n_slabs);
-  w.put(p.block_t0);
-  w.put(p.block_duration);
-  w.put(p.block_samples);
-  for (const auto* v :
-       {&p.volume, &p.volume_v, &p.volume_v2, &p.centre_mass, &p.kinetic_flux, &p.collision_flux})
-    w.put(*v);
-  w.put(p.samples_above_top);
+  auto particles = engine_->particles();
+  auto acc = engine_->accumulators();
+  // Writing reads the fields only; the template takes them as non-const to serve both ways.
+  const_cast<Simulation*>(this)->checkpoint_fields(w, particles, acc);
   return std::move(w.bytes());
 }
 
@@ -304,53 +292,15 @@ void Simulation::restore(const std::vector<char>& bytes) {
   std::string json;
   rd.get(json);
   if (json != record_.run_json) throw std::runtime_error("checkpoint of a different RUN.json");
-  rd.get(tick_);
-  rd.get(k_ts_);
-  rd.get(k_prof_);
-  rd.get(k_snap_);
-  rd.get(block_start_tick_);
-  rd.get(e0_);
-  rd.get(box_virial0_);
-  rd.get(box_pairs0_);
-  rd.get(box_.duration);
-  rd.get(box_.virial);
-  rd.get(box_.pairs);
-  rd.get(box_.kinetic);
   std::vector<Particle> particles;
-  rd.get(particles);
+  Engine::Accumulators acc;
+  checkpoint_fields(rd, particles, acc);
   if (particles.size() != static_cast<std::size_t>(prm_.system.N))
     throw std::runtime_error("checkpoint holds the wrong number of particles");
-  Engine::Accumulators acc;
-  rd.get(acc);
-  auto& s = record_.series;
-  for (auto* v : {&s.time, &s.z_cm, &s.kinetic_energy, &s.potential_energy, &s.dissipated_energy,
-                  &s.floor_work, &s.floor_z})
-    rd.get(*v);
-  rd.get(s.step);
-  std::uint64_t n_snap = 0;
-  rd.get(n_snap);
-  record_.snapshots.assign(n_snap, {});
-  for (auto& snap : record_.snapshots) {
-    rd.get(snap.time);
-    rd.get(snap.step);
-    rd.get(snap.position);
-    rd.get(snap.velocity);
-  }
-  auto& p = record_.profiles;
-  rd.get(p.z_lo);
-  rd.get(p.dz);
-  rd.get(p.n_slabs);
-  rd.get(p.block_t0);
-  rd.get(p.block_duration);
-  rd.get(p.block_samples);
-  for (auto* v :
-       {&p.volume, &p.volume_v, &p.volume_v2, &p.centre_mass, &p.kinetic_flux, &p.collision_flux})
-    rd.get(*v);
-  rd.get(p.samples_above_top);
   if (!rd.done()) throw std::runtime_error("checkpoint has trailing data");
 
   // The state right after a tick: particles at local time 0, events predicted anew.
-  engine_ = std::make_unique<Engine>(engine_config(prm_), std::move(particles));
+  engine_ = std::make_unique<Engine>(engine_config(prm_), particles);
   engine_->set_validation(validate_);
   engine_->set_accumulators(acc);
   engine_->rebase(0, static_cast<double>(tick_) * dt_tick_);

@@ -69,6 +69,8 @@ class Simulation {
   double potential(double t_local) const;
   void fill_record_attributes();
   void attach_measurement();
+  template <class Archive>
+  void checkpoint_fields(Archive& ar, std::vector<Particle>& particles, Engine::Accumulators& acc);
 
   RunParams prm_;
   std::unique_ptr<Engine> engine_;

@@ -176,6 +176,10 @@ int main(int argc, char** argv) {
                               {"stale_events", c.stale},
                               {"wall_s", wall},
                               {"events_per_s", static_cast<double>(c.total() - events0) / wall},
+                              {"engine_bytes_per_particle", sim->engine().bytes_per_particle()},
+                              {"pair_tests", sim->engine().work().pair_tests},
+                              {"pair_roots", sim->engine().work().roots},
+                              {"predictions", sim->engine().work().predictions},
                               {"t_end", rec.t_end},
                               {"energy_balance_rel_err", rec.energy_balance_rel_err},
                               {"start_profile", start_file}};

@@ -43,7 +43,10 @@ TEST(EnergyBalance, LongLeidenfrostRunClosesTo1e9) {
   // The run must be a real test: energy injected and dissipated many times E_0.
   EXPECT_GT(D, 10 * std::abs(e0));
   EXPECT_GT(W, 10 * std::abs(e0));
-  EXPECT_GT(c.floor, 10000);
+  // About 6000 floor contacts in 300 time units; a ball that rides the floor for a while
+  // (caught again and again within t_c) adds a thousand TC-elastic ones, but such episodes are
+  // rare and come or not with the seed and the engine's round-off.
+  EXPECT_GT(c.floor, 4000);
   EXPECT_LT(worst, 1e-9);
   EXPECT_LT(sim.energy_balance_error(), 1e-9);
   EXPECT_LT(sim.record().energy_balance_rel_err, 1e-9);

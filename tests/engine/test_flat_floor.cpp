@@ -60,7 +60,7 @@ TEST(FlatFloor, BounceRuleAndFloorWork) {
     const double w_before = e.floor_work();
     ASSERT_EQ(e.step(), 0);
     EXPECT_NEAR(e.position_at(0, t).z, 0.5, 1e-10);  // the validation tolerance
-    const double v_after = e.particles()[0].v.z;
+    const double v_after = e.particle(0).v.z;
     const double rule = vw - 0.8 * (v_before - vw);
     if (rule > 0) {
       EXPECT_EQ(v_after, rule);

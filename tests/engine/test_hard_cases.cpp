@@ -357,8 +357,8 @@ TEST(HardCaseRoundOff, RandomNearContactPairs) {
   ASSERT_NO_THROW(while (e.step() >= 0){});
   long n_approaching = 0;
   for (int k = 0; k < pairs; ++k) {
-    const auto& a = e.particles()[2 * k];
-    const auto& b = e.particles()[2 * k + 1];
+    const auto a = e.particle(2 * k);
+    const auto b = e.particle(2 * k + 1);
     n_approaching += approaching[k];
     EXPECT_EQ(a.counter, approaching[k] ? 1u : 0u) << "pair " << k;
     EXPECT_EQ(b.counter, approaching[k] ? 1u : 0u) << "pair " << k;

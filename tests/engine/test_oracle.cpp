@@ -153,11 +153,11 @@ void check_state(const Scene& s, std::uint64_t seed, int N, int events, OracleSt
     core::Event ev;
     for (int guard = 0;; ++guard) {
       ASSERT_LT(guard, 1000000) << "no physical event";
-      slot = e.queue().top();
+      slot = e.top();
       ASSERT_LT(slot, N) << "the caller's slot came first";
       ev = e.event(slot);
-      const bool stale = ev.kind == core::EventKind::pair &&
-                         e.particles()[ev.partner].counter != ev.partner_counter;
+      const bool stale =
+          ev.kind == core::EventKind::pair && e.particle(ev.partner).counter != ev.partner_counter;
       if (ev.kind == core::EventKind::cell || stale) {
         ++stats.skipped;
         ASSERT_EQ(e.step(), slot);

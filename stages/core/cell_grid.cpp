@@ -1,0 +1,143 @@
+#include "core/cell_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/geometry.h"
+
+namespace core {
+
+namespace {
+// Number of cells of width >= min_width that fit in length.
+int cells_along(double length, double min_width) {
+  int n = std::max(1, static_cast<int>(std::floor(length / min_width)));
+  while (n > 1 && length / n < min_width) --n;
+  return n;
+}
+}  // namespace
+
+CellGrid::CellGrid(const GridConfig& c) : z0_(c.z0), periodic_z_(c.periodic_z) {
+  for (int axis = 0; axis < 2; ++axis) {
+    len_[axis] = component(c.box, axis);
+    n_[axis] = cells_along(len_[axis], c.d);
+    w_[axis] = len_[axis] / n_[axis];
+  }
+  if (periodic_z_) {
+    len_[2] = c.box.z;
+    n_[2] = cells_along(len_[2], c.d);
+    w_[2] = len_[2] / n_[2];
+  } else {
+    len_[2] = c.z_top - z0_;
+    n_[2] = cells_along(len_[2], std::max(c.d, c.min_height));
+    w_[2] = len_[2] / n_[2];
+  }
+  if (n_[0] < 3 || n_[1] < 3 || (periodic_z_ && n_[2] < 3))
+    throw std::invalid_argument("the periodic box must be at least 3 diameters wide");
+  // Pigeonhole: split the cell into m_x m_y m_z boxes whose diagonal is below d; each holds at
+  // most one centre of non-overlapping spheres.
+  const auto parts = [&](double w) {
+    return std::max(1, static_cast<int>(std::ceil(w / (0.55 * c.d))));
+  };
+  const int mx = parts(w_[0]), my = parts(w_[1]);
+  const double hx = w_[0] / mx, hy = w_[1] / my;
+  const double hz_max = std::sqrt(std::max(0.0, 0.95 * c.d * c.d - hx * hx - hy * hy));
+  const int mz = hz_max > 0 ? static_cast<int>(std::floor(w_[2] / hz_max)) + 1 : 1 << 20;
+  cap_ = std::clamp(mx * my * mz, 1, 64);
+  count_.assign(static_cast<std::size_t>(cells()), 0);
+  if (n_[0] > 32000 || n_[1] > 32000 || n_[2] > 32000)
+    throw std::invalid_argument("the cell grid is too large (more than 32000 cells along an axis)");
+  coord_.resize(static_cast<std::size_t>(cells()));
+  for (int z = 0; z < n_[2]; ++z)
+    for (int y = 0; y < n_[1]; ++y)
+      for (int x = 0; x < n_[0]; ++x) {
+        const auto inside = [](int k, int n) { return k >= 1 && k <= n - 2; };
+        const bool in = inside(x, n_[0]) && inside(y, n_[1]) && inside(z, n_[2]);
+        coord_[index(x, y, z)] = {static_cast<std::int16_t>(x), static_cast<std::int16_t>(y),
+                                  static_cast<std::int16_t>(z), static_cast<std::int16_t>(in)};
+      }
+  int q = 0;
+  int f[3][2] = {};
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int off = (dz * n_[1] + dy) * n_[0] + dx;
+        stencil_[q++] = off;
+        const int d[3] = {dx, dy, dz};
+        for (int axis = 0; axis < 3; ++axis)
+          if (d[axis] != 0) face_[axis][d[axis] > 0][f[axis][d[axis] > 0]++] = off;
+      }
+  members_.assign(static_cast<std::size_t>(cells()) * cap_, 0);
+}
+
+void CellGrid::reset_slots(int slots) {
+  where_.assign(slots, 0);
+  clear();
+}
+
+void CellGrid::clear() {
+  std::fill(count_.begin(), count_.end(), 0);
+  spill_.clear();
+}
+
+void CellGrid::insert(int slot, int cell) {
+  const int m = count_[cell]++;
+  where_[slot] = m;
+  if (m < cap_)
+    members_[cell * cap_ + m] = slot;
+  else
+    spill_[cell].push_back(slot);
+}
+
+void CellGrid::remove(int slot, int cell) {
+  const int last_index = --count_[cell];
+  const int m = where_[slot];
+  int last;
+  if (last_index >= cap_) {
+    auto& extra = spill_[cell];
+    last = extra.back();
+    extra.pop_back();
+    if (extra.empty()) spill_.erase(cell);
+  } else {
+    last = members_[cell * cap_ + last_index];
+  }
+  if (last == slot) return;
+  where_[last] = m;
+  if (m < cap_)
+    members_[cell * cap_ + m] = last;
+  else
+    spill_[cell][m - cap_] = last;
+}
+
+std::size_t CellGrid::bytes() const {
+  return (members_.capacity() + count_.capacity() + where_.capacity()) * sizeof(int);
+}
+
+int CellGrid::cell_of(const Vec3& r) const {
+  const auto index1 = [](double x, double lo, double w, int n) {
+    const int c = static_cast<int>(std::floor((x - lo) / w));
+    return std::clamp(c, 0, n - 1);
+  };
+  return index(index1(r.x, 0, w_[0], n_[0]), index1(r.y, 0, w_[1], n_[1]),
+               index1(r.z, periodic_z_ ? 0 : z0_, w_[2], n_[2]));
+}
+
+double CellGrid::lower_face(int axis, int k) const {
+  if (periodic(axis)) return k * w_[axis];
+  return k == 0 ? -kNever : z0_ + k * w_[2];
+}
+
+double CellGrid::upper_face(int axis, int k) const {
+  if (periodic(axis)) return (k + 1) * w_[axis];
+  return k == n_[2] - 1 ? kNever : z0_ + (k + 1) * w_[2];
+}
+
+int CellGrid::neighbour(int cell, int axis, int side, double& shift) const {
+  auto k = coords(cell);
+  k[axis] += side;
+  shift = 0;
+  if (periodic(axis)) shift = -wrap_shift(k[axis], axis);
+  return index(k[0], k[1], k[2]);
+}
+
+}  // namespace core

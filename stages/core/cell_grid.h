@@ -1,0 +1,174 @@
+// The cell grid of the engine: geometry (cells of width >= d, periodic in x and y, and in z in
+// the box; in the Leidenfrost column z starts at the floor's lowest point and the top layer is
+// open-ended) and cell membership.
+//
+// Cells are at least one diameter wide, so two spheres can only touch while they sit in the
+// same or in neighbouring cells: a particle's candidates are those of its 27-cell stencil, and
+// after a crossing only the 9 cells of the new leading face are new to it.
+//
+// Membership is kept as a fixed block of slots per cell (see below), so that gathering the
+// candidates of 27 cells is 27 short copies with no branch per candidate.
+#pragma once
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "core/vec3.h"
+
+namespace core {
+
+struct GridConfig {
+  Vec3 box{1, 1, 1};  // periodic lengths in x, y (and z when periodic_z)
+  bool periodic_z = false;
+  double d = 1;
+  double z0 = 0;          // bottom of the grid (column)
+  double z_top = 0;       // top of the grid (column); the layer below it is open-ended
+  double min_height = 1;  // minimum layer height (column)
+};
+
+class CellGrid {
+ public:
+  CellGrid() = default;
+  // Throws std::invalid_argument when a periodic axis holds fewer than 3 cells.
+  explicit CellGrid(const GridConfig& c);
+
+  int cells() const { return n_[0] * n_[1] * n_[2]; }
+  int n(int axis) const { return n_[axis]; }
+  double width(int axis) const { return w_[axis]; }
+  bool periodic(int axis) const { return axis < 2 || periodic_z_; }
+  bool bottom_layer(int cell) const { return cell < n_[0] * n_[1]; }
+
+  int cell_of(const Vec3& r) const;
+  std::array<int, 3> coords(int cell) const {
+    const auto& c = coord_[cell];
+    return {c[0], c[1], c[2]};
+  }
+  // A cell whose whole stencil lies inside the grid with no periodic wrap: its neighbours are
+  // cell + stencil_offset(q) (q = 0..26, the order of for_each_stencil_cell), all unshifted, and
+  // after a move along axis by side the new face is cell + face_offset(axis, side, q), q < 9.
+  bool interior(int cell) const { return coord_[cell][3] != 0; }
+  int stencil_offset(int q) const { return stencil_[q]; }
+  int face_offset(int axis, int side, int q) const { return face_[axis][side > 0][q]; }
+  int index(int x, int y, int z) const { return (z * n_[1] + y) * n_[0] + x; }
+  // Faces [lo, hi) of cell coordinate k along axis; the column's outer layers are open.
+  double lower_face(int axis, int k) const;
+  double upper_face(int axis, int k) const;
+
+  // The cell next to `cell` along axis by side (+-1), with the shift that its coordinates
+  // take when the move wraps a periodic face (the particle's position changes by shift).
+  int neighbour(int cell, int axis, int side, double& shift) const;
+
+  // f(cell, shift): every cell of the stencil of `cell` (offsets -1..1 on each axis; the
+  // column's missing layers skipped), with the vector to add to a position in that cell to
+  // get its image next to `cell`. With only the face at `axis` + `side`, the 9 cells that
+  // became adjacent after a move along axis by side. With 3 cells along an axis the same cell
+  // appears twice with different images, as it must: both images are within reach.
+  template <class F>
+  void for_each_stencil_cell(int cell, F&& f) const {
+    const auto k = coords(cell);
+    for (int dz = -1; dz <= 1; ++dz) visit_layer(k, dz, -1, 1, -1, 1, f);
+  }
+  template <class F>
+  void for_each_face_cell(int cell, int axis, int side, F&& f) const {
+    const auto k = coords(cell);
+    if (axis == 2) {
+      visit_layer(k, side, -1, 1, -1, 1, f);
+      return;
+    }
+    for (int dz = -1; dz <= 1; ++dz) {
+      if (axis == 0)
+        visit_layer(k, dz, side, side, -1, 1, f);
+      else
+        visit_layer(k, dz, -1, 1, side, side, f);
+    }
+  }
+
+  // Membership: each cell holds its slots in a fixed-size block (the most centres a cell of its
+  // size can hold without overlap, so the block never overflows in a valid state); a cell
+  // that holds more (overlapping test states, the open top layer) keeps the rest in a spill
+  // list. Removal moves the cell's last slot into the gap.
+  void reset_slots(int slots);
+  void clear();
+  void insert(int slot, int cell);
+  void remove(int slot, int cell);
+  int count(int cell) const { return count_[cell]; }
+  int capacity() const { return cap_; }
+  template <class F>
+  void for_each_member(int cell, F&& f) const {
+    const int n = count_[cell], inline_n = std::min(n, cap_);
+    for (int m = 0; m < inline_n; ++m) f(members_[cell * cap_ + m]);
+    if (n > cap_)
+      for (const int s : spill_.at(cell)) f(s);
+  }
+  // Appends the slots of `cell` to out (room for capacity() more must be there) with `code`
+  // beside each; returns how many. Copies the whole block, so no branch per member.
+  int gather(int cell, int* out, std::uint8_t* codes, std::uint8_t code) const {
+    const int* block = &members_[cell * cap_];
+    if (cap_ == 8) {  // the usual size: a fixed copy the compiler turns into two moves
+      for (int m = 0; m < 8; ++m) out[m] = block[m];
+      for (int m = 0; m < 8; ++m) codes[m] = code;
+    } else {
+      for (int m = 0; m < cap_; ++m) out[m] = block[m];
+      for (int m = 0; m < cap_; ++m) codes[m] = code;
+    }
+    return std::min(count_[cell], cap_);
+  }
+  bool spilled(int cell) const { return count_[cell] > cap_; }
+  bool any_spill() const { return !spill_.empty(); }
+  const int* member_blocks() const { return members_.data(); }
+  const int* counts() const { return count_.data(); }
+  const std::vector<int>& spill(int cell) const { return spill_.at(cell); }
+  std::size_t bytes() const;
+
+ private:
+  template <class F>
+  void visit_layer(const std::array<int, 3>& k, int dz, int x0, int x1, int y0, int y1,
+                   F& f) const {
+    Vec3 s{0, 0, 0};
+    int z = k[2] + dz;
+    if (periodic_z_) {
+      s.z = wrap_shift(z, 2);
+    } else if (z < 0 || z >= n_[2]) {
+      return;
+    }
+    for (int dy = y0; dy <= y1; ++dy) {
+      int y = k[1] + dy;
+      s.y = wrap_shift(y, 1);
+      for (int dx = x0; dx <= x1; ++dx) {
+        int x = k[0] + dx;
+        s.x = wrap_shift(x, 0);
+        f(index(x, y, z), s);
+      }
+    }
+  }
+  // Wraps a periodic cell coordinate into [0, n) and returns the image shift of that cell.
+  double wrap_shift(int& k, int axis) const {
+    if (k < 0) {
+      k += n_[axis];
+      return -len_[axis];
+    }
+    if (k >= n_[axis]) {
+      k -= n_[axis];
+      return len_[axis];
+    }
+    return 0;
+  }
+
+  int n_[3] = {1, 1, 1};
+  double w_[3] = {1, 1, 1};
+  double len_[3] = {1, 1, 1};
+  double z0_ = 0;
+  bool periodic_z_ = false;
+  int cap_ = 8;
+  std::vector<std::array<std::int16_t, 4>> coord_;  // x, y, z of each cell, interior flag
+  int stencil_[27] = {};
+  int face_[3][2][9] = {};
+  std::vector<int> members_;               // cap_ per cell
+  std::vector<int> count_;                 // slots in each cell
+  std::vector<int> where_;                 // where_[slot]: its index in its cell
+  std::map<int, std::vector<int>> spill_;  // members beyond cap_, by cell
+};
+
+}  // namespace core
