@@ -37,6 +37,7 @@ class CellGrid {
   int cells() const { return n_[0] * n_[1] * n_[2]; }
   int n(int axis) const { return n_[axis]; }
   double width(int axis) const { return w_[axis]; }
+  double length(int axis) const { return len_[axis]; }
   bool periodic(int axis) const { return axis < 2 || periodic_z_; }
   bool bottom_layer(int cell) const { return cell < n_[0] * n_[1]; }
 

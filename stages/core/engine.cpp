@@ -228,21 +228,26 @@ void Engine::predict_floor(int k) {
 }
 
 // Candidates: the slots of the searched cells, each with the code of its cell's image shift.
+// The scratch holds 27 full blocks; only a spilled cell (never in a valid state of a scene's
+// usual density) can need more.
 void Engine::gather_cell(int c, const Vec3& shift) {
   const auto code = static_cast<std::uint8_t>(cand_.cells++);
   cand_.shift[code] = shift;
-  const std::size_t need = static_cast<std::size_t>(cand_.n + grid_.capacity()) +
-                           (grid_.spilled(c) ? grid_.spill(c).size() : 0);
-  if (need > cand_.slot.size()) {
+  const std::size_t need =
+      static_cast<std::size_t>(cand_.n + std::max(grid_.count(c), grid_.capacity()));
+  if (need > cand_.slot.size()) {  // only after a spilled cell
     cand_.slot.resize(2 * need);
     cand_.code.resize(2 * need);
+    cand_.pass.resize(2 * need);
   }
-  cand_.n += grid_.gather(c, &cand_.slot[cand_.n], &cand_.code[cand_.n], code);
-  if (grid_.spilled(c))
-    for (const int j : grid_.spill(c)) {
+  if (grid_.spilled(c)) {
+    grid_.for_each_member(c, [&](int j) {
       cand_.slot[cand_.n] = j;
       cand_.code[cand_.n++] = code;
-    }
+    });
+    return;
+  }
+  cand_.n += grid_.gather(c, &cand_.slot[cand_.n], &cand_.code[cand_.n], code);
 }
 
 // The 27-cell stencil of `cell`, or (face_axis >= 0) the 9 cells that became adjacent after
@@ -257,8 +262,13 @@ void Engine::gather(int cell, int face_axis, int face_side) {
     const int* count = grid_.counts();
     int* out = cand_.slot.data();
     int n = 0;
+    const SlotState* st = s_.data();
     const auto take = [&](int c) {
       std::memcpy(out + n, blocks + 8 * c, 8 * sizeof(int));  // the whole block: no branch
+      // Start loading the first two records now (stale block entries are still valid slots):
+      // by the time the search reads them they are in the cache.
+      __builtin_prefetch(st + blocks[8 * c]);
+      __builtin_prefetch(st + blocks[8 * c + 1]);
       n += std::min(count[c], 8);
     };
     if (face_axis < 0)
@@ -268,11 +278,50 @@ void Engine::gather(int cell, int face_axis, int face_side) {
     cand_.n = n;
     return;
   }
-  const auto add = [&](int c, const Vec3& shift) { gather_cell(c, shift); };
-  if (face_axis < 0)
-    grid_.for_each_stencil_cell(cell, add);
-  else
-    grid_.for_each_face_cell(cell, face_axis, face_side, add);
+  if (grid_.any_spill() || grid_.capacity() != 8) {
+    const auto add = [&](int c, const Vec3& shift) { gather_cell(c, shift); };
+    if (face_axis < 0)
+      grid_.for_each_stencil_cell(cell, add);
+    else
+      grid_.for_each_face_cell(cell, face_axis, face_side, add);
+    return;
+  }
+  // Cells at the grid's edges: per axis the neighbouring coordinates with their image shifts
+  // (periodic wrap) or none (the column's missing layers), then the same block copies.
+  const auto k = grid_.coords(cell);
+  int coord[3][3], len[3];
+  double shift[3][3];
+  for (int axis = 0; axis < 3; ++axis) {
+    len[axis] = 0;
+    const int lo = face_axis == axis ? face_side : -1, hi = face_axis == axis ? face_side : 1;
+    for (int d = lo; d <= hi; ++d) {
+      int x = k[axis] + d;
+      double sh = 0;
+      if (x < 0 || x >= grid_.n(axis)) {
+        if (!grid_.periodic(axis)) continue;
+        sh = x < 0 ? -grid_.length(axis) : grid_.length(axis);
+        x = x < 0 ? x + grid_.n(axis) : x - grid_.n(axis);
+      }
+      coord[axis][len[axis]] = x;
+      shift[axis][len[axis]++] = sh;
+    }
+  }
+  const int* blocks = grid_.member_blocks();
+  const int* count = grid_.counts();
+  int n = 0, cells = 0;
+  for (int iz = 0; iz < len[2]; ++iz)
+    for (int iy = 0; iy < len[1]; ++iy)
+      for (int ix = 0; ix < len[0]; ++ix) {
+        const int c = grid_.index(coord[0][ix], coord[1][iy], coord[2][iz]);
+        const auto code = static_cast<std::uint8_t>(cells);
+        cand_.shift[cells++] = {shift[0][ix], shift[1][iy], shift[2][iz]};
+        std::memcpy(&cand_.slot[n], blocks + 8 * c, 8 * sizeof(int));
+        std::memset(&cand_.code[n], code, 8);
+        __builtin_prefetch(&s_[blocks[8 * c]]);
+        n += std::min(count[c], 8);
+      }
+  cand_.n = n;
+  cand_.cells = cells;
 }
 
 // Relative position and velocity of slot k and candidate m (j advanced to now in registers).
@@ -300,7 +349,6 @@ template <bool Gravity, bool Shifted>
 void Engine::search_candidates(int k) {
   const int n = cand_.n;
   work_.pair_tests += n;
-  if (cand_.pass.size() < static_cast<std::size_t>(n)) cand_.pass.resize(cand_.slot.size());
   double bound = pair_bound(k);
   const double horizon = bound - now_;
   const SlotState a = s_[k];
