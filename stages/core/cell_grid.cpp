@@ -29,7 +29,14 @@ CellGrid::CellGrid(const GridConfig& c) : z0_(c.z0), periodic_z_(c.periodic_z) {
     w_[2] = len_[2] / n_[2];
   } else {
     len_[2] = c.z_top - z0_;
-    n_[2] = cells_along(len_[2], std::max(c.d, c.min_height));
+    const double h = std::max(c.d, c.min_height);
+    if (c.max_cells > 0) {
+      // The dilute gas high above the bed needs no fine layers: cap their number so that the
+      // grid holds about max_cells cells (memory), keeping at least 3 layers.
+      const long layers = std::max(3L, c.max_cells / (static_cast<long>(n_[0]) * n_[1]));
+      len_[2] = std::min(len_[2], static_cast<double>(layers) * h);
+    }
+    n_[2] = cells_along(len_[2], h);
     w_[2] = len_[2] / n_[2];
   }
   if (n_[0] < 3 || n_[1] < 3 || (periodic_z_ && n_[2] < 3))

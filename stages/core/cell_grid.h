@@ -26,6 +26,8 @@ struct GridConfig {
   double z0 = 0;          // bottom of the grid (column)
   double z_top = 0;       // top of the grid (column); the layer below it is open-ended
   double min_height = 1;  // minimum layer height (column)
+  long max_cells = 0;     // column: about this many cells at most (0: no limit); the layers above
+                          // then belong to the open-ended top layer
 };
 
 class CellGrid {
@@ -63,29 +65,15 @@ class CellGrid {
 
   // f(cell, shift): every cell of the stencil of `cell` (offsets -1..1 on each axis; the
   // column's missing layers skipped), with the vector to add to a position in that cell to
-  // get its image next to `cell`. With only the face at `axis` + `side`, the 9 cells that
-  // became adjacent after a move along axis by side. With 3 cells along an axis the same cell
-  // appears twice with different images, as it must: both images are within reach.
+  // get its image next to `cell` (used by validation; the engine's search walks the same
+  // stencil through coords(), stencil_offset() and face_offset()). With 3 cells along an axis
+  // the same cell appears twice with different images, as it must: both images are within
+  // reach.
   template <class F>
   void for_each_stencil_cell(int cell, F&& f) const {
     const auto k = coords(cell);
     for (int dz = -1; dz <= 1; ++dz) visit_layer(k, dz, -1, 1, -1, 1, f);
   }
-  template <class F>
-  void for_each_face_cell(int cell, int axis, int side, F&& f) const {
-    const auto k = coords(cell);
-    if (axis == 2) {
-      visit_layer(k, side, -1, 1, -1, 1, f);
-      return;
-    }
-    for (int dz = -1; dz <= 1; ++dz) {
-      if (axis == 0)
-        visit_layer(k, dz, side, side, -1, 1, f);
-      else
-        visit_layer(k, dz, -1, 1, side, side, f);
-    }
-  }
-
   // Membership: each cell holds its slots in a fixed-size block (the most centres a cell of its
   // size can hold without overlap, so the block never overflows in a valid state); a cell
   // that holds more (overlapping test states, the open top layer) keeps the rest in a spill
@@ -103,24 +91,8 @@ class CellGrid {
     if (n > cap_)
       for (const int s : spill_.at(cell)) f(s);
   }
-  // Appends the slots of `cell` to out (room for capacity() more must be there) with `code`
-  // beside each; returns how many. Copies the whole block, so no branch per member.
-  int gather(int cell, int* out, std::uint8_t* codes, std::uint8_t code) const {
-    const int* block = &members_[cell * cap_];
-    if (cap_ == 8) {  // the usual size: a fixed copy the compiler turns into two moves
-      for (int m = 0; m < 8; ++m) out[m] = block[m];
-      for (int m = 0; m < 8; ++m) codes[m] = code;
-    } else {
-      for (int m = 0; m < cap_; ++m) out[m] = block[m];
-      for (int m = 0; m < cap_; ++m) codes[m] = code;
-    }
-    return std::min(count_[cell], cap_);
-  }
-  bool spilled(int cell) const { return count_[cell] > cap_; }
-  bool any_spill() const { return !spill_.empty(); }
   const int* member_blocks() const { return members_.data(); }
   const int* counts() const { return count_.data(); }
-  const std::vector<int>& spill(int cell) const { return spill_.at(cell); }
   std::size_t bytes() const;
 
  private:

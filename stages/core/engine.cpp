@@ -25,7 +25,7 @@ const char* event_kind_name(EventKind kind) {
 }
 
 namespace {
-GridConfig grid_config(const EngineConfig& c) {
+GridConfig grid_config(const EngineConfig& c, int n_particles) {
   GridConfig g;
   g.box = c.box;
   g.periodic_z = c.periodic_z;
@@ -36,6 +36,7 @@ GridConfig grid_config(const EngineConfig& c) {
   g.z0 = -c.floor_A;
   g.z_top = c.z_top;
   g.min_height = 2 * c.floor_A + c.d / 2;
+  g.max_cells = 2L * n_particles;
   return g;
 }
 }  // namespace
@@ -46,16 +47,21 @@ Engine::Engine(const EngineConfig& config, const std::vector<Particle>& particle
   if (cfg_.has_floor)
     floor_ = Floor(cfg_.floor_A, cfg_.floor_omega, cfg_.floor_phase, cfg_.d / 2, cfg_.g,
                    cfg_.flat_floor);
-  if (cfg_.pairs) grid_ = CellGrid(grid_config(cfg_));
+  if (cfg_.pairs) grid_ = CellGrid(grid_config(cfg_, N));
   grid_.reset_slots(N);
   cand_.slot.resize(static_cast<std::size_t>(27 * grid_.capacity() + 64));
   cand_.code.resize(cand_.slot.size());
   cand_.pass.resize(cand_.slot.size());
   s_.assign(N, SlotState{});
-  for (auto* v : {&t_last_, &t_cell_, &t_floor_}) v->assign(N, 0.0);
+  // Only what the scene needs: floor contact times with a floor, collision times with the TC
+  // model.
+  t_cell_.assign(N, kNever);
+  if (cfg_.has_floor) t_floor_.assign(N, kNever);
+  if (cfg_.t_c > 0) t_last_.assign(N, 0.0);
   id_.resize(N);
   slot_.resize(N);
   axis_.assign(N, 0);
+  truncated_.assign(N, 0);
   side_.assign(N, 0);
   pairs_.assign(static_cast<std::size_t>(N) * kPairEntries, PairEntry{});
   for (int k = 0; k < N; ++k) {
@@ -67,7 +73,7 @@ Engine::Engine(const EngineConfig& config, const std::vector<Particle>& particle
     s_[k].vy = p.v.y;
     s_[k].vz = p.v.z;
     s_[k].t = p.t;
-    t_last_[k] = p.t_last;
+    if (cfg_.t_c > 0) t_last_[k] = p.t_last;
     s_[k].counter = p.counter;
     id_[k] = slot_[k] = k;
   }
@@ -106,7 +112,7 @@ Particle Engine::particle(int id) const {
   p.r = position(k);
   p.v = velocity(k);
   p.t = s_[k].t;
-  p.t_last = t_last_[k];
+  if (cfg_.t_c > 0) p.t_last = t_last_[k];
   p.counter = s_[k].counter;
   p.cell = s_[k].cell;
   return p;
@@ -155,13 +161,13 @@ void Engine::for_each_neighbour(int k, F&& f) const {
 // The schedule of one particle: the earliest of its crossing, floor contact and first pair entry.
 
 double Engine::next_time(int k) const {
-  return std::min({t_floor_[k], pairs_[k * kPairEntries].t, t_cell_[k]});
+  return std::min({floor_time(k), pairs_[k * kPairEntries].t, t_cell_[k]});
 }
 
 EventKind Engine::next_kind(int k) const {
   const double tp = pairs_[k * kPairEntries].t;
-  if (t_floor_[k] <= tp && t_floor_[k] <= t_cell_[k] && t_floor_[k] < kNever)
-    return EventKind::floor;
+  const double tf = floor_time(k);
+  if (tf <= tp && tf <= t_cell_[k] && tf < kNever) return EventKind::floor;
   if (tp <= t_cell_[k] && tp < kNever) return EventKind::pair;
   if (t_cell_[k] < kNever) return EventKind::cell;
   return EventKind::none;
@@ -187,11 +193,19 @@ int Engine::top() const {
   return k == size() ? size() : id_[k];
 }
 
-// Pair entries later than this are not kept: the last entry when the list is full, else the
+// Pair entries later than this are not kept. The list holds the earliest collisions of all
+// candidates tested since the last full prediction, in order; once it has been full, a
+// candidate found later than its last entry may have been dropped, so nothing later than that
+// entry can be added (not even after stale entries were removed from its front, which leaves
+// a shorter list that is still the true beginning of the sequence). Else the bound is the
 // floor contact (after it the velocity changes and everything is predicted anew) or the limit.
 double Engine::pair_bound(int k) const {
-  const double last = pairs_[k * kPairEntries + kPairEntries - 1].t;
-  return std::min({last, t_floor_[k], t_limit_});
+  const PairEntry* list = &pairs_[k * kPairEntries];
+  const double base = std::min(floor_time(k), t_limit_);
+  if (truncated_[k])
+    for (int e = kPairEntries - 1; e >= 0; --e)
+      if (list[e].partner >= 0) return std::min(base, list[e].t);
+  return std::min(base, list[kPairEntries - 1].t);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -220,74 +234,61 @@ void Engine::predict_crossing(int k) {
 // The floor contact is searched up to the next crossing only: a particle that leaves the
 // bottom layer cannot touch the floor before it returns, and every crossing searches again.
 void Engine::predict_floor(int k) {
+  if (!cfg_.has_floor) return;
   t_floor_[k] = kNever;
-  if (!cfg_.has_floor || (cfg_.pairs && !grid_.bottom_layer(s_[k].cell))) return;
+  if (cfg_.pairs && !grid_.bottom_layer(s_[k].cell)) return;
   const double bound = std::min(t_cell_[k], t_limit_);
   const double tf = floor_.contact_time(now_, s_[k].z, s_[k].vz, bound);
   if (tf < bound) t_floor_[k] = tf;
 }
 
-// Candidates: the slots of the searched cells, each with the code of its cell's image shift.
-// The scratch holds 27 full blocks; only a spilled cell (never in a valid state of a scene's
-// usual density) can need more.
-void Engine::gather_cell(int c, const Vec3& shift) {
-  const auto code = static_cast<std::uint8_t>(cand_.cells++);
-  cand_.shift[code] = shift;
-  const std::size_t need =
-      static_cast<std::size_t>(cand_.n + std::max(grid_.count(c), grid_.capacity()));
-  if (need > cand_.slot.size()) {  // only after a spilled cell
-    cand_.slot.resize(2 * need);
-    cand_.code.resize(2 * need);
-    cand_.pass.resize(2 * need);
-  }
-  if (grid_.spilled(c)) {
-    grid_.for_each_member(c, [&](int j) {
-      cand_.slot[cand_.n] = j;
-      cand_.code[cand_.n++] = code;
-    });
+// Candidates: the slots of the searched cells, each with the code of its cell's image shift
+// (codes written only when some cell is shifted). A cell's block is copied whole, so there is
+// no branch per member; the first records are prefetched, so that the search finds them in
+// the cache. The scratch holds 27 full blocks; only a cell holding more than a block (never in
+// a valid state below the open top layer) takes the long way.
+inline void Engine::take_cell(int c, std::uint8_t code, bool write_code) {
+  const int count = grid_.counts()[c];
+  const int cap = grid_.capacity();
+  if (cap == 8 && count <= 8) {  // the usual case: fixed-size copies, no branch per member
+    const int* block = grid_.member_blocks() + 8 * static_cast<std::ptrdiff_t>(c);
+    std::memcpy(cand_.slot.data() + cand_.n, block, 8 * sizeof(int));
+    if (write_code) std::memset(cand_.code.data() + cand_.n, code, 8);
+    __builtin_prefetch(&s_[block[0]]);  // a stale entry is still a valid slot
+    __builtin_prefetch(&s_[block[1]]);
+    cand_.n += count;
     return;
   }
-  cand_.n += grid_.gather(c, &cand_.slot[cand_.n], &cand_.code[cand_.n], code);
+  const std::size_t need = static_cast<std::size_t>(cand_.n + std::max(count, cap));
+  if (need > cand_.slot.size()) {  // room for this cell and 26 more full blocks
+    cand_.slot.resize(need + 27 * static_cast<std::size_t>(cap));
+    cand_.code.resize(cand_.slot.size());
+    cand_.pass.resize(cand_.slot.size());
+  }
+  int m = cand_.n;
+  grid_.for_each_member(c, [&](int j) {
+    cand_.slot[m] = j;
+    cand_.code[m++] = code;
+  });
+  cand_.n = m;
 }
 
 // The 27-cell stencil of `cell`, or (face_axis >= 0) the 9 cells that became adjacent after
-// a move along face_axis by face_side. Interior cells (no wrap, no spilled cell: the usual
-// case) take the short path through fixed offsets.
+// a move along face_axis by face_side. Interior cells (no periodic wrap, no missing layer:
+// the usual case) take fixed offsets and need no shifts; the others get per axis the
+// neighbouring coordinates with their image shifts (periodic wrap) or none (the column's
+// missing layers).
 void Engine::gather(int cell, int face_axis, int face_side) {
-  cand_.n = cand_.cells = 0;
-  cand_.shifted = true;
-  if (grid_.interior(cell) && !grid_.any_spill() && grid_.capacity() == 8) {
-    cand_.shifted = false;
-    const int* blocks = grid_.member_blocks();
-    const int* count = grid_.counts();
-    int* out = cand_.slot.data();
-    int n = 0;
-    const SlotState* st = s_.data();
-    const auto take = [&](int c) {
-      std::memcpy(out + n, blocks + 8 * c, 8 * sizeof(int));  // the whole block: no branch
-      // Start loading the first two records now (stale block entries are still valid slots):
-      // by the time the search reads them they are in the cache.
-      __builtin_prefetch(st + blocks[8 * c]);
-      __builtin_prefetch(st + blocks[8 * c + 1]);
-      n += std::min(count[c], 8);
-    };
+  cand_.n = 0;
+  cand_.shifted = !grid_.interior(cell);
+  if (!cand_.shifted) {
     if (face_axis < 0)
-      for (int q = 0; q < 27; ++q) take(cell + grid_.stencil_offset(q));
+      for (int q = 0; q < 27; ++q) take_cell(cell + grid_.stencil_offset(q), 0, false);
     else
-      for (int q = 0; q < 9; ++q) take(cell + grid_.face_offset(face_axis, face_side, q));
-    cand_.n = n;
+      for (int q = 0; q < 9; ++q)
+        take_cell(cell + grid_.face_offset(face_axis, face_side, q), 0, false);
     return;
   }
-  if (grid_.any_spill() || grid_.capacity() != 8) {
-    const auto add = [&](int c, const Vec3& shift) { gather_cell(c, shift); };
-    if (face_axis < 0)
-      grid_.for_each_stencil_cell(cell, add);
-    else
-      grid_.for_each_face_cell(cell, face_axis, face_side, add);
-    return;
-  }
-  // Cells at the grid's edges: per axis the neighbouring coordinates with their image shifts
-  // (periodic wrap) or none (the column's missing layers), then the same block copies.
   const auto k = grid_.coords(cell);
   int coord[3][3], len[3];
   double shift[3][3];
@@ -306,22 +307,14 @@ void Engine::gather(int cell, int face_axis, int face_side) {
       shift[axis][len[axis]++] = sh;
     }
   }
-  const int* blocks = grid_.member_blocks();
-  const int* count = grid_.counts();
-  int n = 0, cells = 0;
+  int cells = 0;
   for (int iz = 0; iz < len[2]; ++iz)
     for (int iy = 0; iy < len[1]; ++iy)
       for (int ix = 0; ix < len[0]; ++ix) {
-        const int c = grid_.index(coord[0][ix], coord[1][iy], coord[2][iz]);
         const auto code = static_cast<std::uint8_t>(cells);
         cand_.shift[cells++] = {shift[0][ix], shift[1][iy], shift[2][iz]};
-        std::memcpy(&cand_.slot[n], blocks + 8 * c, 8 * sizeof(int));
-        std::memset(&cand_.code[n], code, 8);
-        __builtin_prefetch(&s_[blocks[8 * c]]);
-        n += std::min(count[c], 8);
+        take_cell(grid_.index(coord[0][ix], coord[1][iy], coord[2][iz]), code, true);
       }
-  cand_.n = n;
-  cand_.cells = cells;
 }
 
 // Relative position and velocity of slot k and candidate m (j advanced to now in registers).
@@ -395,6 +388,7 @@ void Engine::search_candidates(int k) {
       --at;
     }
     list[at] = e;
+    if (list[kPairEntries - 1].partner >= 0) truncated_[k] = 1;
     bound = pair_bound(k);
   }
 }
@@ -413,6 +407,7 @@ void Engine::predict(int k) {
   predict_floor(k);
   PairEntry* list = &pairs_[k * kPairEntries];
   for (int e = 0; e < kPairEntries; ++e) list[e] = PairEntry{};
+  truncated_[k] = 0;
   if (cfg_.pairs) {
     gather(s_[k].cell, -1, 0);
     search(k);
@@ -464,7 +459,8 @@ void Engine::process_pair(int k) {
   const Vec3 dr = separation(position(k), position(j));
   const double dist = norm(dr);
   const Vec3 n = (1 / dist) * dr;
-  const bool elastic = now_ - t_last_[k] < cfg_.t_c || now_ - t_last_[j] < cfg_.t_c;
+  const bool elastic =
+      cfg_.t_c > 0 && (now_ - t_last_[k] < cfg_.t_c || now_ - t_last_[j] < cfg_.t_c);
   Vec3 va = velocity(k), vb = velocity(j);
   double dv1n = 0;
   dissipated_.add(collide_pair(va, vb, n, elastic ? 1.0 : cfg_.r, cfg_.mass, dv1n));
@@ -472,7 +468,7 @@ void Engine::process_pair(int k) {
   s_[j].vx = vb.x, s_[j].vy = vb.y, s_[j].vz = vb.z;
   virial_.add(cfg_.mass * dv1n * dist);
   if (sampler_) sampler_->add_collision(s_[k].z, s_[j].z, cfg_.mass * dv1n * n.z);
-  t_last_[k] = t_last_[j] = now_;
+  if (cfg_.t_c > 0) t_last_[k] = t_last_[j] = now_;
   ++s_[k].counter;
   ++s_[j].counter;
   ++counts_.pair;
@@ -507,12 +503,12 @@ void Engine::process_cell(int k) {
 
 void Engine::process_floor(int k) {
   advance(k, now_);
-  const bool elastic = now_ - t_last_[k] < cfg_.t_c;
+  const bool elastic = cfg_.t_c > 0 && now_ - t_last_[k] < cfg_.t_c;
   const double vz = s_[k].vz;
   const double vz_new = floor_.bounce(now_, vz, elastic ? 1.0 : cfg_.r_wall);
   floor_work_.add(0.5 * cfg_.mass * (vz_new * vz_new - vz * vz));
   s_[k].vz = vz_new;
-  t_last_[k] = now_;
+  if (cfg_.t_c > 0) t_last_[k] = now_;
   ++s_[k].counter;
   ++counts_.floor;
   if (elastic && cfg_.r_wall < 1) ++counts_.elastic_tc;
@@ -555,7 +551,7 @@ void Engine::rebase(double shift, double t_epoch) {
   };
   for (int k = 0; k < size(); ++k) {
     s_[k].t -= shift;
-    t_last_[k] -= shift;
+    if (cfg_.t_c > 0) t_last_[k] -= shift;
     if (!cfg_.pairs && cfg_.box.x > 0 && cfg_.box.y > 0) {
       reduce(s_[k].x, cfg_.box.x);
       reduce(s_[k].y, cfg_.box.y);
@@ -583,7 +579,7 @@ void Engine::sort_slots() {
   std::vector<int> from(N);
   for (int id = 0; id < N; ++id) from[start[s_[slot_[id]].cell]++] = slot_[id];
   permute(s_, from);
-  permute(t_last_, from);
+  if (cfg_.t_c > 0) permute(t_last_, from);
   permute(id_, from);
   for (int k = 0; k < N; ++k) slot_[id_[k]] = k;
 }
@@ -608,9 +604,10 @@ void Engine::predict_all(double t_limit) {
 
 double Engine::bytes_per_particle() const {
   if (size() == 0) return 0;
-  const double per_slot = sizeof(SlotState) + 3 * sizeof(double) + 2 * sizeof(int) +
-                          2 * sizeof(std::int8_t) + kPairEntries * sizeof(PairEntry);
-  const double total = per_slot * size() + static_cast<double>(grid_.bytes()) +
+  const auto vec = [](const auto& v) { return static_cast<double>(v.capacity() * sizeof(v[0])); };
+  const double total = vec(s_) + vec(t_last_) + vec(id_) + vec(slot_) + vec(t_cell_) +
+                       vec(t_floor_) + vec(axis_) + vec(side_) + vec(pairs_) + vec(truncated_) +
+                       static_cast<double>(grid_.bytes()) +
                        static_cast<double>(cand_.slot.capacity() * (2 * sizeof(int) + 1)) +
                        static_cast<double>(queue_.bytes());
   return total / size();

@@ -174,8 +174,8 @@ class Engine {
   void predict_crossing(int k);                         // t_cell_, axis_, side_
   void predict_floor(int k);                            // t_floor_, bounded by the crossing
   void gather(int cell, int face_axis, int face_side);  // fills cand_
-  void gather_cell(int cell, const Vec3& shift);        // appends a cell's slots to cand_
-  void search(int k);                                   // pair entries with the gathered cand_
+  void take_cell(int cell, std::uint8_t code, bool write_code);  // appends a cell's slots
+  void search(int k);  // pair entries with the gathered cand_
   template <bool Gravity, bool Shifted>
   void search_candidates(int k);
   template <bool Gravity>
@@ -184,6 +184,7 @@ class Engine {
   double next_time(int k) const;
   EventKind next_kind(int k) const;
   double pair_bound(int k) const;
+  double floor_time(int k) const { return cfg_.has_floor ? t_floor_[k] : kNever; }
   void sort_slots();
   Vec3 position(int k) const { return {s_[k].x, s_[k].y, s_[k].z}; }
   Vec3 velocity(int k) const { return {s_[k].vx, s_[k].vy, s_[k].vz}; }
@@ -209,19 +210,20 @@ class Engine {
     int cell = 0;
   };
   std::vector<SlotState> s_;
-  std::vector<double> t_last_;
-  std::vector<int> id_;    // id_[k]: the particle in slot k
-  std::vector<int> slot_;  // slot_[id]: the slot of particle id
+  std::vector<double> t_last_;  // with the TC model only (t_c > 0)
+  std::vector<int> id_;         // id_[k]: the particle in slot k
+  std::vector<int> slot_;       // slot_[id]: the slot of particle id
   // Slot arrays: events.
-  std::vector<double> t_cell_, t_floor_;
+  std::vector<double> t_cell_, t_floor_;  // t_floor_ with a floor only
   std::vector<std::int8_t> axis_, side_;
-  std::vector<PairEntry> pairs_;  // kPairEntries per slot, sorted by time
+  std::vector<PairEntry> pairs_;         // kPairEntries per slot, sorted by time
+  std::vector<std::uint8_t> truncated_;  // the slot's list has been full (see pair_bound)
   // Scratch of one search: the candidates' slots and the codes of their image shifts.
   struct Candidates {
     std::vector<int> slot, pass;
     std::vector<std::uint8_t> code;
     Vec3 shift[27];
-    int n = 0, cells = 0;
+    int n = 0;
     bool shifted = true;  // false: every candidate unshifted, codes not written
   } cand_;
 

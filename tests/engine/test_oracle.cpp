@@ -257,6 +257,30 @@ TEST(Oracle, BoxNextEventEqualsBruteForce) {
   EXPECT_GT(stats.pair, 1000);
 }
 
+// Long event sequences in larger states, so that the engine's bookkeeping between full
+// predictions is exercised: pair entries kept across cell crossings (only the new face
+// searched), stale entries dropped from the front of a list that had been full, interior and
+// edge cells. 5-6 cells per side, tens of particles, thousands of events per state.
+TEST(Oracle, LongSequencesEqualBruteForce) {
+  OracleStats stats;
+  const int events = kSanitized ? 300 : 1000;
+  for (std::uint64_t seed = 301; seed <= 306; ++seed) {
+    core::Rng rng(seed, core::RngStream::placement);
+    const bool box = seed % 2 == 1;
+    const double L = 5 + 1.5 * rng.uniform();
+    const int N = box ? 40 : 30;
+    Scene s = box ? Scene{box_config(L, 0.8), true}
+                  : Scene{floor_config(L, 0.1, 30, 2 * M_PI * rng.uniform()), false};
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", L = " + std::to_string(L) +
+                 (box ? ", box" : ", floor"));
+    check_state(s, seed, N, events, stats);
+    if (HasFatalFailure()) return;
+  }
+  std::printf("oracle long sequences: %ld events compared (%ld pair, %ld floor), %ld skipped\n",
+              stats.events, stats.pair, stats.floor, stats.skipped);
+  EXPECT_GT(stats.pair, 5000);
+}
+
 // The ball scene (no pairs): the floor search alone against the brute force.
 TEST(Oracle, BallFloorOnlyEqualsBruteForce) {
   OracleStats stats;

@@ -98,6 +98,9 @@ TEST(Validation, CheckAtEventFindsAParticleBelowTheFloor) {
 
 // A clean Leidenfrost run (d = 1, N = 200, l = 5, Gamma = 90) with validation on at every event
 // and at every tick raises nothing over many events; Simulation throws if it finds anything.
+// The dense lattice start makes lists of pair entries fill, go stale and meet crossings: this
+// run found an overlap when the engine still added entries after the end of a list that had
+// been full (Engine::pair_bound).
 TEST(Validation, CleanLeidenfrostRunRaisesNothing) {
   auto p = leidenfrost_params(200, 5, 0.9, 1e-5, 11);
   p.run.t_eq = 10;
