@@ -9,6 +9,7 @@
 
 #include "brute_force.h"
 #include "core/floor.h"
+#include "core/rng.h"
 #include "core/simulation.h"
 #include "engine_test_util.h"
 #include "run_params_util.h"
@@ -159,6 +160,59 @@ TEST(HardCaseFloor, BallSceneOnVibratingFloorValidated) {
   const auto& snap = sim.record().snapshots.back();
   const double zw = A * std::sin(w * sim.record().t_end);
   for (int i = 0; i < 100; ++i) EXPECT_GE(snap.position[3 * i + 2] - d / 2 - zw, -1e-10 * d);
+}
+
+// Riding: balls that ride the vibrating floor (caught again within t_c after every bounce) are
+// never held inside it beyond the contact search's tolerance. After a bounce the search steps
+// at least sqrt(2 tol / M) (floor.h), so a re-contact sooner than that is found one step late,
+// at a gap no lower than -tol = -1e-12 d; the validation pass allows 1e-10 d. Checked at every
+// floor contact and, for one stretch, at every 1e-5 time units for every ball.
+TEST(HardCaseFloor, RidingBallsStayAboveTheFloorToTheSearchTolerance) {
+  const double d = 1.0 / 16, A = 0.1 / 16, w = 120;
+  auto c = floor_config(2, A, w, 0, 0.7, 0.7, 1e-5 / 16, false);
+  c.d = d;
+  c.mass = d * d * d;
+  std::vector<Particle> p;
+  core::Rng rng(3, core::RngStream::test);
+  for (int i = 0; i < 100; ++i)
+    p.push_back(
+        make_particle({2 * rng.uniform(), 2 * rng.uniform(), d / 2 + A + 0.05 * rng.uniform()},
+                      {0, 0, 0.1 * rng.normal()}));
+  Engine e(c, p);
+  e.predict_all(1);
+  double worst_contact = 0, worst_sample = 0;
+  const auto gap = [&](int i) {
+    return (e.position_at(i, e.now()).z - d / 2 - e.floor().z(e.now())) / d;
+  };
+  const int ticks = 100;  // the balls settle into riding after some tens of time units
+  for (int tick = 0; tick < ticks; ++tick) {
+    if (tick == 80)
+      for (int q = 1; q < 100000; q += kSanitized ? 10 : 1) {
+        e.run_until(q * 1e-5);
+        for (int i = 0; i < 100; ++i) worst_sample = std::min(worst_sample, gap(i));
+      }
+    e.schedule_caller(1);
+    for (long floors = e.counts().floor;;) {
+      const int id = e.step();
+      if (id < 0) break;
+      if (e.counts().floor > floors) {
+        floors = e.counts().floor;
+        worst_contact = std::min(worst_contact, gap(id));
+      }
+    }
+    e.run_until(1);
+    e.synchronise(1);
+    e.rebase(1, tick + 1.0);
+    e.predict_all(1);
+  }
+  std::printf(
+      "riding: %lld floor contacts (%lld TC-elastic), lowest gap %.3g d at a contact, "
+      "%.3g d at the samples\n",
+      static_cast<long long>(e.counts().floor), static_cast<long long>(e.counts().elastic_tc),
+      worst_contact, worst_sample);
+  EXPECT_GT(e.counts().elastic_tc, 5000);  // they do ride
+  EXPECT_GE(worst_contact, -1e-12);
+  EXPECT_GE(worst_sample, -1e-12);
 }
 
 // ---------------------------------------------------------------------------------------------
