@@ -129,16 +129,6 @@ int CellGrid::cell_of(const Vec3& r) const {
                index1(r.z, periodic_z_ ? 0 : z0_, w_[2], n_[2]));
 }
 
-double CellGrid::lower_face(int axis, int k) const {
-  if (periodic(axis)) return k * w_[axis];
-  return k == 0 ? -kNever : z0_ + k * w_[2];
-}
-
-double CellGrid::upper_face(int axis, int k) const {
-  if (periodic(axis)) return (k + 1) * w_[axis];
-  return k == n_[2] - 1 ? kNever : z0_ + (k + 1) * w_[2];
-}
-
 int CellGrid::neighbour(int cell, int axis, int side, double& shift) const {
   auto k = coords(cell);
   k[axis] += side;

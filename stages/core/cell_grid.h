@@ -15,6 +15,7 @@
 #include <map>
 #include <vector>
 
+#include "core/geometry.h"
 #include "core/vec3.h"
 
 namespace core {
@@ -56,8 +57,14 @@ class CellGrid {
   int face_offset(int axis, int side, int q) const { return face_[axis][side > 0][q]; }
   int index(int x, int y, int z) const { return (z * n_[1] + y) * n_[0] + x; }
   // Faces [lo, hi) of cell coordinate k along axis; the column's outer layers are open.
-  double lower_face(int axis, int k) const;
-  double upper_face(int axis, int k) const;
+  double lower_face(int axis, int k) const {
+    if (axis < 2 || periodic_z_) return k * w_[axis];
+    return k == 0 ? -kNever : z0_ + k * w_[2];
+  }
+  double upper_face(int axis, int k) const {
+    if (axis < 2 || periodic_z_) return (k + 1) * w_[axis];
+    return k == n_[2] - 1 ? kNever : z0_ + (k + 1) * w_[2];
+  }
 
   // The cell next to `cell` along axis by side (+-1), with the shift that its coordinates
   // take when the move wraps a periodic face (the particle's position changes by shift).
