@@ -278,7 +278,7 @@ TEST(Oracle, LongSequencesEqualBruteForce) {
   }
   std::printf("oracle long sequences: %ld events compared (%ld pair, %ld floor), %ld skipped\n",
               stats.events, stats.pair, stats.floor, stats.skipped);
-  EXPECT_GT(stats.pair, 5000);
+  EXPECT_GT(stats.pair, 3 * events);  // most events are pair collisions
 }
 
 // The ball scene (no pairs): the floor search alone against the brute force.
