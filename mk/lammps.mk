@@ -1,4 +1,4 @@
-# make lammps: issue 7's side-by-side with LAMMPS granular (report/LAMMPS.md, report/lammps/).
+# make lammps: the side-by-side with LAMMPS granular (report/LAMMPS.md, report/lammps/).
 # The same S_1 and S_1/2 of the dissipative family (tools/lammps/study.json: 2 seeds, t_eq 50,
 # t_meas 100) in our simulate and in LAMMPS (linear spring-dashpot, fix wall/gran wiggle), the
 # LAMMPS runs written as RUN.h5 and analysed by our own coarsegrain and lfo; S_1 again with the

@@ -1,4 +1,4 @@
-# make speed-error: issue 7's speed-against-error study (report/SPEED_ERROR.md).
+# make speed-error: the speed-against-error study (report/SPEED_ERROR.md).
 # Runs the pipeline's own stages ($(BIN)/scale, simulate, coarsegrain, lfo) over the plan in
 # params/speed_error/plan.json, one simulation at a time under `nice -n 10`; the tables and
 # figures go to report/speed_error/, the runs to results/speed_error/ (a finished run whose
@@ -14,7 +14,7 @@ SE_PY := /usr/bin/python3
 # export of a commit while the working tree holds someone's unfinished engine).
 SE_BIN ?=
 SE_STAGES := $(or $(SE_BIN),$(BIN))
-SE_BIN_NOTE ?= $(if $(SE_BIN),binaries from $(SE_BIN),$(BIN) built from this checkout)
+SE_BIN_NOTE ?= $(if $(SE_BIN),the binaries in SE_BIN,$(BIN) built from this checkout)
 
 .PHONY: speed-error speed-error-report speed-error-clean
 speed-error: $(if $(SE_BIN),,build)

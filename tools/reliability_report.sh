@@ -29,7 +29,7 @@ else:
     ok = s["failures"] == 0 and s["passes"] > 0
     status = 0 if ok else 1
     rows = [
-        ("run", f"`{s.get('params', '?')}` (N = {s['N']}, d = {s['d']:g})"),
+        ("run", f"`{s.get('params', '?')}` in the soak's work folder (N = {s['N']}, d = {s['d']:g})"),
         ("events", f"{s['events']:,}".replace(",", " ")),
         ("simulated time t", f"{s['t']:.4g}"),
         ("validation passes", f"{s['passes']}"),

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Run one S_d of our pipeline (a RUN.json written by the scale stage) in LAMMPS granular and
-write the result as a RUN.h5 that our coarsegrain and lfo stages read unchanged (issue 7,
-"side by side with what a user would otherwise run").
+write the result as a RUN.h5 that our coarsegrain and lfo stages read unchanged: our code side
+by side with what a user would otherwise run.
 
   lmp_run.py --run RUN.json --out RUN.h5 --lmp /usr/bin/lmp [--tc1 1e-3] [--steps-per-contact 25]
   lmp_run.py --ours BIN/simulate --run RUN.json --out RUN.h5     (our simulate, timed the same way)
@@ -88,7 +88,7 @@ def whole(x, unit, what):
 
 
 # ------------------------------------------------------------------------------------------------
-# Sphere-slab volumes (SPEC section 4), vectorised over particles; the same formula as
+# Sphere-slab volumes (docs/PHYSICS.md section 4), vectorised over particles; the same formula as
 # core/slab_volume.h: V = pi (u_b - u_a) (R^2 - (u_a^2 + u_a u_b + u_b^2)/3), u clipped to [-R, R].
 class Profiles:
     def __init__(self, d, mass, dz, z_lo, z_top):

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Speed against error (issue 7): runs, window analysis, CSV tables.
+"""Speed against error: runs, window analysis, CSV tables.
 
   speed_error.py --bin BUILD/bin --plan params/speed_error/plan.json --out results/speed_error \
                  --csv report/speed_error
@@ -29,6 +29,13 @@ import h5py
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def shown_path(p):
+    """p relative to the repository root, or "" when it lies outside the repository (a folder of
+    one machine, which the committed tables do not record)."""
+    rel = os.path.relpath(os.path.abspath(p), ROOT)
+    return "" if rel == ".." or rel.startswith("../") else rel
 
 
 def tag(d):
@@ -283,7 +290,7 @@ def main():
     os.makedirs(args.csv, exist_ok=True)
     R = Runner(args.bin, args.out, plan)
     t_start = time.time()
-    meta = {"plan": args.plan, "bin": args.bin, "bin_note": args.bin_note, "out": args.out,
+    meta = {"plan": args.plan, "bin": shown_path(args.bin), "bin_note": args.bin_note, "out": args.out,
             "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
 
     # scale: the base RUN.json of every S_d (one seed; variants are written from it).
