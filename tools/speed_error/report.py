@@ -694,7 +694,7 @@ def main():
                                          pct(r["dist_T_L2_err"], 2),
                                          ", ".join(sig) if sig else "none"))
     L.append("\nFlat floor: %s.\n" % "; ".join(fl_lines))
-    L.append("\n### Proposal for params/study/quick.json (for the lead to apply)\n")
+    L.append("\n### Proposal for params/study/quick.json\n")
     L.append("The current quick study: seeds %s, t_meas %g, t_eq %s. Proposed from the "
              "measured t_req above (windows a multiple of the LFO segment, at least two "
              "segments):\n\n" % (
