@@ -18,7 +18,7 @@ CMAKE_FLAGS ?=
 # LAUNCH=local (default) or LAUNCH=slurm: how simulate jobs are started (mk/launch.mk).
 LAUNCH ?= local
 -include mk/launch.mk
-# Issue 7's studies beside the pipeline: make speed-error (mk/speed_error.mk), make lammps
+# Studies beside the pipeline: make speed-error (mk/speed_error.mk), make lammps
 # (mk/lammps.mk).
 -include mk/speed_error.mk mk/lammps.mk
 

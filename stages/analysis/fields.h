@@ -1,7 +1,7 @@
-// Profiles and totals of one S_d from the RUN records of its seeds (SPEC section 4, issue 4):
+// Profiles and totals of one S_d from the RUN records of its seeds (docs/PHYSICS.md section 4):
 // <phi(z)>_t, <T*(z)>_t, <u_z(z)>_t on slabs of height merge * dz_run; the totals I_d, J_in,
 // I_d / d, T*_tot, I_d / (d T*_tot), the energy closure |J_in - I_d| / I_d; and two checks, the
-// particle count recovered from phi(z) and the hydrostatic balance of SPEC eq. 3a.
+// particle count recovered from phi(z) and the hydrostatic balance of the paper's eq. 3a.
 //
 // Error rule (every Quantity and profile column): err = max(err_seeds, err_blocks), the larger
 // (more honest) of
@@ -16,8 +16,8 @@
 // (= Delta P_above / (l^2 t_meas)) the per-block values are time derivatives whose sum
 // telescopes, so err_blocks overestimates their error by about sqrt(number of bins): measured
 // 4-7x on d = 1 runs against the spread over 6 seeds. The checks built on them are conservative.
-// Values are pooled estimators over all samples of all seeds, as SPEC section 4 defines them
-// (sum V v^2 / sum V over samples and particles), not means of per-seed values.
+// Values are pooled estimators over all samples of all seeds, as docs/PHYSICS.md section 4
+// defines them (sum V v^2 / sum V over samples and particles), not means of per-seed values.
 // Units: lengths d_1, velocities sqrt(g d_1), energies m_1 g d_1, times sqrt(d_1 / g).
 #pragma once
 #include <cstdint>

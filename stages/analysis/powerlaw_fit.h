@@ -1,5 +1,5 @@
-// Power-law fits across a family of systems (SPEC section 4): a_0 = C d^(1/2), a_0 = C d^beta,
-// and omega_0 against d (weighted mean and log-log slope).
+// Power-law fits across a family of systems (docs/PHYSICS.md section 4):
+// a_0 = C d^(1/2), a_0 = C d^beta, and omega_0 against d (weighted mean and log-log slope).
 //
 // Every fit is weighted least squares in log space: y_i = ln a_i with standard error
 // s_i = a_err_i / a_i (first-order propagation), weight 1 / s_i^2, model ln a = ln C + beta ln x.

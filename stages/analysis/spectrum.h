@@ -1,5 +1,5 @@
 // Power spectral density by Welch's method and the spectral peak of the low-frequency
-// oscillation (SPEC section 4, "Low-frequency oscillations").
+// oscillation (docs/PHYSICS.md section 4, "Low-frequency oscillations").
 //
 // Convention (one-sided, angular frequency):
 //   omega_k = k d_omega, d_omega = 2 pi / (M dt), k = 0 .. floor(M/2), M = samples per segment.

@@ -1,17 +1,18 @@
 // coarsegrain: profiles, totals and checks of one S_d from the RUN.h5 files of its seeds
-// (SPEC sections 4 and 8, issue 4).
+// (docs/PHYSICS.md sections 4 and 8).
 //   coarsegrain --out DIR/FIELDS.h5 [--dz X] RUN.h5 [RUN.h5 ...]
 // --dz: output slab height, a multiple of the runs' dz whose merged slabs tile the column
 // (default: the runs' dz). The reductions and the error rule are in analysis/fields.h.
 //
-// FIELDS.h5 (units of SPEC section 1; every error is err = max(err_seeds, err_blocks)):
+// FIELDS.h5 (units of docs/PHYSICS.md section 1; every error is err = max(err_seeds, err_blocks)):
 //   /                 attributes creator = "granular-leidenfrost coarsegrain", code_version,
 //                     inputs [R] (the RUN.h5 paths), seeds [R] (as text), d, N, l, mass, g,
 //                     runs, blocks, t_meas_total (measured time summed over seeds), dz (output
 //                     slab height), dz_run, merge (run slabs per slab), z_lo, error_rule (text)
 //   /profiles/        z [K] slab centres; phi, T, u_z [K] with <name>_err, <name>_err_seeds,
-//                     <name>_err_blocks [K]: <phi(z)>_t, <T*(z)>_t (SPEC 4, V_i-weighted),
-//                     <u_z(z)>_t on slabs [z_lo + k dz, z_lo + (k+1) dz); T = u_z = 0 where phi = 0
+//                     <name>_err_blocks [K]: <phi(z)>_t, <T*(z)>_t (V_i-weighted, docs/PHYSICS.md
+//                     section 4), <u_z(z)>_t on slabs [z_lo + k dz, z_lo + (k+1) dz);
+//                     T = u_z = 0 where phi = 0
 //   /hydrostatic/     z_edge, kinetic, collisional, weight, residual, residual_err, applies [E]:
 //                     time-averaged vertical momentum flux per unit area across each slab edge
 //                     (kinetic + collisional) against the weight per unit area of the material

@@ -1,5 +1,5 @@
 // continuum: the steady granular-hydrodynamics prediction of one S_d's Leidenfrost profiles
-// phi(z), T*(z) (issue 10), beside the simulation's. Equations, closures and method:
+// phi(z), T*(z), beside the simulation's. Equations, closures and method:
 // stages/hydro/column.h and docs/CONTINUUM.md.
 //   continuum --run RUN.json --fields FIELDS.h5 --out DIR/CONTINUUM.h5
 //             [--floor-T X] [--mu-scale S] [--wall-density contact|bulk] [--mask-phi M]
@@ -9,7 +9,7 @@
 //   wall_input  q(0) = the energy flux of the vibrating floor (column.h), T(0) solved for;
 //   floor_T     T(0) = the simulation's floor temperature: the phi-weighted mean of T over the
 //               FIELDS slabs with centres in [0, max(d/10, first slab)] (or --floor-T).
-// CONTINUUM.h5 (units of SPEC section 1):
+// CONTINUUM.h5 (units of docs/PHYSICS.md section 1):
 //   /            attributes creator, code_version, run, fields, d, N, l, filling, closures,
 //                method, wall_model, comparison (how the distances are defined), mask_phi
 //   /wall_input/, /floor_T/   datasets z, phi, T, q [K] on the FIELDS z grid (phi = T = q = 0

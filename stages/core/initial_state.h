@@ -1,4 +1,4 @@
-// Initial configurations from the seed (SPEC section 3): non-overlapping placement and
+// Initial configurations from the seed (docs/PHYSICS.md section 3): non-overlapping placement and
 // velocities at temperature T0, each from its own random stream.
 #pragma once
 #include <vector>

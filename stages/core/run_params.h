@@ -1,5 +1,6 @@
-// What one simulation is: the scene, its physical system and the run settings (SPEC section 8).
-// Plain data; io/params.{h,cpp} reads and writes it as RUN.json and validates every field.
+// What one simulation is: the scene, its physical system and the run settings
+// (docs/PHYSICS.md section 8). Plain data; io/params.{h,cpp} reads and writes it as RUN.json and
+// validates every field.
 #pragma once
 #include <cstdint>
 #include <string>

@@ -1,5 +1,5 @@
 // Everything one simulation records, in memory; io/run_h5 writes it as RUN.h5 (H5MD layout,
-// see ARCHITECTURE.md) and reads it back. Units as in SPEC section 1.
+// see ARCHITECTURE.md) and reads it back. Units as in docs/PHYSICS.md section 1.
 #pragma once
 #include <cstdint>
 #include <map>
@@ -29,9 +29,10 @@ struct Snapshot {
   std::vector<double> velocity;
 };
 
-// Profile sums over the measurement window, stored per block of dt_block (SPEC section 4).
-// Slab k covers [z_lo + k dz, z_lo + (k+1) dz), k = 0 .. n_slabs-1. Every [block][slab] array
-// is row-major with n_blocks * n_slabs entries (volume_v: n_blocks * n_slabs * 3).
+// Profile sums over the measurement window, stored per block of dt_block
+// (docs/PHYSICS.md section 4). Slab k covers [z_lo + k dz, z_lo + (k+1) dz),
+// k = 0 .. n_slabs-1. Every [block][slab] array is row-major with n_blocks * n_slabs entries
+// (volume_v: n_blocks * n_slabs * 3).
 // The sums run over the samples of the block (one sample every dt_prof) and over particles:
 //   volume        sum V_i(slab)                 exact sphere-slab volume (spherical caps)
 //   volume_v      sum V_i(slab) v_i             (3 components)

@@ -1,5 +1,6 @@
-// The S_d family: scaling a reference system S_1 to particle diameter d (SPEC section 2).
-// Units: lengths in d_1, time in sqrt(d_1/g), mass in m_1 (a particle of diameter d has m = d^3).
+// The S_d family: scaling a reference system S_1 to particle diameter d (docs/PHYSICS.md
+// section 2). Units: lengths in d_1, time in sqrt(d_1/g), mass in m_1 (a particle of diameter d
+// has m = d^3).
 #pragma once
 #include <stdexcept>
 #include <string>
@@ -31,7 +32,7 @@ struct Reference {
   double z_top = 60;    // height of the profile column and cell grid [d_1], d-invariant
 };
 
-// One member S_d of the family with every derived number of SPEC section 2.
+// One member S_d of the family with every derived number of docs/PHYSICS.md section 2.
 struct ScaledSystem {
   double d = 1;
   long N = 0;           // N_d = F_d l_d^2 / d^2

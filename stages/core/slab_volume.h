@@ -1,6 +1,6 @@
-// Exact volume of a sphere inside horizontal slabs (SPEC section 4: phi(z) from spherical caps).
-// A sphere of diameter d, centre height zc, cut by the planes z = a and z = b (a < b): with
-// u = z - zc clipped to [-R, R] (R = d/2),
+// Exact volume of a sphere inside horizontal slabs (docs/PHYSICS.md section 4: phi(z) from
+// spherical caps). A sphere of diameter d, centre height zc, cut by the planes z = a and z = b
+// (a < b): with u = z - zc clipped to [-R, R] (R = d/2),
 //   V(a, b) = pi (u_b - u_a) (R^2 - (u_a^2 + u_a u_b + u_b^2) / 3),
 // the integral of the disc area pi (R^2 - u^2) over [u_a, u_b]. This form has no cancellation for
 // thin slabs; the tests check it against differences of spherical-cap volumes

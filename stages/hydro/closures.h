@@ -1,12 +1,11 @@
 // Revised Enskog closures for a monodisperse gas of smooth inelastic hard spheres: Garzo & Dufty,
 // Phys. Rev. E 59, 5895 (1999), first Sonine approximation, in the form MFIX implements
-// (model/calc_mu_s.f, GD_1999), as listed in /work/shared/REFERENCES.md. Every formula is written
-// out in docs/CONTINUUM.md.
+// (model/calc_mu_s.f, GD_1999). Every formula is written out in docs/CONTINUUM.md.
 //
-// Units: SPEC section 1 (d_1 = g = m_1 = 1, rho_p = 6/pi). `T` is the granular temperature per
-// unit mass, Theta = kT/m = (1/3)(<v^2> - <v>^2) [g d_1]; `phi` the packing fraction; `d` the
-// particle diameter [d_1]; `e` the particle-particle restitution. The particle mass is
-// m = rho_p pi d^3 / 6 and the number density n = 6 phi / (pi d^3).
+// Units: docs/PHYSICS.md section 1 (d_1 = g = m_1 = 1, rho_p = 6/pi). `T` is the granular
+// temperature per unit mass, Theta = kT/m = (1/3)(<v^2> - <v>^2) [g d_1]; `phi` the packing
+// fraction; `d` the particle diameter [d_1]; `e` the particle-particle restitution. The particle
+// mass is m = rho_p pi d^3 / 6 and the number density n = 6 phi / (pi d^3).
 //
 // Heat flux convention: q = -kappa dT/dz - mu_n dn/dz, energy per unit area and time.
 #pragma once
@@ -19,7 +18,7 @@ namespace hydro {
 struct ClosureParams {
   double e = 1;         // particle-particle restitution, 0 < e <= 1
   double d = 1;         // diameter [d_1]
-  double rho_p = 0;     // material density [m_1 / d_1^3]; 0 means 6/pi (SPEC section 1)
+  double rho_p = 0;     // material density [m_1 / d_1^3]; 0 means 6/pi (docs/PHYSICS.md section 1)
   double phi_f = 0.49;  // freezing packing fraction: CS below, the diverging form above
   double phi_c = 0.64;  // random close packing, where chi diverges
   double mu_scale = 1;  // multiplies the Garzo-Dufty mu (1: as published; 0: the dn/dz heat

@@ -1,4 +1,4 @@
-// The steady, flux-free granular Leidenfrost column in 1D (issue 10; the paper's eqs. 3):
+// The steady, flux-free granular Leidenfrost column in 1D (the paper's eqs. 3):
 //   dp/dz = -rho_p phi g,   dq/dz = -I(phi, T),   q = -kappa dT/dz - mu_n dn/dz,
 // with the closures of closures.h, on z >= 0 above a floor at z = 0 (its mean position).
 // Boundary conditions:
@@ -16,7 +16,8 @@
 // T0, q(0) is bracketed and bisected: too large a q(0) makes T collapse to 0 at finite height with
 // q > 0, too small a one makes q < 0 (q only decreases, so it never returns to 0); the limit is
 // the solution with q -> 0 at the top. In wall_input mode an outer Brent iteration on ln T0 solves
-// J_wall(T0) = q(0; T0). Units: SPEC section 1 (lengths d_1, time sqrt(d_1/g), mass m_1).
+// J_wall(T0) = q(0; T0). Units: docs/PHYSICS.md section 1 (lengths d_1, time sqrt(d_1/g),
+// mass m_1).
 #pragma once
 #include <string>
 #include <vector>

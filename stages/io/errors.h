@@ -1,4 +1,4 @@
-// Error kinds and the exit codes of every stage (SPEC section 8):
+// Error kinds and the exit codes of every stage (docs/PHYSICS.md section 8):
 // 0 success, 2 bad usage or bad input, 1 a failure while running.
 #pragma once
 #include <functional>

@@ -568,8 +568,8 @@ namespace {
 // checksummed header, so the refusal comes before libhdf5 touches the global heap.
 constexpr const char* kVariableStringRefusal =
     "is a variable-length string; only fixed-length strings are accepted (variable-length ones "
-    "live in HDF5's unchecksummed global heap; the stages write fixed-length strings since "
-    "c372192: regenerate this file)";
+    "live in HDF5's unchecksummed global heap, and the stages write fixed-length strings: "
+    "regenerate this file with the stage that makes it)";
 
 // Reads fixed-length strings from a dataset or attribute whose type is `type` and extent
 // `count`. `read(mem_type, buffer)` performs the H5Dread / H5Aread. Returns false on failure.

@@ -8,6 +8,11 @@
 // byte-identical datasets. Datasets larger than 64 KiB are chunked (along the first axis) and
 // gzip-compressed (level 4). Writer failures throw io::RunError.
 //
+// Every string, dataset or attribute, is written fixed-length (null-padded UTF-8, as wide as the
+// longest string), so that no string lives in HDF5's global heap, the one piece of metadata
+// without a checksum; H5Reader refuses variable-length strings (which live there) from their
+// type, before libhdf5 reads the heap (docs/RELIABILITY.md).
+//
 // H5Reader turns every HDF5 failure (missing, truncated or corrupt file, missing dataset or
 // attribute, wrong type or shape) into an io::InputError naming the file and the object.
 // HDF5's own error printing is switched off for the whole process.
@@ -34,18 +39,18 @@ class H5Writer {
              const std::vector<std::uint64_t>& shape = {});
   void write(const std::string& dataset, const std::vector<std::int64_t>& data,
              const std::vector<std::uint64_t>& shape = {});
-  // 1-D dataset of variable-length UTF-8 strings.
+  // 1-D dataset of fixed-length UTF-8 strings (null-padded to the longest).
   void write_strings(const std::string& dataset, const std::vector<std::string>& data);
 
   // Attributes on `object` ("/" = root). A missing group is created; an existing attribute of
-  // the same name is replaced. Strings are variable-length UTF-8 scalars; vectors are 1-D.
+  // the same name is replaced. Strings are fixed-length UTF-8 scalars; vectors are 1-D.
   void attr(const std::string& object, const std::string& name, double value);
   void attr(const std::string& object, const std::string& name, std::int64_t value);
   void attr(const std::string& object, const std::string& name, const std::string& value);
   void attr(const std::string& object, const std::string& name, const std::vector<double>& value);
   void attr(const std::string& object, const std::string& name,
             const std::vector<std::string>& value);
-  // Added conveniences: `int` (avoids the double/int64 ambiguity), C strings, unsigned 64-bit
+  // Conveniences: `int` (avoids the double/int64 ambiguity), C strings, unsigned 64-bit
   // integers (stored as uint64, e.g. a seed), and 1-D int64 vectors (e.g. H5MD's version).
   void attr(const std::string& object, const std::string& name, int value) {
     attr(object, name, static_cast<std::int64_t>(value));
@@ -97,14 +102,14 @@ class H5Reader {
                                    std::vector<std::uint64_t>* shape = nullptr) const;
   // The dimensions of a dataset, without reading its values.
   std::vector<std::uint64_t> shape(const std::string& dataset) const;
-  // A 1-D dataset of strings (variable or fixed length).
+  // A 1-D dataset of fixed-length strings (variable-length ones are refused).
   std::vector<std::string> strings(const std::string& dataset) const;
 
   // Scalar (or one-element) attributes.
   double attr_double(const std::string& object, const std::string& name) const;
   std::int64_t attr_int(const std::string& object, const std::string& name) const;
   std::string attr_string(const std::string& object, const std::string& name) const;
-  // Added: unsigned 64-bit attribute (non-negative integers of any width), and 1-D vectors.
+  // An unsigned 64-bit attribute (non-negative integers of any width), and 1-D vectors.
   std::uint64_t attr_uint64(const std::string& object, const std::string& name) const;
   std::vector<double> attr_doubles(const std::string& object, const std::string& name) const;
   std::vector<std::int64_t> attr_ints(const std::string& object, const std::string& name) const;

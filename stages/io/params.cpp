@@ -199,7 +199,7 @@ void validate_run(const core::RunParams& p, const std::string& file) {
   if (p.scene == core::Scene::leidenfrost) {
     if (s.l < 3 * s.d) bad("system.l", "the base side must be at least 3 d (cell list)");
     if (p.run.z_top < 4 * s.d) bad("run.z_top", "must be at least 4 d");
-    // Nyquist: the time series must resolve the drive (SPEC section 4).
+    // Nyquist: the time series must resolve the drive (docs/PHYSICS.md section 4).
     if (s.floor.omega > 0 && M_PI / p.run.dt_ts <= s.floor.omega)
       bad("run.dt_ts", "Nyquist frequency pi/dt_ts = " + std::to_string(M_PI / p.run.dt_ts) +
                            " must exceed omega = " + std::to_string(s.floor.omega));

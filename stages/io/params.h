@@ -1,5 +1,6 @@
-// Parameter files: reference systems, study definitions and RUN.json (SPEC sections 2 and 8).
-// Readers validate every field and reject unknown keys; writers produce files the readers accept.
+// Parameter files: reference systems, study definitions and RUN.json (docs/PHYSICS.md sections 2
+// and 8). Readers validate every field and reject unknown keys; writers produce files the readers
+// accept.
 #pragma once
 #include <cstdint>
 #include <map>

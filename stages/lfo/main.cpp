@@ -1,4 +1,4 @@
-// lfo: the low-frequency oscillation of the bed's centre of mass (SPEC section 4).
+// lfo: the low-frequency oscillation of the bed's centre of mass (docs/PHYSICS.md section 4).
 //
 //   lfo --out DIR/LFO.h5 [--segment 100] [--omega-lo 0.0628] [--omega-hi W] RUN.h5 [RUN.h5 ...]
 //       one S_d: its seeds. Per run, over the measurement window t >= t_eq: a_0 = sample standard

@@ -1,4 +1,4 @@
-// The paper's claims as tests fixed in advance (issue 6): each claim quotes the sentence it
+// The paper's claims as tests fixed in advance: each claim quotes the sentence it
 // tests, states its criterion with the constants below, and turns measured numbers into a
 // verdict. Pure functions, no I/O; render/main.cpp feeds them the study's numbers.
 //

@@ -346,7 +346,7 @@ inline Claim claim_steady(const Family& f) {
   return c;
 }
 
-// Beyond the paper (issue 10): the phi distance of each S_d from its continuum solution
+// Beyond the paper: the phi distance of each S_d from its continuum solution
 // (floor-temperature mode) keeps falling as d -> 0 (the test of the Fig. 6 convergence claims).
 inline Claim claim_approaches_continuum(const Family& f) {
   Claim c;

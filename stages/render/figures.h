@@ -1,4 +1,4 @@
-// The figures' data files and images (issue 6, SPEC section 5). Each figure is one CSV (two for
+// The figures' data files and images (docs/PHYSICS.md section 5). Each figure is one CSV (two for
 // Fig. 5) in long format, written with io::write_csv (header "name [unit]"), whose first
 // columns are keys: family (0 = dissipative, 1 = quasi-elastic, further families 2, 3, ... in
 // the order given) and d. gnuplot draws PNG (pngcairo) and SVG from the CSVs alone with the

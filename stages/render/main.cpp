@@ -1,4 +1,5 @@
-// render: every figure of the paper and REPORT.md from one study's files (issue 6, SPEC 5).
+// render: every figure of the paper and REPORT.md from one study's files
+// (docs/PHYSICS.md section 5).
 //
 //   render --study results/<study> --out DIR [--families dissipative,quasi_elastic]
 //          [--params params/study/<study>.json] [--gnuplot-dir stages/render/gnuplot]

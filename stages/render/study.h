@@ -1,4 +1,4 @@
-// The render stage's inputs, read and validated before anything is written (issue 6):
+// The render stage's inputs, read and validated before anything is written:
 //   <study>/<family>/manifest.json   (scale)      runs [{d, tag, seed, N, dir}], fig1 [{d, N, dir}]
 //   <study>/<family>/<tag>/FIELDS.h5 (coarsegrain) profiles/{z, phi, phi_err, T, T_err}, totals
 //   <study>/<family>/<tag>/LFO.h5    (lfo)         a_0, omega_0, fwhm, Q, spectrum/{omega, psd,

@@ -1,4 +1,4 @@
-// scale: the run files of one family of a study (SPEC sections 2 and 8).
+// scale: the run files of one family of a study (docs/PHYSICS.md sections 2 and 8).
 //   scale --reference params/reference/dissipative.json --study params/study/ci.json --out
 //   results/ci
 // writes DIR/<family>/<d>/seed<k>/RUN.json for every diameter and seed, the Fig. 1 variant

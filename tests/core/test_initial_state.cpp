@@ -1,4 +1,4 @@
-// The chained start (issue 6): a Leidenfrost column stacked to follow a coarse-grained profile.
+// The chained start: a Leidenfrost column stacked to follow a coarse-grained profile.
 // Checked against the profile it was built from, not against earlier output: no overlap, nothing
 // below the floor, the number of centres below each height, the local temperature, zero net
 // momentum, determinism by seed.

@@ -1,4 +1,4 @@
-// Scaling laws of the S_d family (SPEC section 2), checked against formulas coded here
+// Scaling laws of the S_d family (docs/PHYSICS.md section 2), checked against formulas coded here
 // independently of core/scaling.cpp.
 #include <gtest/gtest.h>
 

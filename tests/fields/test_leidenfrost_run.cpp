@@ -44,7 +44,7 @@ TEST(LeidenfrostRun, CountEnergyClosureAndHydrostatics) {
       std::string(PROJECT_SOURCE_DIR) + "/tests/fields/leidenfrost_short.json";
   io::read_run_file(params);  // the params file itself is valid
   const std::string simulate = std::string(BIN_DIR) + "/simulate";
-  ASSERT_TRUE(fs::exists(simulate)) << simulate << " not built yet (the engine issue)";
+  ASSERT_TRUE(fs::exists(simulate)) << simulate << " not built";
   const fs::path dir =
       fs::temp_directory_path() / ("fields_leidenfrost_" + std::to_string(::getpid()));
   fs::remove_all(dir);

@@ -39,7 +39,7 @@ TEST(HydroClosures, ElasticDiluteConductivityIsChapmanEnskog) {
     for (double T : {0.1, 5.0}) {
       const auto c = params(1.0, d);
       const auto s = hydro::evaluate(1e-9, T, c);
-      const double m = d * d * d;  // SPEC: rho_p = 6/pi, m = d^3
+      const double m = d * d * d;  // docs/PHYSICS.md section 1: rho_p = 6/pi, m = d^3
       const double kappa_ce = 75 * m / (64 * d * d) * std::sqrt(T / pi);
       EXPECT_NEAR(s.kappa / kappa_ce, 1.0, 1e-7) << "d " << d << " T " << T;
       EXPECT_NEAR(s.kappa_star, 1.0, 1e-7);

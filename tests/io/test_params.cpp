@@ -1,4 +1,4 @@
-// Parameter files: round trips and strict validation (issue 2).
+// Parameter files: round trips and strict validation.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -1,6 +1,6 @@
 // The lfo stage binary (build/bin/lfo) on synthetic RUN.h5 files: a known sinusoid plus white
 // noise as z_cm, a synthetic family whose a_0 and omega_0 follow known power laws, and every
-// bad-input case of issue 5 (exit 2, a message naming the problem, nothing written).
+// bad-input case of the stage (exit 2, a message naming the problem, nothing written).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Make-level faults (issue 8, part 2): in a scratch copy of the tree (the Makefile, params/ and
+# Make-level faults: in a scratch copy of the tree (the Makefile, params/ and
 # mk/, with build/bin linked to the stage binaries under test and the `build` rule replaced by
 # a no-op), a tiny study (dissipative d = 2 and 1, two seeds, 4 short runs) is made by
 #   1. `make -j2 pipeline` started twice at once in the same tree: both end with exit 0, every

@@ -1,4 +1,4 @@
-// Helpers of the reliability suites (issue 8): running a stage binary as a child process (with
+// Helpers of the reliability suites: running a stage binary as a child process (with
 // an optional file-size limit and a signal after a delay), snapshots of folder trees (every
 // file's path, kind and contents) to prove that a failing stage created or changed nothing, and
 // small HDF5 edits (delete an object, overwrite an attribute or one element) to corrupt copies.

@@ -1,4 +1,4 @@
-// reliability_soak: a long-run stability check of the engine (issue 8, part 3); not a ctest test.
+// reliability_soak: a long-run stability check of the engine; not a ctest test.
 //   reliability_soak --params RUN.json [--events 1e9] [--every 1e7] [--max-energy-error 1e-9]
 // Runs the leidenfrost run of RUN.json (t_meas made long enough never to end first) until
 // --events events, and every --every events (at the next tick, where every particle is

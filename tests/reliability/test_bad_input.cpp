@@ -1,4 +1,4 @@
-// Bad input for every stage binary, table-driven (issue 8, part 1). Each case gives a stage the
+// Bad input for every stage binary, table-driven. Each case gives a stage the
 // smallest possible defect in otherwise good inputs and asserts: the exit code (2 for bad input,
 // 1 for a failure while running), every expected fragment of the message on stderr (the file,
 // the key or dataset, the allowed range), nothing on stdout (the JSON summary is printed only on

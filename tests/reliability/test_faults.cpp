@@ -1,4 +1,4 @@
-// Faults (issue 8, part 2): simulate killed with SIGKILL at many moments, stopped by SIGTERM and
+// Faults: simulate killed with SIGKILL at many moments, stopped by SIGTERM and
 // SIGINT, and a full disk (a file-size limit, RLIMIT_FSIZE, set in the child before exec, with
 // SIGXFSZ ignored so that a write past it fails with EFBIG) during the writes of simulate,
 // scale, coarsegrain, lfo, lfo --fit and render. After every fault: the target is absent (or,

@@ -34,7 +34,7 @@ namespace fs = std::filesystem;
 
 struct FamilySpec {
   std::string name;
-  double F = 12;  // filling layers of S_1: N = F (l/d)^2 / d (SPEC section 2)
+  double F = 12;  // filling layers of S_1: N = F (l/d)^2 / d (docs/PHYSICS.md section 2)
   double r1 = 0.9;
   std::vector<double> diameters;
   std::function<double(double)> phi_shift = [](double) { return 0.0; };

@@ -4,10 +4,10 @@
 usage: compare_trees.py LOCAL_ROOT SLURM_ROOT
 
 LOCAL_ROOT and SLURM_ROOT are the R= values the two `make` runs used (e.g. results/ci and
-/tmp/x/slurm/ci); the stages write these paths into their outputs (FIELDS.h5 "inputs", the
-"# input:" lines of the CSVs), so in every string each root is replaced by "<R>" before
-comparing (also in the simulate summaries' strings, e.g. start_profile) -- the only
-normalization. Then:
+<tmp>/slurm/ci in the SLURM test's temporary folder); the stages write these paths into their
+outputs (FIELDS.h5 "inputs", the "# input:" lines of the CSVs), so in every string each root
+is replaced by "<R>" before comparing (also in the simulate summaries' strings, e.g.
+start_profile) -- the only normalization. Then:
   - the same set of HDF5 files (RUN.h5, FIELDS.h5, LFO.h5, FIT.h5) and CSV files in both trees;
   - every HDF5 file: the same groups and datasets, each with the same dtype, shape and bytes
     (string datasets: the same shape and normalized text; their fixed-length width follows the

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The SLURM test (issue 9, docs/SLURM.md): the ci study through a real single-node SLURM on this
+# The SLURM test (docs/SLURM.md): the ci study through a real single-node SLURM on this
 # machine gives the local run's results bit for bit, including two jobs the scheduler kills.
 #
 #   tests/slurm/run_slurm_test.sh [--build=DIR] [--local-results=DIR] [--jobs=N] [--keep]

@@ -1,4 +1,4 @@
-// The scale stage end to end: the paper study's run files and every bad-input case (issue 2).
+// The scale stage end to end: the paper study's run files and every bad-input case.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 

@@ -1,4 +1,4 @@
-// simulate with a chained start (RUN.json `start.profile`, issue 6): the profile file is read,
+// simulate with a chained start (RUN.json `start.profile`): the profile file is read,
 // named in the summary and recorded in RUN.h5; a missing or malformed one is bad input (exit 2,
 // the message names the RUN.json, the key and the FIELDS.h5, and nothing is written).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// libFuzzer harness (issue 8, part 4): the strict RUN.json reader and validator, and the study
+// libFuzzer harness: the strict RUN.json reader and validator, and the study
 // and reference readers, on arbitrary bytes. Any input must either parse or throw io::InputError
 // or core::ParameterError; anything else (another exception, a crash, a sanitizer report) is a
 // finding. Built and run by tests/reliability/fuzz/run_fuzz.sh.

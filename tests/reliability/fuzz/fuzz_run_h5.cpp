@@ -1,4 +1,4 @@
-// libFuzzer harness (issue 8, part 4): io::read_run_h5 on arbitrary bytes written to a file.
+// libFuzzer harness: io::read_run_h5 on arbitrary bytes written to a file.
 // The bytes must either be read as a valid RUN.h5 or give io::InputError; anything else is a
 // finding. The corpus starts from small real RUN.h5 files (run_fuzz.sh), so the fuzzer mutates
 // real HDF5 structure, not only the signature. With FUZZ_EXPECT_VALID set, an InputError

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzing (issue 8, part 4): builds the two libFuzzer harnesses with Debian's clang
+# Fuzzing: builds the two libFuzzer harnesses with Debian's clang
 # (-fsanitize=fuzzer,address,undefined) straight from the sources they need, seeds their corpora
 # from the repository's own JSON files and from small RUN.h5 files, and runs each for SECONDS.
 # Crashes are written to OUT/<harness>_crash-*; a non-zero exit means a harness found one (or a
