@@ -2,21 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include "core/number_text.h"
 
 namespace analysis {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
 
 bool all_finite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
@@ -140,15 +134,17 @@ std::string check_run(const core::RunRecord& r) {
   if (r.scene != "leidenfrost")
     return "scene \"" + r.scene + "\": coarsegrain needs a run of the leidenfrost scene";
   if (!(r.d > 0) || !(r.l > 0) || !(r.mass > 0) || !(r.g > 0) || r.N < 1)
-    return "system: d = " + num(r.d) + ", l = " + num(r.l) + ", mass = " + num(r.mass) +
-           ", g = " + num(r.g) + ", N = " + std::to_string(r.N) + " must all be positive";
+    return "system: d = " + core::number_text(r.d, 12) + ", l = " + core::number_text(r.l, 12) +
+           ", mass = " + core::number_text(r.mass, 12) + ", g = " + core::number_text(r.g, 12) +
+           ", N = " + std::to_string(r.N) + " must all be positive";
   const auto& p = r.profiles;
   const int B = p.n_blocks();
   if (B < 1 || p.n_slabs < 1)
     return "profiles: no profile blocks (n_blocks = " + std::to_string(B) +
            ", n_slabs = " + std::to_string(p.n_slabs) + ")";
   if (!(p.dz > 0) || !std::isfinite(p.z_lo))
-    return "profiles: dz = " + num(p.dz) + " must be > 0 and z_lo = " + num(p.z_lo) + " finite";
+    return "profiles: dz = " + core::number_text(p.dz, 12) +
+           " must be > 0 and z_lo = " + core::number_text(p.z_lo, 12) + " finite";
   const auto BK = static_cast<std::size_t>(B) * static_cast<std::size_t>(p.n_slabs);
   const auto ub = static_cast<std::size_t>(B);
   if (p.block_duration.size() != ub || p.block_samples.size() != ub)
@@ -186,22 +182,23 @@ std::string check_run(const core::RunRecord& r) {
     return "observables: time, dissipated_energy and floor_work differ in length";
   if (!all_finite(s.time) || !all_finite(s.dissipated_energy) || !all_finite(s.floor_work))
     return "observables: time, dissipated_energy or floor_work not finite";
-  if (!(r.t_meas > 0)) return "t_meas = " + num(r.t_meas) + " must be > 0";
+  if (!(r.t_meas > 0)) return "t_meas = " + core::number_text(r.t_meas, 12) + " must be > 0";
   const auto [i0, i1] = window(r);
   if (S < 2 || i0 >= S || i1 <= i0)
-    return "observables: no time series samples in the measurement window [" + num(r.t_eq) + ", " +
-           num(r.t_eq + r.t_meas) + "]";
+    return "observables: no time series samples in the measurement window [" +
+           core::number_text(r.t_eq, 12) + ", " + core::number_text(r.t_eq + r.t_meas, 12) + "]";
   const double dt = (s.time[i1] - s.time[i0]) / static_cast<double>(i1 - i0);
   if (s.time[i0] > r.t_eq + 1.01 * dt || s.time[i1] < r.t_eq + r.t_meas - 1.01 * dt)
-    return "observables: the time series [" + num(s.time.front()) + ", " + num(s.time.back()) +
-           "] does not cover the measurement window [" + num(r.t_eq) + ", " +
-           num(r.t_eq + r.t_meas) + "]";
+    return "observables: the time series [" + core::number_text(s.time.front(), 12) + ", " +
+           core::number_text(s.time.back(), 12) + "] does not cover the measurement window [" +
+           core::number_text(r.t_eq, 12) + ", " + core::number_text(r.t_eq + r.t_meas, 12) + "]";
   return "";
 }
 
 std::string check_same_system(const core::RunRecord& a, const core::RunRecord& b) {
   auto diff = [](const char* what, double x, double y) {
-    return std::string(what) + " = " + num(y) + " differs from " + num(x);
+    return std::string(what) + " = " + core::number_text(y, 12) + " differs from " +
+           core::number_text(x, 12);
   };
   if (!same(a.d, b.d)) return diff("d", a.d, b.d);
   if (a.N != b.N) return "N = " + std::to_string(b.N) + " differs from " + std::to_string(a.N);
@@ -220,12 +217,12 @@ std::string check_same_system(const core::RunRecord& a, const core::RunRecord& b
 std::string check_merge(const core::ProfileBlocks& p, int merge) {
   if (merge < 1) return "merge factor " + std::to_string(merge) + " must be >= 1";
   if (merge > p.n_slabs)
-    return "dz = " + num(merge * p.dz) + " is higher than the column (" +
-           std::to_string(p.n_slabs) + " slabs of " + num(p.dz) + ")";
+    return "dz = " + core::number_text(merge * p.dz, 12) + " is higher than the column (" +
+           std::to_string(p.n_slabs) + " slabs of " + core::number_text(p.dz, 12) + ")";
   if (p.n_slabs % merge != 0)
-    return "dz = " + num(merge * p.dz) + " merges " + std::to_string(merge) +
-           " run slabs, but the column of " + std::to_string(p.n_slabs) + " slabs of " + num(p.dz) +
-           " is not a multiple of " + std::to_string(merge);
+    return "dz = " + core::number_text(merge * p.dz, 12) + " merges " + std::to_string(merge) +
+           " run slabs, but the column of " + std::to_string(p.n_slabs) + " slabs of " +
+           core::number_text(p.dz, 12) + " is not a multiple of " + std::to_string(merge);
   return "";
 }
 

@@ -30,9 +30,9 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "analysis/fields.h"
+#include "core/number_text.h"
 #include "io/atomic_file.h"
 #include "io/code_version.h"
 #include "io/csv.h"
@@ -49,13 +49,6 @@ const char* kErrorRule =
     "(0 for one seed); err_blocks is a blocked jackknife of the pooled estimator over the profile "
     "blocks of all seeds (64 chunks of each measurement window for I_d and J_in), bins of 1, 2, "
     "4, ... blocks while >= 8 bins remain, the largest level kept";
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
 
 // Reads and checks every input; throws InputError naming the file.
 std::vector<core::RunRecord> read_inputs(const std::vector<std::string>& files) {
@@ -85,18 +78,21 @@ int merge_factor(const core::RunRecord& r, const std::string& file, double dz) {
   const auto& p = r.profiles;
   if (dz == 0) return 1;
   if (!(dz > 0) || !std::isfinite(dz))
-    throw io::InputError("--dz " + num(dz) + ": must be a positive multiple of dz = " + num(p.dz) +
+    throw io::InputError("--dz " + core::number_text(dz, 12) +
+                         ": must be a positive multiple of dz = " + core::number_text(p.dz, 12) +
                          " of " + file);
   const double m = std::round(dz / p.dz);
   if (m < 1 || std::abs(m * p.dz - dz) > 1e-9 * dz)
-    throw io::InputError("--dz " + num(dz) + ": not a multiple of the run slab height dz = " +
-                         num(p.dz) + " of " + file);
+    throw io::InputError("--dz " + core::number_text(dz, 12) +
+                         ": not a multiple of the run slab height dz = " +
+                         core::number_text(p.dz, 12) + " of " + file);
   if (m > p.n_slabs)
-    throw io::InputError("--dz " + num(dz) + ": higher than the column of " + file + " (" +
-                         std::to_string(p.n_slabs) + " slabs of " + num(p.dz) + ")");
+    throw io::InputError("--dz " + core::number_text(dz, 12) + ": higher than the column of " +
+                         file + " (" + std::to_string(p.n_slabs) + " slabs of " +
+                         core::number_text(p.dz, 12) + ")");
   const int merge = static_cast<int>(m);
   if (auto msg = analysis::check_merge(p, merge); !msg.empty())
-    throw io::InputError("--dz " + num(dz) + ": " + msg + " (" + file + ")");
+    throw io::InputError("--dz " + core::number_text(dz, 12) + ": " + msg + " (" + file + ")");
   return merge;
 }
 
@@ -123,7 +119,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   return io::run_stage("coarsegrain", [&] {
-    if (app.count("--dz") && !(dz > 0)) throw io::InputError("--dz " + num(dz) + ": must be > 0");
+    if (app.count("--dz") && !(dz > 0))
+      throw io::InputError("--dz " + core::number_text(dz, 12) + ": must be > 0");
     const auto runs = read_inputs(inputs);
     const int merge = merge_factor(runs[0], inputs[0], dz);
     const fs::path out_path(out);
@@ -159,9 +156,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> seeds;
     for (const auto& r : runs) seeds.push_back(std::to_string(r.seed));
     std::vector<std::string> comment = {
-        std::string("coarsegrain ") + io::code_version() + ": d = " + num(r0.d) +
-            ", N = " + std::to_string(r0.N) + ", l = " + num(r0.l) + ", " +
-            std::to_string(runs.size()) + " seeds, dz = " + num(p.dz),
+        std::string("coarsegrain ") + io::code_version() + ": d = " + core::number_text(r0.d, 12) +
+            ", N = " + std::to_string(r0.N) + ", l = " + core::number_text(r0.l, 12) + ", " +
+            std::to_string(runs.size()) + " seeds, dz = " + core::number_text(p.dz, 12),
         std::string("errors: ") + kErrorRule};
     for (const auto& f : inputs) comment.push_back("input: " + f);
 

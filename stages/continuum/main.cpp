@@ -33,8 +33,8 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "core/number_text.h"
 #include "hydro/column.h"
 #include "io/atomic_file.h"
 #include "io/code_version.h"
@@ -46,13 +46,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
 
 struct Fields {
   std::vector<double> z, phi, T, phi_err, T_err;
@@ -97,11 +90,12 @@ Fields read_fields(const std::string& file) {
       throw io::InputError(file + ": dataset profiles/z: must be finite and increasing (index " +
                            std::to_string(k) + ")");
     if (!(f.phi[k] >= 0 && f.phi[k] < 1))
-      throw io::InputError(file + ": dataset profiles/phi: value " + num(f.phi[k]) + " at index " +
-                           std::to_string(k) + " outside [0, 1)");
+      throw io::InputError(file + ": dataset profiles/phi: value " +
+                           core::number_text(f.phi[k], 12) + " at index " + std::to_string(k) +
+                           " outside [0, 1)");
     if (!(f.T[k] >= 0) || !std::isfinite(f.T[k]))
-      throw io::InputError(file + ": dataset profiles/T: value " + num(f.T[k]) + " at index " +
-                           std::to_string(k) + " outside [0, inf)");
+      throw io::InputError(file + ": dataset profiles/T: value " + core::number_text(f.T[k], 12) +
+                           " at index " + std::to_string(k) + " outside [0, inf)");
   }
   if (r.exists("totals") && r.has_attr("totals", "J_in")) {
     f.has_J = true;
@@ -192,11 +186,11 @@ int main(int argc, char** argv) {
   }
   return io::run_stage("continuum", [&] {
     if (app.count("--floor-T") && !(floor_T > 0 && std::isfinite(floor_T)))
-      throw io::InputError("--floor-T " + num(floor_T) + ": must be > 0");
+      throw io::InputError("--floor-T " + core::number_text(floor_T, 12) + ": must be > 0");
     if (!(mu_scale >= 0 && mu_scale <= 1))
-      throw io::InputError("--mu-scale " + num(mu_scale) + ": must be in [0, 1]");
+      throw io::InputError("--mu-scale " + core::number_text(mu_scale, 12) + ": must be in [0, 1]");
     if (!(mask_phi > 0 && mask_phi < 1))
-      throw io::InputError("--mask-phi " + num(mask_phi) + ": must be in (0, 1)");
+      throw io::InputError("--mask-phi " + core::number_text(mask_phi, 12) + ": must be in (0, 1)");
     if (wall_density != "contact" && wall_density != "bulk")
       throw io::InputError("--wall-density " + wall_density + ": must be contact or bulk");
 
@@ -206,13 +200,15 @@ int main(int argc, char** argv) {
       throw io::InputError(run_file + ": key scene: " + core::scene_name(run.params.scene) +
                            ", must be leidenfrost");
     if (!(sp.floor.A > 0 && sp.floor.omega > 0))
-      throw io::InputError(run_file + ": key system.floor: A = " + num(sp.floor.A) +
-                           ", omega = " + num(sp.floor.omega) + ", both must be > 0");
+      throw io::InputError(
+          run_file + ": key system.floor: A = " + core::number_text(sp.floor.A, 12) +
+          ", omega = " + core::number_text(sp.floor.omega, 12) + ", both must be > 0");
     const Fields f = read_fields(fields_file);
     if (!close(f.d, sp.d) || !close(f.l, sp.l) || f.N != sp.N)
-      throw io::InputError(fields_file + ": attributes d, N, l = " + num(f.d) + ", " +
-                           std::to_string(f.N) + ", " + num(f.l) + " differ from " + run_file +
-                           " (" + num(sp.d) + ", " + std::to_string(sp.N) + ", " + num(sp.l) +
+      throw io::InputError(fields_file + ": attributes d, N, l = " + core::number_text(f.d, 12) +
+                           ", " + std::to_string(f.N) + ", " + core::number_text(f.l, 12) +
+                           " differ from " + run_file + " (" + core::number_text(sp.d, 12) + ", " +
+                           std::to_string(sp.N) + ", " + core::number_text(sp.l, 12) +
                            "): the inputs must be of one S_d");
 
     // The measured floor temperature: the phi-weighted mean of T over the slabs next to the
@@ -231,12 +227,12 @@ int main(int argc, char** argv) {
     std::string T_source = "--floor-T";
     if (!app.count("--floor-T")) {
       if (!(wsum > 0) || !(T_meas > 0))
-        throw io::InputError(fields_file +
-                             ": dataset profiles/phi: no particles in the slabs 0 <= z <= " +
-                             num(z_hi) + " to measure the floor temperature (pass --floor-T)");
+        throw io::InputError(
+            fields_file + ": dataset profiles/phi: no particles in the slabs 0 <= z <= " +
+            core::number_text(z_hi, 12) + " to measure the floor temperature (pass --floor-T)");
       floor_T = T_meas / wsum;
-      T_source =
-          "measured: phi-weighted mean of FIELDS T over slab centres in [0, " + num(z_hi) + "]";
+      T_source = "measured: phi-weighted mean of FIELDS T over slab centres in [0, " +
+                 core::number_text(z_hi, 12) + "]";
     }
 
     const fs::path out_path(out);
@@ -272,18 +268,18 @@ int main(int argc, char** argv) {
     }
 
     const std::string comparison =
-        "over slabs z >= 0 with simulated phi >= " + num(mask_phi) +
+        "over slabs z >= 0 with simulated phi >= " + core::number_text(mask_phi, 12) +
         ": L2 = RMS difference, Linf = max |difference|, rel_L2 = |difference|_2 / |sim|_2; "
         "the _zd twins only over z >= d (without the floor layer)";
-    std::vector<std::string> comment = {std::string("continuum ") + io::code_version() +
-                                            ": d = " + num(sp.d) + ", N = " + std::to_string(sp.N) +
-                                            ", l = " + num(sp.l) + ", r = " + num(sp.r) +
-                                            ", filling = " + num(sys.filling),
-                                        std::string("closures: ") + kClosures,
-                                        std::string("method: ") + kMethod,
-                                        std::string("wall model: ") + kWall,
-                                        "run: " + run_file,
-                                        "fields: " + fields_file};
+    std::vector<std::string> comment = {
+        std::string("continuum ") + io::code_version() + ": d = " + core::number_text(sp.d, 12) +
+            ", N = " + std::to_string(sp.N) + ", l = " + core::number_text(sp.l, 12) + ", r = " +
+            core::number_text(sp.r, 12) + ", filling = " + core::number_text(sys.filling, 12),
+        std::string("closures: ") + kClosures,
+        std::string("method: ") + kMethod,
+        std::string("wall model: ") + kWall,
+        "run: " + run_file,
+        "fields: " + fields_file};
     for (const auto& md : modes)
       if (!md.sol.fallback_reason.empty())
         comment.push_back(md.name + ": " + md.sol.fallback_reason);

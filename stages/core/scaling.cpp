@@ -2,22 +2,14 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
+
+#include "core/number_text.h"
 
 namespace core {
 
-namespace {
-std::string describe(double value) {
-  std::ostringstream s;
-  s.precision(17);
-  s << value;
-  return s.str();
-}
-}  // namespace
-
 ScaledSystem scale_system(const Reference& ref, double d, double base_override) {
   if (!(d > 0) || !std::isfinite(d))
-    throw ParameterError("d", "d = " + describe(d) + " is not allowed: d must be in (0, inf)");
+    throw ParameterError("d", "d = " + number_text(d) + " is not allowed: d must be in (0, inf)");
   ScaledSystem s;
   s.d = d;
   s.g = ref.g;
@@ -27,22 +19,22 @@ ScaledSystem scale_system(const Reference& ref, double d, double base_override) 
   const double n_exact = s.F * s.l * s.l / (d * d);
   const double n_round = std::round(n_exact);
   if (std::abs(n_exact - n_round) > 1e-9 * std::max(1.0, n_exact) || n_round < 1)
-    throw ParameterError("d", "d = " + describe(d) + " gives N_d = F_d l_d^2 / d^2 = " +
-                                  describe(n_exact) + ", which is not a positive integer");
+    throw ParameterError("d", "d = " + number_text(d) + " gives N_d = F_d l_d^2 / d^2 = " +
+                                  number_text(n_exact) + ", which is not a positive integer");
   s.N = static_cast<long>(n_round);
   s.eps = (1 - ref.r * ref.r) * d * d;
   s.eps_wall = (1 - ref.r_wall * ref.r_wall) * d * d;
   if (s.eps >= 1)
-    throw ParameterError("d", "d = " + describe(d) + " gives eps_d = " + describe(s.eps) +
+    throw ParameterError("d", "d = " + number_text(d) + " gives eps_d = " + number_text(s.eps) +
                                   "; eps_d = (1 - r_1^2) d^2 must be below 1");
   if (s.eps_wall >= 1)
-    throw ParameterError("d", "d = " + describe(d) + " gives eps_wall_d = " + describe(s.eps_wall) +
-                                  "; it must be below 1");
+    throw ParameterError("d", "d = " + number_text(d) + " gives eps_wall_d = " +
+                                  number_text(s.eps_wall) + "; it must be below 1");
   s.r = std::sqrt(1 - s.eps);
   s.r_wall = std::sqrt(1 - s.eps_wall);
   s.A = ref.A * d;
   if (s.A >= d)
-    throw ParameterError("A", "A_d = " + describe(s.A) + " must be below d = " + describe(d));
+    throw ParameterError("A", "A_d = " + number_text(s.A) + " must be below d = " + number_text(d));
   s.omega = ref.omega / std::sqrt(d);
   s.t_c = ref.t_c * d;
   s.u_b = s.A * s.omega;

@@ -1,23 +1,16 @@
 #include "io/csv.h"
 
 #include <cerrno>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
+#include "core/number_text.h"
 #include "io/atomic_file.h"
 #include "io/errors.h"
 
 namespace io {
 namespace {
-
-// Shortest-enough round-trip text of a double: 17 significant digits ("nan", "inf" as printed).
-std::string number_text(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
 
 std::vector<std::string> split_fields(const std::string& line) {
   std::vector<std::string> fields;
@@ -70,7 +63,7 @@ void write_csv(const std::string& path, const std::vector<std::string>& header,
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
       if (c) text += ',';
-      text += number_text(columns[c][r]);
+      text += core::number_text(columns[c][r]);
     }
     text += '\n';
   }

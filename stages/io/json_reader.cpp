@@ -2,20 +2,11 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
+#include "core/number_text.h"
 #include "io/errors.h"
 
 namespace io {
-
-namespace {
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-}  // namespace
 
 bool Range::contains(double v) const {
   if (std::isnan(v)) return false;
@@ -25,8 +16,8 @@ bool Range::contains(double v) const {
 }
 
 std::string Range::str() const {
-  return std::string(lo_open ? "(" : "[") + (std::isinf(lo) ? "-inf" : fmt(lo)) + ", " +
-         (std::isinf(hi) ? "inf" : fmt(hi)) + (hi_open ? ")" : "]");
+  return std::string(lo_open ? "(" : "[") + (std::isinf(lo) ? "-inf" : core::number_text(lo)) +
+         ", " + (std::isinf(hi) ? "inf" : core::number_text(hi)) + (hi_open ? ")" : "]");
 }
 
 nlohmann::json parse_json_file(const std::string& file) {
@@ -76,7 +67,7 @@ double JsonObject::number(const std::string& key, Range range) const {
   if (!v.is_number()) fail(key, "must be a number, got " + v.dump());
   const double x = v.get<double>();
   if (!range.contains(x))
-    fail(key, "value " + fmt(x) + " is outside the allowed range " + range.str());
+    fail(key, "value " + core::number_text(x) + " is outside the allowed range " + range.str());
   return x;
 }
 
@@ -127,7 +118,7 @@ std::vector<double> JsonObject::numbers(const std::string& key, Range range) con
     if (!v[i].is_number()) fail(item, "must be a number, got " + v[i].dump());
     const double x = v[i].get<double>();
     if (!range.contains(x))
-      fail(item, "value " + fmt(x) + " is outside the allowed range " + range.str());
+      fail(item, "value " + core::number_text(x) + " is outside the allowed range " + range.str());
     out.push_back(x);
   }
   return out;

@@ -63,6 +63,7 @@
 #include "analysis/powerlaw_fit.h"
 #include "analysis/spectrum.h"
 #include "analysis/statistics.h"
+#include "core/number_text.h"
 #include "io/atomic_file.h"
 #include "io/code_version.h"
 #include "io/csv.h"
@@ -76,12 +77,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double pi = std::numbers::pi;
-
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
 
 struct Options {
   double segment = 100;
@@ -138,40 +133,45 @@ RunLfo analyse_run(const std::string& file, const Options& opt) {
   const std::size_t n = x.size();
   if (n < 2)
     throw io::InputError(file + ": observables/z_cm: " + std::to_string(n) +
-                         " samples at t >= t_eq = " + num(rec.t_eq) + "; need a window");
+                         " samples at t >= t_eq = " + core::number_text(rec.t_eq, 6) +
+                         "; need a window");
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(x[i]))
-      throw io::InputError(file + ": observables/z_cm: sample at t = " + num(t[i0 + i]) + " is " +
-                           num(x[i]) + "; every sample must be finite");
+      throw io::InputError(file +
+                           ": observables/z_cm: sample at t = " + core::number_text(t[i0 + i], 6) +
+                           " is " + core::number_text(x[i], 6) + "; every sample must be finite");
   r.t_window = t.back() - t[i0];
   r.dt = r.t_window / static_cast<double>(n - 1);
   for (std::size_t i = 0; i < n; ++i)
     if (std::abs(t[i0 + i] - t[i0] - static_cast<double>(i) * r.dt) > 1e-3 * r.dt)
       throw io::InputError(file + ": observables/z_cm/time: sample " + std::to_string(i0 + i) +
-                           " at t = " + num(t[i0 + i]) + " is off the uniform grid of step " +
-                           num(r.dt) + "; the spectrum needs uniform sampling");
+                           " at t = " + core::number_text(t[i0 + i], 6) +
+                           " is off the uniform grid of step " + core::number_text(r.dt, 6) +
+                           "; the spectrum needs uniform sampling");
   const double nyquist = pi / r.dt;
   if (nyquist <= r.omega_d)
-    throw io::InputError(file + ": sampling interval dt = " + num(r.dt) +
-                         ": Nyquist frequency pi/dt = " + num(nyquist) +
-                         " is below the drive's omega_d = " + num(r.omega_d) +
-                         " (aliasing); need dt_ts < pi/omega_d = " + num(pi / r.omega_d));
+    throw io::InputError(
+        file + ": sampling interval dt = " + core::number_text(r.dt, 6) +
+        ": Nyquist frequency pi/dt = " + core::number_text(nyquist, 6) +
+        " is below the drive's omega_d = " + core::number_text(r.omega_d, 6) +
+        " (aliasing); need dt_ts < pi/omega_d = " + core::number_text(pi / r.omega_d, 6));
   const auto M = static_cast<std::size_t>(std::llround(opt.segment / r.dt));
   if (M < 4)
-    throw io::InputError("--segment " + num(opt.segment) + ": " + std::to_string(M) +
-                         " samples at dt = " + num(r.dt) + " (" + file +
-                         "); need at least 4 samples");
+    throw io::InputError("--segment " + core::number_text(opt.segment, 6) + ": " +
+                         std::to_string(M) + " samples at dt = " + core::number_text(r.dt, 6) +
+                         " (" + file + "); need at least 4 samples");
   if (n < M)
-    throw io::InputError(file + ": observables/z_cm: the window t >= t_eq = " + num(rec.t_eq) +
-                         " holds " + std::to_string(n) + " samples (" + num(r.t_window) +
-                         " time units), too short for one Welch segment of " + std::to_string(M) +
-                         " samples (--segment " + num(opt.segment) + ")");
+    throw io::InputError(
+        file + ": observables/z_cm: the window t >= t_eq = " + core::number_text(rec.t_eq, 6) +
+        " holds " + std::to_string(n) + " samples (" + core::number_text(r.t_window, 6) +
+        " time units), too short for one Welch segment of " + std::to_string(M) +
+        " samples (--segment " + core::number_text(opt.segment, 6) + ")");
   r.z_mean = analysis::mean(x);
   r.a_0 = std::sqrt(analysis::variance(x));
   if (!(r.a_0 > 1e-12 * std::max(std::abs(r.z_mean), 1e-300)))
     throw io::InputError(file + ": observables/z_cm: constant over the window (mean " +
-                         num(r.z_mean) + ", standard deviation " + num(r.a_0) +
-                         "); no oscillation to analyse");
+                         core::number_text(r.z_mean, 6) + ", standard deviation " +
+                         core::number_text(r.a_0, 6) + "); no oscillation to analyse");
   std::vector<double> dev2(n);
   for (std::size_t i = 0; i < n; ++i) dev2[i] = (x[i] - r.z_mean) * (x[i] - r.z_mean);
   r.a_0_err_blocked = analysis::mean_blocked(dev2).err / (2 * r.a_0);
@@ -179,11 +179,13 @@ RunLfo analyse_run(const std::string& file, const Options& opt) {
 
   r.omega_hi = opt.omega_hi > 0 ? opt.omega_hi : r.omega_d / 2;
   if (!(r.omega_hi > 0))
-    throw io::InputError(file + ": the drive frequency omega_d = " + num(r.omega_d) +
+    throw io::InputError(file +
+                         ": the drive frequency omega_d = " + core::number_text(r.omega_d, 6) +
                          " gives no default search band; pass --omega-hi");
   if (r.omega_hi <= opt.omega_lo || r.omega_hi > nyquist)
-    throw io::InputError(file + ": search band [" + num(opt.omega_lo) + ", " + num(r.omega_hi) +
-                         "]: need omega_lo < omega_hi <= pi/dt = " + num(nyquist));
+    throw io::InputError(file + ": search band [" + core::number_text(opt.omega_lo, 6) + ", " +
+                         core::number_text(r.omega_hi, 6) +
+                         "]: need omega_lo < omega_hi <= pi/dt = " + core::number_text(nyquist, 6));
   r.spectrum = analysis::welch_psd(x, r.dt, M);
   try {
     r.peak = analysis::find_peak(r.spectrum, opt.omega_lo, r.omega_hi);
@@ -191,19 +193,23 @@ RunLfo analyse_run(const std::string& file, const Options& opt) {
     throw io::InputError(file + ": " + e.what() + "; use a longer --segment or a wider band");
   }
   if (!std::isfinite(r.peak.fwhm))
-    throw io::InputError(file + ": the z_cm spectrum's peak at omega = " + num(r.peak.omega0) +
-                         " has no half-maximum crossing on either side; no width can be given");
+    throw io::InputError(
+        file + ": the z_cm spectrum's peak at omega = " + core::number_text(r.peak.omega0, 6) +
+        " has no half-maximum crossing on either side; no width can be given");
   if (!r.peak.resolved)
     std::cerr << "lfo: warning: " << file << ": no resolved peak in the band: no local maximum "
-              << "reaches half of the highest bin, at omega = " << num(r.peak.omega0)
-              << "; omega_0 is that bin\n";
+              << "reaches half of the highest bin, at omega = "
+              << core::number_text(r.peak.omega0, 6) << "; omega_0 is that bin\n";
   else if (!r.peak.interpolated)
-    std::cerr << "lfo: warning: " << file << ": the peak at omega = " << num(r.peak.omega0)
+    std::cerr << "lfo: warning: " << file
+              << ": the peak at omega = " << core::number_text(r.peak.omega0, 6)
               << " could not be interpolated; omega_0 is its bin centre\n";
   std::cerr << "lfo: " << file << ": seed " << r.seed << ", " << n << " samples, "
-            << r.spectrum.segments << " segments of " << M << ": a_0 = " << num(r.a_0)
-            << ", omega_0 = " << num(r.peak.omega0) << ", FWHM = " << num(r.peak.fwhm)
-            << ", Q = " << num(r.peak.Q) << "\n";
+            << r.spectrum.segments << " segments of " << M
+            << ": a_0 = " << core::number_text(r.a_0, 6)
+            << ", omega_0 = " << core::number_text(r.peak.omega0, 6)
+            << ", FWHM = " << core::number_text(r.peak.fwhm, 6)
+            << ", Q = " << core::number_text(r.peak.Q, 6) << "\n";
   return r;
 }
 
@@ -213,15 +219,17 @@ void check_same_system(const std::vector<RunLfo>& runs) {
   for (std::size_t i = 1; i < runs.size(); ++i) {
     const RunLfo& b = runs[i];
     if (b.d != a.d || b.N != a.N || b.l != a.l || b.omega_d != a.omega_d)
-      throw io::InputError(b.file + ": system d = " + num(b.d) + ", N = " + std::to_string(b.N) +
-                           ", l = " + num(b.l) + ", omega_d = " + num(b.omega_d) +
-                           " differs from " + a.file + " (d = " + num(a.d) +
-                           ", N = " + std::to_string(a.N) + ", l = " + num(a.l) +
-                           ", omega_d = " + num(a.omega_d) + "): give the seeds of one S_d");
+      throw io::InputError(
+          b.file + ": system d = " + core::number_text(b.d, 6) + ", N = " + std::to_string(b.N) +
+          ", l = " + core::number_text(b.l, 6) + ", omega_d = " + core::number_text(b.omega_d, 6) +
+          " differs from " + a.file + " (d = " + core::number_text(a.d, 6) +
+          ", N = " + std::to_string(a.N) + ", l = " + core::number_text(a.l, 6) +
+          ", omega_d = " + core::number_text(a.omega_d, 6) + "): give the seeds of one S_d");
     if (b.spectrum.segment_samples != a.spectrum.segment_samples ||
         std::abs(b.dt - a.dt) > 1e-9 * a.dt)
-      throw io::InputError(b.file + ": sampling dt = " + num(b.dt) + " differs from " + a.file +
-                           " (dt = " + num(a.dt) + "); the spectra cannot be averaged");
+      throw io::InputError(b.file + ": sampling dt = " + core::number_text(b.dt, 6) +
+                           " differs from " + a.file + " (dt = " + core::number_text(a.dt, 6) +
+                           "); the spectra cannot be averaged");
     for (std::size_t k = 0; k < i; ++k)
       if (runs[k].seed == b.seed)
         throw io::InputError(b.file + ": seed " + std::to_string(b.seed) + " repeats " +
@@ -237,11 +245,14 @@ analysis::Estimate over_seeds(const std::vector<RunLfo>& runs, double (*get)(con
 
 int run_sd(const std::vector<std::string>& inputs, const std::string& out, const Options& opt) {
   if (!(opt.segment > 0) || !std::isfinite(opt.segment))
-    throw io::InputError("--segment " + num(opt.segment) + ": need a segment length > 0");
+    throw io::InputError("--segment " + core::number_text(opt.segment, 6) +
+                         ": need a segment length > 0");
   if (!(opt.omega_lo >= 0) || !std::isfinite(opt.omega_lo))
-    throw io::InputError("--omega-lo " + num(opt.omega_lo) + ": need omega_lo >= 0");
+    throw io::InputError("--omega-lo " + core::number_text(opt.omega_lo, 6) +
+                         ": need omega_lo >= 0");
   if (!(opt.omega_hi >= 0) || !std::isfinite(opt.omega_hi))
-    throw io::InputError("--omega-hi " + num(opt.omega_hi) + ": need omega_hi > 0");
+    throw io::InputError("--omega-hi " + core::number_text(opt.omega_hi, 6) +
+                         ": need omega_hi > 0");
   std::vector<RunLfo> runs;
   for (const auto& f : inputs) runs.push_back(analyse_run(f, opt));
   check_same_system(runs);
@@ -297,9 +308,10 @@ int run_sd(const std::vector<std::string>& inputs, const std::string& out, const
   std::vector<std::string> files;
   for (const auto& r : runs) files.push_back(r.file);
   const std::vector<std::string> comment = {
-      std::string("lfo ") + io::code_version() + ": d = " + num(first.d) +
+      std::string("lfo ") + io::code_version() + ": d = " + core::number_text(first.d, 6) +
       ", N = " + std::to_string(first.N) + ", " + std::to_string(R) + " seeds, Welch segment " +
-      num(opt.segment) + " (Hann, 50% overlap), one-sided PSD in omega (integral = variance)"};
+      core::number_text(opt.segment, 6) +
+      " (Hann, 50% overlap), one-sided PSD in omega (integral = variance)"};
   io::write_csv((csv_dir / "spectrum.csv").string(),
                 {"omega [sqrt(g/d_1)]", "psd [d_1^2 sqrt(d_1/g)]", "psd_err [d_1^2 sqrt(d_1/g)]"},
                 {omega, psd, psd_err}, comment);
@@ -442,7 +454,8 @@ SdLfo read_lfo(const std::string& file) {
   s.Q_err = h5.attr_double("/", "Q_err");
   const auto positive = [&](const char* name, double v, const char* why) {
     if (!(v > 0) || !std::isfinite(v))
-      throw io::InputError(file + ": attribute " + name + " = " + num(v) + ": need > 0" + why);
+      throw io::InputError(file + ": attribute " + name + " = " + core::number_text(v, 6) +
+                           ": need > 0" + why);
   };
   positive("d", s.d, "");
   positive("a_0", s.a_0, "");
@@ -459,8 +472,8 @@ int run_fit(const std::vector<std::string>& inputs, const std::string& out) {
   for (std::size_t i = 0; i < sds.size(); ++i)
     for (std::size_t k = 0; k < i; ++k) {
       if (sds[i].d == sds[k].d)
-        throw io::InputError(sds[i].file + ": d = " + num(sds[i].d) + " repeats " + sds[k].file +
-                             "; give one LFO.h5 per diameter");
+        throw io::InputError(sds[i].file + ": d = " + core::number_text(sds[i].d, 6) + " repeats " +
+                             sds[k].file + "; give one LFO.h5 per diameter");
       if (sds[i].family != sds[k].family)
         throw io::InputError(sds[i].file + ": family \"" + sds[i].family + "\" differs from " +
                              sds[k].file + " (\"" + sds[k].family + "\"); give one family");
@@ -496,11 +509,13 @@ int run_fit(const std::vector<std::string>& inputs, const std::string& out) {
   const auto free = analysis::fit_power_law(d, a0, a0e);
   const auto wm = analysis::weighted_mean(w0, w0e);
   const auto ws = analysis::fit_power_law(d, w0, w0e);
-  std::cerr << "lfo: fit over " << sds.size() << " diameters: a_0 = (" << num(half.C) << " +- "
-            << num(half.C_err) << ") d^1/2 (chi2/dof " << num(half.chi2_dof)
-            << "); beta = " << num(free.beta) << " +- " << num(free.beta_err) << " (chi2/dof "
-            << num(free.chi2_dof) << "); omega_0 slope " << num(ws.beta) << " +- "
-            << num(ws.beta_err) << "\n";
+  std::cerr << "lfo: fit over " << sds.size() << " diameters: a_0 = ("
+            << core::number_text(half.C, 6) << " +- " << core::number_text(half.C_err, 6)
+            << ") d^1/2 (chi2/dof " << core::number_text(half.chi2_dof, 6)
+            << "); beta = " << core::number_text(free.beta, 6) << " +- "
+            << core::number_text(free.beta_err, 6) << " (chi2/dof "
+            << core::number_text(free.chi2_dof, 6) << "); omega_0 slope "
+            << core::number_text(ws.beta, 6) << " +- " << core::number_text(ws.beta_err, 6) << "\n";
 
   io::require_writable_parent(out);
   const fs::path csv_dir = fs::path(out).parent_path() / "fit";

@@ -13,10 +13,11 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include "core/number_text.h"
 
 namespace render {
 
@@ -64,11 +65,10 @@ inline const char* verdict_name(Verdict v) {
   return "?";
 }
 
+// Report text of a number (core::number_text), with the report's words for non-finite values.
 inline std::string fmt(double x, int digits = 4) {
   if (!std::isfinite(x)) return std::isnan(x) ? "n/a" : (x > 0 ? "inf" : "-inf");
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
+  return core::number_text(x, digits);
 }
 inline std::string pm(double x, double err, int digits = 4) {
   return fmt(x, digits) + " ± " + fmt(err, 2);

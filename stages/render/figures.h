@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/number_text.h"
 #include "io/code_version.h"
 #include "io/csv.h"
 #include "io/errors.h"
@@ -27,12 +28,6 @@ struct Figure {
   std::vector<std::string> csvs;  // file names inside figures/
   std::string legend;             // gnuplot -e assignments of the legend text
 };
-
-inline std::string num17(double x) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
 
 inline std::vector<std::string> provenance(const Study& s, const std::string& what) {
   return {what, std::string("render ") + io::code_version() + " from study folder " + s.dir};
@@ -54,7 +49,7 @@ inline std::string family_legend(const Study& s) {
   for (std::size_t k = 0; k < s.families.size(); ++k) {
     std::string ds, dl;
     for (const auto& sd : s.families[k].sds) {
-      ds += (ds.empty() ? "" : " ") + num17(sd.d);
+      ds += (ds.empty() ? "" : " ") + core::number_text(sd.d);
       dl += (dl.empty() ? "" : " ") + fmt(sd.d);
     }
     const auto K = std::to_string(k + 1);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "core/number_text.h"
 #include "io/run_h5.h"
 #include "synthetic_record.h"
 
@@ -16,16 +17,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 std::string triples(const std::vector<double>& v) {
   std::string s = "[";
   for (std::size_t i = 0; i < v.size(); i += 3)
-    s += (i ? ", [" : "[") + num(v[i]) + ", " + num(v[i + 1]) + ", " + num(v[i + 2]) + "]";
+    s += (i ? ", [" : "[") + core::number_text(v[i]) + ", " + core::number_text(v[i + 1]) + ", " +
+         core::number_text(v[i + 2]) + "]";
   return s + "]";
 }
 
@@ -41,9 +37,9 @@ std::string expected_json(const core::RunRecord& r, double shift) {
     auto pos = snap.position;
     for (auto& x : pos) x += shift;
     s += std::string(t ? ",\n  " : "\n  ") + "{\"step\": " + std::to_string(snap.step) +
-         ", \"time\": " + num(snap.time) + ", \"edges\": [" + num(lx) + ", " + num(lx) + ", " +
-         num(lz) + "], \"positions\": " + triples(pos) +
-         ", \"velocities\": " + triples(snap.velocity) + "}";
+         ", \"time\": " + core::number_text(snap.time) + ", \"edges\": [" + core::number_text(lx) +
+         ", " + core::number_text(lx) + ", " + core::number_text(lz) +
+         "], \"positions\": " + triples(pos) + ", \"velocities\": " + triples(snap.velocity) + "}";
   }
   return s + "]}\n";
 }

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/number_text.h"
 #include "core/simulation.h"
 #include "io/errors.h"
 #include "io/params.h"
@@ -32,12 +33,6 @@ double arg_number(int argc, char** argv, const std::string& name, double fallbac
       return v;
     }
   return fallback;
-}
-
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
 }
 
 std::string arg_string(int argc, char** argv, const std::string& name) {
@@ -83,7 +78,8 @@ int main(int argc, char** argv) {
         ++failures;
         if (first_failure.empty())
           first_failure = "events " + std::to_string(p.events) + ", t = " + std::to_string(p.t) +
-                          ": " + (err.empty() ? "energy balance error " + fmt(e) : err);
+                          ": " +
+                          (err.empty() ? "energy balance error " + core::number_text(e, 3) : err);
       }
       const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
       std::fprintf(stderr,
