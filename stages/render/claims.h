@@ -8,6 +8,8 @@
 //   inside-a-range R       x in R                              -> supported
 //                          x outside R by more than kSigmas err -> not supported
 //                          otherwise (outside, but within errors) -> inconclusive
+// A sign test (sign_verdict) is a range test with one infinite bound, inconclusive at exactly 0.
+// Every claim is built by make_claim from its fixed text; render/evaluate.h measures it.
 // Profile distances (the convergence claims) are relative L2 distances on the smallest d's grid,
 // corrected for the part the profiles' own errors add (profile_distance).
 #pragma once
@@ -15,6 +17,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/number_text.h"
@@ -85,6 +88,18 @@ struct Claim {
   Verdict verdict = Verdict::inconclusive;
 };
 
+// A claim with its fixed text, not yet measured (verdict inconclusive, value NaN).
+inline Claim make_claim(std::string id, std::string title, std::string family, std::string sentence,
+                        std::string criterion) {
+  Claim c;
+  c.id = std::move(id);
+  c.family = std::move(family);
+  c.title = std::move(title);
+  c.sentence = std::move(sentence);
+  c.criterion = std::move(criterion);
+  return c;
+}
+
 // |x - v| <= kSigmas err
 inline Verdict consistent_with(double x, double err, double v) {
   if (!std::isfinite(x) || !std::isfinite(err) || !(err > 0)) return Verdict::inconclusive;
@@ -98,6 +113,19 @@ inline Verdict inside(double x, double err, double lo, double hi) {
   const double gap = x < lo ? lo - x : x - hi;
   const double e = std::isfinite(err) ? std::abs(err) : std::numeric_limits<double>::infinity();
   return gap > kSigmas * e ? Verdict::not_supported : Verdict::inconclusive;
+}
+
+// The sign tests of a difference x (sign +1: x > 0 expected, -1: x < 0): x has the expected
+// sign (supported), the other sign by more than kSigmas err (not supported); otherwise, and when
+// x is exactly 0, inconclusive.
+inline std::string sign_criterion(const std::string& x, int sign) {
+  return x + (sign > 0 ? " > 0 (supported), < 0" : " < 0 (supported), > 0") + " by more than " +
+         fmt(kSigmas) + " standard errors (not supported)";
+}
+inline Verdict sign_verdict(double x, double err, int sign) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (x == 0) return Verdict::inconclusive;
+  return sign > 0 ? inside(x, err, 0, inf) : inside(x, err, -inf, 0);
 }
 
 // ---- profile distances -----------------------------------------------------------------------
@@ -191,6 +219,13 @@ inline std::vector<bool> dense_mask(const Profile& phi_a, const Profile& phi_ref
 struct Point {  // a value with its error at one diameter
   double d = 0, value = 0, err = 0;
 };
+
+// "<name> = a ± err (d = a.d) -> b ± err (d = b.d)": a quantity at two diameters.
+inline std::string largest_to_smallest(const std::string& name, const Point& a, const Point& b,
+                                       int digits = 4) {
+  return name + " = " + pm(a.value, a.err, digits) + " (d = " + fmt(a.d) + ") -> " +
+         pm(b.value, b.err, digits) + " (d = " + fmt(b.d) + ")";
+}
 
 // Distances ordered by decreasing d (the smallest d, the reference, excluded). Supported when
 // every step towards smaller d does not grow by more than kSigmas combined errors; inconclusive

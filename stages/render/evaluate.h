@@ -112,20 +112,19 @@ inline std::string d_list(const Family& f) {
 }
 
 // ---- each claim ------------------------------------------------------------------------------
+// Every claim is make_claim(id, title, family, the paper's words, the criterion) plus the
+// measurement: the text `measured`, the tested `value` and the `verdict`.
 
 inline Claim claim_convergence(const Family& f) {
-  Claim c;
-  c.id = "profiles_converge";
-  c.title = "profiles converge as d -> 0";
-  c.family = f.name;
-  c.sentence =
+  Claim c = make_claim(
+      "profiles_converge", "profiles converge as d -> 0", f.name,
       "\"Macroscopic fields are seen to converge in the limit d -> 0\" (Fig. 2; conclusions: "
-      "\"seen to converge to a limit macroscopic state as d -> 0\")";
-  c.criterion = "noise-corrected relative L2 distance of <phi(z)> and of <T*(z)> (where phi >= " +
-                fmt(kPhiMinForT) + ") from the smallest d's profile never grows by more than " +
-                fmt(kSigmas) +
-                " combined standard errors from one d to the next smaller one (needs >= 3 "
-                "diameters)";
+      "\"seen to converge to a limit macroscopic state as d -> 0\")",
+      "noise-corrected relative L2 distance of <phi(z)> and of <T*(z)> (where phi >= " +
+          fmt(kPhiMinForT) + ") from the smallest d's profile never grows by more than " +
+          fmt(kSigmas) +
+          " combined standard errors from one d to the next smaller one (needs >= 3 "
+          "diameters)");
   const auto dist = convergence(f);
   std::vector<Point> pp, pt;
   for (const auto& x : dist) {
@@ -153,17 +152,16 @@ inline Claim claim_convergence(const Family& f) {
 }
 
 inline Claim claim_qe_faster(const Family* diss, const Family* qe) {
-  Claim c;
-  c.id = "quasi_elastic_converges_faster";
-  c.title = "quasi-elastic profiles converge faster than dissipative ones";
-  c.sentence =
+  Claim c = make_claim(
+      "quasi_elastic_converges_faster",
+      "quasi-elastic profiles converge faster than dissipative ones", "",
       "\"quasi-elastic systems show a much higher agreement as d is varied\"; \"the convergence "
-      "considerably faster for lower energy dissipation\"";
-  c.criterion =
+      "considerably faster for lower energy dissipation\"",
       "at every d the two families share, both measured from the smallest d they share (same "
       "reference d), the quasi-elastic (noise-corrected) relative L2 distances of phi and T* are "
       "below the dissipative ones (supported); above them by more than " +
-      fmt(kSigmas) + " combined standard errors at some d (not supported); otherwise inconclusive";
+          fmt(kSigmas) +
+          " combined standard errors at some d (not supported); otherwise inconclusive");
   // The common reference: the larger of the two smallest d, if both families have it.
   const double ref = diss && qe && !diss->sds.empty() && !qe->sds.empty()
                          ? std::max(diss->sds.back().d, qe->sds.back().d)
@@ -208,18 +206,17 @@ inline Claim claim_qe_faster(const Family* diss, const Family* qe) {
 }
 
 inline Claim claim_id_variation(const Family& f, bool dissipative) {
-  Claim c;
-  c.id = "I_d_over_d_variation";
-  c.title = dissipative ? "I_d/d varies by about 20 %" : "I_d/d varies by only about 5 %";
-  c.family = f.name;
   const double lo = dissipative ? kIdVariationDissLo : kIdVariationQeLo;
   const double hi = dissipative ? kIdVariationDissHi : kIdVariationQeHi;
-  c.sentence = dissipative ? "\"In dissipative systems deviations are of the order of ~20%\" "
-                             "(I_d/d, Fig. 3a)"
-                           : "\"while in quasi-elastic systems it is only ~5%\" (I_d/d, Fig. 3a)";
-  c.criterion = "(max - min) / mean of I_d/d over d = " + d_list(f) + " in [" + fmt(100 * lo) +
-                " %, " + fmt(100 * hi) + " %] (supported), outside by more than " + fmt(kSigmas) +
-                " standard errors (not supported)";
+  Claim c = make_claim(
+      "I_d_over_d_variation",
+      dissipative ? "I_d/d varies by about 20 %" : "I_d/d varies by only about 5 %", f.name,
+      dissipative
+          ? "\"In dissipative systems deviations are of the order of ~20%\" (I_d/d, Fig. 3a)"
+          : "\"while in quasi-elastic systems it is only ~5%\" (I_d/d, Fig. 3a)",
+      "(max - min) / mean of I_d/d over d = " + d_list(f) + " in [" + fmt(100 * lo) + " %, " +
+          fmt(100 * hi) + " %] (supported), outside by more than " + fmt(kSigmas) +
+          " standard errors (not supported)");
   const auto v = variation(points(f, &Sd::I_d_over_d));
   c.value = v.value;
   c.measured = pm(100 * v.value, 100 * v.err, 3) + " % (max at d = " + fmt(v.d_max) +
@@ -229,16 +226,12 @@ inline Claim claim_id_variation(const Family& f, bool dissipative) {
 }
 
 inline Claim claim_variation_order(const Family* diss, const Family* qe) {
-  Claim c;
-  c.id = "I_d_over_d_variation_smaller_quasi_elastic";
-  c.title = "I_d/d varies less in the quasi-elastic family";
-  c.sentence =
-      "\"The improvement for higher r suggests that the deviations stem from neglecting "
-      "higher order epsilon dependencies\" (I_d/d varies less for quasi-elastic)";
-  c.criterion =
-      "variation(dissipative) - variation(quasi-elastic) > 0 (supported), < 0 by more "
-      "than " +
-      fmt(kSigmas) + " standard errors (not supported)";
+  Claim c =
+      make_claim("I_d_over_d_variation_smaller_quasi_elastic",
+                 "I_d/d varies less in the quasi-elastic family", "",
+                 "\"The improvement for higher r suggests that the deviations stem from neglecting "
+                 "higher order epsilon dependencies\" (I_d/d varies less for quasi-elastic)",
+                 sign_criterion("variation(dissipative) - variation(quasi-elastic)", +1));
   if (!diss || !qe) {
     c.measured = "needs both families";
     return c;
@@ -246,24 +239,19 @@ inline Claim claim_variation_order(const Family* diss, const Family* qe) {
   const auto a = variation(points(*diss, &Sd::I_d_over_d));
   const auto b = variation(points(*qe, &Sd::I_d_over_d));
   c.value = a.value - b.value;
-  const double e = std::hypot(a.err, b.err);
   c.measured = "dissipative " + pm(100 * a.value, 100 * a.err, 3) + " %, quasi-elastic " +
                pm(100 * b.value, 100 * b.err, 3) + " %";
-  c.verdict = inside(c.value, e, 0, std::numeric_limits<double>::infinity());
-  if (c.value == 0) c.verdict = Verdict::inconclusive;
+  c.verdict = sign_verdict(c.value, std::hypot(a.err, b.err), +1);
   return c;
 }
 
 inline Claim claim_beta(const Family& f) {
-  Claim c;
-  c.id = "a0_sqrt_d";
-  c.title = "a_0 ~ d^(1/2) at small d";
-  c.family = f.name;
-  c.sentence =
-      "\"a_0 ... is seen to be proportional to d^(1/2)\"; \"for d small enough, the "
-      "behaviour of a_0(d) is consistent with a sqrt(N) law\" (Fig. 4a)";
-  c.criterion = "free fit a_0 = C d^beta over d <= " + fmt(kSmallD) + ": |beta - " +
-                fmt(kBetaExpected) + "| <= " + fmt(kSigmas) + " standard errors";
+  Claim c =
+      make_claim("a0_sqrt_d", "a_0 ~ d^(1/2) at small d", f.name,
+                 "\"a_0 ... is seen to be proportional to d^(1/2)\"; \"for d small enough, the "
+                 "behaviour of a_0(d) is consistent with a sqrt(N) law\" (Fig. 4a)",
+                 "free fit a_0 = C d^beta over d <= " + fmt(kSmallD) + ": |beta - " +
+                     fmt(kBetaExpected) + "| <= " + fmt(kSigmas) + " standard errors");
   const auto s = small_d_fit(f);
   if (!s.ok) {
     c.measured = "no fit: " + s.why + "; all d: beta = " + pm(f.fit.beta.v, f.fit.beta.err, 3);
@@ -278,37 +266,36 @@ inline Claim claim_beta(const Family& f) {
   return c;
 }
 
-inline Claim claim_omega(const Family& f) {
-  Claim c;
-  c.id = "omega0_constant";
-  c.title = "omega_0 independent of d";
-  c.family = f.name;
-  c.sentence =
-      "\"the characteristic frequency omega_0 ... shows a roughly constant behaviour with "
-      "d\" (Fig. 4b)";
-  c.criterion = "log-log slope of omega_0 vs d (lfo --fit, all d) within " + fmt(kSigmas) +
-                " standard errors of 0; inconclusive when lfo did not resolve the LFO peak of "
-                "every run";
-  c.value = f.fit.omega_slope.v;
-  c.measured = "slope = " + pm(f.fit.omega_slope.v, f.fit.omega_slope.err, 3) +
-               "; weighted mean omega_0 = " + pm(f.fit.omega_mean.v, f.fit.omega_mean.err, 4);
-  c.verdict = consistent_with(f.fit.omega_slope.v, f.fit.omega_slope.err, 0.0);
+// A claim about the LFO peaks is inconclusive when lfo did not resolve the peak of every run.
+inline void require_resolved_peaks(Claim& c, const Family& f) {
   if (const auto u = unresolved_peaks(f); !u.empty()) {
     c.measured += "; peaks not resolved (runs resolved / seeds): " + u;
     c.verdict = Verdict::inconclusive;
   }
+}
+
+inline Claim claim_omega(const Family& f) {
+  Claim c = make_claim(
+      "omega0_constant", "omega_0 independent of d", f.name,
+      "\"the characteristic frequency omega_0 ... shows a roughly constant behaviour with "
+      "d\" (Fig. 4b)",
+      "log-log slope of omega_0 vs d (lfo --fit, all d) within " + fmt(kSigmas) +
+          " standard errors of 0; inconclusive when lfo did not resolve the LFO peak of "
+          "every run");
+  c.value = f.fit.omega_slope.v;
+  c.measured = "slope = " + pm(f.fit.omega_slope.v, f.fit.omega_slope.err, 3) +
+               "; weighted mean omega_0 = " + pm(f.fit.omega_mean.v, f.fit.omega_mean.err, 4);
+  c.verdict = consistent_with(f.fit.omega_slope.v, f.fit.omega_slope.err, 0.0);
+  require_resolved_peaks(c, f);
   return c;
 }
 
 inline Claim claim_decades(const Family& f) {
-  Claim c;
-  c.id = "N_per_area_four_decades";
-  c.title = "N/l^2 spans more than four decades";
-  c.family = f.name;
-  c.sentence =
-      "\"equivalent systems with a difference of more than four orders of magnitude in "
-      "N/l^2\"";
-  c.criterion = "log10(max N/l^2 / min N/l^2) over the family's S_d > " + fmt(kDecadesNl2);
+  Claim c =
+      make_claim("N_per_area_four_decades", "N/l^2 spans more than four decades", f.name,
+                 "\"equivalent systems with a difference of more than four orders of magnitude in "
+                 "N/l^2\"",
+                 "log10(max N/l^2 / min N/l^2) over the family's S_d > " + fmt(kDecadesNl2));
   double lo = 1e300, hi = 0;
   for (const auto& s : f.sds) {
     lo = std::min(lo, s.n_per_area());
@@ -322,15 +309,12 @@ inline Claim claim_decades(const Family& f) {
 }
 
 inline Claim claim_steady(const Family& f) {
-  Claim c;
-  c.id = "steady_state";
-  c.title = "runs are steady (no z_cm drift)";
-  c.family = f.name;
-  c.sentence = "\"In steady states ...\" (every profile and LFO of the paper is of a steady state)";
-  c.criterion =
+  Claim c = make_claim(
+      "steady_state", "runs are steady (no z_cm drift)", f.name,
+      "\"In steady states ...\" (every profile and LFO of the paper is of a steady state)",
       "for every S_d, the drift (mean z_cm of the window's last quarter minus its first "
       "quarter's, over seeds, in a_0) is within " +
-      fmt(kDriftMax) + " a_0 of zero or within " + fmt(kSigmas) + " standard errors of it";
+          fmt(kDriftMax) + " a_0 of zero or within " + fmt(kSigmas) + " standard errors of it");
   const Sd* worst = nullptr;
   bool all = true;
   for (const auto& s : f.sds) {
@@ -349,17 +333,13 @@ inline Claim claim_steady(const Family& f) {
 // Beyond the paper: the phi distance of each S_d from its continuum solution
 // (floor-temperature mode) keeps falling as d -> 0 (the test of the Fig. 6 convergence claims).
 inline Claim claim_approaches_continuum(const Family& f) {
-  Claim c;
-  c.id = "approaches_continuum";
-  c.title = "profiles approach the continuum solution";
-  c.family = f.name;
-  c.sentence =
-      "(beyond the paper) the profiles tend to the solution of the hydrodynamic "
-      "equations (the paper's eqs. 3) as d -> 0";
-  c.criterion =
-      "the L2 distance of <phi(z)> from the continuum solution (measured floor T) does "
-      "not grow by more than " +
-      fmt(kSigmas) + " standard errors at any step towards smaller d";
+  Claim c =
+      make_claim("approaches_continuum", "profiles approach the continuum solution", f.name,
+                 "(beyond the paper) the profiles tend to the solution of the hydrodynamic "
+                 "equations (the paper's eqs. 3) as d -> 0",
+                 "the L2 distance of <phi(z)> from the continuum solution (measured floor T) does "
+                 "not grow by more than " +
+                     fmt(kSigmas) + " standard errors at any step towards smaller d");
   std::vector<Point> p;
   for (const auto& x : continuum_distances(f))
     if (x.mode == "floor_T") p.push_back({x.d, x.phi.l2, x.phi.l2_err});
@@ -376,15 +356,12 @@ inline Claim claim_approaches_continuum(const Family& f) {
 }
 
 inline Claim claim_closure(const Family& f) {
-  Claim c;
-  c.id = "energy_closure";
-  c.title = "energy closure J_in = I_d";
-  c.family = f.name;
-  c.sentence =
+  Claim c = make_claim(
+      "energy_closure", "energy closure J_in = I_d", f.name,
       "\"In steady states the injected energy is equal to the total dissipated energy\" "
-      "(eq. 7: J_in = I_d)";
-  c.criterion = "largest |J_in - I_d| / I_d over the S_d <= " + fmt(100 * kClosureMax) +
-                " % (not supported when above by more than " + fmt(kSigmas) + " standard errors)";
+      "(eq. 7: J_in = I_d)",
+      "largest |J_in - I_d| / I_d over the S_d <= " + fmt(100 * kClosureMax) +
+          " % (not supported when above by more than " + fmt(kSigmas) + " standard errors)");
   const Sd* worst = nullptr;
   for (const auto& s : f.sds)
     if (!worst || s.closure.v > worst->closure.v) worst = &s;
@@ -396,81 +373,53 @@ inline Claim claim_closure(const Family& f) {
   return c;
 }
 
+// The claims on how a quantity changes from the largest to the smallest d: the sign test of
+// (value at the smallest d) - (value at the largest d) (sign_criterion, sign_verdict).
+inline void judge_change(Claim& c, const std::vector<Point>& p, int sign) {
+  const auto ch = change_to_small_d(p);
+  c.value = ch.value;
+  c.verdict = sign_verdict(ch.value, ch.err, sign);
+}
+
 inline Claim claim_peaks_sharpen(const Family& f) {
-  Claim c;
-  c.id = "lfo_peaks_sharpen";
-  c.title = "LFO peaks sharpen as d -> 0";
-  c.family = f.name;
-  c.sentence =
+  Claim c = make_claim(
+      "lfo_peaks_sharpen", "LFO peaks sharpen as d -> 0", f.name,
       "\"z_cm(t) is seen to become ... closer to a harmonic oscillation with a clearly "
       "defined frequency as d -> 0, as increasingly steep peaks in the Fourier "
-      "transforms indicate (not shown)\"";
-  c.criterion =
-      "Q = omega_0 / FWHM at the smallest d minus Q at the largest d > 0 (supported), "
-      "< 0 by more than " +
-      fmt(kSigmas) + " standard errors (not supported)";
-  const auto ch = change_to_small_d(points(f, &Sd::Q));
-  c.value = ch.value;
-  if (!f.sds.empty())
-    c.measured = "Q = " + pm(f.sds.front().Q.v, f.sds.front().Q.err, 3) +
-                 " (d = " + fmt(f.sds.front().d) + ") -> " +
-                 pm(f.sds.back().Q.v, f.sds.back().Q.err, 3) + " (d = " + fmt(f.sds.back().d) + ")";
-  c.verdict = inside(ch.value, ch.err, 0, std::numeric_limits<double>::infinity());
-  if (ch.value == 0) c.verdict = Verdict::inconclusive;
-  if (const auto u = unresolved_peaks(f); !u.empty()) {
-    c.measured += "; peaks not resolved (runs resolved / seeds): " + u;
-    c.verdict = Verdict::inconclusive;
-  }
+      "transforms indicate (not shown)\"",
+      sign_criterion("Q = omega_0 / FWHM at the smallest d minus Q at the largest d", +1));
+  const auto p = points(f, &Sd::Q);
+  if (!p.empty()) c.measured = largest_to_smallest("Q", p.front(), p.back(), 3);
+  judge_change(c, p, +1);
+  require_resolved_peaks(c, f);
   return c;
 }
 
 inline Claim claim_T_rises(const Family& f) {
-  Claim c;
-  c.id = "T_tot_rises";
-  c.title = "T*_tot rises as d -> 0";
-  c.family = f.name;
-  c.sentence =
-      "\"<T*(z)> presents a twofold increase accompanied by a rising total temperature "
-      "T*_t as d -> 0\"; \"in the former [dissipative] case quantities increase as "
-      "d -> 0\" (Fig. 3b)";
-  c.criterion =
-      "T*_tot at the smallest d minus T*_tot at the largest d > 0 (supported), < 0 by "
-      "more than " +
-      fmt(kSigmas) + " standard errors (not supported)";
-  const auto ch = change_to_small_d(points(f, &Sd::T_tot));
-  c.value = ch.value;
-  if (!f.sds.empty())
-    c.measured = "T*_tot = " + pm(f.sds.front().T_tot.v, f.sds.front().T_tot.err) +
-                 " (d = " + fmt(f.sds.front().d) + ") -> " +
-                 pm(f.sds.back().T_tot.v, f.sds.back().T_tot.err) + " (d = " + fmt(f.sds.back().d) +
-                 ")";
-  c.verdict = inside(ch.value, ch.err, 0, std::numeric_limits<double>::infinity());
-  if (ch.value == 0) c.verdict = Verdict::inconclusive;
+  Claim c =
+      make_claim("T_tot_rises", "T*_tot rises as d -> 0", f.name,
+                 "\"<T*(z)> presents a twofold increase accompanied by a rising total temperature "
+                 "T*_t as d -> 0\"; \"in the former [dissipative] case quantities increase as "
+                 "d -> 0\" (Fig. 3b)",
+                 sign_criterion("T*_tot at the smallest d minus T*_tot at the largest d", +1));
+  const auto p = points(f, &Sd::T_tot);
+  if (!p.empty()) c.measured = largest_to_smallest("T*_tot", p.front(), p.back());
+  judge_change(c, p, +1);
   return c;
 }
 
 inline Claim claim_phi_max_decreases(const Family& f) {
-  Claim c;
-  c.id = "phi_max_decreases";
-  c.title = "max phi decreases as d -> 0";
-  c.family = f.name;
-  c.sentence = "\"the maximum of <phi(z)> also decreases slightly as d -> 0\" (Fig. 2)";
-  c.criterion =
-      "max phi at the smallest d minus max phi at the largest d < 0 (supported), > 0 by "
-      "more than " +
-      fmt(kSigmas) + " standard errors (not supported)";
+  Claim c =
+      make_claim("phi_max_decreases", "max phi decreases as d -> 0", f.name,
+                 "\"the maximum of <phi(z)> also decreases slightly as d -> 0\" (Fig. 2)",
+                 sign_criterion("max phi at the smallest d minus max phi at the largest d", -1));
   std::vector<Point> p;
   for (const auto& s : f.sds) {
     const auto it = std::max_element(s.phi.y.begin(), s.phi.y.end());
     p.push_back({s.d, *it, s.phi.err[static_cast<std::size_t>(it - s.phi.y.begin())]});
   }
-  const auto ch = change_to_small_d(p);
-  c.value = ch.value;
-  if (p.size() >= 2)
-    c.measured = "max phi = " + pm(p.front().value, p.front().err) + " (d = " + fmt(p.front().d) +
-                 ") -> " + pm(p.back().value, p.back().err) + " (d = " + fmt(p.back().d) + ")";
-  c.verdict = inside(ch.value, ch.err, -std::numeric_limits<double>::infinity(), 0);
-  if (ch.value == 0) c.verdict = Verdict::inconclusive;
+  if (p.size() >= 2) c.measured = largest_to_smallest("max phi", p.front(), p.back());
+  judge_change(c, p, -1);
   return c;
 }
 
