@@ -1,16 +1,12 @@
-# Three libraries under thin stage executables:
+# Four libraries under thin stage executables:
 #   granular_core     the physics: scaling laws, the event-driven engine, sphere-slab volumes (no I/O)
 #   granular_analysis reductions of simulation data: profiles, spectra, fits (no I/O)
-#   granular_io       JSON parameter files, HDF5 run/field files, atomic output, CLI helpers
+#   granular_io       JSON parameter files, HDF5 run/field files, CSV, atomic output, exit codes
+#   granular_hydro    the steady 1D hydrodynamics of the column (no I/O; the continuum stage only)
 add_subdirectory(core)
 add_subdirectory(analysis)
 add_subdirectory(io)
-# Optional libraries owned by later issues, added once their folder exists.
-foreach(lib hydro)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
-    add_subdirectory(${lib})
-  endif()
-endforeach()
+add_subdirectory(hydro)
 
 # add_stage(name [extra sources...]): build/bin/<name> from <name>/main.cpp.
 function(add_stage name)
@@ -20,12 +16,8 @@ function(add_stage name)
 endfunction()
 
 foreach(stage scale simulate coarsegrain lfo render continuum)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/main.cpp)
-    add_stage(${stage})
-  endif()
+  add_stage(${stage})
 endforeach()
 # Only the continuum stage uses the hydrodynamics library: a change there must not relink (and
 # so rerun) the simulations.
-if(TARGET continuum AND TARGET granular_hydro)
-  target_link_libraries(continuum PRIVATE granular_hydro)
-endif()
+target_link_libraries(continuum PRIVATE granular_hydro)

@@ -1,5 +1,5 @@
 # granular_hydro: the continuum (steady granular hydrodynamics) prediction of the Leidenfrost
-# column, issue 10. Closures (Revised Enskog, Garzo & Dufty 1999) and the 1D column solver; no I/O.
+# column. Closures (Revised Enskog, Garzo & Dufty 1999) and the 1D column solver; no I/O.
 add_library(granular_hydro STATIC
   closures.cpp
   column.cpp

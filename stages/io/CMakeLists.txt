@@ -4,8 +4,11 @@ add_library(granular_io STATIC
   atomic_file.cpp
   params.cpp
   code_version.cpp
+  h5_file.cpp
+  csv.cpp
+  run_h5.cpp
+  start_profile.cpp
 )
-include(${CMAKE_CURRENT_SOURCE_DIR}/sources_hdf5.cmake OPTIONAL)
 add_dependencies(granular_io code_version)
 target_include_directories(granular_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(granular_io PUBLIC ${HDF5_DEFINITIONS})

@@ -1,7 +1,5 @@
 # The render stage: the claims' criteria on constructed numbers, and the stage binary on a
 # synthetic study made by the real coarsegrain and lfo stages.
 add_test_suite(test_render_claims test_render_claims.cpp)
-if(TARGET render)
-  add_test_suite(test_render_stage test_render_stage.cpp)
-  add_dependencies(test_render_stage render coarsegrain lfo)
-endif()
+add_test_suite(test_render_stage test_render_stage.cpp)
+add_dependencies(test_render_stage render coarsegrain lfo)
