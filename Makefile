@@ -117,8 +117,9 @@ timed = s=$$(date +%s.%N); for f in $(4).tmp*; do [ -e "$$f" ] && ! kill -0 "$${
   mv -f $(4).tmp$$$$ $(4) && echo "$(1) $(2) $$(awk "BEGIN{print $$(date +%s.%N) - $$s}")" >> $(R)/timing.log
 
 # scale: one family's run files and its manifest runs.mk (listing the runs for the rules below).
-# scale rewrites a RUN.json only when its content changes, so only changed runs rerun.
-$(R)/%/runs.mk: params/study/$(STUDY).json params/reference/%.json | $(BIN)/scale
+# It reruns when the study, the reference or the scale binary changes (editing scale's source
+# relinks it); it rewrites a RUN.json only when its content changes, so only changed runs rerun.
+$(R)/%/runs.mk: params/study/$(STUDY).json params/reference/%.json $(BIN)/scale
 	$(BIN)/scale --reference params/reference/$*.json --study params/study/$(STUDY).json --out $(R) > /dev/null
 
 include $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)
