@@ -1,17 +1,18 @@
 // coarsegrain: profiles, totals and checks of one S_d from the RUN.h5 files of its seeds
-// (SPEC sections 4 and 8, issue 4).
+// (docs/PHYSICS.md sections 4 and 8).
 //   coarsegrain --out DIR/FIELDS.h5 [--dz X] RUN.h5 [RUN.h5 ...]
 // --dz: output slab height, a multiple of the runs' dz whose merged slabs tile the column
 // (default: the runs' dz). The reductions and the error rule are in analysis/fields.h.
 //
-// FIELDS.h5 (units of SPEC section 1; every error is err = max(err_seeds, err_blocks)):
+// FIELDS.h5 (units of docs/PHYSICS.md section 1; every error is err = max(err_seeds, err_blocks)):
 //   /                 attributes creator = "granular-leidenfrost coarsegrain", code_version,
 //                     inputs [R] (the RUN.h5 paths), seeds [R] (as text), d, N, l, mass, g,
 //                     runs, blocks, t_meas_total (measured time summed over seeds), dz (output
 //                     slab height), dz_run, merge (run slabs per slab), z_lo, error_rule (text)
 //   /profiles/        z [K] slab centres; phi, T, u_z [K] with <name>_err, <name>_err_seeds,
-//                     <name>_err_blocks [K]: <phi(z)>_t, <T*(z)>_t (SPEC 4, V_i-weighted),
-//                     <u_z(z)>_t on slabs [z_lo + k dz, z_lo + (k+1) dz); T = u_z = 0 where phi = 0
+//                     <name>_err_blocks [K]: <phi(z)>_t, <T*(z)>_t (V_i-weighted, docs/PHYSICS.md
+//                     section 4), <u_z(z)>_t on slabs [z_lo + k dz, z_lo + (k+1) dz);
+//                     T = u_z = 0 where phi = 0
 //   /hydrostatic/     z_edge, kinetic, collisional, weight, residual, residual_err, applies [E]:
 //                     time-averaged vertical momentum flux per unit area across each slab edge
 //                     (kinetic + collisional) against the weight per unit area of the material
@@ -29,9 +30,9 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "analysis/fields.h"
+#include "core/number_text.h"
 #include "io/atomic_file.h"
 #include "io/code_version.h"
 #include "io/csv.h"
@@ -48,13 +49,6 @@ const char* kErrorRule =
     "(0 for one seed); err_blocks is a blocked jackknife of the pooled estimator over the profile "
     "blocks of all seeds (64 chunks of each measurement window for I_d and J_in), bins of 1, 2, "
     "4, ... blocks while >= 8 bins remain, the largest level kept";
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
 
 // Reads and checks every input; throws InputError naming the file.
 std::vector<core::RunRecord> read_inputs(const std::vector<std::string>& files) {
@@ -84,18 +78,21 @@ int merge_factor(const core::RunRecord& r, const std::string& file, double dz) {
   const auto& p = r.profiles;
   if (dz == 0) return 1;
   if (!(dz > 0) || !std::isfinite(dz))
-    throw io::InputError("--dz " + num(dz) + ": must be a positive multiple of dz = " + num(p.dz) +
+    throw io::InputError("--dz " + core::number_text(dz, 12) +
+                         ": must be a positive multiple of dz = " + core::number_text(p.dz, 12) +
                          " of " + file);
   const double m = std::round(dz / p.dz);
   if (m < 1 || std::abs(m * p.dz - dz) > 1e-9 * dz)
-    throw io::InputError("--dz " + num(dz) + ": not a multiple of the run slab height dz = " +
-                         num(p.dz) + " of " + file);
+    throw io::InputError("--dz " + core::number_text(dz, 12) +
+                         ": not a multiple of the run slab height dz = " +
+                         core::number_text(p.dz, 12) + " of " + file);
   if (m > p.n_slabs)
-    throw io::InputError("--dz " + num(dz) + ": higher than the column of " + file + " (" +
-                         std::to_string(p.n_slabs) + " slabs of " + num(p.dz) + ")");
+    throw io::InputError("--dz " + core::number_text(dz, 12) + ": higher than the column of " +
+                         file + " (" + std::to_string(p.n_slabs) + " slabs of " +
+                         core::number_text(p.dz, 12) + ")");
   const int merge = static_cast<int>(m);
   if (auto msg = analysis::check_merge(p, merge); !msg.empty())
-    throw io::InputError("--dz " + num(dz) + ": " + msg + " (" + file + ")");
+    throw io::InputError("--dz " + core::number_text(dz, 12) + ": " + msg + " (" + file + ")");
   return merge;
 }
 
@@ -122,7 +119,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   return io::run_stage("coarsegrain", [&] {
-    if (app.count("--dz") && !(dz > 0)) throw io::InputError("--dz " + num(dz) + ": must be > 0");
+    if (app.count("--dz") && !(dz > 0))
+      throw io::InputError("--dz " + core::number_text(dz, 12) + ": must be > 0");
     const auto runs = read_inputs(inputs);
     const int merge = merge_factor(runs[0], inputs[0], dz);
     const fs::path out_path(out);
@@ -158,9 +156,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> seeds;
     for (const auto& r : runs) seeds.push_back(std::to_string(r.seed));
     std::vector<std::string> comment = {
-        std::string("coarsegrain ") + io::code_version() + ": d = " + num(r0.d) +
-            ", N = " + std::to_string(r0.N) + ", l = " + num(r0.l) + ", " +
-            std::to_string(runs.size()) + " seeds, dz = " + num(p.dz),
+        std::string("coarsegrain ") + io::code_version() + ": d = " + core::number_text(r0.d, 12) +
+            ", N = " + std::to_string(r0.N) + ", l = " + core::number_text(r0.l, 12) + ", " +
+            std::to_string(runs.size()) + " seeds, dz = " + core::number_text(p.dz, 12),
         std::string("errors: ") + kErrorRule};
     for (const auto& f : inputs) comment.push_back("input: " + f);
 
