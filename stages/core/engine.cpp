@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cstring>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/geometry.h"
+#include "core/number_text.h"
 #include "core/profile_sampler.h"
 
 namespace core {
@@ -620,21 +620,17 @@ void Engine::check_slot(int k) const {
   const auto ri = position_of_slot(k, now_);
   const double tol = 1e-10 * cfg_.d;
   if (cfg_.has_floor && ri.z - 0.5 * cfg_.d - floor_.surface(now_) < -tol) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "validation: particle " << id_[k] << " below the floor at t = " << now_ << " (gap "
-      << ri.z - 0.5 * cfg_.d - floor_.surface(now_) << ")";
-    throw std::logic_error(s.str());
+    throw std::logic_error("validation: particle " + std::to_string(id_[k]) +
+                           " below the floor at t = " + number_text(now_) + " (gap " +
+                           number_text(ri.z - 0.5 * cfg_.d - floor_.surface(now_)) + ")");
   }
   if (!cfg_.pairs) return;
   for_each_neighbour(k, [&](int j, const Vec3&) {
     const double dist = norm(separation(ri, position_of_slot(j, now_)));
     if (dist < cfg_.d - tol) {
-      std::ostringstream s;
-      s.precision(17);
-      s << "validation: particles " << id_[k] << " and " << id_[j] << " overlap by "
-        << cfg_.d - dist << " at t = " << now_;
-      throw std::logic_error(s.str());
+      throw std::logic_error("validation: particles " + std::to_string(id_[k]) + " and " +
+                             std::to_string(id_[j]) + " overlap by " + number_text(cfg_.d - dist) +
+                             " at t = " + number_text(now_));
     }
   });
 }

@@ -1,4 +1,4 @@
-// The event-driven engine for smooth inelastic hard spheres (docs/PHYSICS.md, the engine).
+// The event-driven engine for smooth inelastic hard spheres (docs/PHYSICS.md section 3).
 //
 // Composed per scene from the parts it uses: gravity (parabolic flight along -z), periodic x and
 // y (and z in the box), the exact sinusoidal floor, pair collisions through a cell grid, the TC

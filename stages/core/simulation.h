@@ -1,4 +1,4 @@
-// One run of a scene: the engine plus its schedule (SPEC sections 3, 4 and 6).
+// One run of a scene: the engine plus its schedule (docs/PHYSICS.md sections 3, 4 and 6).
 //
 // The schedule lives in the engine's caller slot: time-series samples every dt_ts, profile
 // samples every dt_prof in the measurement window, snapshots every dt_snap, and ticks every

@@ -1,4 +1,4 @@
-// simulate: one event-driven run of a scene (SPEC sections 3, 6 and 8).
+// simulate: one event-driven run of a scene (docs/PHYSICS.md sections 3, 6 and 8).
 //   simulate --params RUN.json --out RUN.h5 [--resume] [--validate]
 // Writes RUN.h5 (H5MD layout, ARCHITECTURE.md) atomically at the end. While running it keeps a
 // checkpoint RUN.h5.ckpt, rewritten every --checkpoint-every seconds of wall time and on

@@ -1,4 +1,4 @@
-# Issue 3: tests of the event-driven engine (helper engine-tests).
+# Tests of the event-driven engine.
 # Under SANITIZE the long runs are scaled down (engine_test_util.h, kSanitized).
 function(engine_suite name)
   add_test_suite(${name} ${ARGN})
@@ -18,11 +18,7 @@ engine_suite(test_engine_long_runs test_long_runs.cpp)
 target_link_libraries(test_engine_long_runs PRIVATE quadmath)
 engine_suite(test_engine_validation test_validation.cpp)
 engine_suite(test_engine_flat_floor test_flat_floor.cpp)
-if(TARGET simulate)
-  engine_suite(test_engine_determinism test_determinism.cpp)
-  add_dependencies(test_engine_determinism simulate)
-endif()
-if(TARGET simulate)
-  engine_suite(test_engine_mdanalysis test_mdanalysis_run.cpp)
-  add_dependencies(test_engine_mdanalysis simulate)
-endif()
+engine_suite(test_engine_determinism test_determinism.cpp)
+add_dependencies(test_engine_determinism simulate)
+engine_suite(test_engine_mdanalysis test_mdanalysis_run.cpp)
+add_dependencies(test_engine_mdanalysis simulate)

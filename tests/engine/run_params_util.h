@@ -1,4 +1,4 @@
-// RunParams for the engine tests (SPEC section 8 fields), built in code.
+// RunParams for the engine tests (docs/PHYSICS.md section 8 fields), built in code.
 #pragma once
 #include <cmath>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Collision operators (SPEC section 3): the pair rule of core::collide_pair and, through the
+// Collision operators (docs/PHYSICS.md section 3): the pair rule of core::collide_pair and, through the
 // engine, the pair and floor rules with their bookkeeping (D, W, counts) and the TC model.
 //
 // Pair: v1' = v1 - (1+r)/2 (n.v12) n, v2' = v2 + (1+r)/2 (n.v12) n. Exact consequences checked

@@ -1,4 +1,4 @@
-// Determinism and resume (issue 3) through the simulate binary: the same RUN.json gives
+// Determinism and resume through the simulate binary: the same RUN.json gives
 // bit-identical datasets (every dataset of /observables, /particles, /profiles and the root
 // attributes except wall_s and code_version, compared by h5_compare.py with h5py); a run
 // killed with SIGKILL at a random moment and resumed with --resume gives the same bits; SIGTERM

@@ -1,4 +1,4 @@
-// The flat-floor approximation (issue 7's speed-error study, core/floor.h): contacts with a
+// The flat-floor approximation (the speed-error study, core/floor.h): contacts with a
 // plane fixed at z = 0 that moves particles with the drive's velocity. Exact free-fall contact
 // times, the moving-wall rule and its at-rest fallback, and the energy balance of a Leidenfrost
 // run, which must close as well as with the exact floor (the floor's work is still its work).

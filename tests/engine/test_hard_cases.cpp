@@ -1,4 +1,4 @@
-// The numerical hard cases of SPEC section 7, one test each (several for the floor).
+// The numerical hard cases of docs/PHYSICS.md section 7, one test each (several for the floor).
 #include <gtest/gtest.h>
 #include <quadmath.h>
 

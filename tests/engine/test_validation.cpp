@@ -1,4 +1,4 @@
-// The validation pass (issue 3): no overlap beyond 1e-10 d and no particle below the floor by
+// The validation pass: no overlap beyond 1e-10 d and no particle below the floor by
 // more than 1e-10 d, checked over the whole state (Engine::validate_all) and, when switched on,
 // at every event for the particles of that event (a violation throws std::logic_error).
 #include <gtest/gtest.h>
