@@ -49,7 +49,9 @@ help:
 	@echo "make quick  - a smaller study (d down to 1/4, 2 seeds); make ci - the CI subset"
 	@echo "make test   - all tests, Release and ASan+UBSan builds"
 	@echo "make soak | fuzz (docs/RELIABILITY.md)"
-	@echo "make build | bench | clean | format | scale | simulate | coarsegrain | lfo | fit | continuum | render"
+	@echo "make bench [ROUNDS=3] [BASELINE=<rev>] [PEER_EDMD=<EDMD dir with Cell/md, Single/md>]"
+	@echo "             - speed beside a baseline build and the peer EDMD (report/bench.md)"
+	@echo "make build | clean | format | scale | simulate | coarsegrain | lfo | fit | continuum | render"
 
 deps: $(DEPS_STAMP)
 
@@ -77,10 +79,14 @@ format:
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) results
 
-# bench: events and collisions per second of simulate (box at phi 0.30 and 0.45, Leidenfrost
-# d = 1/8), written to report/bench.md with the machine and the code version.
+# bench: collisions and events per second of simulate (box at phi 0.30 and 0.45; Leidenfrost
+# S_1/8 and S_1/16 of both families from near-steady starts) and the cost per event against N,
+# written to report/bench.md with the machine, load and code version. ROUNDS (default 3) rounds
+# of paired runs; BASELINE=<rev> also builds simulate at that revision (build-baseline/) and runs
+# it on every case; PEER_EDMD=<dir> also runs EDMD's dir/Cell/md and dir/Single/md on the box
+# cases (an EDMD checkout built in place; tests/bench/run_bench.sh says how).
 bench: build
-	tests/bench/run_bench.sh $(BIN) report/bench.md
+	ROUNDS='$(ROUNDS)' BASELINE='$(BASELINE)' PEER_EDMD='$(PEER_EDMD)' tests/bench/run_bench.sh $(BIN) report/bench.md
 
 # soak: 10^9 events at d = 1/16 with a validation pass every 10^7 (about 25 min; not in CI);
 # fuzz: the libFuzzer harnesses, 3 minutes each (needs Debian's clang). docs/RELIABILITY.md.
