@@ -1,5 +1,5 @@
-// Collision operators (docs/PHYSICS.md section 3): the pair rule of core::collide_pair and, through the
-// engine, the pair and floor rules with their bookkeeping (D, W, counts) and the TC model.
+// Collision operators (docs/PHYSICS.md section 3): the pair rule of core::collide_pair and, through
+// the engine, the pair and floor rules with their bookkeeping (D, W, counts) and the TC model.
 //
 // Pair: v1' = v1 - (1+r)/2 (n.v12) n, v2' = v2 + (1+r)/2 (n.v12) n. Exact consequences checked
 // to round-off (1e-13 relative): momentum conserved, kinetic energy lost (1 - r^2) mu v_n^2 / 2

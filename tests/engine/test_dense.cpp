@@ -1,5 +1,5 @@
-// docs/PHYSICS.md section 7: a dense elastic packing near freezing (phi = 0.5; hard spheres freeze at
-// phi_f = 0.494 and melt at 0.545, Hoover & Ree 1968) for 10^7 collisions: the kinetic energy is
+// docs/PHYSICS.md section 7: a dense elastic packing near freezing (phi = 0.5; hard spheres freeze
+// at phi_f = 0.494 and melt at 0.545, Hoover & Ree 1968) for 10^7 collisions: the kinetic energy is
 // conserved to 1e-10 relative and no pair overlaps by more than 1e-10 d. Box scene, N = 500
 // from an FCC lattice, kT = 1, the tick loop of core::Simulation (ticks of 1 time unit); every
 // tick the whole state is validated (Engine::validate_all) and the energy compared with the

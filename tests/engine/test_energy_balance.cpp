@@ -1,9 +1,9 @@
-// Energy balance of a long Leidenfrost run (docs/PHYSICS.md section 4): K + U - (K_0 + U_0) = W - D,
-// exact up to round-off, required to 1e-9 relative at the end of the run and at every
-// sample of the recorded time series. Relative to max(|W| + |D|, |K_0 + U_0|): W and D grow
-// with time, so the test over a few hundred time units, where they are ~100 times E_0, is the
-// hard one. The balance is independent of the bookkeeping: K and U are recomputed from the
-// particles, W and D are sums over collisions.
+// Energy balance of a long Leidenfrost run (docs/PHYSICS.md section 4): K + U - (K_0 + U_0) = W -
+// D, exact up to round-off, required to 1e-9 relative at the end of the run and at every sample of
+// the recorded time series. Relative to max(|W| + |D|, |K_0 + U_0|): W and D grow with time, so the
+// test over a few hundred time units, where they are ~100 times E_0, is the hard one. The balance
+// is independent of the bookkeeping: K and U are recomputed from the particles, W and D are sums
+// over collisions.
 #include <gtest/gtest.h>
 
 #include <algorithm>

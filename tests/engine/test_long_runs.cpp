@@ -1,9 +1,9 @@
-// docs/PHYSICS.md section 7: long runs (t ~ 1e5, omega ~ 170) keep the floor phase and the positions at
-// full precision. References in __float128 (libquadmath, 113-bit mantissa), independent of the
-// engine's long double phase reduction.
+// docs/PHYSICS.md section 7: long runs (t ~ 1e5, omega ~ 170) keep the floor phase and the
+// positions at full precision. References in __float128 (libquadmath, 113-bit mantissa),
+// independent of the engine's long double phase reduction.
 //
-// omega = 30 * sqrt(32) = 169.7 is the drive of S_{1/32} (docs/PHYSICS.md section 2). In double, omega t
-// at t = 1e5 is 1.7e7 with an ulp of 3.7e-9 rad; the floor reduces omega t_epoch + phase in
+// omega = 30 * sqrt(32) = 169.7 is the drive of S_{1/32} (docs/PHYSICS.md section 2). In double,
+// omega t at t = 1e5 is 1.7e7 with an ulp of 3.7e-9 rad; the floor reduces omega t_epoch + phase in
 // long double (ulp 1.8e-12 rad there, plus 2 pi rounded to 64 bits times 2.7e6 periods,
 // ~6e-13 rad), so z_w must agree with the quad reference to a few 1e-12 A: we require 1e-11 A,
 // and check that the naive double evaluation A sin(omega (t_epoch + t) + phase) misses it.
