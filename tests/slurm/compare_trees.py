@@ -24,7 +24,9 @@ import os
 import sys
 
 VOLATILE_ATTRS = {"wall_s"}
-VOLATILE_SUMMARY = {"wall_s", "events_per_s", "out"}
+# The engine's work counts (pair_tests, pair_roots, predictions) count from the process start: a
+# resumed run predicts every particle anew, so they differ while the trajectory does not.
+VOLATILE_SUMMARY = {"wall_s", "events_per_s", "out", "pair_tests", "pair_roots", "predictions"}
 
 
 def files(root, suffixes):
