@@ -75,6 +75,31 @@ CellGrid::CellGrid(const GridConfig& c) : z0_(c.z0), periodic_z_(c.periodic_z) {
           if (d[axis] != 0) face_[axis][d[axis] > 0][f[axis][d[axis] > 0]++] = off;
       }
   members_.assign(static_cast<std::size_t>(cells()) * cap_, 0);
+  build_axis_runs();
+  for (int code = 0; code < 27; ++code)
+    shift_[code] = {(code % 3 - 1) * len_[0], (code / 3 % 3 - 1) * len_[1],
+                    (code / 9 - 1) * len_[2]};
+}
+
+void CellGrid::build_axis_runs() {
+  const int stride[3] = {1, n_[0], n_[0] * n_[1]};
+  for (int axis = 0; axis < 3; ++axis) {
+    runs_[axis].assign(3 * static_cast<std::size_t>(n_[axis]), AxisRun{});
+    for (int k = 0; k < n_[axis]; ++k)
+      for (int side = -1; side <= 1; ++side) {
+        AxisRun& run = runs_[axis][3 * static_cast<std::size_t>(k) + (side + 1)];
+        for (int d = side == 0 ? -1 : side; d <= (side == 0 ? 1 : side); ++d) {
+          int x = k + d, sign = 0;
+          if (x < 0 || x >= n_[axis]) {
+            if (!periodic(axis)) continue;
+            sign = x < 0 ? -1 : 1;
+            x -= sign * n_[axis];
+          }
+          run.term[run.n] = x * stride[axis];
+          run.sign[run.n++] = sign;
+        }
+      }
+  }
 }
 
 void CellGrid::reset_slots(int slots) {

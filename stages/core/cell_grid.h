@@ -50,12 +50,25 @@ class CellGrid {
     return {c[0], c[1], c[2]};
   }
   // A cell whose whole stencil lies inside the grid with no periodic wrap: its neighbours are
-  // cell + stencil_offset(q) (q = 0..26, the order of for_each_stencil_cell), all unshifted, and
+  // cell + stencil_offset(q) (q = 0..26, the order of for_each_searched_cell), all unshifted, and
   // after a move along axis by side the new face is cell + face_offset(axis, side, q), q < 9.
   bool interior(int cell) const { return coord_[cell][3] != 0; }
   int stencil_offset(int q) const { return stencil_[q]; }
   int face_offset(int axis, int side, int q) const { return face_[axis][side > 0][q]; }
   int index(int x, int y, int z) const { return (z * n_[1] + y) * n_[0] + x; }
+  // The neighbouring coordinates of coordinate k along an axis, for a search that may wrap or
+  // leave the grid: all of k-1, k, k+1 (side = 0) or only k+side, the new face after a move
+  // by side. Each is given as its term of the cell index (coordinate x stride) and the sign of
+  // its image shift (-1, 0, +1: the position is shifted by sign x length); coordinates off a
+  // non-periodic axis are left out. A searched cell is the sum of one term per axis.
+  struct AxisRun {
+    int n = 0;
+    int term[3] = {};
+    int sign[3] = {};
+  };
+  const AxisRun& axis_run(int axis, int k, int side) const {
+    return runs_[axis][3 * static_cast<std::size_t>(k) + (side + 1)];
+  }
   // Faces [lo, hi) of cell coordinate k along axis; the column's outer layers are open.
   double lower_face(int axis, int k) const {
     if (axis < 2 || periodic_z_) return k * w_[axis];
@@ -70,17 +83,29 @@ class CellGrid {
   // take when the move wraps a periodic face (the particle's position changes by shift).
   int neighbour(int cell, int axis, int side, double& shift) const;
 
-  // f(cell, shift): every cell of the stencil of `cell` (offsets -1..1 on each axis; the
-  // column's missing layers skipped), with the vector to add to a position in that cell to
-  // get its image next to `cell` (used by validation; the engine's search walks the same
-  // stencil through coords(), stencil_offset() and face_offset()). With 3 cells along an axis
-  // the same cell appears twice with different images, as it must: both images are within
-  // reach.
+  // f(cell, code): the cells a search visits, z outermost, then y, then x, each from -1 to
+  // +1: the 27-cell stencil of `cell` (side = 0), or the 9 cells of the new face after a move
+  // along `axis` by `side` (+-1); the column's missing layers are skipped. `code` names the
+  // cell's image shift (image_shift(code): the vector to add to a position in that cell to
+  // get its image next to `cell`). With 3 cells along an axis the same cell appears twice
+  // with different images, as it must: both images are within reach.
   template <class F>
-  void for_each_stencil_cell(int cell, F&& f) const {
-    const auto k = coords(cell);
-    for (int dz = -1; dz <= 1; ++dz) visit_layer(k, dz, -1, 1, -1, 1, f);
+  void for_each_searched_cell(int cell, int axis, int side, F&& f) const {
+    const auto& c = coord_[cell];
+    const auto& X = axis_run(0, c[0], axis == 0 ? side : 0);
+    const auto& Y = axis_run(1, c[1], axis == 1 ? side : 0);
+    const auto& Z = axis_run(2, c[2], axis == 2 ? side : 0);
+    for (int iz = 0; iz < Z.n; ++iz)
+      for (int iy = 0; iy < Y.n; ++iy) {
+        const int row = Z.term[iz] + Y.term[iy];
+        const int row_code = kNoShift + 3 * Y.sign[iy] + 9 * Z.sign[iz];
+        for (int ix = 0; ix < X.n; ++ix) f(row + X.term[ix], row_code + X.sign[ix]);
+      }
   }
+  // The image shift of code kNoShift + sx + 3 sy + 9 sz: (sx Lx, sy Ly, sz Lz).
+  static constexpr int kNoShift = 13;
+  const Vec3& image_shift(int code) const { return shift_[code]; }
+  const Vec3* image_shifts() const { return shift_; }
   // Membership: each cell holds its slots in a fixed-size block (the most centres a cell of its
   // size can hold without overlap, so the block never overflows in a valid state); a cell
   // that holds more (overlapping test states, the open top layer) keeps the rest in a spill
@@ -103,26 +128,7 @@ class CellGrid {
   std::size_t bytes() const;
 
  private:
-  template <class F>
-  void visit_layer(const std::array<int, 3>& k, int dz, int x0, int x1, int y0, int y1,
-                   F& f) const {
-    Vec3 s{0, 0, 0};
-    int z = k[2] + dz;
-    if (periodic_z_) {
-      s.z = wrap_shift(z, 2);
-    } else if (z < 0 || z >= n_[2]) {
-      return;
-    }
-    for (int dy = y0; dy <= y1; ++dy) {
-      int y = k[1] + dy;
-      s.y = wrap_shift(y, 1);
-      for (int dx = x0; dx <= x1; ++dx) {
-        int x = k[0] + dx;
-        s.x = wrap_shift(x, 0);
-        f(index(x, y, z), s);
-      }
-    }
-  }
+  void build_axis_runs();
   // Wraps a periodic cell coordinate into [0, n) and returns the image shift of that cell.
   double wrap_shift(int& k, int axis) const {
     if (k < 0) {
@@ -144,6 +150,8 @@ class CellGrid {
   int cap_ = 8;
   std::vector<std::array<std::int16_t, 4>> coord_;  // x, y, z of each cell, interior flag
   int stencil_[27] = {};
+  std::vector<AxisRun> runs_[3];  // 3 per coordinate: side -1, 0 (all three), +1
+  Vec3 shift_[27];
   int face_[3][2][9] = {};
   std::vector<int> members_;               // cap_ per cell
   std::vector<int> count_;                 // slots in each cell

@@ -150,9 +150,9 @@ Vec3 Engine::separation(const Vec3& a, const Vec3& b) const {
 
 template <class F>
 void Engine::for_each_neighbour(int k, F&& f) const {
-  grid_.for_each_stencil_cell(s_[k].cell, [&](int c, const Vec3& shift) {
+  grid_.for_each_searched_cell(s_[k].cell, -1, 0, [&](int c, int code) {
     grid_.for_each_member(c, [&](int j) {
-      if (j != k) f(j, shift);
+      if (j != k) f(j, grid_.image_shift(code));
     });
   });
 }
@@ -208,6 +208,58 @@ double Engine::pair_bound(int k) const {
   return std::min(base, list[kPairEntries - 1].t);
 }
 
+// The first pass, kLanes candidates at a time in GCC vector types: relative()'s arithmetic,
+// operation for operation, in every lane (no fused operations), so that the outcome is that
+// of the scalar code on any target. On x86-64 it is compiled twice, for AVX2 (4 lanes in one
+// register) and for the baseline (SSE2, 2 x 2 lanes), and the loader picks the one the CPU runs.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define ENGINE_LANE_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define ENGINE_LANE_CLONES
+#endif
+
+template <bool Gravity, bool Shifted>
+ENGINE_LANE_CLONES int Engine::Lanes::pass(const Probe& p, const SlotState* __restrict st,
+                                           const int* __restrict slot,
+                                           const std::uint8_t* __restrict code,
+                                           const Vec3* __restrict shift, int n,
+                                           int* __restrict out) {
+  using V = Vec;
+  const SlotState& a = p.a;
+  int np = 0;
+  for (int m = 0; m < n; m += kLanes) {
+    V bx, by, bz, bvx, bvy, bvz, tb, sx{}, sy{}, sz{};
+    for (int l = 0; l < kLanes; ++l) {
+      const SlotState& b = st[slot[m + l]];
+      bx[l] = b.x, by[l] = b.y, bz[l] = b.z, bvx[l] = b.vx, bvy[l] = b.vy, bvz[l] = b.vz;
+      tb[l] = b.t;
+      if constexpr (Shifted) {
+        const Vec3& s = shift[code[m + l]];
+        sx[l] = s.x, sy[l] = s.y, sz[l] = s.z;
+      }
+    }
+    const V tau = p.now - tb;
+    V dz = (a.z - sz) - (bz + tau * bvz);
+    V dvz = a.vz - bvz;
+    if constexpr (Gravity) {
+      dz += 0.5 * p.g * tau * tau;
+      dvz += p.g * tau;
+    }
+    const V dx = (a.x - sx) - (bx + tau * bvx);
+    const V dy = (a.y - sy) - (by + tau * bvy);
+    const V dvx = a.vx - bvx, dvy = a.vy - bvy;
+    const V bb = dx * dvx + dy * dvy + dz * dvz;
+    const V c = dx * dx + dy * dy + dz * dz - p.sigma2;
+    const V v2 = dvx * dvx + dvy * dvy + dvz * dvz;
+    const auto ok = (bb < 0) & (c < -2 * bb * p.horizon) & (bb * bb - v2 * c > 0);
+    for (int l = 0; l < kLanes; ++l) {
+      out[np] = m + l;
+      np += static_cast<int>(ok[l] & 1);
+    }
+  }
+  return np;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Prediction.
 
@@ -243,11 +295,12 @@ void Engine::predict_floor(int k) {
 }
 
 // Candidates: the slots of the searched cells, each with the code of its cell's image shift
-// (codes written only when some cell is shifted). A cell's block is copied whole, so there is
-// no branch per member; the first records are prefetched, so that the search finds them in
-// the cache. The scratch holds 27 full blocks; only a cell holding more than a block (never in
-// a valid state below the open top layer) takes the long way.
-inline void Engine::take_cell(int c, std::uint8_t code, bool write_code) {
+// (codes written only when some cell is shifted; CellGrid::image_shift). A cell's block is copied
+// whole, so there is no branch per member; the first records are prefetched, so that the search
+// finds them in the cache. The scratch holds 27 full blocks; only a cell holding more than a block
+// (never in a valid state below the open top layer) takes the long way.
+inline __attribute__((always_inline)) void Engine::take_cell(int c, std::uint8_t code,
+                                                             bool write_code) {
   const int count = grid_.counts()[c];
   const int cap = grid_.capacity();
   if (cap == 8 && count <= 8) {  // the usual case: fixed-size copies, no branch per member
@@ -259,6 +312,12 @@ inline void Engine::take_cell(int c, std::uint8_t code, bool write_code) {
     cand_.n += count;
     return;
   }
+  take_cell_slow(c, code);
+}
+
+void Engine::take_cell_slow(int c, std::uint8_t code) {
+  const int count = grid_.counts()[c];
+  const int cap = grid_.capacity();
   const std::size_t need = static_cast<std::size_t>(cand_.n + std::max(count, cap));
   if (need > cand_.slot.size()) {  // room for this cell and 26 more full blocks
     cand_.slot.resize(need + 27 * static_cast<std::size_t>(cap));
@@ -289,32 +348,9 @@ void Engine::gather(int cell, int face_axis, int face_side) {
         take_cell(cell + grid_.face_offset(face_axis, face_side, q), 0, false);
     return;
   }
-  const auto k = grid_.coords(cell);
-  int coord[3][3], len[3];
-  double shift[3][3];
-  for (int axis = 0; axis < 3; ++axis) {
-    len[axis] = 0;
-    const int lo = face_axis == axis ? face_side : -1, hi = face_axis == axis ? face_side : 1;
-    for (int d = lo; d <= hi; ++d) {
-      int x = k[axis] + d;
-      double sh = 0;
-      if (x < 0 || x >= grid_.n(axis)) {
-        if (!grid_.periodic(axis)) continue;
-        sh = x < 0 ? -grid_.length(axis) : grid_.length(axis);
-        x = x < 0 ? x + grid_.n(axis) : x - grid_.n(axis);
-      }
-      coord[axis][len[axis]] = x;
-      shift[axis][len[axis]++] = sh;
-    }
-  }
-  int cells = 0;
-  for (int iz = 0; iz < len[2]; ++iz)
-    for (int iy = 0; iy < len[1]; ++iy)
-      for (int ix = 0; ix < len[0]; ++ix) {
-        const auto code = static_cast<std::uint8_t>(cells);
-        cand_.shift[cells++] = {shift[0][ix], shift[1][iy], shift[2][iz]};
-        take_cell(grid_.index(coord[0][ix], coord[1][iy], coord[2][iz]), code, true);
-      }
+  grid_.for_each_searched_cell(cell, face_axis, face_side, [&](int c, int code) {
+    take_cell(c, static_cast<std::uint8_t>(code), true);
+  });
 }
 
 // Relative position and velocity of slot k and candidate m (j advanced to now in registers).
@@ -322,7 +358,7 @@ template <bool Gravity>
 inline void Engine::relative(int k, int m, Vec3& dr, Vec3& dv) const {
   const auto& a = s_[k];
   const auto& b = s_[cand_.slot[m]];
-  const Vec3 sh = cand_.shifted ? cand_.shift[cand_.code[m]] : Vec3{0, 0, 0};
+  const Vec3 sh = cand_.shifted ? grid_.image_shift(cand_.code[m]) : Vec3{0, 0, 0};
   const double tau = now_ - b.t;
   double dz = (a.z - sh.z) - (b.z + tau * b.vz);
   double dvz = a.vz - b.vz;
@@ -334,43 +370,31 @@ inline void Engine::relative(int k, int m, Vec3& dr, Vec3& dv) const {
   dv = {a.vx - b.vx, a.vy - b.vy, dvz};
 }
 
+// The first pass of search_candidates: the indices of the candidates that may touch slot k
+// within the horizon go to cand_.pass, with no branch per candidate: approaching (bb < 0),
+// near enough to touch within the horizon, and on a path that meets (the discriminant of
+// pair_contact_time_before); j == k (bb = 0) never passes.
+template <bool Gravity, bool Shifted>
+int Engine::first_pass(int k, double horizon) {
+  const int n = cand_.n;
+  for (int m = n; m < n + kLanes - 1; ++m) {  // pad with k itself, unshifted: it never passes
+    cand_.slot[m] = k;
+    cand_.code[m] = CellGrid::kNoShift;
+  }
+  const Lanes::Probe probe{s_[k], now_, cfg_.g, sigma2_, horizon};
+  return Lanes::pass<Gravity, Shifted>(probe, s_.data(), cand_.slot.data(), cand_.code.data(),
+                                       grid_.image_shifts(), n, cand_.pass.data());
+}
+
 // Keeps the kPairEntries earliest collisions of slot k with the gathered candidates in its
-// sorted list. First pass, with no branch per candidate: the cheap rejection (receding, or no
-// contact before the bound, see pair_contact_time_before) keeps the indices of the rest. Second
-// pass: their contact times, against the bound that tightens as the list fills.
+// sorted list. First pass: the cheap rejection (first_pass). Second pass: the contact times of
+// the rest, against the bound that tightens as the list fills.
 template <bool Gravity, bool Shifted>
 void Engine::search_candidates(int k) {
-  const int n = cand_.n;
-  work_.pair_tests += n;
+  work_.pair_tests += cand_.n;
   double bound = pair_bound(k);
   const double horizon = bound - now_;
-  const SlotState a = s_[k];
-  const double now = now_, g = cfg_.g, sigma2 = sigma2_;
-  const SlotState* __restrict st = s_.data();
-  const int* __restrict slot = cand_.slot.data();
-  const std::uint8_t* __restrict code = cand_.code.data();
-  const Vec3* __restrict shift = cand_.shift;
-  int* __restrict pass = cand_.pass.data();
-  int np = 0;
-  for (int m = 0; m < n; ++m) {
-    // The same arithmetic as relative(), written out so that nothing is reloaded.
-    const SlotState& b = st[slot[m]];
-    const Vec3 sh = Shifted ? shift[code[m]] : Vec3{0, 0, 0};
-    const double tau = now - b.t;
-    double dz = (a.z - sh.z) - (b.z + tau * b.vz);
-    double dvz = a.vz - b.vz;
-    if constexpr (Gravity) {
-      dz += 0.5 * g * tau * tau;
-      dvz += g * tau;
-    }
-    const double dx = (a.x - sh.x) - (b.x + tau * b.vx);
-    const double dy = (a.y - sh.y) - (b.y + tau * b.vy);
-    const double dvx = a.vx - b.vx, dvy = a.vy - b.vy;
-    const double bb = dx * dvx + dy * dvy + dz * dvz;
-    const double c = dx * dx + dy * dy + dz * dz - sigma2;
-    pass[np] = m;
-    np += (bb < 0) & (c < -2 * bb * horizon);  // j == k (bb = 0) never passes
-  }
+  const int np = first_pass<Gravity, Shifted>(k, horizon);
   work_.roots += np;
   PairEntry* list = &pairs_[k * kPairEntries];
   for (int q = 0; q < np; ++q) {

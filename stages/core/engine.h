@@ -175,9 +175,12 @@ class Engine {
   void predict_floor(int k);                            // t_floor_, bounded by the crossing
   void gather(int cell, int face_axis, int face_side);  // fills cand_
   void take_cell(int cell, std::uint8_t code, bool write_code);  // appends a cell's slots
+  void take_cell_slow(int cell, std::uint8_t code);              // a cell beyond its block
   void search(int k);  // pair entries with the gathered cand_
   template <bool Gravity, bool Shifted>
   void search_candidates(int k);
+  template <bool Gravity, bool Shifted>
+  int first_pass(int k, double horizon);  // the candidates past the cheap rejection
   template <bool Gravity>
   void relative(int k, int m, Vec3& dr, Vec3& dv) const;
   void schedule(int k) { queue_.update(k, next_time(k)); }
@@ -210,6 +213,18 @@ class Engine {
     int cell = 0;
   };
   std::vector<SlotState> s_;
+  // The first pass of a search, a few candidates at a time (engine.cpp).
+  static constexpr int kLanes = 4;
+  struct Lanes {
+    using Vec = double __attribute__((vector_size(kLanes * sizeof(double))));
+    struct Probe {
+      SlotState a;  // the searching slot, at `now`
+      double now, g, sigma2, horizon;
+    };
+    template <bool Gravity, bool Shifted>
+    static int pass(const Probe& p, const SlotState* st, const int* slot, const std::uint8_t* code,
+                    const Vec3* shift, int n, int* out);
+  };
   std::vector<double> t_last_;  // with the TC model only (t_c > 0)
   std::vector<int> id_;         // id_[k]: the particle in slot k
   std::vector<int> slot_;       // slot_[id]: the slot of particle id
@@ -222,7 +237,6 @@ class Engine {
   struct Candidates {
     std::vector<int> slot, pass;
     std::vector<std::uint8_t> code;
-    Vec3 shift[27];
     int n = 0;
     bool shifted = true;  // false: every candidate unshifted, codes not written
   } cand_;
