@@ -294,33 +294,13 @@ void Engine::predict_floor(int k) {
   if (tf < bound) t_floor_[k] = tf;
 }
 
-// Candidates: the slots of the searched cells, each with the code of its cell's image shift
-// (codes written only when some cell is shifted; CellGrid::image_shift). A cell's block is copied
-// whole, so there is no branch per member; the first records are prefetched, so that the search
-// finds them in the cache. The scratch holds 27 full blocks; only a cell holding more than a block
-// (never in a valid state below the open top layer) takes the long way.
-inline __attribute__((always_inline)) void Engine::take_cell(int c, std::uint8_t code,
-                                                             bool write_code) {
-  const int count = grid_.counts()[c];
-  const int cap = grid_.capacity();
-  if (cap == 8 && count <= 8) {  // the usual case: fixed-size copies, no branch per member
-    const int* block = grid_.member_blocks() + 8 * static_cast<std::ptrdiff_t>(c);
-    std::memcpy(cand_.slot.data() + cand_.n, block, 8 * sizeof(int));
-    if (write_code) std::memset(cand_.code.data() + cand_.n, code, 8);
-    __builtin_prefetch(&s_[block[0]]);  // a stale entry is still a valid slot
-    __builtin_prefetch(&s_[block[1]]);
-    cand_.n += count;
-    return;
-  }
-  take_cell_slow(c, code);
-}
-
+// A cell beyond its block (never in a valid state below the open top layer): its slots one
+// by one, with room made for 26 more full blocks.
 void Engine::take_cell_slow(int c, std::uint8_t code) {
-  const int count = grid_.counts()[c];
   const int cap = grid_.capacity();
-  const std::size_t need = static_cast<std::size_t>(cand_.n + std::max(count, cap));
-  if (need > cand_.slot.size()) {  // room for this cell and 26 more full blocks
-    cand_.slot.resize(need + 27 * static_cast<std::size_t>(cap));
+  const std::size_t need = static_cast<std::size_t>(cand_.n + std::max(grid_.count(c), cap));
+  if (need + kLanes > cand_.slot.size()) {
+    cand_.slot.resize(need + kLanes + 27 * static_cast<std::size_t>(cap));
     cand_.code.resize(cand_.slot.size());
     cand_.pass.resize(cand_.slot.size());
   }
@@ -332,25 +312,50 @@ void Engine::take_cell_slow(int c, std::uint8_t code) {
   cand_.n = m;
 }
 
-// The 27-cell stencil of `cell`, or (face_axis >= 0) the 9 cells that became adjacent after
-// a move along face_axis by face_side. Interior cells (no periodic wrap, no missing layer:
-// the usual case) take fixed offsets and need no shifts; the others get per axis the
-// neighbouring coordinates with their image shifts (periodic wrap) or none (the column's
-// missing layers).
+// Candidates: the slots of the 27-cell stencil of `cell`, or (face_axis >= 0) of the 9 cells
+// that became adjacent after a move along face_axis by face_side, each with the code of its
+// cell's image shift (CellGrid::image_shift; written only when some cell is shifted). A
+// cell's block is copied whole, so there is no branch per member, and its first records are
+// prefetched, so that the search finds them in the cache. Interior cells (no periodic wrap, no
+// missing layer: the usual case) take fixed offsets and need no shifts. The count and the
+// destination stay in locals: a member would be reloaded after every copy (it may alias).
 void Engine::gather(int cell, int face_axis, int face_side) {
-  cand_.n = 0;
+  int n = 0;
+  int* slots = cand_.slot.data();
+  std::uint8_t* codes = cand_.code.data();
+  const int* counts = grid_.counts();
+  const int* blocks = grid_.member_blocks();
+  const SlotState* st = s_.data();
+  const bool blocks_of_8 = grid_.capacity() == 8;
+  const auto take = [&](int c, std::uint8_t code, bool write_code) {
+    const int count = counts[c];
+    if (blocks_of_8 && count <= 8) [[likely]] {
+      const int* block = blocks + 8 * static_cast<std::ptrdiff_t>(c);
+      std::memcpy(slots + n, block, 8 * sizeof(int));
+      if (write_code) std::memset(codes + n, code, 8);
+      __builtin_prefetch(st + block[0]);  // a stale entry is still a valid slot
+      __builtin_prefetch(st + block[1]);
+      n += count;
+      return;
+    }
+    cand_.n = n;
+    take_cell_slow(c, code);
+    n = cand_.n;
+    slots = cand_.slot.data();
+    codes = cand_.code.data();
+  };
   cand_.shifted = !grid_.interior(cell);
   if (!cand_.shifted) {
     if (face_axis < 0)
-      for (int q = 0; q < 27; ++q) take_cell(cell + grid_.stencil_offset(q), 0, false);
+      for (int q = 0; q < 27; ++q) take(cell + grid_.stencil_offset(q), 0, false);
     else
-      for (int q = 0; q < 9; ++q)
-        take_cell(cell + grid_.face_offset(face_axis, face_side, q), 0, false);
-    return;
+      for (int q = 0; q < 9; ++q) take(cell + grid_.face_offset(face_axis, face_side, q), 0, false);
+  } else {
+    grid_.for_each_searched_cell(cell, face_axis, face_side, [&](int c, int code) {
+      take(c, static_cast<std::uint8_t>(code), true);
+    });
   }
-  grid_.for_each_searched_cell(cell, face_axis, face_side, [&](int c, int code) {
-    take_cell(c, static_cast<std::uint8_t>(code), true);
-  });
+  cand_.n = n;
 }
 
 // Relative position and velocity of slot k and candidate m (j advanced to now in registers).

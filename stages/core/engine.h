@@ -174,9 +174,8 @@ class Engine {
   void predict_crossing(int k);                         // t_cell_, axis_, side_
   void predict_floor(int k);                            // t_floor_, bounded by the crossing
   void gather(int cell, int face_axis, int face_side);  // fills cand_
-  void take_cell(int cell, std::uint8_t code, bool write_code);  // appends a cell's slots
-  void take_cell_slow(int cell, std::uint8_t code);              // a cell beyond its block
-  void search(int k);  // pair entries with the gathered cand_
+  void take_cell_slow(int cell, std::uint8_t code);     // appends a cell beyond its block
+  void search(int k);                                   // pair entries with the gathered cand_
   template <bool Gravity, bool Shifted>
   void search_candidates(int k);
   template <bool Gravity, bool Shifted>
