@@ -48,13 +48,13 @@ import time
 BOX_CASES = [("0.30", "params/bench/box_phi030.json"), ("0.45", "params/bench/box_phi045.json")]
 FAMILIES = ["dissipative", "quasi_elastic"]
 # Near-steady Leidenfrost starts (untimed, our build): S_1/8 from the lattice over t = 0..30 (the
-# run of params/bench/leidenfrost_d1_8.json), S_1/16 from the S_1/8 profile over t = 0..15; each is
-# coarse-grained into the FIELDS.h5 its timed runs start from. Their profiles are sampled on
+# run of params/bench/leidenfrost_d1_8.json), S_1/16 from the S_1/8 profile over t = 0..6 (8e6
+# and 3.2e7 events); each is coarse-grained into the FIELDS.h5 its timed runs start from. Their profiles are sampled on
 # slabs of 0.25 d_1 every 0.02: at the default 0.05 and 0.1 a slab high in the dilute gas can hold
 # a single sample, whose T = <v^2> - <v>^2 rounds to -6e-16, and simulate refuses a start profile
 # with T < 0 (dissipative S_1/8 at 0.05 and 0.1 did); several samples of a particle falling under
 # gravity differ in v_z.
-PREP = {0.125: {}, 0.0625: {"t_eq": 5, "t_meas": 10, "dt_block": 5}}
+PREP = {0.125: {}, 0.0625: {"t_eq": 2, "t_meas": 4, "dt_block": 2}}
 PREP_SAMPLING = {"dz": 0.25, "dt_prof": 0.02}
 # Timed windows (t_eq = 0, t_meas) per family and d, for about 1e7 events each: near-steady
 # events per time unit at f2774b9 were 3.4e5 (dissipative S_1/8, N = 2400), 1.3e6 (dissipative
@@ -89,9 +89,11 @@ def run_simulate(simulate, params, work, label, keep=False):
     os.makedirs(work, exist_ok=True)
     out_h5 = os.path.join(work, "RUN.h5")
     with open(os.path.join(work, "stdout"), "w") as so, open(os.path.join(work, "stderr"), "w") as se:
+        t_spawn = time.perf_counter()
         proc = subprocess.Popen([simulate, "--quiet", "--params", params, "--out", out_h5],
                                 stdout=so, stderr=se, stdin=subprocess.DEVNULL)
         ru = wait_with_rusage(proc)
+        process_wall = time.perf_counter() - t_spawn
     if proc.returncode != 0:
         err = open(os.path.join(work, "stderr")).read().strip()
         die(f"{label}: {simulate} --params {params} failed (exit {proc.returncode}): {err[-2000:]}")
@@ -113,6 +115,7 @@ def run_simulate(simulate, params, work, label, keep=False):
         "collisions": collisions,
         "wall_s": s["wall_s"],
         "cpu_s": ru.ru_utime + ru.ru_stime,
+        "process_wall_s": process_wall,
         "rss_kib": ru.ru_maxrss,
         "t_end": s.get("t_end"),
         "Z": s.get("Z"),
@@ -275,7 +278,7 @@ def timed_leidenfrost_run(bindir, work, fam, d, fields):
     os.makedirs(tdir)
     w = WINDOWS[(fam, d)]
     study = study_file(os.path.join(tdir, "study.json"), d,
-                       {"t_eq": 0, "t_meas": w, "dt_block": min(5, w)})
+                       {"t_eq": 0, "t_meas": w, "dt_block": w / 2})
     run = scale_one(bindir, fam, study, tdir)
     set_start(run, fields)
     return run, w
@@ -427,7 +430,8 @@ def main():
                f"Bench wall time {time.perf_counter() - t_bench:.0f} s.")
     out.append(f"Command: `{a.command}`; {a.rounds} round(s), one program at a time, single thread.")
     if a.peer_edmd:
-        out.append("Peer: EDMD (F. Smallenburg, github.com/FSmallenburg/EDMD) Cell/md (cell list), "
+        peer_rev = git("-C", a.peer_edmd, "describe", "--always", "--dirty") or "not a git checkout"
+        out.append(f"Peer: EDMD (F. Smallenburg, github.com/FSmallenburg/EDMD; {peer_rev}) Cell/md (cell list), "
                    "Single/md (neighbour list, one event per particle; its source turns its thermostat "
                    "on) and Multi/md (neighbour list) when built, from the same FCC lattice; it counts "
                    "collisions only (events/s '-'), is timed from its 'Starting' line and runs to t = 12 "
@@ -456,9 +460,15 @@ def main():
             out.append(f"| {c['name']} | {p['name']} | {fmt(median([x['rate'] for x in rs]), '.0f')} | "
                        f"{fmt(median([x['events_per_s'] for x in rs]), '.0f')} | {ratio} | {check} | "
                        f"{fmt(median([x['wall_s'] for x in rs]), '.2f')} |")
-    out += ["", "Every run (CPU s is the whole process, set-up included; CPU s well below wall s "
-            "means the machine was shared):", "",
-            "| case | round | program | collisions/s | events/s | collisions | simulated t | wall s | CPU s |",
+    shared = [x for c in cases for rs in results[c["id"]].values() for x in rs
+              if x["cpu_s"] < 0.9 * x["process_wall_s"]]
+    if shared:
+        out += ["", f"**{len(shared)} of {sum(len(rs) for c in cases for rs in results[c['id']].values())} "
+                "timed runs had less than 90% of a CPU (CPU share below): the machine was shared and "
+                "their rates are low.**"]
+    out += ["", "Every run (wall s is the timed part; CPU share = CPU time / wall time of the whole "
+            "process, set-up included):", "",
+            "| case | round | program | collisions/s | events/s | collisions | simulated t | wall s | CPU share |",
             "|---|---|---|---|---|---|---|---|---|"]
     for c in cases:
         for r in range(a.rounds):
@@ -467,7 +477,7 @@ def main():
                 x = results[c["id"]][p["name"]][r]
                 out.append(f"| {c['name']} | {r + 1} | {p['name']} | {x['rate']:.0f} | "
                            f"{fmt(x['events_per_s'], '.0f')} | {x['collisions']} | {fmt(x['t_end'], 'g')} | "
-                           f"{x['wall_s']:.2f} | {x['cpu_s']:.2f} |")
+                           f"{x['wall_s']:.2f} | {x['cpu_s'] / x['process_wall_s']:.0%} |")
     out += ["", "Cost per event against N (ours): elastic box, phi = 0.30, FCC start, t_meas ~ 2.5e5 / N; "
             "peak RSS is the max resident set of the whole process (small N is dominated by the "
             "program itself); engine bytes per particle as simulate reports it ('-': not reported).",

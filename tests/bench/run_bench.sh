@@ -41,7 +41,8 @@ if [ -n "$peer" ]; then
 fi
 # The command as run, for the report.
 cmd="$0 $bin $out"
-[ -n "${PEER_EDMD:-}" ] && cmd="PEER_EDMD=$PEER_EDMD $cmd"
+# The peer checkout lies outside the repository: the report names it, not its path.
+[ -n "${PEER_EDMD:-}" ] && cmd="PEER_EDMD=<EDMD checkout> $cmd"
 [ -n "${BASELINE:-}" ] && cmd="BASELINE=$BASELINE $cmd"
 cmd="ROUNDS=$rounds $cmd"
 
