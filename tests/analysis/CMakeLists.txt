@@ -1,1 +1,6 @@
+# analysis: statistics, the profile sampler's reductions (fields), Welch spectra and peaks,
+# power-law fits.
 add_test_suite(test_statistics test_statistics.cpp)
+add_test_suite(test_fields test_fields.cpp)
+add_test_suite(test_lfo_spectrum test_spectrum.cpp)
+add_test_suite(test_lfo_fit test_powerlaw_fit.cpp)

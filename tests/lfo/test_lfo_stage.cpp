@@ -20,7 +20,7 @@
 #include "io/h5_file.h"
 #include "io/params.h"
 #include "io/run_h5.h"
-#include "test_rng.h"
+#include "lfo_test_rng.h"
 
 namespace fs = std::filesystem;
 

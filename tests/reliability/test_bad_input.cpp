@@ -10,7 +10,7 @@
 // The fixture (good inputs and damaged copies) is built once per build tree, under a file lock,
 // in <build>/reliability_fixture: a synthetic study of two families made by the real
 // coarsegrain, lfo and lfo --fit (tests/render/synthetic_study.h), RUN.json files derived from
-// tests/engine/mda_*.json, and the reference and study files of params/.
+// tests/simulate/mda_*.json, and the reference and study files of params/.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,7 +107,7 @@ auto ref_text(std::string text) {
     fs::copy_file(kRoot + "/params/reference/quasi_elastic.json", C / "quasi_elastic.json");
   };
 }
-const std::string kLeid = "tests/engine/mda_leidenfrost.json", kBox = "tests/engine/mda_box.json";
+const std::string kLeid = "tests/simulate/mda_leidenfrost.json", kBox = "tests/simulate/mda_box.json";
 auto run_variant(std::function<void(Json&)> edit, std::string base = kLeid) {
   return json_variant(base, "RUN.json", edit);
 }

@@ -70,8 +70,8 @@ class Faults : public ::testing::Test {
     root_ = fs::temp_directory_path() / ("reliability_faults_" + std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
-    // tests/engine/determinism.json, shorter: ~2 s in Release, many checkpoint intervals.
-    auto j = nlohmann::json::parse(slurp(PROJECT_SOURCE_DIR "/tests/engine/determinism.json"));
+    // tests/simulate/determinism.json, shorter: ~2 s in Release, many checkpoint intervals.
+    auto j = nlohmann::json::parse(slurp(PROJECT_SOURCE_DIR "/tests/simulate/determinism.json"));
     j["run"]["t_meas"] = 150;  // ten kills need many checkpoint intervals on a fast machine
     j["run"]["dt_snap"] = 10;
     if (kSanitized) {

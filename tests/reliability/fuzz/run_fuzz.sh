@@ -22,8 +22,8 @@ echo "run_fuzz: building the harnesses with $CXX"
   "$SRC/stages/io/h5_file.cpp" "$SRC/stages/io/atomic_file.cpp" "$SRC/stages/io/errors.cpp" \
   "$SRC/stages/core/scaling.cpp" -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5 \
   -o "$OUT/fuzz_run_h5"
-cp "$SRC"/params/reference/*.json "$SRC"/params/study/*.json "$SRC"/tests/engine/*.json \
-   "$SRC"/tests/fields/*.json "$OUT/corpus_params/"
+cp "$SRC"/params/reference/*.json "$SRC"/params/study/*.json "$SRC"/tests/simulate/*.json \
+   "$SRC"/tests/coarsegrain/*.json "$OUT/corpus_params/"
 # Seeds of the RUN.h5 reader: two tiny real runs (60 particles; a box and a leidenfrost run),
 # made again (and the corpus grown from older ones dropped) when simulate is newer than they are:
 # a corpus of files of an older format would only test the reader's refusal of that format.
@@ -35,7 +35,7 @@ for f in mda_box mda_leidenfrost; do
 done
 for f in mda_box mda_leidenfrost; do
   [ -e "$OUT/corpus_run_h5/$f.h5" ] ||
-    "$BIN/simulate" --params "$SRC/tests/engine/$f.json" --out "$OUT/corpus_run_h5/$f.h5" --quiet > /dev/null
+    "$BIN/simulate" --params "$SRC/tests/simulate/$f.json" --out "$OUT/corpus_run_h5/$f.h5" --quiet > /dev/null
 done
 status=0
 # LeakSanitizer: full malloc stacks (libhdf5 has no frame pointers) and the suppression of a

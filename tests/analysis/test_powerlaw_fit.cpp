@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "test_rng.h"
+#include "lfo_test_rng.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // An engine-produced RUN.h5 read by an independent H5MD reader: MDAnalysis's H5MDReader, via
-// tests/h5/mdanalysis_check.py (float32 inside MDAnalysis: relative tolerance 1e-6). The
+// tests/io/mdanalysis_check.py (float32 inside MDAnalysis: relative tolerance 1e-6). The
 // simulate binary writes RUN.h5 for a Leidenfrost and a box run; the expected positions,
 // velocities, box edges, times and steps of every frame come from io::read_run_h5, and those
 // in turn must equal bit for bit the snapshots of the same run made in this process
@@ -36,7 +36,7 @@ std::string triples(const std::vector<double>& v, double shift) {
   return s + "]";
 }
 
-// The expected.json of tests/h5/mdanalysis_check.py, positions shifted by `shift`.
+// The expected.json of tests/io/mdanalysis_check.py, positions shifted by `shift`.
 std::string expected_json(const core::RunRecord& r, double shift) {
   const bool box = r.scene == "box";
   const double lx = box ? r.L : r.l, lz = box ? r.L : r.z_top;
@@ -75,7 +75,7 @@ TEST(MdanalysisReadsEngineRunH5, LeidenfrostAndBox) {
   fs::create_directories(dir);
   for (const std::string name : {"mda_leidenfrost", "mda_box"}) {
     SCOPED_TRACE(name);
-    const std::string params = PROJECT_SOURCE_DIR "/tests/engine/" + name + ".json";
+    const std::string params = PROJECT_SOURCE_DIR "/tests/simulate/" + name + ".json";
     const auto h5 = dir / (name + ".h5");
     ASSERT_EQ(run(std::string(BIN_DIR "/simulate --quiet --params ") + params + " --out " +
                   h5.string() + " > /dev/null"),
@@ -99,7 +99,7 @@ TEST(MdanalysisReadsEngineRunH5, LeidenfrostAndBox) {
     std::ofstream(dir / "wrong.json") << expected_json(rec, 0.01);
     const std::string check = python +
                               " -W ignore::DeprecationWarning " PROJECT_SOURCE_DIR
-                              "/tests/h5/mdanalysis_check.py '" +
+                              "/tests/io/mdanalysis_check.py '" +
                               h5.string() + "' '";
     EXPECT_EQ(run(check + (dir / "expected.json").string() + "'"), 0);
     EXPECT_EQ(run(check + (dir / "wrong.json").string() + "' 2> /dev/null"), 1);

@@ -1,5 +1,5 @@
 // A real short Leidenfrost run (d = 1, N = 300, l = 5, r = r_wall = 0.9, A = 0.1, omega = 30,
-// tests/fields/leidenfrost_short.json) through build/bin/simulate and build/bin/coarsegrain:
+// tests/coarsegrain/leidenfrost_short.json) through build/bin/simulate and build/bin/coarsegrain:
 // the particle count recovered from phi(z) to 1e-9, the steady-state energy closure
 // J_in = I_d within its error, and the hydrostatic balance within its errors.
 #include <gtest/gtest.h>
@@ -41,7 +41,7 @@ int sh(const std::string& cmd) {
 
 TEST(LeidenfrostRun, CountEnergyClosureAndHydrostatics) {
   const std::string params =
-      std::string(PROJECT_SOURCE_DIR) + "/tests/fields/leidenfrost_short.json";
+      std::string(PROJECT_SOURCE_DIR) + "/tests/coarsegrain/leidenfrost_short.json";
   io::read_run_file(params);  // the params file itself is valid
   const std::string simulate = std::string(BIN_DIR) + "/simulate";
   ASSERT_TRUE(fs::exists(simulate)) << simulate << " not built";

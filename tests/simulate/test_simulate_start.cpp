@@ -48,7 +48,7 @@ class SimulateStart : public ::testing::Test {
 
   // The short d = 1 run of tests/fields, shortened further, starting from ../parent/FIELDS.h5.
   fs::path run_json() {
-    std::ifstream in(kRoot + "/tests/fields/leidenfrost_short.json");
+    std::ifstream in(kRoot + "/tests/coarsegrain/leidenfrost_short.json");
     auto j = nlohmann::json::parse(in);
     j["run"]["t_eq"] = 2;
     j["run"]["t_meas"] = 4;

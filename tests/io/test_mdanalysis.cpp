@@ -1,4 +1,4 @@
-// Independent reader: MDAnalysis's H5MDReader (tests/h5/mdanalysis_check.py) must read the
+// Independent reader: MDAnalysis's H5MDReader (tests/io/mdanalysis_check.py) must read the
 // positions, velocities and box of every frame of a RUN.h5 that we wrote from known values.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -56,7 +56,7 @@ std::string find_python() {
 
 int run_check(const std::string& python, const fs::path& h5, const fs::path& json) {
   const std::string cmd = python + " -W ignore::DeprecationWarning " +
-                          PROJECT_SOURCE_DIR "/tests/h5/mdanalysis_check.py '" + h5.string() +
+                          PROJECT_SOURCE_DIR "/tests/io/mdanalysis_check.py '" + h5.string() +
                           "' '" + json.string() + "'";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -78,7 +78,7 @@ done:
 }
 
 int compare(const fs::path& a, const fs::path& b) {
-  const std::string cmd = "/usr/bin/python3 " PROJECT_SOURCE_DIR "/tests/engine/h5_compare.py '" +
+  const std::string cmd = "/usr/bin/python3 " PROJECT_SOURCE_DIR "/tests/simulate/h5_compare.py '" +
                           a.string() + "' '" + b.string() + "'";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -93,7 +93,7 @@ class Determinism : public ::testing::Test {
     fs::remove_all(root_);
     fs::create_directories(root_);
     // The fixture, shortened under sanitizers (each run must still take many ticks).
-    auto j = nlohmann::json::parse(slurp(PROJECT_SOURCE_DIR "/tests/engine/determinism.json"));
+    auto j = nlohmann::json::parse(slurp(PROJECT_SOURCE_DIR "/tests/simulate/determinism.json"));
     if (enginetest::kSanitized) {
       j["system"]["N"] = 150;
       j["run"]["t_meas"] = 30;

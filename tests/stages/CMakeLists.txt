@@ -1,4 +1,0 @@
-add_test_suite(test_scale_stage test_scale_stage.cpp)
-add_dependencies(test_scale_stage scale)
-add_test_suite(test_simulate_start test_simulate_start.cpp)
-add_dependencies(test_simulate_start simulate)
