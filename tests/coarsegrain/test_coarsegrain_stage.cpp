@@ -2,13 +2,11 @@
 // the particles put in; every kind of bad input exits 2 with a message naming the file and
 // writes nothing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
 #include "core/profile_sampler.h"
@@ -16,29 +14,15 @@
 #include "io/csv.h"
 #include "io/h5_file.h"
 #include "io/run_h5.h"
+#include "files.h"
+#include "stage_runner.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-Result run(const std::string& args, const fs::path& dir) {
-  const auto o = dir / "stdout.txt", e = dir / "stderr.txt";
-  const std::string cmd =
-      std::string(BIN_DIR) + "/coarsegrain " + args + " >" + o.string() + " 2>" + e.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+test_support::Outcome run(const std::string& args) {
+  return test_support::run_stage("coarsegrain", args);
 }
 
 // A leidenfrost record: 3 particles at fixed heights, velocities alternating by sample.
@@ -99,19 +83,13 @@ core::RunRecord record(std::uint64_t seed, double d = 1, std::int64_t N = 3, dou
 class CoarsegrainStage : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("fields_stage_" + std::to_string(::getpid()) + "_" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
     io::write_run_h5((dir / "s1.h5").string(), record(1));
     io::write_run_h5((dir / "s2.h5").string(), record(2));
   }
-  void TearDown() override { fs::remove_all(dir); }
   std::string p(const std::string& name) const { return (dir / name).string(); }
   // exit 2, the message names `file` and contains `fragment`, nothing written
   void expect_bad(const std::string& args, const std::string& file, const std::string& fragment) {
-    const auto r = run("--out " + p("out/FIELDS.h5") + " " + args, dir);
+    const auto r = run("--out " + p("out/FIELDS.h5") + " " + args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
     std::printf("  %s", r.err.c_str());
     EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
@@ -122,12 +100,12 @@ class CoarsegrainStage : public ::testing::Test {
       EXPECT_TRUE(fs::is_empty(dir / "out"));
     }
   }
-  fs::path dir;
+  test_support::ScratchDir dir{"coarsegrain_stage"};
 };
 
 TEST_F(CoarsegrainStage, GoodSeedsGiveExactPhi) {
   const auto r =
-      run("--out " + p("out/FIELDS.h5") + " --dz 0.1 " + p("s1.h5") + " " + p("s2.h5"), dir);
+      run("--out " + p("out/FIELDS.h5") + " --dz 0.1 " + p("s1.h5") + " " + p("s2.h5"));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* k : {"I_d", "I_d_err", "J_in", "J_in_err", "T_tot", "T_tot_err",
@@ -201,8 +179,8 @@ TEST_F(CoarsegrainStage, BadDz) {
 }
 
 TEST_F(CoarsegrainStage, HelpAndUsage) {
-  EXPECT_EQ(run("--help", dir).code, 0);
-  EXPECT_EQ(run(p("s1.h5"), dir).code, 2);  // no --out
+  EXPECT_EQ(run("--help").code, 0);
+  EXPECT_EQ(run(p("s1.h5")).code, 2);  // no --out
 }
 
 }  // namespace

@@ -3,63 +3,35 @@
 // the particle count recovered from phi(z) to 1e-9, the steady-state energy closure
 // J_in = I_d within its error, and the hydrostatic balance within its errors.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
 #include "io/h5_file.h"
 #include "io/params.h"
+#include "stage_runner.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-std::string last_line(const std::string& s) {
-  auto end = s.find_last_not_of('\n');
-  if (end == std::string::npos) return "";
-  auto begin = s.rfind('\n', end);
-  return s.substr(begin == std::string::npos ? 0 : begin + 1,
-                  end + 1 - (begin == std::string::npos ? 0 : begin + 1));
-}
-
-int sh(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 TEST(LeidenfrostRun, CountEnergyClosureAndHydrostatics) {
   const std::string params =
-      std::string(PROJECT_SOURCE_DIR) + "/tests/coarsegrain/leidenfrost_short.json";
+      test_support::kSourceDir + "/tests/coarsegrain/leidenfrost_short.json";
   io::read_run_file(params);  // the params file itself is valid
-  const std::string simulate = std::string(BIN_DIR) + "/simulate";
+  const std::string simulate = test_support::kBinDir + "/simulate";
   ASSERT_TRUE(fs::exists(simulate)) << simulate << " not built";
-  const fs::path dir =
-      fs::temp_directory_path() / ("fields_leidenfrost_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test_support::ScratchDir dir("leidenfrost_run");
   const auto run_h5 = (dir / "RUN.h5").string(), fields = (dir / "FIELDS.h5").string();
-  ASSERT_EQ(sh(simulate + " --params " + params + " --out " + run_h5 + " >" +
-               (dir / "sim.out").string() + " 2>" + (dir / "sim.err").string()),
-            0)
-      << slurp(dir / "sim.err");
-  ASSERT_EQ(sh(std::string(BIN_DIR) + "/coarsegrain --out " + fields + " " + run_h5 + " >" +
-               (dir / "cg.out").string() + " 2>" + (dir / "cg.err").string()),
-            0)
-      << slurp(dir / "cg.err");
-  const auto sim = nlohmann::json::parse(last_line(slurp(dir / "sim.out")));
-  const auto j = nlohmann::json::parse(last_line(slurp(dir / "cg.out")));
+  const auto sim_run = test_support::run_stage("simulate", "--params " + params + " --out " + run_h5);
+  ASSERT_EQ(sim_run.code, 0) << sim_run.err;
+  const auto cg_run = test_support::run_stage("coarsegrain", "--out " + fields + " " + run_h5);
+  ASSERT_EQ(cg_run.code, 0) << cg_run.err;
+  const auto sim = nlohmann::json::parse(test_support::last_line(sim_run.out));
+  const auto j = nlohmann::json::parse(test_support::last_line(cg_run.out));
   std::printf("simulate: %s\ncoarsegrain: %s\n", sim.dump().c_str(), j.dump().c_str());
 
   // particle count: N_recovered + N_above_top = N to 1e-9
@@ -103,7 +75,6 @@ TEST(LeidenfrostRun, CountEnergyClosureAndHydrostatics) {
   // the residual errors are conservative (a telescoping time derivative): also bound the largest
   // residual relative to the total weight per area (measured 3.2e-2 here, ~2e-2 at t_meas = 200)
   EXPECT_LT(h.attr_double("hydrostatic", "max_rel"), 0.06);
-  fs::remove_all(dir);
 }
 
 }  // namespace

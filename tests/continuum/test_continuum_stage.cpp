@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
 #include "core/scaling.h"
@@ -17,48 +16,24 @@
 #include "io/csv.h"
 #include "io/h5_file.h"
 #include "io/params.h"
+#include "stage_runner.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-Result run(const std::string& args, const fs::path& dir) {
-  const auto o = dir / "stdout.txt", e = dir / "stderr.txt";
-  const std::string cmd =
-      std::string(BIN_DIR) + "/continuum " + args + " >" + o.string() + " 2>" + e.string();
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(o);
-  r.err = slurp(e);
-  return r;
+test_support::Outcome run(const std::string& args) {
+  return test_support::run_stage("continuum", args);
 }
 
 class ContinuumStage : public ::testing::Test {
  protected:
-  fs::path dir;
+  test_support::ScratchDir dir{"continuum_stage"};
   core::ScaledSystem sd;
   hydro::ColumnSolution truth;
   std::vector<double> z;
 
   void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("hydro_stage_" + std::to_string(::getpid()) + "_" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
     const auto ref =
         io::read_reference(std::string(PROJECT_SOURCE_DIR) + "/params/reference/dissipative.json");
     sd = core::scale_system(ref, 0.5);
@@ -83,8 +58,6 @@ class ContinuumStage : public ::testing::Test {
     for (double x = -0.075; x < 30; x += 0.05) z.push_back(x);
     write_fields(dir / "FIELDS.h5", [](auto&) {});
   }
-  void TearDown() override { fs::remove_all(dir); }
-
   // FIELDS.h5 holding the truth profiles; `edit` may change the datasets/attributes first.
   template <class Edit>
   void write_fields(const fs::path& path, Edit edit) {
@@ -119,7 +92,7 @@ class ContinuumStage : public ::testing::Test {
 TEST_F(ContinuumStage, ReproducesItsOwnSolutionAndWritesTheLayout) {
   const auto out = dir / "out" / "CONTINUUM.h5";
   fs::create_directories(out.parent_path());
-  const auto r = run(args(dir / "FIELDS.h5", out) + " --floor-T 6.5", dir);
+  const auto r = run(args(dir / "FIELDS.h5", out) + " --floor-T 6.5");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_LT(j["floor_T"]["phi_Linf"].get<double>(), 1e-6);
@@ -154,13 +127,13 @@ TEST_F(ContinuumStage, ReproducesItsOwnSolutionAndWritesTheLayout) {
 TEST_F(ContinuumStage, AcceptsRoundOffBelowZeroInT) {
   // coarsegrain's T = (1/3)(<v^2> - |<v>|^2) can be -3e-16 in a slab of resting particles
   write_fields(dir / "ulp.h5", [](auto& f) { f.T[400] = -3e-16; });
-  const auto r = run(args(dir / "ulp.h5", dir / "C.h5") + " --floor-T 6.5", dir);
+  const auto r = run(args(dir / "ulp.h5", dir / "C.h5") + " --floor-T 6.5");
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
 TEST_F(ContinuumStage, MeasuresTheFloorTemperatureNextToTheFloor) {
   const auto out = dir / "CONTINUUM.h5";
-  const auto r = run(args(dir / "FIELDS.h5", out), dir);
+  const auto r = run(args(dir / "FIELDS.h5", out));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   // slab centres in [0, max(d/10, first slab)] = {0.025}: the truth's T there
@@ -172,7 +145,7 @@ TEST_F(ContinuumStage, BadInputExitsTwoAndWritesNothing) {
   const auto out = dir / "bad" / "CONTINUUM.h5";
   fs::create_directories(out.parent_path());
   auto expect_bad = [&](const std::string& a, const std::string& fragment) {
-    const auto r = run(a, dir);
+    const auto r = run(a);
     EXPECT_EQ(r.code, 2) << a << "\n" << r.err;
     EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out));

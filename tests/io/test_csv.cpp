@@ -1,6 +1,5 @@
 // write_csv / read_csv: exact text layout, bit-exact round trip, rejection of bad tables.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -10,29 +9,15 @@
 #include <limits>
 
 #include "io/csv.h"
+#include "files.h"
 #include "io/errors.h"
 
 namespace fs = std::filesystem;
-
-namespace {
-
-fs::path scratch(const std::string& name) {
-  const auto dir =
-      fs::temp_directory_path() / ("csv_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-}  // namespace
+using test_support::ScratchDir;
+using test_support::slurp;
 
 TEST(Csv, ExactTextLayout) {
-  const auto dir = scratch("layout");
+  const ScratchDir dir("csv");
   const auto path = dir / "t.csv";
   io::write_csv(path.string(), {"z [d_1]", "phi [1]"}, {{0.5, 1.5}, {0.25, 0.1}},
                 {"family leidenfrost", "two\nlines"});
@@ -40,11 +25,10 @@ TEST(Csv, ExactTextLayout) {
             "# family leidenfrost\n# two\n# lines\nz [d_1],phi [1]\n"
             "0.5,0.25\n1.5,0.10000000000000001\n");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
-  fs::remove_all(dir);
 }
 
 TEST(Csv, RoundTripIsBitExact) {
-  const auto dir = scratch("roundtrip");
+  const ScratchDir dir("csv");
   const auto path = dir / "t.csv";
   const std::vector<double> a{0.1,
                               1.0 / 3.0,
@@ -68,11 +52,10 @@ TEST(Csv, RoundTripIsBitExact) {
     EXPECT_EQ(std::memcmp(&t.columns[0][i], &a[i], sizeof(double)), 0) << i;
     EXPECT_EQ(std::memcmp(&t.columns[1][i], &b[i], sizeof(double)), 0) << i;
   }
-  fs::remove_all(dir);
 }
 
 TEST(Csv, BadTablesAreRejectedAndNothingIsWritten) {
-  const auto dir = scratch("bad");
+  const ScratchDir dir("csv");
   const auto path = (dir / "t.csv").string();
   EXPECT_THROW(io::write_csv(path, {"a", "b"}, {{1, 2}, {3}}), io::RunError);
   EXPECT_THROW(io::write_csv(path, {"a", "b"}, {{1, 2}}), io::RunError);
@@ -90,5 +73,4 @@ TEST(Csv, BadTablesAreRejectedAndNothingIsWritten) {
   std::ofstream(dir / "word.csv") << "a\nx1\n";
   EXPECT_THROW(io::read_csv((dir / "word.csv").string()), io::InputError);
   EXPECT_THROW(io::read_csv((dir / "absent.csv").string()), io::InputError);
-  fs::remove_all(dir);
 }

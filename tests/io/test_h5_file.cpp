@@ -2,7 +2,6 @@
 // atomicity (nothing left behind on failure) and InputError for every kind of bad file.
 #include <gtest/gtest.h>
 #include <hdf5.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -11,26 +10,15 @@
 #include <iterator>
 #include <limits>
 
+#include "files.h"
 #include "io/errors.h"
 #include "io/h5_file.h"
 
 namespace fs = std::filesystem;
+using test_support::ScratchDir;
+using test_support::slurp;
 
 namespace {
-
-// A fresh empty directory per test.
-fs::path scratch(const std::string& name) {
-  const auto dir =
-      fs::temp_directory_path() / ("h5_file_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // Expects `body` to throw InputError whose message contains every one of `parts`.
 template <class F>
@@ -74,7 +62,7 @@ void write_sample(const fs::path& path) {
   } while (false)
 
 TEST(H5File, RoundTripsEveryType) {
-  const auto dir = scratch("roundtrip");
+  const ScratchDir dir("h5_file");
   const auto path = dir / "x.h5";
   write_sample(path);
   ASSERT_TRUE(fs::exists(path));
@@ -114,7 +102,6 @@ TEST(H5File, RoundTripsEveryType) {
   EXPECT_EQ(r.members("/"),
             (std::vector<std::string>{"a", "empty", "h5md", "ints", "names", "new"}));
   EXPECT_EQ(r.attr_names("/"), (std::vector<std::string>{"n", "pi", "seed", "small", "text"}));
-  fs::remove_all(dir);
 }
 
 // Whether `type` is a fixed-length string type; closes it.
@@ -126,7 +113,7 @@ static bool fixed_length_string(hid_t type) {
 
 TEST(H5File, StringsAreWrittenFixedLength) {
   // Variable-length strings would live in the unchecksummed global heap (see h5_file.cpp).
-  const auto dir = scratch("fixed_strings");
+  const ScratchDir dir("h5_file");
   const auto path = dir / "x.h5";
   write_sample(path);
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -141,11 +128,10 @@ TEST(H5File, StringsAreWrittenFixedLength) {
     H5Aclose(a);
   }
   H5Fclose(f);
-  fs::remove_all(dir);
 }
 
 TEST(H5File, VariableLengthStringsAreRefusedNamingTheObject) {
-  const auto dir = scratch("vlen_strings");
+  const ScratchDir dir("h5_file");
   const auto path = dir / "x.h5";
   write_sample(path);
   {  // Add a variable-length string attribute and dataset, as h5py writes them by default.
@@ -171,11 +157,10 @@ TEST(H5File, VariableLengthStringsAreRefusedNamingTheObject) {
   EXPECT_INPUT_ERROR(r.strings("vlen_names"), path.string(), "/vlen_names",
                      "variable-length string");
   EXPECT_EQ(r.attr_string("/", "text"), "line one\nline two");  // the file's own strings still read
-  fs::remove_all(dir);
 }
 
 TEST(H5File, LargeDatasetsAreChunkedAndCompressedSmallOnesNot) {
-  const auto dir = scratch("chunk");
+  const ScratchDir dir("h5_file");
   const auto path = dir / "x.h5";
   std::vector<double> big(20000 * 3);  // 480 KB
   for (std::size_t i = 0; i < big.size(); ++i) big[i] = static_cast<double>(i / 64);
@@ -206,52 +191,47 @@ TEST(H5File, LargeDatasetsAreChunkedAndCompressedSmallOnesNot) {
   io::H5Reader r(path.string());
   EXPECT_EQ(r.doubles("big"), big);
   EXPECT_LT(fs::file_size(path), big.size() * sizeof(double) / 4);  // compression did something
-  fs::remove_all(dir);
 }
 
 TEST(H5File, SameDataGivesIdenticalFiles) {
-  const auto dir = scratch("determinism");
+  const ScratchDir dir("h5_file");
   write_sample(dir / "one.h5");
   write_sample(dir / "two.h5");
   const auto a = slurp(dir / "one.h5"), b = slurp(dir / "two.h5");
   ASSERT_FALSE(a.empty());
   EXPECT_TRUE(a == b) << "files differ although the data are the same";
-  fs::remove_all(dir);
 }
 
 TEST(H5File, WriterWithoutCommitLeavesNothing) {
-  const auto dir = scratch("nocommit");
+  const ScratchDir dir("h5_file");
   {
     io::H5Writer w((dir / "x.h5").string());
     w.write("v", std::vector<double>{1, 2, 3});
   }
   EXPECT_TRUE(fs::is_empty(dir));
-  fs::remove_all(dir);
 }
 
 TEST(H5File, UnwritablePathThrowsAndLeavesNothing) {
-  const auto dir = scratch("unwritable");
+  const ScratchDir dir("h5_file");
   std::ofstream(dir / "file") << "x";
   // The parent "directory" is a regular file, so nothing can be created below it.
   EXPECT_THROW(io::H5Writer((dir / "file" / "x.h5").string()), io::RunError);
   EXPECT_THROW(io::H5Writer((dir / "missing_dir" / "x.h5").string()), io::RunError);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
-  fs::remove_all(dir);
 }
 
 TEST(H5File, WriterRejectsShapeMismatchAndDuplicates) {
-  const auto dir = scratch("shape");
+  const ScratchDir dir("h5_file");
   io::H5Writer w((dir / "x.h5").string());
   EXPECT_THROW(w.write("v", std::vector<double>{1, 2, 3}, {2, 2}), io::RunError);
   w.write("v", std::vector<double>{1, 2, 3, 4}, {2, 2});
   EXPECT_THROW(w.write("v", std::vector<double>{1}), io::RunError);
   w.commit();
   EXPECT_THROW(w.write("w", std::vector<double>{1}), io::RunError);
-  fs::remove_all(dir);
 }
 
 TEST(H5File, ReaderErrorsNameTheFileAndTheObject) {
-  const auto dir = scratch("errors");
+  const ScratchDir dir("h5_file");
   const auto path = (dir / "x.h5").string();
   write_sample(path);
   io::H5Reader r(path);
@@ -268,11 +248,10 @@ TEST(H5File, ReaderErrorsNameTheFileAndTheObject) {
   EXPECT_INPUT_ERROR(r.attr_double("/new/group", "edges"), path, "edges", "3 values");
   EXPECT_INPUT_ERROR(r.attr_uint64("/", "n"), path, "n", "negative");
   EXPECT_INPUT_ERROR(r.attr_int("/", "seed"), path, "seed", "int64 range");
-  fs::remove_all(dir);
 }
 
 TEST(H5File, MissingTruncatedAndForeignFilesAreInputErrors) {
-  const auto dir = scratch("badfiles");
+  const ScratchDir dir("h5_file");
   const auto good = dir / "good.h5";
   {
     io::H5Writer w(good.string());
@@ -294,11 +273,10 @@ TEST(H5File, MissingTruncatedAndForeignFilesAreInputErrors) {
         r.doubles("v");
       },
       {(dir / "truncated.h5").string()});
-  fs::remove_all(dir);
 }
 
 TEST(H5File, CorruptCompressedChunkIsAnInputErrorNamingTheDataset) {
-  const auto dir = scratch("corrupt");
+  const ScratchDir dir("h5_file");
   const auto path = dir / "x.h5";
   {
     io::H5Writer w(path.string());
@@ -339,5 +317,4 @@ TEST(H5File, CorruptCompressedChunkIsAnInputErrorNamingTheDataset) {
     io.write("XXXXXXXX", 8);
   }
   EXPECT_INPUT_ERROR(io::H5Reader bad(path.string()), path.string());
-  fs::remove_all(dir);
 }

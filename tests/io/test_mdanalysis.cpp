@@ -1,16 +1,15 @@
 // Independent reader: MDAnalysis's H5MDReader (tests/io/mdanalysis_check.py) must read the
 // positions, velocities and box of every frame of a RUN.h5 that we wrote from known values.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "core/number_text.h"
 #include "io/run_h5.h"
+#include "stage_runner.h"
 #include "synthetic_record.h"
 
 namespace fs = std::filesystem;
@@ -44,33 +43,22 @@ std::string expected_json(const core::RunRecord& r, double shift) {
   return s + "]}\n";
 }
 
-// A python3 that can import MDAnalysis and h5py (Debian's first), or "" if there is none.
-std::string find_python() {
-  for (const std::string candidate : {"/usr/bin/python3", "python3"}) {
-    const std::string probe =
-        candidate + " -W ignore -c 'import MDAnalysis, h5py' > /dev/null 2>&1";
-    if (std::system(probe.c_str()) == 0) return candidate;
-  }
-  return "";
-}
-
+// mdanalysis_check.py on `h5` against `json`: its exit code, with its output on failure.
 int run_check(const std::string& python, const fs::path& h5, const fs::path& json) {
-  const std::string cmd = python + " -W ignore::DeprecationWarning " +
-                          PROJECT_SOURCE_DIR "/tests/io/mdanalysis_check.py '" + h5.string() +
-                          "' '" + json.string() + "'";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto r = test_support::run({python, "-W", "ignore::DeprecationWarning",
+                                    test_support::kSourceDir + "/tests/io/mdanalysis_check.py",
+                                    h5.string(), json.string()});
+  if (r.code != 0) std::printf("%s%s", r.out.c_str(), r.err.c_str());
+  return r.code;
 }
 
 }  // namespace
 
 TEST(MdanalysisReadsRunH5, PositionsVelocitiesAndBoxOfEveryFrame) {
-  const std::string python = find_python();
+  const std::string python = test_support::python_with("MDAnalysis, h5py");
   ASSERT_FALSE(python.empty()) << "no python3 with MDAnalysis and h5py (Debian "
                                   "python3-mdanalysis, python3-h5py)";
-  const auto dir = fs::temp_directory_path() / ("mdanalysis_test_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test_support::ScratchDir dir("mdanalysis");
   for (const std::string scene : {"leidenfrost", "box"}) {
     SCOPED_TRACE(scene);
     // Known positions inside the box: particle i in frame t at (0.5 + i, 1 + 0.25 t, 2 + i t).
@@ -96,5 +84,4 @@ TEST(MdanalysisReadsRunH5, PositionsVelocitiesAndBoxOfEveryFrame) {
     std::ofstream(dir / "wrong.json") << expected_json(rec, 0.01);
     EXPECT_EQ(run_check(python, h5, dir / "wrong.json"), 1);
   }
-  fs::remove_all(dir);
 }

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "build.h"
+#include "files.h"
 #include "io/errors.h"
 #include "io/params.h"
 
@@ -11,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kRoot = PROJECT_SOURCE_DIR;
+const std::string kRoot = test_support::kSourceDir;
 
 nlohmann::json sample_run() {
   return nlohmann::json::parse(R"({
@@ -63,11 +65,11 @@ TEST(Params, ReferenceFilesReadAndRoundTrip) {
     const auto file = kRoot + "/params/reference/" + fam + ".json";
     const auto ref = io::read_reference(file);
     EXPECT_EQ(ref.family, fam);
-    const auto tmp = fs::temp_directory_path() / (std::string("ref_") + fam + ".json");
+    const test_support::ScratchDir dir("params");
+    const auto tmp = dir / (std::string("ref_") + fam + ".json");
     std::ofstream(tmp) << io::to_json(ref).dump();
     const auto again = io::read_reference(tmp.string());
     EXPECT_EQ(io::to_json(again), io::to_json(ref));
-    fs::remove(tmp);
   }
 }
 

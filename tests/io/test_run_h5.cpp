@@ -2,7 +2,6 @@
 // and an InputError naming the file and the dataset for every kind of damage.
 #include <gtest/gtest.h>
 #include <hdf5.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -12,28 +11,18 @@
 #include <iterator>
 #include <limits>
 
+#include "files.h"
 #include "io/errors.h"
 #include "io/h5_file.h"
 #include "io/run_h5.h"
 #include "synthetic_record.h"
 
 namespace fs = std::filesystem;
+using test_support::ScratchDir;
+using test_support::slurp;
 using h5test::synthetic_record;
 
 namespace {
-
-fs::path scratch(const std::string& name) {
-  const auto dir =
-      fs::temp_directory_path() / ("run_h5_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // Bitwise equality of two double vectors (so -0.0 != 0.0 and subnormals count).
 void expect_bits(const std::vector<double>& a, const std::vector<double>& b,
@@ -153,7 +142,7 @@ void expect_rejected(const fs::path& path, const std::string& object, bool serie
 }  // namespace
 
 TEST(RunH5, RoundTripIsBitForBit) {
-  const auto dir = scratch("roundtrip");
+  const ScratchDir dir("run_h5");
   for (const std::string scene : {"leidenfrost", "box", "ball"}) {
     SCOPED_TRACE(scene);
     const auto rec = synthetic_record(scene, 5, 4, 13, 3, 7);
@@ -166,19 +155,17 @@ TEST(RunH5, RoundTripIsBitForBit) {
   }
   // Nothing but the three files (no temporaries).
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 3);
-  fs::remove_all(dir);
 }
 
 TEST(RunH5, EmptySeriesAndSnapshotsRoundTrip) {
-  const auto dir = scratch("empty");
+  const ScratchDir dir("run_h5");
   const auto rec = synthetic_record("leidenfrost", 3, 0, 0, 0, 4);
   io::write_run_h5((dir / "RUN.h5").string(), rec);
   expect_same_record(io::read_run_h5((dir / "RUN.h5").string()), rec, true);
-  fs::remove_all(dir);
 }
 
 TEST(RunH5, H5mdLayout) {
-  const auto dir = scratch("layout");
+  const ScratchDir dir("run_h5");
   const auto path = (dir / "RUN.h5").string();
   const auto rec = synthetic_record("leidenfrost", 5, 4, 13, 3, 7);
   io::write_run_h5(path, rec);
@@ -221,11 +208,10 @@ TEST(RunH5, H5mdLayout) {
             (std::vector<std::string>{"periodic", "periodic", "periodic"}));
   EXPECT_EQ(b.doubles("/particles/all/box/edges/value")[8], 9.75);
   EXPECT_FALSE(b.exists("/profiles"));
-  fs::remove_all(dir);
 }
 
 TEST(RunH5, WritingTwiceGivesIdenticalBytes) {
-  const auto dir = scratch("determinism");
+  const ScratchDir dir("run_h5");
   const auto rec = synthetic_record("leidenfrost", 3000, 3, 40, 5, 9);  // position is chunked
   io::write_run_h5((dir / "a.h5").string(), rec);
   io::write_run_h5((dir / "b.h5").string(), rec);
@@ -250,11 +236,10 @@ TEST(RunH5, WritingTwiceGivesIdenticalBytes) {
   const auto bytes_a = slurp(dir / "a.h5"), bytes_b = slurp(dir / "b.h5");
   EXPECT_GT(bytes_a.size(), 1000u);
   EXPECT_TRUE(bytes_a == bytes_b) << "the two files differ byte-wise";
-  fs::remove_all(dir);
 }
 
 TEST(RunH5, DamagedFilesAreInputErrorsNamingTheDataset) {
-  const auto dir = scratch("damage");
+  const ScratchDir dir("run_h5");
   const auto rec = synthetic_record("leidenfrost", 5, 4, 13, 3, 7);
   const auto good = dir / "good.h5";
   io::write_run_h5(good.string(), rec);
@@ -321,11 +306,10 @@ TEST(RunH5, DamagedFilesAreInputErrorsNamingTheDataset) {
     replace_doubles(f, "/particles/all/box/edges/value", v, {4, 3, 3});
   });
   check("/h5md", [](hid_t f) { H5Ldelete(f, "/h5md", H5P_DEFAULT); });
-  fs::remove_all(dir);
 }
 
 TEST(RunH5, TruncatedAndCorruptFilesAreInputErrors) {
-  const auto dir = scratch("corrupt");
+  const ScratchDir dir("run_h5");
   const auto rec = synthetic_record("leidenfrost", 3000, 3, 13, 3, 7);
   const auto good = dir / "good.h5";
   io::write_run_h5(good.string(), rec);
@@ -361,11 +345,10 @@ TEST(RunH5, TruncatedAndCorruptFilesAreInputErrors) {
   std::ofstream(dir / "text.h5") << "{\"not\": \"hdf5\"}\n";
   expect_rejected(dir / "text.h5", "not an HDF5");
   expect_rejected(dir / "absent.h5", "not found");
-  fs::remove_all(dir);
 }
 
 TEST(RunH5, FailedWritesLeaveNothingBehind) {
-  const auto dir = scratch("failed");
+  const ScratchDir dir("run_h5");
   std::ofstream(dir / "file") << "x";
   const auto rec = synthetic_record("leidenfrost", 5, 2, 3, 2, 4);
   EXPECT_THROW(io::write_run_h5((dir / "file" / "RUN.h5").string(), rec), io::RunError);
@@ -383,5 +366,4 @@ TEST(RunH5, FailedWritesLeaveNothingBehind) {
   broken.scene = "slab";
   EXPECT_THROW(io::write_run_h5((dir / "RUN.h5").string(), broken), io::RunError);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
-  fs::remove_all(dir);
 }

@@ -2,11 +2,8 @@
 // noise as z_cm, a synthetic family whose a_0 and omega_0 follow known power laws, and every
 // bad-input case of the stage (exit 2, a message naming the problem, nothing written).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <unistd.h>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -20,7 +17,9 @@
 #include "io/h5_file.h"
 #include "io/params.h"
 #include "io/run_h5.h"
+#include "files.h"
 #include "lfo_test_rng.h"
+#include "stage_runner.h"
 
 namespace fs = std::filesystem;
 
@@ -114,15 +113,6 @@ double exact_std(const core::RunRecord& r) {
 
 class LfoStage : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("lfo_stage_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string write_run(const std::string& name, const Synthetic& s,
                         core::RunRecord* out = nullptr) {
     const auto rec = make_record(s);
@@ -133,30 +123,12 @@ class LfoStage : public ::testing::Test {
   }
 
   // Runs build/bin/lfo with `args`; returns the exit code, stdout and stderr.
-  int lfo(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
-    const auto o = dir_ / "stdout.txt", e = dir_ / "stderr.txt";
-    const std::string cmd =
-        std::string(BIN_DIR) + "/lfo " + args + " >" + o.string() + " 2>" + e.string();
-    const int status = std::system(cmd.c_str());
-    auto slurp = [](const fs::path& p) {
-      std::ifstream in(p);
-      std::stringstream ss;
-      ss << in.rdbuf();
-      return ss.str();
-    };
-    if (out) *out = slurp(o);
-    if (err) *err = slurp(e);
-    fs::remove(o);
-    fs::remove(e);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  static int lfo(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
+    return test_support::run_stage("lfo", args, out, err);
   }
 
   static nlohmann::json last_json(const std::string& out) {
-    std::istringstream in(out);
-    std::string line, last;
-    while (std::getline(in, line))
-      if (!line.empty()) last = line;
-    return nlohmann::json::parse(last);
+    return nlohmann::json::parse(test_support::last_line(out));
   }
 
   // The stage must fail with exit 2, name `fragment` (and the file when given) and write nothing.
@@ -174,7 +146,7 @@ class LfoStage : public ::testing::Test {
     EXPECT_TRUE(out.empty()) << out;
   }
 
-  fs::path dir_;
+  test_support::ScratchDir dir_{"lfo_stage"};
 };
 
 TEST_F(LfoStage, SinusoidPlusNoise) {

@@ -4,9 +4,6 @@ foreach(suite bad_input faults)
   add_test_suite(test_reliability_${suite} test_${suite}.cpp)
   target_include_directories(test_reliability_${suite} PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
   add_dependencies(test_reliability_${suite} scale simulate coarsegrain lfo continuum render)
-  if(SANITIZE)
-    target_compile_definitions(test_reliability_${suite} PRIVATE RELIABILITY_SANITIZE=1)
-  endif()
 endforeach()
 # Two `make -j2` at once in a scratch copy of the tree, and make killed and rerun (about 40 s
 # in Release; not in the sanitizer build, where the four runs alone would take minutes).

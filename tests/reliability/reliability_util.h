@@ -1,5 +1,5 @@
 // Helpers of the reliability suites: running a stage binary as a child process (with
-// an optional file-size limit and a signal after a delay), snapshots of folder trees (every
+// an optional file-size limit and a signal after a delay; tests/support/stage_runner.h), snapshots of folder trees (every
 // file's path, kind and contents) to prove that a failing stage created or changed nothing, and
 // small HDF5 edits (delete an object, overwrite an attribute or one element) to corrupt copies.
 #pragma once
@@ -26,101 +26,20 @@
 #include <thread>
 #include <vector>
 
+#include "files.h"
+#include "stage_runner.h"
+
 namespace reliability {
 
 namespace fs = std::filesystem;
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-inline void write_file(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + p.string());
-}
-
-// How a child process ended.
-struct Outcome {
-  int code = -1;    // exit code, -1 when ended by a signal
-  int signal = 0;   // the signal that ended it, 0 if it exited
-  std::string out;  // stdout
-  std::string err;  // stderr
-  double wall = 0;  // seconds
-};
-
-struct Launch {
-  std::vector<std::string> argv;  // argv[0] is the program path
-  fs::path scratch;               // folder for the captured stdout and stderr
-  long fsize_limit = -1;          // RLIMIT_FSIZE in bytes for the child (SIGXFSZ ignored), -1: none
-  // After start: called every ~1 ms with the child's pid until it returns true or the child
-  // ends (the poller may send it a signal).
-  std::function<bool(pid_t, double)> poll;
-};
-
-inline Outcome launch(const Launch& l) {
-  using Clock = std::chrono::steady_clock;
-  fs::create_directories(l.scratch);
-  const fs::path out = l.scratch / "child.stdout", err = l.scratch / "child.stderr";
-  std::vector<std::string> args = l.argv;
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  std::fflush(stdout);
-  std::fflush(stderr);
-  const auto t0 = Clock::now();
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    const int fo = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int fe = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fo < 0 || fe < 0 || dup2(fo, 1) < 0 || dup2(fe, 2) < 0) _exit(127);
-    ::close(fo);
-    ::close(fe);
-    if (l.fsize_limit >= 0) {
-      // The disposition SIG_IGN survives exec: a write past the limit fails with EFBIG.
-      ::signal(SIGXFSZ, SIG_IGN);
-      rlimit lim{static_cast<rlim_t>(l.fsize_limit), static_cast<rlim_t>(l.fsize_limit)};
-      if (setrlimit(RLIMIT_FSIZE, &lim) != 0) _exit(126);
-    }
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  bool done = false;
-  if (l.poll) {
-    while (true) {
-      if (waitpid(pid, &status, WNOHANG) == pid) {
-        done = true;
-        break;
-      }
-      if (l.poll(pid, std::chrono::duration<double>(Clock::now() - t0).count())) break;
-      std::this_thread::sleep_for(std::chrono::microseconds(500));
-    }
-  }
-  if (!done) waitpid(pid, &status, 0);
-  Outcome o;
-  o.wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (WIFEXITED(status)) o.code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) o.signal = WTERMSIG(status);
-  o.out = slurp(out);
-  o.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return o;
-}
-
-// Splits a command line at spaces (the tests' paths contain none).
-inline std::vector<std::string> split_args(const std::string& s) {
-  std::vector<std::string> v;
-  std::istringstream in(s);
-  for (std::string w; in >> w;) v.push_back(w);
-  return v;
-}
+// The runner and the file helpers every suite shares (tests/support).
+using test_support::launch;
+using test_support::Launch;
+using test_support::Outcome;
+using test_support::slurp;
+using test_support::split_args;
+using test_support::write_file;
 
 // A folder tree: relative path -> kind and contents ("d" for a folder, "f:" + bytes for a file,
 // "l:" + target for a symlink).

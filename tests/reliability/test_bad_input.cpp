@@ -30,8 +30,8 @@ using reliability::write_file;
 using Json = nlohmann::json;
 using Ptr = nlohmann::json::json_pointer;
 
-const std::string kRoot = PROJECT_SOURCE_DIR;
-const std::string kBin = BIN_DIR;
+const std::string kRoot = test_support::kSourceDir;
+const std::string kBin = test_support::kBinDir;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 fs::path fixture_dir() {
@@ -617,7 +617,7 @@ class BadInput : public ::testing::TestWithParam<Case> {
  protected:
   static void SetUpTestSuite() {
     error_ = build_fixture(fixture_dir());
-    scratch_ = fs::temp_directory_path() / ("reliability_bad_input_" + std::to_string(::getpid()));
+    scratch_ = test_support::fresh_dir("reliability_bad_input");
   }
   static void TearDownTestSuite() { fs::remove_all(scratch_); }
   static inline std::string error_;

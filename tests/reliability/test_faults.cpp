@@ -24,12 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using reliability::Outcome;
 using reliability::slurp;
-
-#ifdef RELIABILITY_SANITIZE
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
+using test_support::kSanitized;
 
 const std::vector<std::string> kVolatile = {"wall_s", "code_version"};
 
@@ -67,11 +62,9 @@ long largest(const fs::path& dir) {
 class Faults : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = fs::temp_directory_path() / ("reliability_faults_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    root_ = test_support::fresh_dir("reliability_faults");
     // tests/simulate/determinism.json, shorter: ~2 s in Release, many checkpoint intervals.
-    auto j = nlohmann::json::parse(slurp(PROJECT_SOURCE_DIR "/tests/simulate/determinism.json"));
+    auto j = nlohmann::json::parse(slurp(test_support::kSourceDir + "/tests/simulate/determinism.json"));
     j["run"]["t_meas"] = 150;  // ten kills need many checkpoint intervals on a fast machine
     j["run"]["dt_snap"] = 10;
     if (kSanitized) {
@@ -102,7 +95,7 @@ class Faults : public ::testing::Test {
 
   static Outcome simulate(std::vector<std::string> extra, const fs::path& scratch,
                           std::function<bool(pid_t, double)> poll = nullptr, long fsize = -1) {
-    std::vector<std::string> argv = {BIN_DIR "/simulate", "--params", params_.string(), "--quiet"};
+    std::vector<std::string> argv = {test_support::kBinDir + "/simulate", "--params", params_.string(), "--quiet"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     return reliability::launch({argv, scratch, fsize, std::move(poll)});
   }

@@ -12,8 +12,6 @@
 //   omega_s(d) = 1.1 (1 + 0.02 s) d^omega_slope
 // so that I_d/d, the energy closure, a_0 ~ d^beta and omega_0 ~ d^omega_slope are known.
 #pragma once
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -27,6 +25,7 @@
 #include "core/run_record.h"
 #include "io/params.h"
 #include "io/run_h5.h"
+#include "stage_runner.h"
 
 namespace render_test {
 
@@ -170,28 +169,8 @@ inline core::RunRecord fig1_record(const FamilySpec& f, double d) {
   return r;
 }
 
-inline int run_cmd(const std::string& cmd, std::string* out = nullptr, std::string* err = nullptr) {
-  static int counter = 0;
-  const fs::path o = fs::temp_directory_path() / ("render_test_" + std::to_string(::getpid()) +
-                                                  "_" + std::to_string(counter++));
-  const int status =
-      std::system((cmd + " >" + o.string() + ".out 2>" + o.string() + ".err").c_str());
-  const auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  if (out) *out = slurp(o.string() + ".out");
-  if (err) *err = slurp(o.string() + ".err");
-  fs::remove(o.string() + ".out");
-  fs::remove(o.string() + ".err");
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 // Writes the family into study/<name>/... and runs the stages; returns "" or what failed.
 inline std::string build_family(const fs::path& study, const FamilySpec& f) {
-  const std::string bin = BIN_DIR;
   nlohmann::json manifest = {{"study", "synthetic"},
                              {"family", f.name},
                              {"runs", nlohmann::json::array()},
@@ -217,10 +196,11 @@ inline std::string build_family(const fs::path& study, const FamilySpec& f) {
     }
     const fs::path sd = study / f.name / tag;
     std::string err;
-    if (run_cmd(bin + "/coarsegrain --out " + (sd / "FIELDS.h5").string() + inputs, nullptr,
-                &err) != 0)
+    if (test_support::run_stage("coarsegrain", "--out " + (sd / "FIELDS.h5").string() + inputs,
+                                nullptr, &err) != 0)
       return "coarsegrain " + sd.string() + ": " + err;
-    if (run_cmd(bin + "/lfo --out " + (sd / "LFO.h5").string() + inputs, nullptr, &err) != 0)
+    if (test_support::run_stage("lfo", "--out " + (sd / "LFO.h5").string() + inputs, nullptr,
+                                &err) != 0)
       return "lfo " + sd.string() + ": " + err;
     timing << "coarsegrain " << (sd / "FIELDS.h5").string() << " 0.25\n";
     timing << "lfo " << (sd / "LFO.h5").string() << " 0.125\n";
@@ -228,8 +208,8 @@ inline std::string build_family(const fs::path& study, const FamilySpec& f) {
   }
   std::string files, err;
   for (const auto& x : lfo_files) files += " " + x;
-  if (run_cmd(bin + "/lfo --fit --out " + (study / f.name / "FIT.h5").string() + files, nullptr,
-              &err) != 0)
+  if (test_support::run_stage("lfo", "--fit --out " + (study / f.name / "FIT.h5").string() + files,
+                              nullptr, &err) != 0)
     return "lfo --fit " + f.name + ": " + err;
   for (double d : f.fig1) {
     const std::string dir = "fig1/" + io::diameter_tag(d);

@@ -14,7 +14,9 @@
 #include <sstream>
 #include <string>
 
+#include "files.h"
 #include "io/csv.h"
+#include "stage_runner.h"
 #include "synthetic_study.h"
 
 namespace fs = std::filesystem;
@@ -24,12 +26,7 @@ namespace {
 
 const std::string kScripts = std::string(PROJECT_SOURCE_DIR) + "/stages/render/gnuplot";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test_support::slurp;
 
 // dissipative: converging profiles, I_d/d = 20, 22, 24 (variation 4/22), 1 % closure,
 // a_0 ~ d^(1/2), omega_0 independent of d, T* rising and max phi falling as d -> 0.
@@ -67,14 +64,7 @@ FamilySpec quasi_elastic() {
 
 class RenderStage : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("render_stage_" + std::to_string(::getpid()) + "_" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir / "study");
-  }
-  void TearDown() override { fs::remove_all(dir); }
+  void SetUp() override { fs::create_directories(dir / "study"); }
 
   void build(const std::vector<FamilySpec>& fams) {
     for (const auto& f : fams) {
@@ -83,8 +73,7 @@ class RenderStage : public ::testing::Test {
     }
   }
   int render(const std::string& args, std::string* out, std::string* err) {
-    return render_test::run_cmd(
-        std::string(BIN_DIR) + "/render --gnuplot-dir " + kScripts + " " + args, out, err);
+    return test_support::run_stage("render", "--gnuplot-dir " + kScripts + " " + args, out, err);
   }
   // exit 2, the message names `file`, and the output folder is not created
   void expect_bad(const std::string& args, const std::string& file) {
@@ -97,7 +86,7 @@ class RenderStage : public ::testing::Test {
       EXPECT_EQ(e.path().filename().string().find(".report.render"), std::string::npos)
           << "staging folder left: " << e.path();
   }
-  fs::path dir;
+  test_support::ScratchDir dir{"render_stage"};
 };
 
 std::map<std::string, std::string> verdicts(const nlohmann::json& j) {

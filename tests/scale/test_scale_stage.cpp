@@ -1,42 +1,22 @@
 // The scale stage end to end: the paper study's run files and every bad-input case.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+
+#include "build.h"
+#include "files.h"
+#include "stage_runner.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kRoot = PROJECT_SOURCE_DIR;
-const std::string kBin = BIN_DIR;
-
-struct Result {
-  int code;
-  std::string out;
-};
-
-// Runs a command, capturing stdout and stderr together.
-Result run(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("scale_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using test_support::kSourceDir;
+using test_support::ScratchDir;
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
@@ -44,11 +24,12 @@ nlohmann::json read_json(const fs::path& p) {
 }
 
 TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
-  const auto out = fresh_dir("paper");
+  const ScratchDir out("scale_stage");
   for (const char* fam : {"dissipative", "quasi_elastic"}) {
-    const auto r = run(kBin + "/scale --reference " + kRoot + "/params/reference/" + fam +
-                       ".json --study " + kRoot + "/params/study/paper.json --out " + out.string());
-    ASSERT_EQ(r.code, 0) << r.out;
+    const auto r = test_support::run_stage(
+        "scale", "--reference " + kSourceDir + "/params/reference/" + fam + ".json --study " +
+                     kSourceDir + "/params/study/paper.json --out " + out.string());
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
   }
   // Independent formulas: N = F_1 l_1^2 / d, r = sqrt(1 - (1 - r_1^2) d^2), ...
   const std::array<std::tuple<const char*, double, double>, 2> fams = {
@@ -93,8 +74,7 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
   EXPECT_EQ(read_json(out / "quasi_elastic" / "d1" / "seed3" / "RUN.json")["start"]["profile"],
             "../../d2/FIELDS.h5");
   // The manifest the Makefile includes lists every run, and makes the parent a prerequisite.
-  std::ifstream mk(out / "dissipative" / "runs.mk");
-  const std::string text((std::istreambuf_iterator<char>(mk)), {});
+  const std::string text = test_support::slurp(out / "dissipative" / "runs.mk");
   EXPECT_NE(text.find("$(R)/dissipative/d1_16/seed1/RUN.h5: $(R)/dissipative/d1_8/FIELDS.h5\n"),
             std::string::npos);
   EXPECT_EQ(text.find("$(R)/dissipative/d2/seed1/RUN.h5:"), std::string::npos);
@@ -105,13 +85,12 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
   const auto f = read_json(out / "fig1" / "d1_4" / "RUN.json");
   EXPECT_NEAR(f["system"]["l"].get<double>(), 5, 1e-15);
   EXPECT_EQ(f["system"]["N"].get<long>(), 12 * 4 * 25 * 16);
-  fs::remove_all(out);
 }
 
 // Writes a variant of a params file with one key changed (or removed when value is null).
 fs::path variant(const fs::path& dir, const std::string& src, const std::string& name,
                  const nlohmann::json::json_pointer& key, const nlohmann::json& value) {
-  auto j = read_json(kRoot + "/" + src);
+  auto j = read_json(kSourceDir + "/" + src);
   if (value.is_null())
     j[key.parent_pointer()].erase(key.back());
   else
@@ -122,17 +101,17 @@ fs::path variant(const fs::path& dir, const std::string& src, const std::string&
 }
 
 TEST(ScaleStage, BadInputExitsTwoNamesTheProblemAndWritesNothing) {
-  const auto dir = fresh_dir("bad");
+  const ScratchDir dir("scale_stage");
   const std::string ref = "params/reference/dissipative.json", study = "params/study/ci.json";
   // Reference variants live beside copies of both references so sibling lookup works.
-  fs::copy(kRoot + "/" + ref, dir / "dissipative.json");
-  fs::copy(kRoot + "/params/reference/quasi_elastic.json", dir / "quasi_elastic.json");
+  fs::copy(kSourceDir + "/" + ref, dir / "dissipative.json");
+  fs::copy(kSourceDir + "/params/reference/quasi_elastic.json", dir / "quasi_elastic.json");
   struct Case {
     const char* what;
     fs::path ref, study;
     std::string fragment;
   };
-  const fs::path good_ref = dir / "dissipative.json", good_study = kRoot + "/" + study;
+  const fs::path good_ref = dir / "dissipative.json", good_study = kSourceDir + "/" + study;
   const std::vector<Case> cases = {
       {"r above 1", variant(dir, ref, "r_high.json", "/r"_json_pointer, 1.5), good_study,
        "key r: value 1.5 is outside the allowed range (0, 1]"},
@@ -173,16 +152,16 @@ TEST(ScaleStage, BadInputExitsTwoNamesTheProblemAndWritesNothing) {
   for (const auto& c : cases) {
     const auto out = dir / "out";
     fs::remove_all(out);
-    const auto r = run(kBin + "/scale --reference " + c.ref.string() + " --study " +
-                       c.study.string() + " --out " + out.string());
-    EXPECT_EQ(r.code, 2) << c.what << ": " << r.out;
-    EXPECT_NE(r.out.find(c.fragment), std::string::npos) << c.what << ": " << r.out;
+    const auto r = test_support::run_stage("scale", "--reference " + c.ref.string() + " --study " +
+                                                        c.study.string() + " --out " + out.string());
+    const auto text = r.out + r.err;
+    EXPECT_EQ(r.code, 2) << c.what << ": " << text;
+    EXPECT_NE(text.find(c.fragment), std::string::npos) << c.what << ": " << text;
     const auto named =
         c.what == std::string("missing file") ? c.ref : (c.ref == good_ref ? c.study : c.ref);
-    EXPECT_NE(r.out.find(named.filename().string()), std::string::npos) << c.what << ": " << r.out;
+    EXPECT_NE(text.find(named.filename().string()), std::string::npos) << c.what << ": " << text;
     EXPECT_FALSE(fs::exists(out)) << c.what << ": output written despite bad input";
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -5,11 +5,8 @@
 // in turn must equal bit for bit the snapshots of the same run made in this process
 // (core::Simulation), so the chain engine -> file -> MDAnalysis is checked end to end.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -17,6 +14,7 @@
 #include "core/simulation.h"
 #include "io/params.h"
 #include "io/run_h5.h"
+#include "stage_runner.h"
 
 namespace fs = std::filesystem;
 
@@ -54,32 +52,17 @@ std::string expected_json(const core::RunRecord& r, double shift) {
   return s + "]}\n";
 }
 
-std::string find_python() {
-  for (const std::string candidate : {"/usr/bin/python3", "python3"})
-    if (std::system(
-            (candidate + " -W ignore -c 'import MDAnalysis, h5py' > /dev/null 2>&1").c_str()) == 0)
-      return candidate;
-  return "";
-}
-
-int run(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 TEST(MdanalysisReadsEngineRunH5, LeidenfrostAndBox) {
-  const std::string python = find_python();
+  const std::string python = test_support::python_with("MDAnalysis, h5py");
   ASSERT_FALSE(python.empty()) << "no python3 with MDAnalysis and h5py (Debian python3-mdanalysis)";
-  const auto dir = fs::temp_directory_path() / ("engine_mda_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test_support::ScratchDir dir("simulate_mdanalysis");
   for (const std::string name : {"mda_leidenfrost", "mda_box"}) {
     SCOPED_TRACE(name);
-    const std::string params = PROJECT_SOURCE_DIR "/tests/simulate/" + name + ".json";
+    const std::string params = test_support::kSourceDir + "/tests/simulate/" + name + ".json";
     const auto h5 = dir / (name + ".h5");
-    ASSERT_EQ(run(std::string(BIN_DIR "/simulate --quiet --params ") + params + " --out " +
-                  h5.string() + " > /dev/null"),
-              0);
+    const auto made = test_support::run_stage("simulate", "--quiet --params " + params + " --out " +
+                                                             h5.string());
+    ASSERT_EQ(made.code, 0) << made.err;
     const auto rec = io::read_run_h5(h5.string());
     ASSERT_EQ(rec.snapshots.size(), 5u);
     // The file holds exactly what the engine produced (the same run in this process).
@@ -97,14 +80,15 @@ TEST(MdanalysisReadsEngineRunH5, LeidenfrostAndBox) {
     // MDAnalysis reads the same frames; and it would notice positions off by 0.01.
     std::ofstream(dir / "expected.json") << expected_json(rec, 0);
     std::ofstream(dir / "wrong.json") << expected_json(rec, 0.01);
-    const std::string check = python +
-                              " -W ignore::DeprecationWarning " PROJECT_SOURCE_DIR
-                              "/tests/io/mdanalysis_check.py '" +
-                              h5.string() + "' '";
-    EXPECT_EQ(run(check + (dir / "expected.json").string() + "'"), 0);
-    EXPECT_EQ(run(check + (dir / "wrong.json").string() + "' 2> /dev/null"), 1);
+    const auto check = [&](const fs::path& json) {
+      return test_support::run({python, "-W", "ignore::DeprecationWarning",
+                                test_support::kSourceDir + "/tests/io/mdanalysis_check.py",
+                                h5.string(), json.string()});
+    };
+    const auto right = check(dir / "expected.json");
+    EXPECT_EQ(right.code, 0) << right.out << right.err;
+    EXPECT_EQ(check(dir / "wrong.json").code, 1);
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -2,53 +2,40 @@
 // named in the summary and recorded in RUN.h5; a missing or malformed one is bad input (exit 2,
 // the message names the RUN.json, the key and the FIELDS.h5, and nothing is written).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "io/h5_file.h"
 #include "io/run_h5.h"
+#include "build.h"
+#include "files.h"
+#include "stage_runner.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kRoot = PROJECT_SOURCE_DIR;
-const std::string kBin = BIN_DIR;
-
+// simulate's exit code, stdout (the JSON summary) and stdout and stderr together
 struct Result {
   int code;
-  std::string out;
+  std::string summary, out;
 };
-
-Result run(const std::string& cmd) {
-  std::string out;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-  return {WEXITSTATUS(pclose(p)), out};
-}
 
 class SimulateStart : public ::testing::Test {
  protected:
   // one folder per test: ctest -j runs the cases of this fixture in parallel processes
-  fs::path dir =
-      fs::temp_directory_path() / (std::string("simulate_start_") +
-                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  test_support::ScratchDir dir{"simulate_start"};
   void SetUp() override {
-    fs::remove_all(dir);
     fs::create_directories(dir / "parent");
     fs::create_directories(dir / "child");
   }
-  void TearDown() override { fs::remove_all(dir); }
 
-  // The short d = 1 run of tests/fields, shortened further, starting from ../parent/FIELDS.h5.
+  // The short d = 1 run of tests/coarsegrain, shortened further, starting from
+  // ../parent/FIELDS.h5.
   fs::path run_json() {
-    std::ifstream in(kRoot + "/tests/coarsegrain/leidenfrost_short.json");
+    std::ifstream in(test_support::kSourceDir + "/tests/coarsegrain/leidenfrost_short.json");
     auto j = nlohmann::json::parse(in);
     j["run"]["t_eq"] = 2;
     j["run"]["t_meas"] = 4;
@@ -75,8 +62,10 @@ class SimulateStart : public ::testing::Test {
     w.commit();
   }
   Result simulate(const fs::path& params) {
-    return run(kBin + "/simulate --quiet --params " + params.string() + " --out " +
-               (dir / "child" / "RUN.h5").string());
+    const auto r = test_support::run_stage(
+        "simulate",
+        "--quiet --params " + params.string() + " --out " + (dir / "child" / "RUN.h5").string());
+    return {r.code, r.out, r.out + r.err};
   }
 };
 
@@ -84,8 +73,7 @@ TEST_F(SimulateStart, RunsFromTheProfileAndRecordsIt) {
   write_fields(0.6);
   const auto r = simulate(run_json());
   ASSERT_EQ(r.code, 0) << r.out;
-  const auto last = r.out.substr(r.out.rfind('{'));
-  const auto j = nlohmann::json::parse(last);
+  const auto j = nlohmann::json::parse(test_support::last_line(r.summary));
   EXPECT_NE(j["start_profile"].get<std::string>().find("parent/FIELDS.h5"), std::string::npos);
   EXPECT_LT(j["energy_balance_rel_err"].get<double>(), 1e-9);
   const auto rec = io::read_run_h5_series((dir / "child" / "RUN.h5").string());

@@ -3,17 +3,13 @@
 #include <cmath>
 #include <cstdint>
 
+#include "build.h"
 #include "core/run_params.h"
 
 namespace enginetest {
 
-// Under ASan+UBSan the long runs are scaled down (ENGINE_TESTS_SANITIZE comes from
-// tests/engine/CMakeLists.txt when SANITIZE is on).
-#ifdef ENGINE_TESTS_SANITIZE
-inline constexpr bool kSanitized = true;
-#else
-inline constexpr bool kSanitized = false;
-#endif
+// Under ASan+UBSan the long runs are scaled down.
+using test_support::kSanitized;
 
 // The paper's S_1 drive: A = 0.1, omega = 30 (Gamma = 90); d = 1, g = 1.
 inline core::RunParams leidenfrost_params(long N, double l, double r, double t_c,

@@ -4,7 +4,7 @@
 // from an FCC lattice, kT = 1, the tick loop of core::Simulation (ticks of 1 time unit); every
 // tick the whole state is validated (Engine::validate_all) and the energy compared with the
 // start; the first 10^5 events are also validated one by one (Engine::set_validation).
-// Under sanitizers (ENGINE_TESTS_SANITIZE) the run is scaled down to 10^6 collisions.
+// Under sanitizers (kSanitized) the run is scaled down to 10^6 collisions.
 #include <gtest/gtest.h>
 
 #include <chrono>
