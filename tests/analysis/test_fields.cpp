@@ -240,6 +240,19 @@ TEST(Fields, MaxwellianTemperature) {
 // AR(1): x_t = a x_{t-1} + e_t with stationary variance 1. The exact standard error of the mean
 // of n terms is sqrt((1/n)[(1+a)/(1-a) - 2a(1-a^n)/(n(1-a)^2)]). Both the blocked estimate of
 // analysis/statistics.h and the blocked jackknife used for the fields recover it.
+//
+// The bounds follow from the estimator's statistics, not from one generator's draws. At a
+// blocking level of M blocks much longer than the correlation time (1 + a)/(1 - a) = 19, the
+// block means are independent normals, so (err / exact)^2 is chi^2_{M-1} / (M - 1) times the
+// ratio c <= 1 of that level's block variance to the exact one. Both estimators return the
+// largest err over the levels M = 2^15, ..., 16, 8, so
+// - the ratio is below x only if the level M = 128 (c = 0.963) is: P(chi^2_127 < 127 x^2 / c),
+//   for all 20 series below 4 sigma (3e-5) at x = 0.71; the bound is 0.6;
+// - the ratio exceeds x only if some level does: at most the sum over levels of
+//   P(chi^2_{M-1} > (M - 1) x^2), dominated by M = 8; for the 20 series 4 sigma at x = 2.37
+//   (1.6 is exceeded by up to one series in 76);
+// - the mean of the 20 ratios: 1.12 +- 0.035 (the largest level is biased upwards; its spread,
+//   0.16 per series, is printed), so 1 +- 0.25 holds it with 3.7 standard errors to spare.
 TEST(Fields, StandardErrorOfAR1) {
   const double a = 0.9;
   const std::size_t n = 1 << 15;
@@ -248,7 +261,7 @@ TEST(Fields, StandardErrorOfAR1) {
       (1 / nn) * ((1 + a) / (1 - a) - 2 * a * (1 - std::pow(a, nn)) / (nn * (1 - a) * (1 - a))));
   fields_test::Rng rng(77);
   const int series = 20;
-  double sum_blocked = 0, sum_jk = 0, sum_sq_dev = 0;
+  double sum_blocked = 0, sum_sq_blocked = 0, sum_jk = 0, sum_sq_dev = 0;
   for (int s = 0; s < series; ++s) {
     std::vector<double> x(n);
     x[0] = rng.normal();
@@ -260,20 +273,22 @@ TEST(Fields, StandardErrorOfAR1) {
         rows, [](const std::vector<double>& q) { return std::vector<double>{q[0] / q[1]}; });
     ASSERT_NEAR(ej[0].value, eb.value, 1e-12);
     EXPECT_GT(eb.err / exact, 0.6);
-    EXPECT_LT(eb.err / exact, 1.6);
+    EXPECT_LT(eb.err / exact, 2.4);
     EXPECT_GT(ej[0].err / exact, 0.6);
-    EXPECT_LT(ej[0].err / exact, 1.6);
+    EXPECT_LT(ej[0].err / exact, 2.4);
     sum_blocked += eb.err / exact;
+    sum_sq_blocked += (eb.err / exact) * (eb.err / exact);
     sum_jk += ej[0].err / exact;
     sum_sq_dev += (eb.value / exact) * (eb.value / exact);
   }
   const double rb = sum_blocked / series, rj = sum_jk / series;
+  const double spread = std::sqrt((sum_sq_blocked - series * rb * rb) / (series - 1));
   // rms of the 20 means over the exact error: ~1 within ~0.16 (informative only)
   const double chi = std::sqrt(sum_sq_dev / series);
   std::printf(
-      "AR(1) a = %.2f n = %zu: exact err %.5f, mean ratio blocked %.3f, jackknife %.3f, "
-      "rms(mean)/exact %.3f\n",
-      a, n, exact, rb, rj, chi);
+      "AR(1) a = %.2f n = %zu: exact err %.5f, mean ratio blocked %.3f (spread %.3f per series), "
+      "jackknife %.3f, rms(mean)/exact %.3f\n",
+      a, n, exact, rb, spread, rj, chi);
   EXPECT_NEAR(rb, 1.0, 0.25);
   EXPECT_NEAR(rj, 1.0, 0.25);
 }

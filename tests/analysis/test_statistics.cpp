@@ -42,7 +42,16 @@ TEST(Statistics, BlockedErrorOfAR1MatchesTheory) {
   for (auto& v : x) v = prev = a * prev + rng();
   const double exact = std::sqrt((1 / (1 - a * a)) / static_cast<double>(n) * (1 + a) / (1 - a));
   const auto e = analysis::mean_blocked(x);
-  EXPECT_NEAR(e.err / exact, 1.0, 0.25);
+  // The bounds follow from the estimator's statistics, not from one generator's draws: at a
+  // level of M blocks much longer than the correlation time 19, (err / exact)^2 is
+  // chi^2_{M-1} / (M - 1) times c <= 1 (that level's block variance over the asymptotic one),
+  // and mean_blocked returns the largest err over the levels M = 2^18, ..., 16, 8. So the ratio
+  // is below x only if the level M = 128 (c = 0.995) is, P(chi^2_127 < 127 x^2 / c): 4 sigma
+  // (3e-5) at x = 0.756; and it exceeds x only if some level does, at most the sum over levels of
+  // P(chi^2_{M-1} > (M - 1) x^2), dominated by M = 8: 4 sigma at x = 2.16 (1.25 is exceeded by
+  // up to one series in four). Means over many series: tests/analysis/test_fields.cpp.
+  EXPECT_GT(e.err / exact, 0.75);
+  EXPECT_LT(e.err / exact, 2.2);
   // The naive error ignores the correlation and is ~sqrt(19) = 4.4 times too small.
   EXPECT_LT(std::sqrt(analysis::variance(x) / static_cast<double>(n)), 0.4 * exact);
 }
