@@ -146,7 +146,7 @@ TEST(ProfileSampler, CollisionFluxAgainstBruteForce) {
   const double d = 0.5, dz = 0.05, z_lo = -0.05, z_top = 3;
   core::ProfileSampler s(d, 0.125, dz, z_lo, z_top);
   const int K = s.n_slabs();
-  fields_test::Rng rng(5);
+  test_support::Rng rng(5);
   std::vector<double> brute(K, 0.0);
   double scale = 0;
   auto slab = [&](double z) {
@@ -189,7 +189,7 @@ TEST(Fields, MaxwellianTemperature) {
   const int N = 1000, blocks = 32, per_block = 4;
   core::ProfileSampler s(d, 1, dz, z_lo, z_top);
   core::ProfileBlocks pb;
-  fields_test::Rng rng(2024);
+  test_support::Rng rng(2024);
   std::vector<double> pos(3 * N), vel(3 * N);
   for (int b = 0; b < blocks; ++b) {
     for (int k = 0; k < per_block; ++k) {
@@ -259,7 +259,7 @@ TEST(Fields, StandardErrorOfAR1) {
   const double nn = static_cast<double>(n);
   const double exact = std::sqrt(
       (1 / nn) * ((1 + a) / (1 - a) - 2 * a * (1 - std::pow(a, nn)) / (nn * (1 - a) * (1 - a))));
-  fields_test::Rng rng(77);
+  test_support::Rng rng(77);
   const int series = 20;
   double sum_blocked = 0, sum_sq_blocked = 0, sum_jk = 0, sum_sq_dev = 0;
   for (int s = 0; s < series; ++s) {
@@ -302,7 +302,7 @@ TEST(Fields, HydrostaticIdealAtmosphere) {
   const double z_top = 20 * H;
   core::ProfileSampler s(d, mass, dz, 0, z_top);
   core::ProfileBlocks pb;
-  fields_test::Rng rng(99);
+  test_support::Rng rng(99);
   std::vector<double> pos(3 * N), vel(3 * N);
   for (int b = 0; b < blocks; ++b) {
     for (int k = 0; k < per_block; ++k) {

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "lfo_test_rng.h"
+#include "test_rng.h"
 
 namespace {
 
@@ -84,7 +84,7 @@ struct Coverage {
 };
 
 Coverage run_coverage(bool relative_noise_in_linear_space, std::uint64_t seed) {
-  lfo_test::Rng rng(seed);
+  test_support::Rng rng(seed);
   const int draws = 400;
   const double C = 0.3, beta = 0.5;
   Coverage hits;

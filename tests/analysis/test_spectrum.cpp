@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "lfo_test_rng.h"
+#include "test_rng.h"
 
 namespace {
 
@@ -20,7 +20,7 @@ constexpr double pi = std::numbers::pi;
 
 std::vector<double> tone_plus_noise(std::size_t n, double dt, double amp, double omega,
                                     double phase, double sigma, std::uint64_t seed) {
-  lfo_test::Rng rng(seed);
+  test_support::Rng rng(seed);
   std::vector<double> x(n);
   for (std::size_t i = 0; i < n; ++i)
     x[i] = 3.0 + amp * std::sin(omega * static_cast<double>(i) * dt + phase) + sigma * rng.normal();
@@ -101,7 +101,7 @@ Ar2 damped_oscillator(double omega_r, double gamma, double dt) {
 }
 
 std::vector<double> ar2_series(const Ar2& m, std::size_t n, std::uint64_t seed) {
-  lfo_test::Rng rng(seed);
+  test_support::Rng rng(seed);
   std::vector<double> x(n);
   double x1 = 0, x2 = 0;
   for (std::size_t i = 0; i < n + 5000; ++i) {  // 5000 samples of burn-in (50 decay times)

@@ -1,27 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
 #include "analysis/statistics.h"
+#include "test_rng.h"
 
 namespace {
-
-// splitmix64 and Box-Muller: a fully specified normal generator for tests.
-struct Normal {
-  std::uint64_t s;
-  double uniform() {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return (static_cast<double>((z ^ (z >> 31)) >> 11) + 0.5) * 0x1.0p-53;
-  }
-  double operator()() {
-    return std::sqrt(-2 * std::log(uniform())) * std::cos(2 * M_PI * uniform());
-  }
-};
 
 TEST(Statistics, MeanVarianceExact) {
   const std::vector<double> x = {1, 2, 3, 4};
@@ -36,10 +22,10 @@ TEST(Statistics, BlockedErrorOfAR1MatchesTheory) {
   // variance (sigma_x^2 / n) (1 + a) / (1 - a) asymptotically, sigma_x^2 = 1 / (1 - a^2).
   const double a = 0.9;
   const std::size_t n = 1 << 18;
-  Normal rng{42};
+  test_support::Rng rng(42);
   std::vector<double> x(n);
   double prev = 0;
-  for (auto& v : x) v = prev = a * prev + rng();
+  for (auto& v : x) v = prev = a * prev + rng.normal();
   const double exact = std::sqrt((1 / (1 - a * a)) / static_cast<double>(n) * (1 + a) / (1 - a));
   const auto e = analysis::mean_blocked(x);
   // The bounds follow from the estimator's statistics, not from one generator's draws: at a

@@ -43,7 +43,7 @@ TEST(SlabVolume, KnownCapValues) {
 }
 
 TEST(SlabVolume, RandomSlabsAgainstCaps) {
-  fields_test::Rng rng(11);
+  test_support::Rng rng(11);
   for (int t = 0; t < 20000; ++t) {
     const double d = rng.uniform(0.05, 2.0);
     const double zc = rng.uniform(-1, 1);
@@ -58,7 +58,7 @@ TEST(SlabVolume, RandomSlabsAgainstCaps) {
 // Spheres straddling several slabs of a grid: every visited slab against the caps, the sum
 // against the sphere volume, and the set of visited slabs against the slabs the sphere spans.
 TEST(SlabVolume, GridStraddlingSeveralSlabs) {
-  fields_test::Rng rng(12);
+  test_support::Rng rng(12);
   const double z_lo = -0.1, dz = 0.05;
   const int n = 400;  // up to z = 19.9
   std::vector<double> slabs(n);

@@ -2,18 +2,17 @@
 // numbers, a seed above 2^63) for the RUN.h5 tests.
 #pragma once
 #include <cstdint>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "core/run_record.h"
+#include "test_rng.h"
 
 namespace h5test {
 
-inline std::vector<double> awkward(std::mt19937_64& rng, std::size_t n) {
-  std::uniform_real_distribution<double> u(-10.0, 10.0);
+inline std::vector<double> awkward(test_support::Rng& rng, std::size_t n) {
   std::vector<double> v(n);
-  for (std::size_t i = 0; i < n; ++i) v[i] = u(rng);
+  for (std::size_t i = 0; i < n; ++i) v[i] = rng.uniform(-10.0, 10.0);
   const double specials[] = {-0.0, 4.9e-324, 1e-310, 1.7976931348623157e308, 0.1, 1.0 / 3.0};
   for (std::size_t i = 0; i < n && i < 6; ++i) v[i * 7 % n] = specials[i];
   return v;
@@ -21,7 +20,7 @@ inline std::vector<double> awkward(std::mt19937_64& rng, std::size_t n) {
 
 inline core::RunRecord synthetic_record(const std::string& scene, std::int64_t N, std::size_t T,
                                         std::size_t S, std::size_t B, int K) {
-  std::mt19937_64 rng(12345);
+  test_support::Rng rng(12345);
   core::RunRecord r;
   r.run_json = "{\n  \"scene\": \"" + scene + "\",\n  \"note\": \"ünïcode, \\\"quotes\\\"\"\n}\n";
   r.seed = 9223372036854775813ull;  // 2^63 + 5

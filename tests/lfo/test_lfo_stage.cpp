@@ -18,7 +18,7 @@
 #include "io/params.h"
 #include "io/run_h5.h"
 #include "files.h"
-#include "lfo_test_rng.h"
+#include "test_rng.h"
 #include "stage_runner.h"
 
 namespace fs = std::filesystem;
@@ -33,7 +33,7 @@ struct Synthetic {
   double dt = 0.01, t_eq = 100, t_end = 600;
   double json_dt_ts = 0.01;  // what RUN.json claims (the series may disagree on purpose)
   // z_cm(t); the default: 5 + 0.05 sin(1.03 t + seed) + white noise 0.02
-  std::function<double(double, lfo_test::Rng&)> z;
+  std::function<double(double, test_support::Rng&)> z;
 };
 
 Synthetic syn(double d, std::uint64_t seed) {
@@ -77,7 +77,7 @@ core::RunRecord make_record(const Synthetic& s) {
   r.t_eq = s.t_eq;
   r.t_meas = s.t_end - s.t_eq;
   r.t_end = s.t_end;
-  lfo_test::Rng rng(1000 + s.seed);
+  test_support::Rng rng(1000 + s.seed);
   const auto n = static_cast<std::size_t>(std::llround(s.t_end / s.dt)) + 1;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) * s.dt;
@@ -206,12 +206,12 @@ TEST_F(LfoStage, FamilyFitRecoversKnownExponents) {
   for (double d : {2.0, 1.0, 0.5}) {
     std::string runs;
     for (std::uint64_t seed : {1u, 2u, 3u}) {
-      lfo_test::Rng amp_rng(seed * 7919 + static_cast<std::uint64_t>(d * 64));
+      test_support::Rng amp_rng(seed * 7919 + static_cast<std::uint64_t>(d * 64));
       const double amp = 0.04 * std::sqrt(2 * d) * (1 + 0.05 * amp_rng.normal());
       const double w = 1.1 * std::pow(d, -0.25);
       Synthetic s = syn(d, seed);
       s.t_end = 350;  // 25000 samples in the window: 4 segments
-      s.z = [amp, w, seed](double t, lfo_test::Rng& rng) {
+      s.z = [amp, w, seed](double t, test_support::Rng& rng) {
         return 4 + amp * std::sin(w * t + static_cast<double>(seed)) + 0.002 * rng.normal();
       };
       runs += " " + write_run("d" + std::to_string(d) + "_s" + std::to_string(seed) + ".h5", s);
@@ -271,7 +271,7 @@ TEST_F(LfoStage, RejectsSamplingBelowTheDriveNyquist) {
 TEST_F(LfoStage, RejectsNanAndInfiniteSamples) {
   for (double bad : {std::nan(""), static_cast<double>(INFINITY)}) {
     Synthetic s;
-    s.z = [bad](double t, lfo_test::Rng&) { return t > 300 && t < 300.015 ? bad : std::sin(t); };
+    s.z = [bad](double t, test_support::Rng&) { return t > 300 && t < 300.015 ? bad : std::sin(t); };
     const auto f = write_run("nan.h5", s);
     expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "finite", f,
                dir_ / "o" / "LFO.h5");
@@ -280,7 +280,7 @@ TEST_F(LfoStage, RejectsNanAndInfiniteSamples) {
 
 TEST_F(LfoStage, RejectsConstantSeries) {
   Synthetic s;
-  s.z = [](double, lfo_test::Rng&) { return 7.25; };
+  s.z = [](double, test_support::Rng&) { return 7.25; };
   const auto f = write_run("const.h5", s);
   expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "constant", f,
              dir_ / "o" / "LFO.h5");

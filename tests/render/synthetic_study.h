@@ -26,6 +26,7 @@
 #include "io/params.h"
 #include "io/run_h5.h"
 #include "stage_runner.h"
+#include "test_rng.h"
 
 namespace render_test {
 
@@ -45,20 +46,6 @@ struct FamilySpec {
   // a linear z_cm ramp over the window of drift * d^beta A_s: a run still relaxing
   double drift = 0.0;
   std::vector<double> fig1;  // diameters of fig1 runs (base l = 5), none by default
-};
-
-struct SplitMix {  // deterministic normals (Box-Muller over splitmix64)
-  std::uint64_t s;
-  double uniform() {
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
-    return (static_cast<double>(z >> 11) + 0.5) * 0x1.0p-53;
-  }
-  double normal() {
-    return std::sqrt(-2 * std::log(uniform())) * std::cos(6.283185307179586 * uniform());
-  }
 };
 
 inline constexpr double kTeq = 10, kTmeas = 120, kDt = 0.02, kDz = 0.05, kZtop = 30;
@@ -109,7 +96,7 @@ inline core::RunRecord record(const FamilySpec& f, double d, std::uint64_t seed,
   const double I = f.I_over_d(d) * d * (1 + 2e-3 * es);
   const double amp = 0.05 * (1 + 0.1 * static_cast<double>(seed)) * std::pow(d, f.beta);
   const double w = 1.1 * (1 + 0.02 * static_cast<double>(seed)) * std::pow(d, f.omega_slope);
-  SplitMix rng{1000 + seed};
+  test_support::Rng rng(1000 + seed);
   const auto n = static_cast<std::size_t>(std::llround(r.t_end / kDt)) + 1;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) * kDt;

@@ -1,42 +1,19 @@
-// A small seeded generator for the fields tests (splitmix64 + Box-Muller), so that every test
-// number can be replayed; no std:: distributions (their output differs between libraries).
+// The tests' random numbers: the project's generator (core/rng.h: xoshiro256**, uniform in
+// (0, 1), Box-Muller normals) on its test stream, so that every draw is fully specified and
+// every test number can be replayed (std:: distributions differ between standard libraries).
 #pragma once
-#include <cmath>
 #include <cstdint>
 
-namespace fields_test {
+#include "core/rng.h"
 
-class Rng {
+namespace test_support {
+
+class Rng : public core::Rng {
  public:
-  explicit Rng(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  // uniform in [0, 1)
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  explicit Rng(std::uint64_t seed) : core::Rng(seed, core::RngStream::test) {}
+  using core::Rng::uniform;
+  // uniform in (a, b)
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
-  // standard normal
-  double normal() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    double u1 = uniform();
-    while (u1 <= 0) u1 = uniform();
-    const double u2 = uniform();
-    const double r = std::sqrt(-2 * std::log(u1));
-    spare_ = r * std::sin(2 * M_PI * u2);
-    has_spare_ = true;
-    return r * std::cos(2 * M_PI * u2);
-  }
-
- private:
-  std::uint64_t s_;
-  double spare_ = 0;
-  bool has_spare_ = false;
 };
 
-}  // namespace fields_test
+}  // namespace test_support
