@@ -9,6 +9,7 @@
 #include "analysis/statistics.h"
 #include "core/profile_sampler.h"
 #include "core/slab_volume.h"
+#include "leidenfrost_record.h"
 #include "test_rng.h"
 
 namespace {
@@ -27,16 +28,7 @@ double slab_by_caps(double zc, double d, double a, double b) {
 // A leidenfrost RunRecord around given profile blocks, with D(t) = a t, W(t) = b t.
 core::RunRecord make_record(const core::ProfileBlocks& p, double d, double l, std::int64_t N,
                             double t_eq, double t_meas, double a = 0, double b = 0) {
-  core::RunRecord r;
-  r.scene = "leidenfrost";
-  r.d = d;
-  r.l = l;
-  r.N = N;
-  r.mass = d * d * d;
-  r.g = 1;
-  r.t_eq = t_eq;
-  r.t_meas = t_meas;
-  r.t_end = t_eq + t_meas;
+  auto r = test_support::leidenfrost_record(d, l, N, t_eq, t_meas);
   r.profiles = p;
   const int S = static_cast<int>(std::lround((t_eq + t_meas) / 0.01));
   for (int i = 0; i <= S; ++i) {
@@ -46,6 +38,29 @@ core::RunRecord make_record(const core::ProfileBlocks& p, double d, double l, st
     r.series.floor_work.push_back(b * t);
   }
   return r;
+}
+
+// Independent samples of an ideal gas of N particles: `per_block` samples in each of `blocks`
+// blocks of unit duration; particle i at (x, y) uniform over the l x l base, height z(), velocity
+// components v(0), v(1), v(2).
+template <class Z, class V>
+core::ProfileBlocks sample_gas(core::ProfileSampler& s, int N, int blocks, int per_block, double l,
+                               test_support::Rng& rng, Z z, V v) {
+  core::ProfileBlocks pb;
+  std::vector<double> pos(3 * N), vel(3 * N);
+  for (int b = 0; b < blocks; ++b) {
+    for (int k = 0; k < per_block; ++k) {
+      for (int i = 0; i < N; ++i) {
+        pos[3 * i] = rng.uniform(0, l);
+        pos[3 * i + 1] = rng.uniform(0, l);
+        pos[3 * i + 2] = z();
+        for (int c = 0; c < 3; ++c) vel[3 * i + c] = v(c);
+      }
+      s.add_sample(pos, vel);
+    }
+    s.close_block(b, 1, pb);
+  }
+  return pb;
 }
 
 TEST(ProfileSampler, GridAndZLo) {
@@ -188,21 +203,10 @@ TEST(Fields, MaxwellianTemperature) {
   const double u[3] = {0.3, -0.2, 0.5};
   const int N = 1000, blocks = 32, per_block = 4;
   core::ProfileSampler s(d, 1, dz, z_lo, z_top);
-  core::ProfileBlocks pb;
   test_support::Rng rng(2024);
-  std::vector<double> pos(3 * N), vel(3 * N);
-  for (int b = 0; b < blocks; ++b) {
-    for (int k = 0; k < per_block; ++k) {
-      for (int i = 0; i < N; ++i) {
-        pos[3 * i] = rng.uniform(0, l);
-        pos[3 * i + 1] = rng.uniform(0, l);
-        pos[3 * i + 2] = rng.uniform(0.5, 9.5);
-        for (int c = 0; c < 3; ++c) vel[3 * i + c] = u[c] + std::sqrt(T0) * rng.normal();
-      }
-      s.add_sample(pos, vel);
-    }
-    s.close_block(b, 1, pb);
-  }
+  const auto pb = sample_gas(
+      s, N, blocks, per_block, l, rng, [&] { return rng.uniform(0.5, 9.5); },
+      [&](int c) { return u[c] + std::sqrt(T0) * rng.normal(); });
   const auto rec = make_record(pb, d, l, N, 0, blocks, 1, 1);
   const auto res = analysis::reduce_fields({&rec}, 1);
   const auto& T = res.totals.T_tot;
@@ -301,23 +305,10 @@ TEST(Fields, HydrostaticIdealAtmosphere) {
   const int N = 2000, blocks = 40, per_block = 5;
   const double z_top = 20 * H;
   core::ProfileSampler s(d, mass, dz, 0, z_top);
-  core::ProfileBlocks pb;
   test_support::Rng rng(99);
-  std::vector<double> pos(3 * N), vel(3 * N);
-  for (int b = 0; b < blocks; ++b) {
-    for (int k = 0; k < per_block; ++k) {
-      for (int i = 0; i < N; ++i) {
-        pos[3 * i] = rng.uniform(0, l);
-        pos[3 * i + 1] = rng.uniform(0, l);
-        double u1 = rng.uniform();
-        while (u1 <= 0) u1 = rng.uniform();
-        pos[3 * i + 2] = d / 2 - H * std::log(u1);
-        for (int c = 0; c < 3; ++c) vel[3 * i + c] = std::sqrt(T0 / mass) * rng.normal();
-      }
-      s.add_sample(pos, vel);
-    }
-    s.close_block(b, 1, pb);
-  }
+  const auto pb = sample_gas(
+      s, N, blocks, per_block, l, rng, [&] { return d / 2 - H * std::log(rng.uniform()); },
+      [&](int) { return std::sqrt(T0 / mass) * rng.normal(); });
   auto rec = make_record(pb, d, l, N, 0, blocks, 1, 1);
   rec.mass = mass;
   const auto res = analysis::reduce_fields({&rec}, 1);

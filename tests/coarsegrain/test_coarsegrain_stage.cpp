@@ -11,10 +11,11 @@
 
 #include "core/profile_sampler.h"
 #include "core/slab_volume.h"
+#include "files.h"
 #include "io/csv.h"
 #include "io/h5_file.h"
 #include "io/run_h5.h"
-#include "files.h"
+#include "leidenfrost_record.h"
 #include "stage_runner.h"
 
 namespace fs = std::filesystem;
@@ -44,19 +45,11 @@ core::RunRecord record(std::uint64_t seed, double d = 1, std::int64_t N = 3, dou
     }
     s.close_block(10 + b, 1, pb);
   }
-  core::RunRecord r;
+  auto r = test_support::leidenfrost_record(d, l, N, 10, 10);
   r.run_json = "{\"scene\": \"leidenfrost\"}";
   r.seed = seed;
   r.code_version = "test";
-  r.scene = "leidenfrost";
-  r.d = d;
-  r.l = l;
   r.z_top = z_top;
-  r.mass = d * d * d;
-  r.N = N;
-  r.t_eq = 10;
-  r.t_meas = 10;
-  r.t_end = 20;
   r.events = {{"pair", 0}, {"floor", 0}};
   for (int i = 0; i <= 2000; ++i) {
     const double t = 0.01 * i;
@@ -104,8 +97,7 @@ class CoarsegrainStage : public ::testing::Test {
 };
 
 TEST_F(CoarsegrainStage, GoodSeedsGiveExactPhi) {
-  const auto r =
-      run("--out " + p("out/FIELDS.h5") + " --dz 0.1 " + p("s1.h5") + " " + p("s2.h5"));
+  const auto r = run("--out " + p("out/FIELDS.h5") + " --dz 0.1 " + p("s1.h5") + " " + p("s2.h5"));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* k : {"I_d", "I_d_err", "J_in", "J_in_err", "T_tot", "T_tot_err",

@@ -19,14 +19,14 @@ namespace fs = std::filesystem;
 namespace {
 
 TEST(LeidenfrostRun, CountEnergyClosureAndHydrostatics) {
-  const std::string params =
-      test_support::kSourceDir + "/tests/coarsegrain/leidenfrost_short.json";
+  const std::string params = test_support::kSourceDir + "/tests/coarsegrain/leidenfrost_short.json";
   io::read_run_file(params);  // the params file itself is valid
   const std::string simulate = test_support::kBinDir + "/simulate";
   ASSERT_TRUE(fs::exists(simulate)) << simulate << " not built";
   const test_support::ScratchDir dir("leidenfrost_run");
   const auto run_h5 = (dir / "RUN.h5").string(), fields = (dir / "FIELDS.h5").string();
-  const auto sim_run = test_support::run_stage("simulate", "--params " + params + " --out " + run_h5);
+  const auto sim_run =
+      test_support::run_stage("simulate", "--params " + params + " --out " + run_h5);
   ASSERT_EQ(sim_run.code, 0) << sim_run.err;
   const auto cg_run = test_support::run_stage("coarsegrain", "--out " + fields + " " + run_h5);
   ASSERT_EQ(cg_run.code, 0) << cg_run.err;

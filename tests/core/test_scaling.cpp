@@ -9,19 +9,19 @@
 
 namespace {
 
-core::Reference dissipative() {
+// The two reference systems S_1 (params/reference/): r_1 = r_wall and F_1.
+core::Reference reference(const char* family, double r1, double F1) {
   core::Reference r;
-  r.family = "dissipative";
-  r.r = r.r_wall = 0.9;
-  r.F = 12;
+  r.family = family;
+  r.r = r.r_wall = r1;
+  r.F = F1;
   return r;
 }
+core::Reference dissipative() {
+  return reference("dissipative", 0.9, 12);
+}
 core::Reference quasi_elastic() {
-  core::Reference r;
-  r.family = "quasi_elastic";
-  r.r = r.r_wall = 0.99;
-  r.F = 32;
-  return r;
+  return reference("quasi_elastic", 0.99, 32);
 }
 const std::vector<double> kPaperDiameters = {2, 1, 0.5, 0.25, 0.125, 0.0625};
 

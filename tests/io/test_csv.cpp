@@ -8,8 +8,8 @@
 #include <iterator>
 #include <limits>
 
-#include "io/csv.h"
 #include "files.h"
+#include "io/csv.h"
 #include "io/errors.h"
 
 namespace fs = std::filesystem;

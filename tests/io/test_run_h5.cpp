@@ -18,9 +18,9 @@
 #include "synthetic_record.h"
 
 namespace fs = std::filesystem;
+using h5test::synthetic_record;
 using test_support::ScratchDir;
 using test_support::slurp;
-using h5test::synthetic_record;
 
 namespace {
 

@@ -13,13 +13,13 @@
 #include <string>
 
 #include "core/run_record.h"
+#include "files.h"
 #include "io/csv.h"
 #include "io/h5_file.h"
 #include "io/params.h"
 #include "io/run_h5.h"
-#include "files.h"
-#include "test_rng.h"
 #include "stage_runner.h"
+#include "test_rng.h"
 
 namespace fs = std::filesystem;
 
@@ -271,7 +271,9 @@ TEST_F(LfoStage, RejectsSamplingBelowTheDriveNyquist) {
 TEST_F(LfoStage, RejectsNanAndInfiniteSamples) {
   for (double bad : {std::nan(""), static_cast<double>(INFINITY)}) {
     Synthetic s;
-    s.z = [bad](double t, test_support::Rng&) { return t > 300 && t < 300.015 ? bad : std::sin(t); };
+    s.z = [bad](double t, test_support::Rng&) {
+      return t > 300 && t < 300.015 ? bad : std::sin(t);
+    };
     const auto f = write_run("nan.h5", s);
     expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "finite", f,
                dir_ / "o" / "LFO.h5");

@@ -1,7 +1,8 @@
 // Helpers of the reliability suites: running a stage binary as a child process (with
-// an optional file-size limit and a signal after a delay; tests/support/stage_runner.h), snapshots of folder trees (every
-// file's path, kind and contents) to prove that a failing stage created or changed nothing, and
-// small HDF5 edits (delete an object, overwrite an attribute or one element) to corrupt copies.
+// an optional file-size limit and a signal after a delay; tests/support/stage_runner.h), snapshots
+// of folder trees (every file's path, kind and contents) to prove that a failing stage created or
+// changed nothing, and small HDF5 edits (delete an object, overwrite an attribute or one element)
+// to corrupt copies.
 #pragma once
 #include <fcntl.h>
 #include <hdf5.h>

@@ -107,7 +107,8 @@ auto ref_text(std::string text) {
     fs::copy_file(kRoot + "/params/reference/quasi_elastic.json", C / "quasi_elastic.json");
   };
 }
-const std::string kLeid = "tests/simulate/mda_leidenfrost.json", kBox = "tests/simulate/mda_box.json";
+const std::string kLeid = "tests/simulate/mda_leidenfrost.json",
+                  kBox = "tests/simulate/mda_box.json";
 auto run_variant(std::function<void(Json&)> edit, std::string base = kLeid) {
   return json_variant(base, "RUN.json", edit);
 }

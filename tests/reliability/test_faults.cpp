@@ -64,7 +64,8 @@ class Faults : public ::testing::Test {
   static void SetUpTestSuite() {
     root_ = test_support::fresh_dir("reliability_faults");
     // tests/simulate/determinism.json, shorter: ~2 s in Release, many checkpoint intervals.
-    auto j = nlohmann::json::parse(slurp(test_support::kSourceDir + "/tests/simulate/determinism.json"));
+    auto j =
+        nlohmann::json::parse(slurp(test_support::kSourceDir + "/tests/simulate/determinism.json"));
     j["run"]["t_meas"] = 150;  // ten kills need many checkpoint intervals on a fast machine
     j["run"]["dt_snap"] = 10;
     if (kSanitized) {
@@ -95,7 +96,8 @@ class Faults : public ::testing::Test {
 
   static Outcome simulate(std::vector<std::string> extra, const fs::path& scratch,
                           std::function<bool(pid_t, double)> poll = nullptr, long fsize = -1) {
-    std::vector<std::string> argv = {test_support::kBinDir + "/simulate", "--params", params_.string(), "--quiet"};
+    std::vector<std::string> argv = {test_support::kBinDir + "/simulate", "--params",
+                                     params_.string(), "--quiet"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     return reliability::launch({argv, scratch, fsize, std::move(poll)});
   }

@@ -25,6 +25,7 @@
 #include "core/run_record.h"
 #include "io/params.h"
 #include "io/run_h5.h"
+#include "leidenfrost_record.h"
 #include "stage_runner.h"
 #include "test_rng.h"
 
@@ -76,20 +77,11 @@ inline io::RunFile run_file(const FamilySpec& f, double d, double l, std::int64_
 
 inline core::RunRecord record(const FamilySpec& f, double d, std::uint64_t seed, double l) {
   const auto N = static_cast<std::int64_t>(std::llround(f.F * (l / d) * (l / d) / d));
-  core::RunRecord r;
+  auto r = test_support::leidenfrost_record(d, l, N, kTeq, kTmeas);
   r.run_json = io::to_json(run_file(f, d, l, N, seed)).dump(2);
   r.seed = seed;
   r.code_version = "synthetic-v1";
-  r.scene = "leidenfrost";
-  r.d = d;
-  r.l = l;
   r.z_top = kZtop;
-  r.mass = d * d * d;
-  r.g = 1;
-  r.N = N;
-  r.t_eq = kTeq;
-  r.t_meas = kTmeas;
-  r.t_end = kTeq + kTmeas;
   r.wall_s = 1.5 * static_cast<double>(seed);
   r.events = {{"pair", 1000 * static_cast<std::int64_t>(seed)}, {"floor", 10}, {"cell", 5}};
   const double es = static_cast<double>(seed) - 1.5;

@@ -152,8 +152,9 @@ TEST(ScaleStage, BadInputExitsTwoNamesTheProblemAndWritesNothing) {
   for (const auto& c : cases) {
     const auto out = dir / "out";
     fs::remove_all(out);
-    const auto r = test_support::run_stage("scale", "--reference " + c.ref.string() + " --study " +
-                                                        c.study.string() + " --out " + out.string());
+    const auto r =
+        test_support::run_stage("scale", "--reference " + c.ref.string() + " --study " +
+                                             c.study.string() + " --out " + out.string());
     const auto text = r.out + r.err;
     EXPECT_EQ(r.code, 2) << c.what << ": " << text;
     EXPECT_NE(text.find(c.fragment), std::string::npos) << c.what << ": " << text;

@@ -64,7 +64,8 @@ class Determinism : public ::testing::Test {
     if (python_.empty()) return;
     root_ = test_support::fresh_dir("simulate_determinism");
     // The fixture, shortened under sanitizers (each run must still take many ticks).
-    auto j = nlohmann::json::parse(test_support::slurp(test_support::kSourceDir + "/tests/simulate/determinism.json"));
+    auto j = nlohmann::json::parse(
+        test_support::slurp(test_support::kSourceDir + "/tests/simulate/determinism.json"));
     if (test_support::kSanitized) {
       j["system"]["N"] = 150;
       j["run"]["t_meas"] = 30;
@@ -113,9 +114,9 @@ TEST_F(Determinism, SameRunJsonGivesIdenticalDatasets) {
   j["run"]["seed"] = 6;
   const auto other_params = dir_ / "OTHER.json", other = dir_ / "other.h5";
   std::ofstream(other_params) << j.dump(2) << "\n";
-  ASSERT_EQ(simulate({"--params", other_params.string(), "--out", other.string(), "--quiet"}, dir_)
-                .code,
-            0);
+  ASSERT_EQ(
+      simulate({"--params", other_params.string(), "--out", other.string(), "--quiet"}, dir_).code,
+      0);
   EXPECT_EQ(compare(python_, reference_, other), 1);
 }
 

@@ -60,8 +60,8 @@ TEST(MdanalysisReadsEngineRunH5, LeidenfrostAndBox) {
     SCOPED_TRACE(name);
     const std::string params = test_support::kSourceDir + "/tests/simulate/" + name + ".json";
     const auto h5 = dir / (name + ".h5");
-    const auto made = test_support::run_stage("simulate", "--quiet --params " + params + " --out " +
-                                                             h5.string());
+    const auto made =
+        test_support::run_stage("simulate", "--quiet --params " + params + " --out " + h5.string());
     ASSERT_EQ(made.code, 0) << made.err;
     const auto rec = io::read_run_h5(h5.string());
     ASSERT_EQ(rec.snapshots.size(), 5u);

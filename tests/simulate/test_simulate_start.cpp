@@ -7,10 +7,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "io/h5_file.h"
-#include "io/run_h5.h"
 #include "build.h"
 #include "files.h"
+#include "io/h5_file.h"
+#include "io/run_h5.h"
 #include "stage_runner.h"
 
 namespace fs = std::filesystem;
@@ -62,9 +62,9 @@ class SimulateStart : public ::testing::Test {
     w.commit();
   }
   Result simulate(const fs::path& params) {
-    const auto r = test_support::run_stage(
-        "simulate",
-        "--quiet --params " + params.string() + " --out " + (dir / "child" / "RUN.h5").string());
+    const auto r =
+        test_support::run_stage("simulate", "--quiet --params " + params.string() + " --out " +
+                                                (dir / "child" / "RUN.h5").string());
     return {r.code, r.out, r.out + r.err};
   }
 };
