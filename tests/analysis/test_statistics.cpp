@@ -1,27 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
 #include "analysis/statistics.h"
+#include "test_rng.h"
 
 namespace {
-
-// splitmix64 and Box-Muller: a fully specified normal generator for tests.
-struct Normal {
-  std::uint64_t s;
-  double uniform() {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return (static_cast<double>((z ^ (z >> 31)) >> 11) + 0.5) * 0x1.0p-53;
-  }
-  double operator()() {
-    return std::sqrt(-2 * std::log(uniform())) * std::cos(2 * M_PI * uniform());
-  }
-};
 
 TEST(Statistics, MeanVarianceExact) {
   const std::vector<double> x = {1, 2, 3, 4};
@@ -36,13 +22,22 @@ TEST(Statistics, BlockedErrorOfAR1MatchesTheory) {
   // variance (sigma_x^2 / n) (1 + a) / (1 - a) asymptotically, sigma_x^2 = 1 / (1 - a^2).
   const double a = 0.9;
   const std::size_t n = 1 << 18;
-  Normal rng{42};
+  test_support::Rng rng(42);
   std::vector<double> x(n);
   double prev = 0;
-  for (auto& v : x) v = prev = a * prev + rng();
+  for (auto& v : x) v = prev = a * prev + rng.normal();
   const double exact = std::sqrt((1 / (1 - a * a)) / static_cast<double>(n) * (1 + a) / (1 - a));
   const auto e = analysis::mean_blocked(x);
-  EXPECT_NEAR(e.err / exact, 1.0, 0.25);
+  // The bounds follow from the estimator's statistics, not from one generator's draws: at a
+  // level of M blocks much longer than the correlation time 19, (err / exact)^2 is
+  // chi^2_{M-1} / (M - 1) times c <= 1 (that level's block variance over the asymptotic one),
+  // and mean_blocked returns the largest err over the levels M = 2^18, ..., 16, 8. So the ratio
+  // is below x only if the level M = 128 (c = 0.995) is, P(chi^2_127 < 127 x^2 / c): 4 sigma
+  // (3e-5) at x = 0.756; and it exceeds x only if some level does, at most the sum over levels of
+  // P(chi^2_{M-1} > (M - 1) x^2), dominated by M = 8: 4 sigma at x = 2.16 (1.25 is exceeded by
+  // up to one series in four). Means over many series: tests/analysis/test_fields.cpp.
+  EXPECT_GT(e.err / exact, 0.75);
+  EXPECT_LT(e.err / exact, 2.2);
   // The naive error ignores the correlation and is ~sqrt(19) = 4.4 times too small.
   EXPECT_LT(std::sqrt(analysis::variance(x) / static_cast<double>(n)), 0.4 * exact);
 }

@@ -10,7 +10,7 @@
 // The fixture (good inputs and damaged copies) is built once per build tree, under a file lock,
 // in <build>/reliability_fixture: a synthetic study of two families made by the real
 // coarsegrain, lfo and lfo --fit (tests/render/synthetic_study.h), RUN.json files derived from
-// tests/engine/mda_*.json, and the reference and study files of params/.
+// tests/simulate/mda_*.json, and the reference and study files of params/.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,8 +30,8 @@ using reliability::write_file;
 using Json = nlohmann::json;
 using Ptr = nlohmann::json::json_pointer;
 
-const std::string kRoot = PROJECT_SOURCE_DIR;
-const std::string kBin = BIN_DIR;
+const std::string kRoot = test_support::kSourceDir;
+const std::string kBin = test_support::kBinDir;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 fs::path fixture_dir() {
@@ -107,7 +107,8 @@ auto ref_text(std::string text) {
     fs::copy_file(kRoot + "/params/reference/quasi_elastic.json", C / "quasi_elastic.json");
   };
 }
-const std::string kLeid = "tests/engine/mda_leidenfrost.json", kBox = "tests/engine/mda_box.json";
+const std::string kLeid = "tests/simulate/mda_leidenfrost.json",
+                  kBox = "tests/simulate/mda_box.json";
 auto run_variant(std::function<void(Json&)> edit, std::string base = kLeid) {
   return json_variant(base, "RUN.json", edit);
 }
@@ -617,7 +618,7 @@ class BadInput : public ::testing::TestWithParam<Case> {
  protected:
   static void SetUpTestSuite() {
     error_ = build_fixture(fixture_dir());
-    scratch_ = fs::temp_directory_path() / ("reliability_bad_input_" + std::to_string(::getpid()));
+    scratch_ = test_support::fresh_dir("reliability_bad_input");
   }
   static void TearDownTestSuite() { fs::remove_all(scratch_); }
   static inline std::string error_;

@@ -12,8 +12,6 @@
 //   omega_s(d) = 1.1 (1 + 0.02 s) d^omega_slope
 // so that I_d/d, the energy closure, a_0 ~ d^beta and omega_0 ~ d^omega_slope are known.
 #pragma once
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -27,6 +25,9 @@
 #include "core/run_record.h"
 #include "io/params.h"
 #include "io/run_h5.h"
+#include "leidenfrost_record.h"
+#include "stage_runner.h"
+#include "test_rng.h"
 
 namespace render_test {
 
@@ -46,20 +47,6 @@ struct FamilySpec {
   // a linear z_cm ramp over the window of drift * d^beta A_s: a run still relaxing
   double drift = 0.0;
   std::vector<double> fig1;  // diameters of fig1 runs (base l = 5), none by default
-};
-
-struct SplitMix {  // deterministic normals (Box-Muller over splitmix64)
-  std::uint64_t s;
-  double uniform() {
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    z ^= z >> 31;
-    return (static_cast<double>(z >> 11) + 0.5) * 0x1.0p-53;
-  }
-  double normal() {
-    return std::sqrt(-2 * std::log(uniform())) * std::cos(6.283185307179586 * uniform());
-  }
 };
 
 inline constexpr double kTeq = 10, kTmeas = 120, kDt = 0.02, kDz = 0.05, kZtop = 30;
@@ -90,27 +77,18 @@ inline io::RunFile run_file(const FamilySpec& f, double d, double l, std::int64_
 
 inline core::RunRecord record(const FamilySpec& f, double d, std::uint64_t seed, double l) {
   const auto N = static_cast<std::int64_t>(std::llround(f.F * (l / d) * (l / d) / d));
-  core::RunRecord r;
+  auto r = test_support::leidenfrost_record(d, l, N, kTeq, kTmeas);
   r.run_json = io::to_json(run_file(f, d, l, N, seed)).dump(2);
   r.seed = seed;
   r.code_version = "synthetic-v1";
-  r.scene = "leidenfrost";
-  r.d = d;
-  r.l = l;
   r.z_top = kZtop;
-  r.mass = d * d * d;
-  r.g = 1;
-  r.N = N;
-  r.t_eq = kTeq;
-  r.t_meas = kTmeas;
-  r.t_end = kTeq + kTmeas;
   r.wall_s = 1.5 * static_cast<double>(seed);
   r.events = {{"pair", 1000 * static_cast<std::int64_t>(seed)}, {"floor", 10}, {"cell", 5}};
   const double es = static_cast<double>(seed) - 1.5;
   const double I = f.I_over_d(d) * d * (1 + 2e-3 * es);
   const double amp = 0.05 * (1 + 0.1 * static_cast<double>(seed)) * std::pow(d, f.beta);
   const double w = 1.1 * (1 + 0.02 * static_cast<double>(seed)) * std::pow(d, f.omega_slope);
-  SplitMix rng{1000 + seed};
+  test_support::Rng rng(1000 + seed);
   const auto n = static_cast<std::size_t>(std::llround(r.t_end / kDt)) + 1;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) * kDt;
@@ -170,28 +148,8 @@ inline core::RunRecord fig1_record(const FamilySpec& f, double d) {
   return r;
 }
 
-inline int run_cmd(const std::string& cmd, std::string* out = nullptr, std::string* err = nullptr) {
-  static int counter = 0;
-  const fs::path o = fs::temp_directory_path() / ("render_test_" + std::to_string(::getpid()) +
-                                                  "_" + std::to_string(counter++));
-  const int status =
-      std::system((cmd + " >" + o.string() + ".out 2>" + o.string() + ".err").c_str());
-  const auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  if (out) *out = slurp(o.string() + ".out");
-  if (err) *err = slurp(o.string() + ".err");
-  fs::remove(o.string() + ".out");
-  fs::remove(o.string() + ".err");
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 // Writes the family into study/<name>/... and runs the stages; returns "" or what failed.
 inline std::string build_family(const fs::path& study, const FamilySpec& f) {
-  const std::string bin = BIN_DIR;
   nlohmann::json manifest = {{"study", "synthetic"},
                              {"family", f.name},
                              {"runs", nlohmann::json::array()},
@@ -217,10 +175,11 @@ inline std::string build_family(const fs::path& study, const FamilySpec& f) {
     }
     const fs::path sd = study / f.name / tag;
     std::string err;
-    if (run_cmd(bin + "/coarsegrain --out " + (sd / "FIELDS.h5").string() + inputs, nullptr,
-                &err) != 0)
+    if (test_support::run_stage("coarsegrain", "--out " + (sd / "FIELDS.h5").string() + inputs,
+                                nullptr, &err) != 0)
       return "coarsegrain " + sd.string() + ": " + err;
-    if (run_cmd(bin + "/lfo --out " + (sd / "LFO.h5").string() + inputs, nullptr, &err) != 0)
+    if (test_support::run_stage("lfo", "--out " + (sd / "LFO.h5").string() + inputs, nullptr,
+                                &err) != 0)
       return "lfo " + sd.string() + ": " + err;
     timing << "coarsegrain " << (sd / "FIELDS.h5").string() << " 0.25\n";
     timing << "lfo " << (sd / "LFO.h5").string() << " 0.125\n";
@@ -228,8 +187,8 @@ inline std::string build_family(const fs::path& study, const FamilySpec& f) {
   }
   std::string files, err;
   for (const auto& x : lfo_files) files += " " + x;
-  if (run_cmd(bin + "/lfo --fit --out " + (study / f.name / "FIT.h5").string() + files, nullptr,
-              &err) != 0)
+  if (test_support::run_stage("lfo", "--fit --out " + (study / f.name / "FIT.h5").string() + files,
+                              nullptr, &err) != 0)
     return "lfo --fit " + f.name + ": " + err;
   for (double d : f.fig1) {
     const std::string dir = "fig1/" + io::diameter_tag(d);

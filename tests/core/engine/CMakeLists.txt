@@ -1,0 +1,12 @@
+# Tests of the event-driven engine (under SANITIZE the long runs are scaled down: kSanitized).
+add_test_suite(test_engine_oracle test_oracle.cpp)
+add_test_suite(test_engine_collisions test_collisions.cpp)
+add_test_suite(test_engine_energy test_energy_balance.cpp)
+add_test_suite(test_engine_equilibrium test_equilibrium.cpp)
+add_test_suite(test_engine_hard_cases test_hard_cases.cpp)
+target_link_libraries(test_engine_hard_cases PRIVATE quadmath)
+add_test_suite(test_engine_dense test_dense.cpp)
+add_test_suite(test_engine_long_runs test_long_runs.cpp)
+target_link_libraries(test_engine_long_runs PRIVATE quadmath)
+add_test_suite(test_engine_validation test_validation.cpp)
+add_test_suite(test_engine_flat_floor test_flat_floor.cpp)
