@@ -570,7 +570,7 @@ void Engine::synchronise(double t) {
 
 void Engine::rebase(double shift, double t_epoch) {
   // Without pairs (ball scene) no cell crossing ever wraps x and y, so they would grow without
-  // bound and lose precision (5e-8 after 1e5 time units, tests/engine/test_long_runs.cpp):
+  // bound and lose precision (5e-8 after 1e5 time units, tests/core/engine/test_long_runs.cpp):
   // reduce them into [0, L) here. fmod is exact and the reduction is idempotent, so a restored
   // checkpoint (re-based by 0) keeps its state bit for bit.
   const auto reduce = [](double& x, double L) {
