@@ -280,7 +280,10 @@ FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int 
       o[k] = ns > 0 ? q[0] / (area * dzm * ns) : 0.0;
       if (q[0] > 0) {
         const double m2 = (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / (q[0] * q[0]);
-        o[KM + k] = (q[4] / q[0] - m2) / 3.0;
+        // A variance: (<v^2> - |<v>|^2) / 3 >= 0 exactly, but in a slab of one sample the two
+        // terms are equal and their difference is round-off of either sign; chained starts
+        // refuse T < 0 in the profile they start from.
+        o[KM + k] = std::max(0.0, (q[4] / q[0] - m2) / 3.0);
         o[2 * KM + k] = q[3] / q[0];
       }
     }
