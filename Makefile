@@ -147,10 +147,10 @@ $(R)/$(1)/CONTINUUM.h5: $(R)/$(1)/FIELDS.h5 $(BIN)/continuum
 endef
 $(foreach sd,$(SD_DIRS),$(eval $(call SD_RULES,$(sd))))
 
-# fit: the a_0 ~ d^beta and omega_0 ~ d^s fits of one family, over its S_d.
+# fit: the a_0 ~ d^beta (all d and d <= 1) and omega_0 ~ d^s fits of one family, over its S_d.
 define FAMILY_RULES
-$(R)/$(1)/FIT.h5: $(foreach sd,$($(1)_SDS),$(R)/$(sd)/LFO.h5) $(BIN)/lfo
-	$$(call timed,fit,$$@,$(BIN)/lfo --fit --out $$@ $(foreach sd,$($(1)_SDS),$(R)/$(sd)/LFO.h5),$(R)/$(1)/fit.json)
+$(R)/$(1)/FIT.h5: $(foreach sd,$($(1)_SDS),$(R)/$(sd)/LFO.h5) $(BIN)/fit
+	$$(call timed,fit,$$@,$(BIN)/fit --out $$@ $(foreach sd,$($(1)_SDS),$(R)/$(sd)/LFO.h5),$(R)/$(1)/fit.json)
 endef
 $(foreach f,$(FAMILIES),$(eval $(call FAMILY_RULES,$(f))))
 

@@ -15,7 +15,7 @@ function(add_stage name)
   add_project_warnings(${name})
 endfunction()
 
-foreach(stage scale simulate coarsegrain lfo render continuum)
+foreach(stage scale simulate coarsegrain lfo fit render continuum)
   add_stage(${stage})
 endforeach()
 # Only the continuum stage uses the hydrodynamics library: a change there must not relink (and

@@ -7,6 +7,8 @@ add_library(granular_io STATIC
   h5_file.cpp
   csv.cpp
   run_h5.cpp
+  lfo_h5.cpp
+  fit_h5.cpp
   start_profile.cpp
 )
 add_dependencies(granular_io code_version)

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/lfo.h"
 #include "core/number_text.h"
 
 namespace render {
@@ -34,7 +35,7 @@ inline constexpr double kIdVariationQeLo = 0.0, kIdVariationQeHi = 0.10;
 // "for d small enough, the behaviour of a_0(d) is consistent with a sqrt(N) law": the free fit
 // a_0 = C d^beta over the diameters d <= kSmallD.
 inline constexpr double kBetaExpected = 0.5;
-inline constexpr double kSmallD = 1.0;
+inline constexpr double kSmallD = analysis::kSmallD;
 // "equivalent systems with a difference of more than four orders of magnitude in N/l^2".
 inline constexpr double kDecadesNl2 = 4.0;
 // "In steady states the injected energy is equal to the total dissipated energy": the largest

@@ -56,34 +56,8 @@ inline std::vector<ContinuumDistance> continuum_distances(const Family& f) {
   return out;
 }
 
-// a_0 = C d^beta over the diameters d <= kSmallD (needs two with positive errors).
-struct SmallDFit {
-  bool ok = false;
-  analysis::PowerLawFit fit;
-  std::vector<double> d;
-  std::string why;  // when not ok
-};
-inline SmallDFit small_d_fit(const Family& f) {
-  SmallDFit r;
-  std::vector<double> a, e;
-  for (const auto& s : f.sds)
-    if (s.d <= kSmallD * (1 + 1e-12)) {
-      r.d.push_back(s.d);
-      a.push_back(s.a_0.v);
-      e.push_back(s.a_0.err);
-    }
-  if (r.d.size() < 2) {
-    r.why = std::to_string(r.d.size()) + " diameter(s) with d <= " + fmt(kSmallD);
-    return r;
-  }
-  try {
-    r.fit = analysis::fit_power_law(r.d, a, e);
-    r.ok = true;
-  } catch (const std::exception& ex) {
-    r.why = ex.what();
-  }
-  return r;
-}
+// a_0 = C d^beta over the diameters d <= kSmallD, as the fit stage wrote it in FIT.h5.
+inline const SmallDFit& small_d_fit(const Family& f) { return f.fit.small_d; }
 
 // The S_d of a family whose LFO peak was not resolved in every seed ("" if none).
 inline std::string unresolved_peaks(const Family& f) {
@@ -257,12 +231,12 @@ inline Claim claim_beta(const Family& f) {
     c.measured = "no fit: " + s.why + "; all d: beta = " + pm(f.fit.beta.v, f.fit.beta.err, 3);
     return c;
   }
-  c.value = s.fit.beta;
-  c.measured = "beta = " + pm(s.fit.beta, s.fit.beta_err, 3) + " over d = ";
+  c.value = s.beta.v;
+  c.measured = "beta = " + pm(s.beta.v, s.beta.err, 3) + " over d = ";
   for (std::size_t i = 0; i < s.d.size(); ++i) c.measured += (i ? ", " : "") + fmt(s.d[i]);
-  c.measured += " (" + fmt((s.fit.beta - kBetaExpected) / s.fit.beta_err, 2) +
+  c.measured += " (" + fmt((s.beta.v - kBetaExpected) / s.beta.err, 2) +
                 " sigma from 1/2); all d: beta = " + pm(f.fit.beta.v, f.fit.beta.err, 3);
-  c.verdict = consistent_with(s.fit.beta, s.fit.beta_err, kBetaExpected);
+  c.verdict = consistent_with(s.beta.v, s.beta.err, kBetaExpected);
   return c;
 }
 

@@ -158,9 +158,9 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
   Columns c(12);
   for (std::size_t k = 0; k < s.families.size(); ++k) {
     const auto& fam = s.families[k];
-    // The free fit over d <= kSmallD that the a_0 ~ d^(1/2) claim tests (the lfo --fit lines
+    // The free fit over d <= kSmallD that the a_0 ~ d^(1/2) claim tests (the other fit lines
     // span every d); drawn only over its own diameters (last column).
-    const auto small = small_d_fit(fam);
+    const auto& small = small_d_fit(fam);
     for (const auto& sd : fam.sds) {
       const bool in_small = small.ok && sd.d <= kSmallD * (1 + 1e-12);
       const double row[12] = {static_cast<double>(k),
@@ -173,7 +173,7 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
                               sd.omega_0.err,
                               fam.fit.omega_mean.v,
                               fam.fit.omega_amp.v * std::pow(sd.d, fam.fit.omega_slope.v),
-                              small.ok ? small.fit.C * std::pow(sd.d, small.fit.beta) : 0.0,
+                              small.ok ? small.C * std::pow(sd.d, small.beta.v) : 0.0,
                               in_small ? 1.0 : 0.0};
       for (int j = 0; j < 12; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
     }

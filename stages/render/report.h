@@ -150,11 +150,11 @@ inline std::string section_fig4(const Study& s, const Figure& f, const std::vect
   Table ft({"family", "C (a_0 = C d^1/2)", "chi2/dof", "beta, all d", "chi2/dof",
             "beta, d <= " + fmt(kSmallD), "mean omega_0", "omega_0 slope"});
   for (const auto& fam : s.families) {
-    const auto sf = small_d_fit(fam);
+    const auto& sf = small_d_fit(fam);
     ft.row({family_label(fam.name), pm(fam.fit.C_half.v, fam.fit.C_half.err),
             fmt(fam.fit.chi2_dof_half, 3), pm(fam.fit.beta.v, fam.fit.beta.err, 3),
             fmt(fam.fit.chi2_dof, 3),
-            sf.ok ? pm(sf.fit.beta, sf.fit.beta_err, 3) : "n/a (" + sf.why + ")",
+            sf.ok ? pm(sf.beta.v, sf.beta.err, 3) : "n/a (" + sf.why + ")",
             pm(fam.fit.omega_mean.v, fam.fit.omega_mean.err),
             pm(fam.fit.omega_slope.v, fam.fit.omega_slope.err, 3)});
   }

@@ -1,8 +1,9 @@
 // The render stage's inputs, read and validated before anything is written:
 //   <study>/<family>/manifest.json   (scale)      runs [{d, tag, seed, N, dir}], fig1 [{d, N, dir}]
 //   <study>/<family>/<tag>/FIELDS.h5 (coarsegrain) profiles/{z, phi, phi_err, T, T_err}, totals
-//   <study>/<family>/<tag>/LFO.h5    (lfo)         a_0, omega_0, fwhm, Q, spectrum/{omega, psd,
-//   ...} <study>/<family>/FIT.h5          (lfo --fit)   C_half, beta, omega_mean, omega_slope, ...
+//   <study>/<family>/<tag>/LFO.h5    (lfo)         a_0, omega_0, fwhm, Q, spectrum/{omega, psd, ...}
+//   <study>/<family>/FIT.h5          (fit)         C_half, beta, omega_mean, omega_slope, the
+//                                                  small-d fit, ...
 //   <study>/<run dir>/RUN.h5         (simulate)    root attributes for provenance; the last
 //                                                  snapshot of each fig1 run
 //   <study>/timing.log               lines "<stage> <target> <wall seconds>" (optional)
@@ -22,6 +23,7 @@
 
 #include "io/errors.h"
 #include "io/h5_file.h"
+#include "io/lfo_h5.h"
 #include "io/run_h5.h"
 #include "render/claims.h"
 
@@ -70,8 +72,18 @@ struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   double n_per_area() const { return static_cast<double>(N) / (l * l); }
 };
 
+// a_0 = C d^beta over the diameters d <= analysis::kSmallD (FIT.h5 small_d_*).
+struct SmallDFit {
+  bool ok = false;
+  double C = 0;
+  Value beta;
+  std::vector<double> d;
+  std::string why;  // when not ok
+};
+
 struct Fit {  // FIT.h5 of a family
   Value C_half, C, beta, omega_mean, omega_amp, omega_slope;
+  SmallDFit small_d;
   double chi2_dof_half = 0, chi2_dof = 0, omega_slope_chi2_dof = 0;
   std::int64_t n_diameters = 0;
 };
@@ -178,35 +190,32 @@ inline void read_fields(const fs::path& file, Sd& sd) {
 }
 
 // An LFO.h5 or FIT.h5 of another family in this family's folder must not be judged as ours.
-inline void check_family(const io::H5Reader& h, const std::string& family) {
-  const auto f = h.attr_string("/", "family");
-  if (f != family)
-    throw io::InputError(h.path() + ": attribute family = \"" + f +
+inline void check_family(const std::string& file, const std::string& found,
+                         const std::string& family) {
+  if (found != family)
+    throw io::InputError(file + ": attribute family = \"" + found +
                          "\" but the manifest is of family \"" + family + "\"");
 }
 
+inline Value value_of(const core::ValueErr& v) { return {v.value, v.err}; }
+
 inline void read_lfo(const fs::path& file, Sd& sd) {
-  require_file(file, "lfo output of " + sd.dir);
-  const io::H5Reader h(file.string());
-  check_d(h.path(), h.attr_double("/", "d"), sd.d);
-  check_family(h, sd.family);
-  sd.lfo_version = h.attr_string("/", "code_version");
-  sd.a_0 = read_value(h, "/", "a_0");
-  sd.omega_0 = read_value(h, "/", "omega_0");
-  sd.fwhm = read_value(h, "/", "fwhm");
-  sd.Q = read_value(h, "/", "Q");
-  sd.Q_mean_spectrum = h.attr_double("/", "Q_mean_spectrum");
-  sd.omega_d = h.attr_double("/", "omega_d");
-  if (h.has_attr("/", "drift_over_a0"))
-    sd.drift = {h.attr_double("/", "drift_over_a0"), h.attr_double("/", "drift_over_a0_err")};
-  sd.lfo_seeds = h.attr_int("/", "n_seeds");
-  // (LFO.h5 files written before lfo flagged unresolved peaks count as resolved)
-  sd.peaks_resolved =
-      h.has_attr("/", "peaks_resolved") ? h.attr_int("/", "peaks_resolved") : sd.lfo_seeds;
-  sd.omega = read_column(h, "spectrum/omega", 0);
-  sd.psd = read_column(h, "spectrum/psd", sd.omega.size());
-  sd.psd_err = read_column(h, "spectrum/psd_err", sd.omega.size());
-  if (sd.omega.size() < 2) throw io::InputError(h.path() + ": spectrum/omega: fewer than 2 bins");
+  const auto r = io::read_lfo_h5(file.string());
+  check_d(file.string(), r.d, sd.d);
+  check_family(file.string(), r.family, sd.family);
+  sd.lfo_version = r.code_version;
+  sd.a_0 = value_of(r.a_0);
+  sd.omega_0 = value_of(r.omega_0);
+  sd.fwhm = value_of(r.fwhm);
+  sd.Q = value_of(r.Q);
+  sd.Q_mean_spectrum = r.Q_mean_spectrum;
+  sd.omega_d = r.omega_d;
+  sd.drift = value_of(r.drift_over_a0);
+  sd.lfo_seeds = r.n_seeds;
+  sd.peaks_resolved = r.peaks_resolved;
+  sd.omega = r.omega;
+  sd.psd = r.psd;
+  sd.psd_err = r.psd_err;
 }
 
 // CONTINUUM.h5 of an S_d when it exists (the continuum stage is optional for a study).
@@ -236,23 +245,28 @@ inline void read_continuum(const fs::path& file, Sd& sd) {
 }
 
 inline Fit read_fit(const fs::path& file, std::size_t n_sd, const std::string& family) {
-  require_file(file, "lfo --fit output");
-  const io::H5Reader h(file.string());
-  check_family(h, family);
+  const auto r = io::read_fit_h5(file.string());
+  check_family(file.string(), r.family, family);
   Fit f;
-  f.n_diameters = h.attr_int("/", "n_diameters");
+  f.n_diameters = static_cast<std::int64_t>(r.d.size());
   if (f.n_diameters != static_cast<std::int64_t>(n_sd))
-    throw io::InputError(h.path() + ": attribute n_diameters = " + std::to_string(f.n_diameters) +
-                         " but the manifest lists " + std::to_string(n_sd) + " diameters");
-  f.C_half = read_value(h, "/", "C_half");
-  f.C = read_value(h, "/", "C");
-  f.beta = read_value(h, "/", "beta");
-  f.omega_mean = read_value(h, "/", "omega_mean");
-  f.omega_amp = read_value(h, "/", "omega_amp");
-  f.omega_slope = read_value(h, "/", "omega_slope");
-  f.chi2_dof_half = h.attr_double("/", "chi2_dof_half");  // NaN when dof = 0
-  f.chi2_dof = h.attr_double("/", "chi2_dof");
-  f.omega_slope_chi2_dof = h.attr_double("/", "omega_slope_chi2_dof");
+    throw io::InputError(file.string() + ": attribute n_diameters = " +
+                         std::to_string(f.n_diameters) + " but the manifest lists " +
+                         std::to_string(n_sd) + " diameters");
+  f.C_half = {r.half.C, r.half.C_err};
+  f.C = {r.free.C, r.free.C_err};
+  f.beta = {r.free.beta, r.free.beta_err};
+  f.omega_mean = value_of(r.omega_mean);
+  f.omega_amp = {r.omega.C, r.omega.C_err};
+  f.omega_slope = {r.omega.beta, r.omega.beta_err};
+  f.chi2_dof_half = r.half.chi2_dof;  // NaN when dof = 0
+  f.chi2_dof = r.free.chi2_dof;
+  f.omega_slope_chi2_dof = r.omega.chi2_dof;
+  f.small_d.ok = r.small_d_ok;
+  f.small_d.why = r.small_d_why;
+  f.small_d.d = r.small_d_diameters;
+  f.small_d.C = r.small_d.C;
+  f.small_d.beta = {r.small_d.beta, r.small_d.beta_err};
   return f;
 }
 

@@ -2,4 +2,4 @@
 add_test_suite(test_lfo_spectrum test_spectrum.cpp)
 add_test_suite(test_lfo_fit test_powerlaw_fit.cpp)
 add_test_suite(test_lfo_stage test_lfo_stage.cpp)
-add_dependencies(test_lfo_stage lfo)
+add_dependencies(test_lfo_stage lfo fit)

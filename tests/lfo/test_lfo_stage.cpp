@@ -132,11 +132,13 @@ class LfoStage : public ::testing::Test {
     return path;
   }
 
-  // Runs build/bin/lfo with `args`; returns the exit code, stdout and stderr.
+  // Runs build/bin/lfo with `args` (build/bin/fit with the rest when args start with "--fit ");
+  // returns the exit code, stdout and stderr.
   int lfo(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
     const auto o = dir_ / "stdout.txt", e = dir_ / "stderr.txt";
-    const std::string cmd =
-        std::string(BIN_DIR) + "/lfo " + args + " >" + o.string() + " 2>" + e.string();
+    const bool fit = args.rfind("--fit ", 0) == 0;
+    const std::string cmd = std::string(BIN_DIR) + (fit ? "/fit " + args.substr(6) : "/lfo " + args) +
+                            " >" + o.string() + " 2>" + e.string();
     const int status = std::system(cmd.c_str());
     auto slurp = [](const fs::path& p) {
       std::ifstream in(p);

@@ -3,7 +3,7 @@
 foreach(suite bad_input faults)
   add_test_suite(test_reliability_${suite} test_${suite}.cpp)
   target_include_directories(test_reliability_${suite} PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
-  add_dependencies(test_reliability_${suite} scale simulate coarsegrain lfo continuum render)
+  add_dependencies(test_reliability_${suite} scale simulate coarsegrain lfo fit continuum render)
   if(SANITIZE)
     target_compile_definitions(test_reliability_${suite} PRIVATE RELIABILITY_SANITIZE=1)
   endif()

@@ -9,7 +9,7 @@
 //
 // The fixture (good inputs and damaged copies) is built once per build tree, under a file lock,
 // in <build>/reliability_fixture: a synthetic study of two families made by the real
-// coarsegrain, lfo and lfo --fit (tests/render/synthetic_study.h), RUN.json files derived from
+// coarsegrain, lfo and fit (tests/render/synthetic_study.h), RUN.json files derived from
 // tests/engine/mda_*.json, and the reference and study files of params/.
 #include <gtest/gtest.h>
 
@@ -198,7 +198,7 @@ std::string study_args(const std::string& study_file) {
 const std::string kSim = "--params @C/RUN.json --out @O/RUN.h5";
 const std::string kCg = "--out @O/FIELDS.h5 ";
 const std::string kLfo = "--segment 50 --out @O/LFO.h5 ";
-const std::string kFit = "--fit --out @O/FIT.h5 ";
+const std::string kFit = "--out @O/FIT.h5 ";
 const std::string kRender = "--gnuplot-dir " + kRoot +
                             "/stages/render/gnuplot --families dissipative --out @O/report "
                             "--study @C/study";
@@ -463,30 +463,30 @@ std::vector<Case> cases() {
   add("lfo_prior_output_kept", "lfo", kLfo + kD2s1 + " " + kD1s2, 2, {kD1s2, "one S_d"}, nullptr,
       "study/dissipative/d2/LFO.h5", "LFO.h5");
 
-  // ---- lfo --fit: the LFO.h5 files of one family
-  add("fit_other_family", "lfo", kFit + kLfoD2 + " " + kLfoQeD1, 2,
+  // ---- fit: the LFO.h5 files of one family
+  add("fit_other_family", "fit", kFit + kLfoD2 + " " + kLfoQeD1, 2,
       {kLfoQeD1, "family \"quasi_elastic\" differs from " + kLfoD2, "give one family"}, nullptr);
-  add("fit_one_diameter", "lfo", kFit + kLfoD2, 2, {kLfoD2, "a fit against d needs at least two"},
+  add("fit_one_diameter", "fit", kFit + kLfoD2, 2, {kLfoD2, "a fit against d needs at least two"},
       nullptr);
-  add("fit_same_diameter_twice", "lfo", kFit + kLfoD2 + " @C/LFO.h5", 2,
+  add("fit_same_diameter_twice", "fit", kFit + kLfoD2 + " @C/LFO.h5", 2,
       {"@C/LFO.h5", "d = 2 repeats " + kLfoD2}, h5_copy(kLfoD2, "LFO.h5", nullptr));
-  add("fit_run_file_as_input", "lfo", kFit + kLfoD2 + " " + kD1s1, 2, {kD1s1, "n_seeds"}, nullptr);
-  add("fit_truncated_file", "lfo", kFit + kLfoD2 + " @C/LFO.h5", 2,
+  add("fit_run_file_as_input", "fit", kFit + kLfoD2 + " " + kD1s1, 2, {kD1s1, "n_seeds"}, nullptr);
+  add("fit_truncated_file", "fit", kFit + kLfoD2 + " @C/LFO.h5", 2,
       {"@C/LFO.h5", "truncated or corrupt"}, truncated(kLfoD1, "LFO.h5"));
-  add("fit_nan_amplitude", "lfo", kFit + kLfoD2 + " @C/LFO.h5", 2,
+  add("fit_nan_amplitude", "fit", kFit + kLfoD2 + " @C/LFO.h5", 2,
       {"@C/LFO.h5", "attribute a_0 = nan: need > 0"},
       h5_copy(kLfoD1, "LFO.h5", h5_edit([](H5Edit& e) { e.set_attr("/", "a_0", kNaN); })));
-  add("fit_zero_frequency_error", "lfo", kFit + kLfoD2 + " @C/LFO.h5", 2,
+  add("fit_zero_frequency_error", "fit", kFit + kLfoD2 + " @C/LFO.h5", 2,
       {"@C/LFO.h5", "attribute omega_0_err = 0: need > 0", "standard error"},
       h5_copy(kLfoD1, "LFO.h5", h5_edit([](H5Edit& e) { e.set_attr("/", "omega_0_err", 0.0); })));
-  add("fit_missing_family_attribute", "lfo", kFit + kLfoD2 + " @C/LFO.h5", 2,
+  add("fit_missing_family_attribute", "fit", kFit + kLfoD2 + " @C/LFO.h5", 2,
       {"@C/LFO.h5", "family"},
       h5_copy(kLfoD1, "LFO.h5", h5_edit([](H5Edit& e) { e.remove_attr("/", "family"); })));
-  add("fit_missing_file", "lfo", kFit + kLfoD2 + " @C/nope.h5", 2, {"@C/nope.h5", "no such file"},
+  add("fit_missing_file", "fit", kFit + kLfoD2 + " @C/nope.h5", 2, {"@C/nope.h5", "no such file"},
       nullptr);
-  add("fit_output_below_a_file", "lfo", "--fit --out @C/file/FIT.h5 " + kLfoD2 + " " + kLfoD1, 2,
+  add("fit_output_below_a_file", "fit", "--out @C/file/FIT.h5 " + kLfoD2 + " " + kLfoD1, 2,
       {"@C/file/FIT.h5", "cannot be created or written"}, blocker());
-  add("fit_prior_output_kept", "lfo", kFit + kLfoD2 + " " + kLfoQeD1, 2, {kLfoQeD1, "family"},
+  add("fit_prior_output_kept", "fit", kFit + kLfoD2 + " " + kLfoQeD1, 2, {kLfoQeD1, "family"},
       nullptr, "study/dissipative/FIT.h5", "FIT.h5");
 
   // ---- render: a study folder (a copy of the dissipative family, one defect each)
@@ -569,7 +569,7 @@ std::string expand(std::string s, const fs::path& F, const fs::path& C, const fs
 // The binaries the fixture was made with (a rebuild makes a new fixture).
 std::string fixture_stamp() {
   std::string s;
-  for (const char* b : {"coarsegrain", "lfo"}) {
+  for (const char* b : {"coarsegrain", "lfo", "fit"}) {
     const fs::path p = kBin + "/" + b;
     s += std::string(b) + " " + std::to_string(fs::file_size(p)) + " " +
          std::to_string(fs::last_write_time(p).time_since_epoch().count()) + "\n";

@@ -1,7 +1,7 @@
 // Faults: simulate killed with SIGKILL at many moments, stopped by SIGTERM and
 // SIGINT, and a full disk (a file-size limit, RLIMIT_FSIZE, set in the child before exec, with
 // SIGXFSZ ignored so that a write past it fails with EFBIG) during the writes of simulate,
-// scale, coarsegrain, lfo, lfo --fit and render. After every fault: the target is absent (or,
+// scale, coarsegrain, lfo, fit and render. After every fault: the target is absent (or,
 // when the fault came after its atomic rename, complete), no temporary file is left that could
 // be taken for it, and a rerun completes; a resumed simulate run is bit-identical (every dataset
 // and attribute, compared with the HDF5 library, except the wall_s and code_version attributes)
@@ -391,8 +391,8 @@ TEST_F(Faults, FullDiskInScaleCoarsegrainLfoFitAndRender) {
       {"lfo", "lfo", "--out " + (o / "lfo" / "LFO.h5").string() + " " + runs, o / "lfo" / "LFO.h5",
        study / "dissipative" / "d1" / "LFO.h5",
        static_cast<long>(fs::file_size(study / "dissipative" / "d1" / "LFO.h5") / 2)},
-      {"fit", "lfo",
-       "--fit --out " + (o / "fit" / "FIT.h5").string() + " " +
+      {"fit", "fit",
+       "--out " + (o / "fit" / "FIT.h5").string() + " " +
            (study / "dissipative" / "d2" / "LFO.h5").string() + " " + d1 + "/LFO.h5",
        o / "fit" / "FIT.h5", study / "dissipative" / "FIT.h5",
        static_cast<long>(fs::file_size(study / "dissipative" / "FIT.h5") / 2)},

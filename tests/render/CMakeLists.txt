@@ -2,4 +2,4 @@
 # synthetic study made by the real coarsegrain and lfo stages.
 add_test_suite(test_render_claims test_render_claims.cpp)
 add_test_suite(test_render_stage test_render_stage.cpp)
-add_dependencies(test_render_stage render coarsegrain lfo)
+add_dependencies(test_render_stage render coarsegrain lfo fit)

@@ -1,6 +1,6 @@
 // A synthetic study folder for the render tests, produced the way the pipeline produces one:
 // RUN.h5 files written with io::write_run_h5 from records whose profiles, energies and z_cm
-// follow known laws, then build/bin/coarsegrain, build/bin/lfo and build/bin/lfo --fit on them,
+// follow known laws, then build/bin/coarsegrain, build/bin/lfo and build/bin/fit on them,
 // and manifest.json / timing.log as scale and the Makefile write them.
 //
 // Per family f and diameter d (seed s = 1, 2; e_s = s - 1.5):
@@ -228,9 +228,9 @@ inline std::string build_family(const fs::path& study, const FamilySpec& f) {
   }
   std::string files, err;
   for (const auto& x : lfo_files) files += " " + x;
-  if (run_cmd(bin + "/lfo --fit --out " + (study / f.name / "FIT.h5").string() + files, nullptr,
+  if (run_cmd(bin + "/fit --out " + (study / f.name / "FIT.h5").string() + files, nullptr,
               &err) != 0)
-    return "lfo --fit " + f.name + ": " + err;
+    return "fit " + f.name + ": " + err;
   for (double d : f.fig1) {
     const std::string dir = "fig1/" + io::diameter_tag(d);
     fs::create_directories(study / dir);

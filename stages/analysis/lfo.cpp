@@ -1,0 +1,373 @@
+#include "analysis/lfo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/powerlaw_fit.h"
+#include "analysis/statistics.h"
+#include "core/number_text.h"
+
+namespace analysis {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+std::string num(double x) { return core::number_text(x, 6); }
+
+[[noreturn]] void bad(const std::string& message) { throw std::invalid_argument(message); }
+
+// The index of the first sample of the measurement window t >= t_eq.
+std::size_t window_start(std::span<const double> t, double t_eq) {
+  std::size_t i0 = 0;
+  while (i0 < t.size() && t[i0] < t_eq - 1e-9 * std::max(1.0, std::abs(t_eq))) ++i0;
+  return i0;
+}
+
+// The window's samples must be finite and uniformly spaced; returns the spacing.
+double check_window(const std::string& file, std::span<const double> t,
+                    std::span<const double> x, std::size_t i0, double t_eq) {
+  const std::size_t n = x.size();
+  if (n < 2)
+    bad(file + ": observables/z_cm: " + std::to_string(n) + " samples at t >= t_eq = " +
+        num(t_eq) + "; need a window");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(x[i]))
+      bad(file + ": observables/z_cm: sample at t = " + num(t[i0 + i]) + " is " + num(x[i]) +
+          "; every sample must be finite");
+  const double dt = (t.back() - t[i0]) / static_cast<double>(n - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::abs(t[i0 + i] - t[i0] - static_cast<double>(i) * dt) > 1e-3 * dt)
+      bad(file + ": observables/z_cm/time: sample " + std::to_string(i0 + i) + " at t = " +
+          num(t[i0 + i]) + " is off the uniform grid of step " + num(dt) +
+          "; the spectrum needs uniform sampling");
+  return dt;
+}
+
+// Welch segment samples for the run's sampling, checked against the window's length.
+std::size_t segment_samples(const std::string& file, const RunLfo& r, std::size_t n, double t_eq,
+                            const LfoOptions& opt) {
+  const double nyquist = pi / r.dt;
+  if (nyquist <= r.omega_d)
+    bad(file + ": sampling interval dt = " + num(r.dt) + ": Nyquist frequency pi/dt = " +
+        num(nyquist) + " is below the drive's omega_d = " + num(r.omega_d) +
+        " (aliasing); need dt_ts < pi/omega_d = " + num(pi / r.omega_d));
+  const auto M = static_cast<std::size_t>(std::llround(opt.segment / r.dt));
+  if (M < 4)
+    bad("--segment " + num(opt.segment) + ": " + std::to_string(M) + " samples at dt = " +
+        num(r.dt) + " (" + file + "); need at least 4 samples");
+  if (n < M)
+    bad(file + ": observables/z_cm: the window t >= t_eq = " + num(t_eq) + " holds " +
+        std::to_string(n) + " samples (" + num(r.t_window) +
+        " time units), too short for one Welch segment of " + std::to_string(M) +
+        " samples (--segment " + num(opt.segment) + ")");
+  return M;
+}
+
+// The peak of the run's spectrum in its search band, with the warnings it deserves.
+void find_run_peak(const std::string& file, RunLfo& r, const LfoOptions& opt) {
+  const double nyquist = pi / r.dt;
+  r.omega_hi = opt.omega_hi > 0 ? opt.omega_hi : r.omega_d / 2;
+  if (!(r.omega_hi > 0))
+    bad(file + ": the drive frequency omega_d = " + num(r.omega_d) +
+        " gives no default search band; pass --omega-hi");
+  if (r.omega_hi <= opt.omega_lo || r.omega_hi > nyquist)
+    bad(file + ": search band [" + num(opt.omega_lo) + ", " + num(r.omega_hi) +
+        "]: need omega_lo < omega_hi <= pi/dt = " + num(nyquist));
+  try {
+    r.peak = find_peak(r.spectrum, opt.omega_lo, r.omega_hi);
+  } catch (const std::invalid_argument& e) {
+    bad(file + ": " + e.what() + "; use a longer --segment or a wider band");
+  }
+  if (!std::isfinite(r.peak.fwhm))
+    bad(file + ": the z_cm spectrum's peak at omega = " + num(r.peak.omega0) +
+        " has no half-maximum crossing on either side; no width can be given");
+  if (!r.peak.resolved)
+    r.notes.push_back("warning: " + file +
+                      ": no resolved peak in the band: no local maximum reaches half of the "
+                      "highest bin, at omega = " +
+                      num(r.peak.omega0) + "; omega_0 is that bin");
+  else if (!r.peak.interpolated)
+    r.notes.push_back("warning: " + file + ": the peak at omega = " + num(r.peak.omega0) +
+                      " could not be interpolated; omega_0 is its bin centre");
+}
+
+}  // namespace
+
+std::string check_lfo_options(const LfoOptions& opt) {
+  if (!(opt.segment > 0) || !std::isfinite(opt.segment))
+    return "--segment " + num(opt.segment) + ": need a segment length > 0";
+  if (!(opt.omega_lo >= 0) || !std::isfinite(opt.omega_lo))
+    return "--omega-lo " + num(opt.omega_lo) + ": need omega_lo >= 0";
+  if (!(opt.omega_hi >= 0) || !std::isfinite(opt.omega_hi))
+    return "--omega-hi " + num(opt.omega_hi) + ": need omega_hi > 0";
+  return "";
+}
+
+RunLfo analyse_run_lfo(const std::string& file, std::span<const double> t,
+                       std::span<const double> z, double t_eq, double omega_d,
+                       const LfoOptions& opt) {
+  if (t.size() != z.size())
+    bad(file + ": observables/z_cm: " + std::to_string(z.size()) + " values but " +
+        std::to_string(t.size()) + " times");
+  RunLfo r;
+  r.file = file;
+  r.omega_d = omega_d;
+  const std::size_t i0 = window_start(t, t_eq);
+  const std::span<const double> x = z.subspan(i0);
+  const std::size_t n = x.size();
+  r.dt = check_window(file, t, x, i0, t_eq);
+  r.t_window = t.back() - t[i0];
+  const std::size_t M = segment_samples(file, r, n, t_eq, opt);
+  r.z_mean = mean(x);
+  r.a_0 = std::sqrt(variance(x));
+  if (!(r.a_0 > 1e-12 * std::max(std::abs(r.z_mean), 1e-300)))
+    bad(file + ": observables/z_cm: constant over the window (mean " + num(r.z_mean) +
+        ", standard deviation " + num(r.a_0) + "); no oscillation to analyse");
+  std::vector<double> dev2(n);
+  for (std::size_t i = 0; i < n; ++i) dev2[i] = (x[i] - r.z_mean) * (x[i] - r.z_mean);
+  r.a_0_err_blocked = mean_blocked(dev2).err / (2 * r.a_0);
+  r.drift = quarter_drift(x);
+  r.spectrum = welch_psd(x, r.dt, M);
+  find_run_peak(file, r, opt);
+  r.notes.push_back(file + ": " + std::to_string(n) + " samples, " +
+                    std::to_string(r.spectrum.segments) + " segments of " + std::to_string(M) +
+                    ": a_0 = " + num(r.a_0) + ", omega_0 = " + num(r.peak.omega0) +
+                    ", FWHM = " + num(r.peak.fwhm) + ", Q = " + num(r.peak.Q));
+  return r;
+}
+
+namespace {
+
+// The runs of one S_d must agree on the system and on the sampling.
+void check_same_system(const std::vector<RunLfo>& runs) {
+  const RunLfo& a = runs.front();
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    const RunLfo& b = runs[i];
+    if (b.d != a.d || b.N != a.N || b.l != a.l || b.omega_d != a.omega_d)
+      bad(b.file + ": system d = " + num(b.d) + ", N = " + std::to_string(b.N) + ", l = " +
+          num(b.l) + ", omega_d = " + num(b.omega_d) + " differs from " + a.file + " (d = " +
+          num(a.d) + ", N = " + std::to_string(a.N) + ", l = " + num(a.l) +
+          ", omega_d = " + num(a.omega_d) + "): give the seeds of one S_d");
+    if (b.spectrum.segment_samples != a.spectrum.segment_samples ||
+        std::abs(b.dt - a.dt) > 1e-9 * a.dt)
+      bad(b.file + ": sampling dt = " + num(b.dt) + " differs from " + a.file +
+          " (dt = " + num(a.dt) + "); the spectra cannot be averaged");
+    for (std::size_t k = 0; k < i; ++k)
+      if (runs[k].seed == b.seed)
+        bad(b.file + ": seed " + std::to_string(b.seed) + " repeats " + runs[k].file +
+            "; the replicas must be independent");
+  }
+}
+
+template <class Get>
+core::ValueErr over_seeds(const std::vector<RunLfo>& runs, Get get) {
+  std::vector<double> v;
+  for (const auto& r : runs) v.push_back(get(r));
+  const auto e = mean_over_replicas(v);
+  return {e.value, e.err};
+}
+
+// The seed-averaged spectrum (written up to max(omega_hi, 1.25 omega_d)) and its peak.
+void mean_spectrum(const std::vector<RunLfo>& runs, const LfoOptions& opt, core::LfoRecord& o) {
+  const RunLfo& first = runs.front();
+  const auto& s0 = first.spectrum;
+  const double w_out = std::max(first.omega_hi, 1.25 * first.omega_d);
+  std::size_t B = 0;
+  while (B < s0.omega.size() && s0.omega[B] <= w_out) ++B;
+  Spectrum mean_spec = s0;
+  std::vector<double> psd_err(s0.psd.size());
+  for (std::size_t k = 0; k < s0.psd.size(); ++k) {
+    std::vector<double> v;
+    for (const auto& r : runs) v.push_back(r.spectrum.psd[k]);
+    const auto e = mean_over_replicas(v);
+    mean_spec.psd[k] = e.value;
+    psd_err[k] = e.err;
+  }
+  for (const auto& r : runs)
+    o.psd_runs.insert(o.psd_runs.end(), r.spectrum.psd.begin(),
+                      r.spectrum.psd.begin() + static_cast<long>(B));
+  const auto mp = find_peak(mean_spec, opt.omega_lo, first.omega_hi);
+  o.omega_0_mean_spectrum = mp.omega0;
+  o.fwhm_mean_spectrum = mp.fwhm;
+  o.Q_mean_spectrum = mp.Q;
+  o.omega.assign(s0.omega.begin(), s0.omega.begin() + static_cast<long>(B));
+  o.psd.assign(mean_spec.psd.begin(), mean_spec.psd.begin() + static_cast<long>(B));
+  psd_err.resize(B);
+  o.psd_err = psd_err;
+}
+
+void seed_means(const std::vector<RunLfo>& runs, core::LfoRecord& o) {
+  const RunLfo& first = runs.front();
+  const std::size_t R = runs.size();
+  o.a_0 = over_seeds(runs, [](const RunLfo& r) { return r.a_0; });
+  o.omega_0 = over_seeds(runs, [](const RunLfo& r) { return r.peak.omega0; });
+  // A peak located on the bin grid is uncertain by at least the quantisation error of one bin,
+  // d_omega / sqrt(12) per run: seeds that agree to the bin do not make omega_0 exact.
+  o.omega_0_err_floor = first.spectrum.d_omega / std::sqrt(12.0 * static_cast<double>(R));
+  o.omega_0.err = std::max(o.omega_0.err, o.omega_0_err_floor);
+  o.fwhm = over_seeds(runs, [](const RunLfo& r) { return r.peak.fwhm; });
+  o.Q = over_seeds(runs, [](const RunLfo& r) { return r.peak.Q; });
+  // A relaxing bed drifts the same way in every seed; noise averages out over seeds.
+  o.drift_over_a0 = over_seeds(runs, [](const RunLfo& r) { return r.drift / r.a_0; });
+  if (R == 1) o.drift_over_a0.err = std::nan("");
+  o.error_kind = "replicas";
+  if (R == 1) {
+    o.a_0.err = first.a_0_err_blocked;
+    o.error_kind = "single seed: blocking for a_0, none for the rest";
+  }
+  double within = 0, drift_max = 0;
+  for (const auto& r : runs) {
+    within += r.a_0_err_blocked * r.a_0_err_blocked;
+    drift_max = std::max(drift_max, std::abs(r.drift) / r.a_0);
+    o.peaks_resolved += (r.peak.resolved && r.peak.interpolated) ? 1 : 0;
+  }
+  o.a_0_err_within = std::sqrt(within) / static_cast<double>(R);
+  o.drift_max_over_a0 = drift_max;
+}
+
+core::LfoRun run_row(const RunLfo& r) {
+  core::LfoRun w;
+  w.file = r.file;
+  w.seed = static_cast<std::int64_t>(r.seed);
+  w.a_0 = r.a_0;
+  w.a_0_err_blocked = r.a_0_err_blocked;
+  w.omega_0 = r.peak.omega0;
+  w.fwhm = r.peak.fwhm;
+  w.Q = r.peak.Q;
+  w.psd_peak = r.peak.psd_peak;
+  w.z_mean = r.z_mean;
+  w.t_window = r.t_window;
+  w.drift = r.drift;
+  w.resolved = r.peak.resolved ? 1 : 0;
+  w.interpolated = r.peak.interpolated ? 1 : 0;
+  return w;
+}
+
+}  // namespace
+
+core::LfoRecord reduce_lfo(const std::vector<RunLfo>& runs, const LfoOptions& opt) {
+  if (runs.empty()) bad("lfo: no runs");
+  check_same_system(runs);
+  const RunLfo& first = runs.front();
+  core::LfoRecord o;
+  o.d = first.d;
+  o.N = first.N;
+  o.l = first.l;
+  o.omega_d = first.omega_d;
+  o.family = first.family;
+  o.n_seeds = static_cast<std::int64_t>(runs.size());
+  o.segment = opt.segment;
+  o.segment_samples = static_cast<std::int64_t>(first.spectrum.segment_samples);
+  o.segments = static_cast<std::int64_t>(first.spectrum.segments);
+  o.dt = first.dt;
+  o.d_omega = first.spectrum.d_omega;
+  o.omega_lo = opt.omega_lo;
+  o.omega_hi = first.omega_hi;
+  seed_means(runs, o);
+  mean_spectrum(runs, opt, o);
+  for (const auto& r : runs) {
+    o.inputs.push_back(r.file);
+    o.runs.push_back(run_row(r));
+  }
+  return o;
+}
+
+namespace {
+
+// The fit inputs: one family, each diameter once, errors usable as weights.
+void check_fit_inputs(const std::vector<core::LfoRecord>& sds,
+                      const std::vector<std::string>& files) {
+  for (std::size_t i = 0; i < sds.size(); ++i) {
+    for (const auto& [name, v] : {std::pair<const char*, double>{"a_0_err", sds[i].a_0.err},
+                                  {"omega_0_err", sds[i].omega_0.err}})
+      if (!(v > 0) || !std::isfinite(v))
+        bad(files[i] + ": attribute " + name + " = " + num(v) +
+            ": need > 0 (the weighted fit needs a standard error" +
+            (std::string(name) == "omega_0_err" ? "; run lfo with two or more seeds)" : ")"));
+    for (std::size_t k = 0; k < i; ++k) {
+      if (sds[i].d == sds[k].d)
+        bad(files[i] + ": d = " + num(sds[i].d) + " repeats " + files[k] +
+            "; give one LFO.h5 per diameter");
+      if (sds[i].family != sds[k].family)
+        bad(files[i] + ": family \"" + sds[i].family + "\" differs from " + files[k] + " (\"" +
+            sds[k].family + "\"); give one family");
+    }
+  }
+  if (sds.size() < 2)
+    bad((files.empty() ? std::string("fit") : files.front()) + ": " +
+        std::to_string(sds.size()) + " diameter(s); a fit against d needs at least two");
+}
+
+core::FitLine line(const PowerLawFit& f) {
+  return {f.C, f.C_err, f.beta, f.beta_err, f.cov_lnC_beta, f.chi2_dof,
+          static_cast<std::int64_t>(f.dof)};
+}
+
+// a_0 = C d^beta over the diameters d <= kSmallD.
+void small_d_fit(core::FitRecord& o) {
+  std::vector<double> a, e;
+  o.small_d_max = kSmallD;
+  for (std::size_t i = 0; i < o.d.size(); ++i)
+    if (o.d[i] <= kSmallD * (1 + 1e-12)) {
+      o.small_d_diameters.push_back(o.d[i]);
+      a.push_back(o.a_0[i]);
+      e.push_back(o.a_0_err[i]);
+    }
+  if (o.small_d_diameters.size() < 2) {
+    o.small_d_why = std::to_string(o.small_d_diameters.size()) + " diameter(s) with d <= " +
+                    core::number_text(kSmallD);
+    return;
+  }
+  try {
+    o.small_d = line(fit_power_law(o.small_d_diameters, a, e));
+    o.small_d_ok = true;
+  } catch (const std::exception& ex) {
+    o.small_d_why = ex.what();
+  }
+}
+
+}  // namespace
+
+core::FitRecord fit_family(const std::vector<core::LfoRecord>& sds_in,
+                           const std::vector<std::string>& files_in,
+                           std::vector<std::string>& notes) {
+  check_fit_inputs(sds_in, files_in);
+  std::vector<std::size_t> order(sds_in.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return sds_in[a].d > sds_in[b].d; });
+  core::FitRecord o;
+  o.family = sds_in.front().family;
+  for (const std::size_t i : order) {
+    const auto& s = sds_in[i];
+    o.d.push_back(s.d);
+    o.a_0.push_back(s.a_0.value);
+    o.a_0_err.push_back(s.a_0.err);
+    o.omega_0.push_back(s.omega_0.value);
+    o.omega_0_err.push_back(s.omega_0.err);
+    o.Q.push_back(s.Q.value);
+    o.Q_err.push_back(s.Q.err);
+    o.N.push_back(static_cast<double>(s.N));
+    o.n_seeds.push_back(static_cast<double>(s.n_seeds));
+    o.inputs.push_back(files_in[i]);
+    if (s.peaks_resolved < s.n_seeds) {
+      ++o.peaks_unresolved;
+      notes.push_back("warning: " + files_in[i] + ": " +
+                      std::to_string(s.n_seeds - s.peaks_resolved) + " of " +
+                      std::to_string(s.n_seeds) +
+                      " seeds have no resolved spectral peak (omega_0 is the highest band bin)");
+    }
+  }
+  o.half = line(fit_power_law_fixed(o.d, o.a_0, o.a_0_err, 0.5));
+  o.free = line(fit_power_law(o.d, o.a_0, o.a_0_err));
+  const auto wm = weighted_mean(o.omega_0, o.omega_0_err);
+  o.omega_mean = {wm.value, wm.err};
+  o.omega_mean_chi2_dof = wm.chi2_dof;
+  o.omega = line(fit_power_law(o.d, o.omega_0, o.omega_0_err));
+  small_d_fit(o);
+  return o;
+}
+
+}  // namespace analysis

@@ -1,0 +1,65 @@
+// The low-frequency oscillation of the bed's centre of mass (docs/PHYSICS.md section 4) and the
+// family fits across diameters. Per run, over the measurement window t >= t_eq: a_0 = sample
+// standard deviation of z_cm (n - 1 denominator); the Welch PSD of z_cm - mean (spectrum.h);
+// omega_0, FWHM and Q from the highest local maximum in [omega_lo, omega_hi] (find_peak;
+// default omega_hi = omega_d / 2); the drift (mean of the window's last quarter minus its
+// first's). Across seeds: means and standard errors (mean_over_replicas; with a single seed
+// a_0_err comes from block averaging of (z - mean)^2 and the other errors are 0) and the mean
+// spectrum. Family fits: a_0 = C d^(1/2), a_0 = C d^beta over all d and over d <= kSmallD,
+// omega_0 as a weighted mean and as C_omega d^omega_slope (powerlaw_fit.h).
+// Bad input throws std::invalid_argument with a message naming the file; no I/O here.
+#pragma once
+#include <cstdint>
+#include <numbers>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "analysis/spectrum.h"
+#include "core/lfo_record.h"
+
+namespace analysis {
+
+// The family's small-d fit covers the diameters d <= kSmallD (the paper: "for d small enough").
+inline constexpr double kSmallD = 1.0;
+
+struct LfoOptions {
+  double segment = 100;                      // Welch segment length [time units]
+  double omega_lo = 2 * std::numbers::pi / 100;  // peak search band [sqrt(g/d_1)]
+  double omega_hi = 0;                       // 0: omega_d / 2
+};
+
+// One run's oscillation. file, family, seed, d, l, N identify it (set by the caller).
+struct RunLfo {
+  std::string file, family;
+  std::uint64_t seed = 0;
+  double d = 0, l = 0;
+  std::int64_t N = 0;
+  double omega_d = 0, dt = 0, z_mean = 0, t_window = 0;
+  double a_0 = 0, a_0_err_blocked = 0;
+  double drift = 0;  // z_cm mean of the window's last quarter minus its first quarter's
+  double omega_hi = 0;
+  Spectrum spectrum;
+  Peak peak;
+  std::vector<std::string> notes;  // warnings and a one-line summary, for the log
+};
+
+// "" when the options are usable, else the message naming the option.
+std::string check_lfo_options(const LfoOptions& opt);
+
+// The oscillation of the series z(t) over t >= t_eq of the run in `file`, driven at omega_d.
+RunLfo analyse_run_lfo(const std::string& file, std::span<const double> t,
+                       std::span<const double> z, double t_eq, double omega_d,
+                       const LfoOptions& opt);
+
+// The seeds of one S_d (checked to be one system with one sampling) reduced to its record
+// (code_version left empty).
+core::LfoRecord reduce_lfo(const std::vector<RunLfo>& runs, const LfoOptions& opt);
+
+// The family fits over the LFO records of one family's diameters (files: where each was read,
+// for messages). Needs two or more diameters, one family, no diameter twice, and a_0_err,
+// omega_0_err > 0. The table is sorted by decreasing d; notes receives warnings.
+core::FitRecord fit_family(const std::vector<core::LfoRecord>& sds,
+                           const std::vector<std::string>& files, std::vector<std::string>& notes);
+
+}  // namespace analysis

@@ -1,0 +1,193 @@
+// FIT.h5 and the CSVs beside it (io/lfo_h5.h).
+#include <cmath>
+#include <filesystem>
+
+#include "core/number_text.h"
+#include "io/atomic_file.h"
+#include "io/code_version.h"
+#include "io/csv.h"
+#include "io/errors.h"
+#include "io/h5_file.h"
+#include "io/lfo_h5.h"
+
+namespace io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void write_fit_csvs(const fs::path& dir, const core::FitRecord& r) {
+  const std::vector<std::string> comment = {
+      std::string("fit ") + code_version() + ": family " + r.family +
+      "; weighted least squares in log space, errors from the seeds"};
+  write_csv((dir / "table.csv").string(),
+            {"d [d_1]", "a_0 [d_1]", "a_0_err [d_1]", "omega_0 [sqrt(g/d_1)]",
+             "omega_0_err [sqrt(g/d_1)]", "Q [1]", "Q_err [1]"},
+            {r.d, r.a_0, r.a_0_err, r.omega_0, r.omega_0_err, r.Q, r.Q_err}, comment);
+  write_csv(
+      (dir / "fits.csv").string(),
+      {"C_half [d_1^(1/2)]", "C_half_err [d_1^(1/2)]", "chi2_dof_half [1]", "C [d_1]",
+       "C_err [d_1]", "beta [1]", "beta_err [1]", "chi2_dof [1]", "omega_mean [sqrt(g/d_1)]",
+       "omega_mean_err [sqrt(g/d_1)]", "omega_amp [sqrt(g/d_1)]", "omega_amp_err [sqrt(g/d_1)]",
+       "omega_slope [1]", "omega_slope_err [1]"},
+      {{r.half.C},
+       {r.half.C_err},
+       {r.half.chi2_dof},
+       {r.free.C},
+       {r.free.C_err},
+       {r.free.beta},
+       {r.free.beta_err},
+       {r.free.chi2_dof},
+       {r.omega_mean.value},
+       {r.omega_mean.err},
+       {r.omega.C},
+       {r.omega.C_err},
+       {r.omega.beta},
+       {r.omega.beta_err}},
+      comment);
+}
+
+void write_fit_attrs(H5Writer& h5, const core::FitRecord& r) {
+  h5.attr("/", "family", r.family);
+  h5.attr("/", "n_diameters", static_cast<std::int64_t>(r.d.size()));
+  h5.attr("/", "peaks_unresolved", r.peaks_unresolved);
+  h5.attr("/", "inputs", r.inputs);
+  h5.attr("/", "code_version", code_version());
+  h5.attr("/", "C_half", r.half.C);
+  h5.attr("/", "C_half_err", r.half.C_err);
+  h5.attr("/", "chi2_dof_half", r.half.chi2_dof);
+  h5.attr("/", "dof_half", r.half.dof);
+  h5.attr("/", "C", r.free.C);
+  h5.attr("/", "C_err", r.free.C_err);
+  h5.attr("/", "beta", r.free.beta);
+  h5.attr("/", "beta_err", r.free.beta_err);
+  h5.attr("/", "cov_lnC_beta", r.free.cov_lnC_beta);
+  h5.attr("/", "chi2_dof", r.free.chi2_dof);
+  h5.attr("/", "dof", r.free.dof);
+  h5.attr("/", "omega_mean", r.omega_mean.value);
+  h5.attr("/", "omega_mean_err", r.omega_mean.err);
+  h5.attr("/", "omega_mean_chi2_dof", r.omega_mean_chi2_dof);
+  h5.attr("/", "omega_amp", r.omega.C);
+  h5.attr("/", "omega_amp_err", r.omega.C_err);
+  h5.attr("/", "omega_slope", r.omega.beta);
+  h5.attr("/", "omega_slope_err", r.omega.beta_err);
+  h5.attr("/", "omega_slope_chi2_dof", r.omega.chi2_dof);
+  h5.attr("/", "small_d_max", r.small_d_max);
+  h5.attr("/", "small_d_ok", static_cast<std::int64_t>(r.small_d_ok));
+  h5.attr("/", "small_d_why", r.small_d_why);
+  h5.attr("/", "small_d_C", r.small_d.C);
+  h5.attr("/", "small_d_C_err", r.small_d.C_err);
+  h5.attr("/", "small_d_beta", r.small_d.beta);
+  h5.attr("/", "small_d_beta_err", r.small_d.beta_err);
+  h5.attr("/", "small_d_chi2_dof", r.small_d.chi2_dof);
+  h5.attr("/", "small_d_dof", r.small_d.dof);
+}
+
+std::string num(double x) { return core::number_text(x, 6); }
+
+// A fit value: finite, or NaN where allowed (chi2/dof with no degree of freedom).
+double fit_attr(const H5Reader& h, const std::string& name, bool nan_ok = false) {
+  const double v = h.attr_double("/", name);
+  if (!std::isfinite(v) && !(nan_ok && std::isnan(v)))
+    throw InputError(h.path() + ": attribute " + name + " = " + num(v) +
+                     ": must be a finite number");
+  return v;
+}
+
+double fit_err(const H5Reader& h, const std::string& name) {
+  const double v = fit_attr(h, name);
+  if (v < 0)
+    throw InputError(h.path() + ": attribute " + name + " = " + num(v) +
+                     ": a standard error must be >= 0");
+  return v;
+}
+
+core::FitLine read_line(const H5Reader& h, const std::string& C, const std::string& beta,
+                        const std::string& chi2, const std::string& dof) {
+  core::FitLine l;
+  l.C = fit_attr(h, C);
+  l.C_err = fit_err(h, C + "_err");
+  if (!beta.empty()) {
+    l.beta = fit_attr(h, beta);
+    l.beta_err = fit_err(h, beta + "_err");
+  }
+  l.chi2_dof = fit_attr(h, chi2, true);
+  if (!dof.empty()) l.dof = h.attr_int("/", dof);
+  return l;
+}
+
+std::vector<double> table(const H5Reader& h, const std::string& name, std::size_t n) {
+  auto v = h.doubles("table/" + name);
+  if (v.size() != n)
+    throw InputError(h.path() + ": table/" + name + ": " + std::to_string(v.size()) +
+                     " values, expected " + std::to_string(n));
+  return v;
+}
+
+}  // namespace
+
+void write_fit_h5(const std::string& path, const core::FitRecord& r) {
+  require_writable_parent(path);
+  const fs::path csv_dir = fs::path(path).parent_path() / "fit";
+  require_writable_parent(csv_dir / "table.csv");
+  write_fit_csvs(csv_dir, r);
+  H5Writer h5(path);
+  h5.write("table/d", r.d);
+  h5.write("table/N", r.N);
+  h5.write("table/n_seeds", r.n_seeds);
+  h5.write("table/a_0", r.a_0);
+  h5.write("table/a_0_err", r.a_0_err);
+  h5.write("table/omega_0", r.omega_0);
+  h5.write("table/omega_0_err", r.omega_0_err);
+  h5.write("table/Q", r.Q);
+  h5.write("table/Q_err", r.Q_err);
+  h5.write_strings("table/file", r.inputs);
+  std::vector<std::int64_t> in_small(r.d.size(), 0);  // a flag per row: no empty datasets
+  for (std::size_t i = 0; i < r.d.size(); ++i)
+    for (const double x : r.small_d_diameters) in_small[i] |= x == r.d[i] ? 1 : 0;
+  h5.write("table/in_small_d", in_small);
+  write_fit_attrs(h5, r);
+  h5.commit();
+}
+
+core::FitRecord read_fit_h5(const std::string& path) {
+  const H5Reader h(path);
+  core::FitRecord r;
+  r.family = h.attr_string("/", "family");
+  const auto n = h.attr_int("/", "n_diameters");
+  if (n < 2)
+    throw InputError(path + ": attribute n_diameters = " + std::to_string(n) + ": need >= 2");
+  r.code_version = h.attr_string("/", "code_version");
+  r.inputs = h.attr_strings("/", "inputs");
+  r.peaks_unresolved = h.attr_int("/", "peaks_unresolved");
+  r.half = read_line(h, "C_half", "", "chi2_dof_half", "dof_half");
+  r.free = read_line(h, "C", "beta", "chi2_dof", "dof");
+  r.free.cov_lnC_beta = fit_attr(h, "cov_lnC_beta");
+  r.omega_mean = {fit_attr(h, "omega_mean"), fit_err(h, "omega_mean_err")};
+  r.omega_mean_chi2_dof = fit_attr(h, "omega_mean_chi2_dof", true);
+  r.omega = read_line(h, "omega_amp", "omega_slope", "omega_slope_chi2_dof", "");
+  r.small_d_max = fit_attr(h, "small_d_max");
+  r.small_d_ok = h.attr_int("/", "small_d_ok") != 0;
+  r.small_d_why = h.attr_string("/", "small_d_why");
+  r.small_d = read_line(h, "small_d_C", "small_d_beta", "small_d_chi2_dof", "small_d_dof");
+  const auto D = static_cast<std::size_t>(n);
+  for (const auto& [name, v] : {std::pair<const char*, std::vector<double>*>{"d", &r.d},
+                                {"N", &r.N},
+                                {"n_seeds", &r.n_seeds},
+                                {"a_0", &r.a_0},
+                                {"a_0_err", &r.a_0_err},
+                                {"omega_0", &r.omega_0},
+                                {"omega_0_err", &r.omega_0_err},
+                                {"Q", &r.Q},
+                                {"Q_err", &r.Q_err}})
+    *v = table(h, name, D);
+  const auto in_small = h.int64s("table/in_small_d");
+  if (in_small.size() != D)
+    throw InputError(path + ": table/in_small_d: " + std::to_string(in_small.size()) +
+                     " values, expected " + std::to_string(D));
+  for (std::size_t i = 0; i < D; ++i)
+    if (in_small[i]) r.small_d_diameters.push_back(r.d[i]);
+  return r;
+}
+
+}  // namespace io

@@ -1,0 +1,241 @@
+#include "io/lfo_h5.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/number_text.h"
+#include "io/atomic_file.h"
+#include "io/code_version.h"
+#include "io/csv.h"
+#include "io/errors.h"
+#include "io/h5_file.h"
+
+namespace io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double x) { return core::number_text(x, 6); }
+
+void write_lfo_csvs(const fs::path& dir, const core::LfoRecord& r) {
+  const std::vector<std::string> comment = {
+      std::string("lfo ") + code_version() + ": d = " + num(r.d) + ", N = " +
+      std::to_string(r.N) + ", " + std::to_string(r.n_seeds) + " seeds, Welch segment " +
+      num(r.segment) + " (Hann, 50% overlap), one-sided PSD in omega (integral = variance)"};
+  write_csv((dir / "spectrum.csv").string(),
+            {"omega [sqrt(g/d_1)]", "psd [d_1^2 sqrt(d_1/g)]", "psd_err [d_1^2 sqrt(d_1/g)]"},
+            {r.omega, r.psd, r.psd_err}, comment);
+  write_csv((dir / "summary.csv").string(),
+            {"d [d_1]", "N [1]", "n_seeds [1]", "a_0 [d_1]", "a_0_err [d_1]",
+             "omega_0 [sqrt(g/d_1)]", "omega_0_err [sqrt(g/d_1)]", "fwhm [sqrt(g/d_1)]",
+             "fwhm_err [sqrt(g/d_1)]", "Q [1]", "Q_err [1]", "omega_d [sqrt(g/d_1)]"},
+            {{r.d},
+             {static_cast<double>(r.N)},
+             {static_cast<double>(r.n_seeds)},
+             {r.a_0.value},
+             {r.a_0.err},
+             {r.omega_0.value},
+             {r.omega_0.err},
+             {r.fwhm.value},
+             {r.fwhm.err},
+             {r.Q.value},
+             {r.Q.err},
+             {r.omega_d}},
+            comment);
+}
+
+// The attributes <name> and <name>_err on the root.
+void value_attr(H5Writer& h5, const std::string& name, const core::ValueErr& v) {
+  h5.attr("/", name, v.value);
+  h5.attr("/", name + "_err", v.err);
+}
+
+void write_lfo_runs(H5Writer& h5, const core::LfoRecord& r) {
+  std::vector<std::int64_t> seeds, resolved, interpolated;
+  std::vector<double> a0, w0, fw, Q, pk, zm, tw, be, dr;
+  std::vector<std::string> files;
+  for (const auto& x : r.runs) {
+    seeds.push_back(x.seed);
+    resolved.push_back(x.resolved);
+    interpolated.push_back(x.interpolated);
+    a0.push_back(x.a_0);
+    w0.push_back(x.omega_0);
+    fw.push_back(x.fwhm);
+    Q.push_back(x.Q);
+    pk.push_back(x.psd_peak);
+    zm.push_back(x.z_mean);
+    tw.push_back(x.t_window);
+    be.push_back(x.a_0_err_blocked);
+    dr.push_back(x.drift);
+    files.push_back(x.file);
+  }
+  h5.write("runs/seed", seeds);
+  h5.write("runs/a_0", a0);
+  h5.write("runs/omega_0", w0);
+  h5.write("runs/fwhm", fw);
+  h5.write("runs/Q", Q);
+  h5.write("runs/psd_peak", pk);
+  h5.write("runs/z_mean", zm);
+  h5.write("runs/t_window", tw);
+  h5.write("runs/a_0_err_blocked", be);
+  h5.write("runs/drift", dr);
+  h5.write("runs/resolved", resolved);
+  h5.write("runs/interpolated", interpolated);
+  h5.write_strings("runs/file", files);
+}
+
+void write_lfo_attrs(H5Writer& h5, const core::LfoRecord& r) {
+  h5.attr("/", "d", r.d);
+  h5.attr("/", "N", r.N);
+  h5.attr("/", "l", r.l);
+  h5.attr("/", "omega_d", r.omega_d);
+  h5.attr("/", "family", r.family);
+  h5.attr("/", "n_seeds", r.n_seeds);
+  h5.attr("/", "segment", r.segment);
+  h5.attr("/", "segment_samples", r.segment_samples);
+  h5.attr("/", "segments", r.segments);
+  h5.attr("/", "dt", r.dt);
+  h5.attr("/", "d_omega", r.d_omega);
+  h5.attr("/", "omega_lo", r.omega_lo);
+  h5.attr("/", "omega_hi", r.omega_hi);
+  value_attr(h5, "a_0", r.a_0);
+  h5.attr("/", "a_0_err_within", r.a_0_err_within);
+  value_attr(h5, "omega_0", r.omega_0);
+  h5.attr("/", "omega_0_err_floor", r.omega_0_err_floor);
+  value_attr(h5, "fwhm", r.fwhm);
+  value_attr(h5, "Q", r.Q);
+  h5.attr("/", "omega_0_mean_spectrum", r.omega_0_mean_spectrum);
+  h5.attr("/", "fwhm_mean_spectrum", r.fwhm_mean_spectrum);
+  h5.attr("/", "Q_mean_spectrum", r.Q_mean_spectrum);
+  h5.attr("/", "peaks_resolved", r.peaks_resolved);
+  h5.attr("/", "drift_max_over_a0", r.drift_max_over_a0);
+  h5.attr("/", "drift_over_a0", r.drift_over_a0.value);
+  h5.attr("/", "drift_over_a0_err", r.drift_over_a0.err);
+  h5.attr("/", "inputs", r.inputs);
+  h5.attr("/", "code_version", code_version());
+  h5.attr("/", "error_kind", r.error_kind);
+}
+
+// ---- reading
+
+double finite_attr(const H5Reader& h, const std::string& name) {
+  const double v = h.attr_double("/", name);
+  if (!std::isfinite(v))
+    throw InputError(h.path() + ": attribute " + name + " = " + num(v) +
+                     ": must be a finite number");
+  return v;
+}
+
+double positive_attr(const H5Reader& h, const std::string& name) {
+  const double v = h.attr_double("/", name);
+  if (!(v > 0) || !std::isfinite(v))
+    throw InputError(h.path() + ": attribute " + name + " = " + num(v) + ": need > 0");
+  return v;
+}
+
+// <name> (finite, or > 0 when `positive`) and <name>_err (finite and >= 0).
+core::ValueErr value_err(const H5Reader& h, const std::string& name, bool positive = false) {
+  core::ValueErr v{positive ? positive_attr(h, name) : finite_attr(h, name),
+                   finite_attr(h, name + "_err")};
+  if (v.err < 0)
+    throw InputError(h.path() + ": attribute " + name + "_err = " + num(v.err) +
+                     ": a standard error must be >= 0");
+  return v;
+}
+
+std::vector<double> finite_column(const H5Reader& h, const std::string& dataset, std::size_t n) {
+  auto v = h.doubles(dataset);
+  if (n != 0 && v.size() != n)
+    throw InputError(h.path() + ": " + dataset + ": " + std::to_string(v.size()) +
+                     " values, expected " + std::to_string(n));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw InputError(h.path() + ": " + dataset + "[" + std::to_string(i) + "] = " + num(v[i]) +
+                       ": must be a finite number");
+  return v;
+}
+
+void read_lfo_spectrum(const H5Reader& h, core::LfoRecord& r) {
+  r.omega = finite_column(h, "spectrum/omega", 0);
+  if (r.omega.size() < 2) throw InputError(h.path() + ": spectrum/omega: fewer than 2 bins");
+  r.psd = finite_column(h, "spectrum/psd", r.omega.size());
+  r.psd_err = finite_column(h, "spectrum/psd_err", r.omega.size());
+  r.psd_runs = h.doubles("spectrum/psd_runs");
+}
+
+void read_lfo_runs(const H5Reader& h, core::LfoRecord& r) {
+  const auto seeds = h.int64s("runs/seed");
+  const auto n = seeds.size();
+  const auto col = [&](const char* name) { return h.doubles(std::string("runs/") + name); };
+  const auto a0 = col("a_0"), w0 = col("omega_0"), fw = col("fwhm"), Q = col("Q");
+  const auto pk = col("psd_peak"), zm = col("z_mean"), tw = col("t_window");
+  const auto be = col("a_0_err_blocked"), dr = col("drift");
+  const auto res = h.int64s("runs/resolved"), itp = h.int64s("runs/interpolated");
+  const auto files = h.strings("runs/file");
+  for (const auto* v : {&a0, &w0, &fw, &Q, &pk, &zm, &tw, &be, &dr})
+    if (v->size() != n) throw InputError(h.path() + ": runs/*: datasets of unequal length");
+  if (res.size() != n || itp.size() != n || files.size() != n)
+    throw InputError(h.path() + ": runs/*: datasets of unequal length");
+  for (std::size_t i = 0; i < n; ++i)
+    r.runs.push_back({files[i], seeds[i], a0[i], be[i], w0[i], fw[i], Q[i], pk[i], zm[i], tw[i],
+                      dr[i], res[i], itp[i]});
+}
+
+}  // namespace
+
+void write_lfo_h5(const std::string& path, const core::LfoRecord& r) {
+  require_writable_parent(path);
+  const fs::path csv_dir = fs::path(path).parent_path() / "lfo";
+  require_writable_parent(csv_dir / "summary.csv");
+  write_lfo_csvs(csv_dir, r);
+  H5Writer h5(path);
+  write_lfo_attrs(h5, r);
+  h5.write("spectrum/omega", r.omega);
+  h5.write("spectrum/psd", r.psd);
+  h5.write("spectrum/psd_err", r.psd_err);
+  h5.write("spectrum/psd_runs", r.psd_runs,
+           {static_cast<std::uint64_t>(r.runs.size()), static_cast<std::uint64_t>(r.omega.size())});
+  write_lfo_runs(h5, r);
+  h5.commit();
+}
+
+core::LfoRecord read_lfo_h5(const std::string& path) {
+  const H5Reader h(path);
+  core::LfoRecord r;
+  r.d = positive_attr(h, "d");
+  r.N = h.attr_int("/", "N");
+  r.n_seeds = h.attr_int("/", "n_seeds");
+  r.peaks_resolved = h.attr_int("/", "peaks_resolved");
+  r.family = h.attr_string("/", "family");
+  r.a_0 = value_err(h, "a_0", true);
+  r.omega_0 = value_err(h, "omega_0", true);
+  r.fwhm = value_err(h, "fwhm");
+  r.Q = value_err(h, "Q");
+  r.code_version = h.attr_string("/", "code_version");
+  r.error_kind = h.attr_string("/", "error_kind");
+  r.inputs = h.attr_strings("/", "inputs");
+  for (const auto& [name, v] : {std::pair<const char*, double*>{"l", &r.l},
+                                {"omega_d", &r.omega_d},
+                                {"segment", &r.segment},
+                                {"dt", &r.dt},
+                                {"d_omega", &r.d_omega},
+                                {"omega_lo", &r.omega_lo},
+                                {"omega_hi", &r.omega_hi},
+                                {"a_0_err_within", &r.a_0_err_within},
+                                {"omega_0_err_floor", &r.omega_0_err_floor},
+                                {"omega_0_mean_spectrum", &r.omega_0_mean_spectrum},
+                                {"fwhm_mean_spectrum", &r.fwhm_mean_spectrum},
+                                {"Q_mean_spectrum", &r.Q_mean_spectrum},
+                                {"drift_max_over_a0", &r.drift_max_over_a0},
+                                {"drift_over_a0", &r.drift_over_a0.value},
+                                {"drift_over_a0_err", &r.drift_over_a0.err}})
+    *v = h.attr_double("/", name);  // drift_over_a0_err is NaN with one seed
+  r.segment_samples = h.attr_int("/", "segment_samples");
+  r.segments = h.attr_int("/", "segments");
+  read_lfo_spectrum(h, r);
+  read_lfo_runs(h, r);
+  return r;
+}
+
+}  // namespace io
