@@ -136,14 +136,15 @@ $(R)/%/RUN.h5: $(R)/%/RUN.json $(BIN)/simulate
 	$(call timed,simulate,$@,$(LAUNCH_SIMULATE) $(BIN)/simulate --params $< --out $@ --resume,$(R)/$*/simulate.json)
 
 # coarsegrain and lfo: one FIELDS.h5 and one LFO.h5 per S_d, over its seeds; continuum: the
-# steady hydrodynamic solution of each S_d beside its FIELDS.h5 (docs/CONTINUUM.md).
+# steady hydrodynamic solution of each S_d beside its FIELDS.h5, which also carries the system
+# (docs/CONTINUUM.md).
 define SD_RULES
 $(R)/$(1)/FIELDS.h5: $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) $(BIN)/coarsegrain
 	$$(call timed,coarsegrain,$$@,$(BIN)/coarsegrain --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5),$(R)/$(1)/coarsegrain.json)
 $(R)/$(1)/LFO.h5: $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5) $(BIN)/lfo
 	$$(call timed,lfo,$$@,$(BIN)/lfo --segment $(LFO_SEGMENT) --out $$@ $(foreach r,$($(1)_RUNS),$(R)/$(r)/RUN.h5),$(R)/$(1)/lfo.json)
 $(R)/$(1)/CONTINUUM.h5: $(R)/$(1)/FIELDS.h5 $(BIN)/continuum
-	$$(call timed,continuum,$$@,$(BIN)/continuum --run $(R)/$(firstword $($(1)_RUNS))/RUN.json --fields $(R)/$(1)/FIELDS.h5 --out $$@,$(R)/$(1)/continuum.json)
+	$$(call timed,continuum,$$@,$(BIN)/continuum --fields $(R)/$(1)/FIELDS.h5 --out $$@,$(R)/$(1)/continuum.json)
 endef
 $(foreach sd,$(SD_DIRS),$(eval $(call SD_RULES,$(sd))))
 

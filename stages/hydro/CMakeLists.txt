@@ -3,6 +3,7 @@
 add_library(granular_hydro STATIC
   closures.cpp
   column.cpp
+  compare.cpp
 )
 target_include_directories(granular_hydro PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(granular_hydro PUBLIC granular_core Eigen3::Eigen)

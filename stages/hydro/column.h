@@ -114,4 +114,21 @@ struct ColumnSample {
 };
 ColumnSample sample_column(const ColumnSolution& s, const std::vector<double>& z);
 
+// One-line descriptions of the closures, the method and the wall model, for the provenance of
+// the continuum stage's outputs.
+inline constexpr const char* kClosures =
+    "Revised Enskog, Garzo & Dufty PRE 59, 5895 (1999), first Sonine approximation (as in MFIX "
+    "GD_1999): p = rho_p phi T [1 + 2 (1 + e) phi chi], kappa = kappa_0 kappa*, "
+    "mu_n = (T kappa_0 / n) mu*, I = (3/2) rho_p phi T zeta_0* nu_0; chi: Carnahan-Starling "
+    "below phi_f = 0.49, chi_CS(phi_f) (phi_c - phi_f)/(phi_c - phi) above (phi_c = 0.64)";
+inline constexpr const char* kMethod =
+    "shooting from the floor on (ln p, ln T, q) with adaptive Dormand-Prince 5(4) (rtol 1e-10); "
+    "p(0) = rho_p g F (mass); q(0) bracketed and bisected to 1e-13 so that q -> 0 at the top "
+    "(too high: T -> 0 at finite z; too low: q < 0); wall_input: Brent on ln T(0) for "
+    "q(0) = J_wall; the column ends where p < 1e-9 p(0)";
+inline constexpr const char* kWall =
+    "small-amplitude sinusoidal floor, Maxwellian gas at the floor, to O(u_b^2): "
+    "J = rho_w [(1 + r_w)(u_b^2/2) sqrt(2 T0/pi) - (1 - r_w^2) T0^(3/2)/sqrt(2 pi)], "
+    "u_b = A omega; rho_w = p(0)/T0 (contact theorem; --wall-density bulk: rho_p phi(0))";
+
 }  // namespace hydro

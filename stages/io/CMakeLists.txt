@@ -8,6 +8,7 @@ add_library(granular_io STATIC
   csv.cpp
   run_h5.cpp
   lfo_h5.cpp
+  fields_h5.cpp
   fit_h5.cpp
   start_profile.cpp
 )

@@ -380,4 +380,14 @@ core::RunRecord read_run_h5_series(const std::string& path) {
   return read(path, false);
 }
 
+RunFile run_file_of(const core::RunRecord& record, const std::string& file) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(record.run_json);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file + ": attribute run_json: not valid JSON (" + e.what() + ")");
+  }
+  return parse_run_json(j, file + " (attribute run_json)");
+}
+
 }  // namespace io

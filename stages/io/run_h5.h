@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/run_record.h"
+#include "io/params.h"
 
 namespace io {
 
@@ -19,5 +20,9 @@ core::RunRecord read_run_h5(const std::string& path);
 // Like read_run_h5 but skips the snapshots (positions and velocities; `snapshots` stays empty):
 // the series, the profiles and every attribute, validated the same way.
 core::RunRecord read_run_h5_series(const std::string& path);
+
+// The RUN.json a run was started from (its attribute run_json), parsed and validated as
+// read_run_file does; `file` is the RUN.h5 the record was read from, for messages.
+RunFile run_file_of(const core::RunRecord& record, const std::string& file);
 
 }  // namespace io

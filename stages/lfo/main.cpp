@@ -17,28 +17,16 @@
 #include "analysis/lfo.h"
 #include "io/errors.h"
 #include "io/lfo_h5.h"
-#include "io/params.h"
 #include "io/run_h5.h"
 
 namespace {
-
-// The run's RUN.json (attribute run_json): the drive frequency and the family.
-io::RunFile run_json_of(const core::RunRecord& rec, const std::string& file) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(rec.run_json);
-  } catch (const nlohmann::json::exception& e) {
-    throw io::InputError(file + ": attribute run_json: not valid JSON (" + e.what() + ")");
-  }
-  return io::parse_run_json(j, file + " (attribute run_json)");
-}
 
 analysis::RunLfo analyse_run(const std::string& file, const analysis::LfoOptions& opt) {
   const core::RunRecord rec = io::read_run_h5_series(file);
   if (rec.scene != "leidenfrost")
     throw io::InputError(file + ": attribute scene = \"" + rec.scene +
                          "\": lfo needs a leidenfrost run (a floor drive and z_cm)");
-  const io::RunFile run = run_json_of(rec, file);
+  const io::RunFile run = io::run_file_of(rec, file);
   analysis::RunLfo r;
   try {
     r = analysis::analyse_run_lfo(file, rec.series.time, rec.series.z_cm, rec.t_eq,

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "io/errors.h"
+#include "io/fields_h5.h"
 #include "io/h5_file.h"
 #include "io/lfo_h5.h"
 #include "io/run_h5.h"
@@ -123,16 +124,6 @@ inline void require_finite(const std::string& file, const std::string& what, dou
     throw io::InputError(file + ": " + what + " = " + fmt(v) + ": must be a finite number");
 }
 
-inline Value read_value(const io::H5Reader& h, const std::string& object, const std::string& name) {
-  Value v{h.attr_double(object, name), h.attr_double(object, name + "_err")};
-  require_finite(h.path(), "attribute " + object + "/" + name, v.v);
-  require_finite(h.path(), "attribute " + object + "/" + name + "_err", v.err);
-  if (v.err < 0)
-    throw io::InputError(h.path() + ": attribute " + object + "/" + name + "_err = " + fmt(v.err) +
-                         ": a standard error must be >= 0");
-  return v;
-}
-
 inline std::vector<double> read_column(const io::H5Reader& h, const std::string& dataset,
                                        std::size_t n) {
   auto v = h.doubles(dataset);
@@ -156,37 +147,25 @@ inline void check_d(const std::string& file, double found, double expected) {
 
 // ---- FIELDS.h5, LFO.h5, FIT.h5, RUN.h5 -------------------------------------------------------
 
+inline Value value_of(const core::Quantity& q) { return {q.value, q.err}; }
+
 inline void read_fields(const fs::path& file, Sd& sd) {
-  require_file(file, "coarsegrain output of " + sd.dir);
-  const io::H5Reader h(file.string());
-  check_d(h.path(), h.attr_double("/", "d"), sd.d);
-  sd.l = h.attr_double("/", "l");
-  sd.N = h.attr_int("/", "N");
-  if (!(sd.l > 0) || sd.N < 1)
-    throw io::InputError(h.path() + ": attributes l = " + fmt(sd.l) +
-                         ", N = " + std::to_string(sd.N) + ": must be positive");
-  sd.fields_version = h.attr_string("/", "code_version");
-  const auto z = read_column(h, "profiles/z", 0);
-  if (z.size() < 2)
-    throw io::InputError(h.path() + ": profiles/z: " + std::to_string(z.size()) +
-                         " slabs; need at least 2");
-  for (std::size_t k = 1; k < z.size(); ++k)
-    if (!(z[k] > z[k - 1]))
-      throw io::InputError(h.path() + ": profiles/z: not increasing at index " + std::to_string(k));
-  sd.phi = {z, read_column(h, "profiles/phi", z.size()),
-            read_column(h, "profiles/phi_err", z.size())};
-  sd.T = {z, read_column(h, "profiles/T", z.size()), read_column(h, "profiles/T_err", z.size())};
-  for (std::size_t k = 0; k < z.size(); ++k)
-    if (sd.phi.y[k] < 0 || sd.phi.y[k] > 1)
-      throw io::InputError(h.path() + ": profiles/phi[" + std::to_string(k) +
-                           "] = " + fmt(sd.phi.y[k]) + ": a packing fraction lies in [0, 1]");
-  sd.I_d = read_value(h, "totals", "I_d");
-  sd.J_in = read_value(h, "totals", "J_in");
-  sd.I_d_over_d = read_value(h, "totals", "I_d_over_d");
-  sd.T_tot = read_value(h, "totals", "T_tot");
-  sd.I_d_over_dT = read_value(h, "totals", "I_d_over_dT");
-  sd.closure = read_value(h, "totals", "energy_closure");
-  sd.N_recovered = read_value(h, "totals", "N_recovered");
+  const auto f = io::read_fields_h5(file.string());
+  check_d(file.string(), f.d, sd.d);
+  sd.l = f.l;
+  sd.N = f.N;
+  sd.fields_version = f.code_version;
+  const auto& p = f.profiles;
+  sd.phi = {p.z, p.phi.value, p.phi.err};
+  sd.T = {p.z, p.T.value, p.T.err};
+  const auto& t = f.totals;
+  sd.I_d = value_of(t.I_d);
+  sd.J_in = value_of(t.J_in);
+  sd.I_d_over_d = value_of(t.I_d_over_d);
+  sd.T_tot = value_of(t.T_tot);
+  sd.I_d_over_dT = value_of(t.I_d_over_dT);
+  sd.closure = value_of(t.energy_closure);
+  sd.N_recovered = value_of(t.N_recovered);
 }
 
 // An LFO.h5 or FIT.h5 of another family in this family's folder must not be judged as ours.

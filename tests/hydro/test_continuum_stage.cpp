@@ -102,6 +102,13 @@ class ContinuumStage : public ::testing::Test {
     w.attr("/", "d", f.d);
     w.attr("/", "l", f.l);
     w.attr("/", "N", f.N);
+    for (const auto& [name, v] : {std::pair<const char*, double>{"mass", sd.d * sd.d * sd.d},
+                                  {"g", sd.g},
+                                  {"r", sd.r},
+                                  {"r_wall", sd.r_wall},
+                                  {"A", sd.A},
+                                  {"omega", sd.omega}})
+      w.attr("/", name, v);
     w.write("profiles/z", f.z);
     w.write("profiles/phi", f.phi);
     if (!f.drop_T) w.write("profiles/T", f.T);
@@ -111,8 +118,7 @@ class ContinuumStage : public ::testing::Test {
     w.commit();
   }
   std::string args(const fs::path& fields, const fs::path& out) const {
-    return "--run " + (dir / "RUN.json").string() + " --fields " + fields.string() + " --out " +
-           out.string();
+    return "--fields " + fields.string() + " --out " + out.string();
   }
 };
 
@@ -178,16 +184,13 @@ TEST_F(ContinuumStage, BadInputExitsTwoAndWritesNothing) {
     EXPECT_FALSE(fs::exists(out));
     EXPECT_FALSE(fs::exists(out.parent_path() / "continuum.csv"));
   };
-  expect_bad("--run " + (dir / "nope.json").string() + " --fields " + (dir / "FIELDS.h5").string() +
-                 " --out " + out.string(),
-             "nope.json");
   expect_bad(args(dir / "missing.h5", out), "missing.h5");
-  write_fields(dir / "other.h5", [](auto& f) { f.N += 1; });
-  expect_bad(args(dir / "other.h5", out), "one S_d");
+  write_fields(dir / "noN.h5", [](auto& f) { f.N = 0; });
+  expect_bad(args(dir / "noN.h5", out), "must be positive");
   write_fields(dir / "noT.h5", [](auto& f) { f.drop_T = true; });
   expect_bad(args(dir / "noT.h5", out), "profiles/T");
   write_fields(dir / "neg.h5", [](auto& f) { f.phi[10] = -0.1; });
-  expect_bad(args(dir / "neg.h5", out), "outside [0, 1)");
+  expect_bad(args(dir / "neg.h5", out), "outside [0, 0.9069]");
   write_fields(dir / "negT.h5", [](auto& f) { f.T[100] = -0.01; });
   expect_bad(args(dir / "negT.h5", out), "profiles/T");
   write_fields(dir / "empty.h5", [](auto& f) {
@@ -197,10 +200,6 @@ TEST_F(ContinuumStage, BadInputExitsTwoAndWritesNothing) {
   expect_bad(args(dir / "FIELDS.h5", out) + " --mu-scale 2", "--mu-scale");
   expect_bad(args(dir / "FIELDS.h5", out) + " --floor-T -1", "--floor-T");
   expect_bad(args(dir / "FIELDS.h5", out) + " --wall-density foo", "--wall-density");
-  std::ofstream(dir / "broken.json") << "{\"scene\": ";
-  expect_bad("--run " + (dir / "broken.json").string() + " --fields " +
-                 (dir / "FIELDS.h5").string() + " --out " + out.string(),
-             "broken.json");
 }
 
 }  // namespace

@@ -1,0 +1,156 @@
+// The continuum stage's outputs: continuum.csv and CONTINUUM.h5 (docs/FORMATS.md), from the
+// solutions of both floor modes beside the simulation's FIELDS.h5.
+#pragma once
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/fields_record.h"
+#include "core/number_text.h"
+#include "hydro/column.h"
+#include "hydro/compare.h"
+#include "io/code_version.h"
+#include "io/csv.h"
+#include "io/h5_file.h"
+
+namespace continuum {
+
+namespace fs = std::filesystem;
+using hydro::kClosures;
+using hydro::kMethod;
+using hydro::kWall;
+
+struct Mode {
+  std::string name;
+  hydro::ColumnSolution sol;
+  hydro::ColumnSample sample;
+  hydro::Distance dist;     // over z >= 0
+  hydro::Distance dist_zd;  // over z >= d: without the floor layer, where the simulated phi is
+                            // depleted by the particles' size (excluded volume at the wall,
+                            // absent from eqs. 3)
+  std::string T_source;
+};
+
+struct Options {
+  std::string fields_file, out, wall_density = "contact";
+  double floor_T = 0, mu_scale = 1, mask_phi = 1e-3;
+  bool floor_T_given = false;
+};
+
+inline void write_csv(const fs::path& csv_path, const core::FieldsRecord& f,
+               const hydro::ColumnSystem& sys, const std::vector<Mode>& modes,
+               const Options& o) {
+  std::vector<std::string> comment = {
+      std::string("continuum ") + io::code_version() + ": d = " + core::number_text(f.d, 12) +
+          ", N = " + std::to_string(f.N) + ", l = " + core::number_text(f.l, 12) + ", r = " +
+          core::number_text(f.r, 12) + ", filling = " + core::number_text(sys.filling, 12),
+      std::string("closures: ") + kClosures,
+      std::string("method: ") + kMethod,
+      std::string("wall model: ") + kWall,
+      "fields: " + o.fields_file};
+  for (const auto& md : modes)
+    if (!md.sol.fallback_reason.empty()) comment.push_back(md.name + ": " + md.sol.fallback_reason);
+  const auto& a = modes[0].sample;
+  const auto& b = modes[1].sample;
+  const auto& p = f.profiles;
+  const std::string qu = " [m_1 g^(3/2) d_1^(-1/2)]";
+  io::write_csv(csv_path.string(),
+                {"z [d_1]", "phi_wall_input [1]", "T_wall_input [g d_1]", "q_wall_input" + qu,
+                 "phi_floor_T [1]", "T_floor_T [g d_1]", "q_floor_T" + qu, "phi_sim [1]",
+                 "phi_sim_err [1]", "T_sim [g d_1]", "T_sim_err [g d_1]"},
+                {p.z, a.phi, a.T, a.q, b.phi, b.T, b.q, p.phi.value, p.phi.err, p.T.value,
+                 p.T.err},
+                comment);
+}
+
+inline std::vector<std::pair<const char*, double>> mode_numbers(const Mode& md) {
+  const auto& s = md.sol;
+  return {{"phi0", s.phi0},
+          {"p0", s.p0},
+          {"q0", s.q0},
+          {"J_wall", s.J_wall},
+          {"wall_residual", s.wall_residual},
+          {"z_end", s.z_end},
+          {"p_end_rel", s.p_end_rel},
+          {"q_end_rel", s.q_end_rel},
+          {"mass_quadrature", s.mass_quadrature},
+          {"mass_error", s.mass_error},
+          {"energy_residual", s.energy_residual},
+          {"min_well_posed", s.min_well_posed},
+          {"phi_L2", md.dist.phi_L2},
+          {"phi_Linf", md.dist.phi_Linf},
+          {"phi_rel_L2", md.dist.phi_rel_L2},
+          {"T_L2", md.dist.T_L2},
+          {"T_Linf", md.dist.T_Linf},
+          {"T_rel_L2", md.dist.T_rel_L2},
+          {"phi_L2_zd", md.dist_zd.phi_L2},
+          {"phi_Linf_zd", md.dist_zd.phi_Linf},
+          {"phi_rel_L2_zd", md.dist_zd.phi_rel_L2},
+          {"T_L2_zd", md.dist_zd.T_L2},
+          {"T_Linf_zd", md.dist_zd.T_Linf},
+          {"T_rel_L2_zd", md.dist_zd.T_rel_L2}};
+}
+
+inline void write_mode(io::H5Writer& w, const Mode& md, const std::vector<double>& z) {
+  const auto& s = md.sol;
+  const std::string g = md.name;
+  w.write(g + "/z", z);
+  w.write(g + "/phi", md.sample.phi);
+  w.write(g + "/T", md.sample.T);
+  w.write(g + "/q", md.sample.q);
+  w.attr(g, "converged", static_cast<std::int64_t>(s.converged));
+  w.attr(g, "message", s.message);
+  w.attr(g, "mu_scale", s.mu_scale);
+  w.attr(g, "fallback_reason", s.fallback_reason);
+  w.attr(g, "T_floor", s.T0);
+  w.attr(g, "T_floor_source", md.T_source);
+  for (const auto& [k, v] : mode_numbers(md)) w.attr(g, k, v);
+  w.attr(g, "end_reason", s.end_reason);
+  w.attr(g, "n_compared", static_cast<std::int64_t>(md.dist.n));
+  w.attr(g, "outer_iterations", static_cast<std::int64_t>(s.outer_iterations));
+  w.attr(g, "inner_iterations", static_cast<std::int64_t>(s.inner_iterations));
+  w.attr(g, "integrations", static_cast<std::int64_t>(s.integrations));
+}
+
+// The stdout summary of a mode: the distances, the mass error, T_floor, q0 and iterations.
+inline nlohmann::json mode_summary(const Mode& md) {
+  const auto& s = md.sol;
+  nlohmann::json j = {{"n_compared", md.dist.n},        {"T_floor", s.T0},
+                      {"mu_scale", s.mu_scale},         {"outer_iterations", s.outer_iterations},
+                      {"inner_iterations", s.inner_iterations}, {"integrations", s.integrations}};
+  for (const auto& [k, v] : mode_numbers(md)) {
+    const std::string key = k;
+    if (key.find("_L") != std::string::npos || key == "mass_error" || key == "q_end_rel" ||
+        key == "q0")
+      j[key] = v;
+  }
+  return j;
+}
+
+// CONTINUUM.h5: the provenance at the root, one group per mode.
+inline void write_continuum_h5(const Options& o, const core::FieldsRecord& f,
+                               const hydro::ColumnSystem& sys, const std::vector<Mode>& modes) {
+  io::H5Writer w(o.out);
+  w.attr("/", "creator", "granular-leidenfrost continuum");
+  w.attr("/", "code_version", io::code_version());
+  w.attr("/", "fields", o.fields_file);
+  w.attr("/", "d", f.d);
+  w.attr("/", "N", f.N);
+  w.attr("/", "l", f.l);
+  w.attr("/", "filling", sys.filling);
+  w.attr("/", "closures", kClosures);
+  w.attr("/", "method", kMethod);
+  w.attr("/", "wall_model", kWall);
+  w.attr("/", "wall_density", o.wall_density);
+  w.attr("/", "comparison",
+         "over slabs z >= 0 with simulated phi >= " + core::number_text(o.mask_phi, 12) +
+             ": L2 = RMS difference, Linf = max |difference|, rel_L2 = |difference|_2 / "
+             "|sim|_2; the _zd twins only over z >= d (without the floor layer)");
+  w.attr("/", "mask_phi", o.mask_phi);
+  for (const auto& md : modes) write_mode(w, md, f.profiles.z);
+  w.commit();
+}
+
+}  // namespace continuum

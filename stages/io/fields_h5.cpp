@@ -1,0 +1,280 @@
+#include "io/fields_h5.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "core/initial_state.h"
+#include "core/number_text.h"
+#include "io/atomic_file.h"
+#include "io/code_version.h"
+#include "io/csv.h"
+#include "io/errors.h"
+#include "io/h5_file.h"
+
+namespace io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct NamedQuantity {
+  const char* name;
+  const char* unit;
+  core::Quantity core::FieldTotals::*q;
+};
+
+// The totals with a value and errors, in the order of the files.
+const NamedQuantity kTotals[] = {
+    {"I_d", "m_1 g^(3/2) d_1^(-1/2)", &core::FieldTotals::I_d},
+    {"J_in", "m_1 g^(3/2) d_1^(-1/2)", &core::FieldTotals::J_in},
+    {"I_d_over_d", "m_1 g^(3/2) d_1^(-3/2)", &core::FieldTotals::I_d_over_d},
+    {"T_tot", "g d_1", &core::FieldTotals::T_tot},
+    {"I_d_over_dT", "m_1 g^(1/2) d_1^(-5/2)", &core::FieldTotals::I_d_over_dT},
+    {"J_minus_I", "m_1 g^(3/2) d_1^(-1/2)", &core::FieldTotals::J_minus_I},
+    {"energy_closure", "1", &core::FieldTotals::energy_closure},
+    {"N_recovered", "1", &core::FieldTotals::N_recovered}};
+
+std::string num(double x) { return core::number_text(x, 12); }
+
+std::vector<std::string> csv_comment(const core::FieldsRecord& r) {
+  std::vector<std::string> comment = {
+      std::string("coarsegrain ") + code_version() + ": d = " + num(r.d) +
+          ", N = " + std::to_string(r.N) + ", l = " + num(r.l) + ", " +
+          std::to_string(r.inputs.size()) + " seeds, dz = " + num(r.profiles.dz),
+      std::string("errors: ") + r.error_rule};
+  for (const auto& f : r.inputs) comment.push_back("input: " + f);
+  return comment;
+}
+
+void write_fields_csvs(const fs::path& dir, const core::FieldsRecord& r) {
+  const auto comment = csv_comment(r);
+  const auto& p = r.profiles;
+  const auto& h = r.hydrostatic;
+  const auto& t = r.totals;
+  write_csv((dir / "profiles.csv").string(),
+            {"z [d_1]", "phi [1]", "phi_err [1]", "T [g d_1]", "T_err [g d_1]",
+             "u_z [sqrt(g d_1)]", "u_z_err [sqrt(g d_1)]"},
+            {p.z, p.phi.value, p.phi.err, p.T.value, p.T.err, p.u_z.value, p.u_z.err}, comment);
+  std::vector<double> applies(h.applies.begin(), h.applies.end());
+  const std::string flux = " [m_1 g d_1^-2]";
+  write_csv((dir / "hydrostatic.csv").string(),
+            {"z_edge [d_1]", "kinetic" + flux, "collisional" + flux, "weight" + flux,
+             "residual" + flux, "residual_err" + flux, "applies [1]"},
+            {h.z_edge, h.kinetic, h.collisional, h.weight, h.residual, h.residual_err, applies},
+            comment);
+  std::vector<std::string> th;
+  std::vector<std::vector<double>> tc;
+  for (const auto& q : kTotals) {
+    th.push_back(std::string(q.name) + " [" + q.unit + "]");
+    tc.push_back({(t.*q.q).value});
+    th.push_back(std::string(q.name) + "_err [" + q.unit + "]");
+    tc.push_back({(t.*q.q).err});
+  }
+  th.insert(th.end(), {"N [1]", "N_above_top [1]", "N_rel_error [1]", "hydrostatic_max_pull [1]",
+                       "hydrostatic_max_rel [1]"});
+  tc.insert(tc.end(), {{t.N}, {t.N_above_top}, {t.N_rel_error}, {h.max_pull}, {h.max_rel}});
+  write_csv((dir / "totals.csv").string(), th, tc, comment);
+}
+
+void write_root(H5Writer& w, const core::FieldsRecord& r) {
+  w.attr("/", "creator", "granular-leidenfrost coarsegrain");
+  w.attr("/", "code_version", code_version());
+  w.attr("/", "inputs", r.inputs);
+  w.attr("/", "seeds", r.seeds);
+  w.attr("/", "d", r.d);
+  w.attr("/", "N", r.N);
+  w.attr("/", "l", r.l);
+  w.attr("/", "mass", r.mass);
+  w.attr("/", "g", r.g);
+  w.attr("/", "r", r.r);
+  w.attr("/", "r_wall", r.r_wall);
+  w.attr("/", "A", r.A);
+  w.attr("/", "omega", r.omega);
+  w.attr("/", "runs", static_cast<std::int64_t>(r.inputs.size()));
+  w.attr("/", "blocks", static_cast<std::int64_t>(r.totals.blocks));
+  w.attr("/", "t_meas_total", r.totals.t_meas);
+  w.attr("/", "dz", r.profiles.dz);
+  w.attr("/", "dz_run", r.dz_run);
+  w.attr("/", "merge", static_cast<std::int64_t>(r.profiles.merge));
+  w.attr("/", "z_lo", r.profiles.z_lo);
+  w.attr("/", "error_rule", r.error_rule);
+}
+
+void write_profiles_and_checks(H5Writer& w, const core::FieldsRecord& r) {
+  const auto& p = r.profiles;
+  const auto& h = r.hydrostatic;
+  w.write("profiles/z", p.z);
+  for (const auto& [name, c] :
+       {std::pair<std::string, const core::ProfileColumn*>{"phi", &p.phi},
+        {"T", &p.T},
+        {"u_z", &p.u_z}}) {
+    w.write("profiles/" + name, c->value);
+    w.write("profiles/" + name + "_err", c->err);
+    w.write("profiles/" + name + "_err_seeds", c->err_seeds);
+    w.write("profiles/" + name + "_err_blocks", c->err_blocks);
+  }
+  w.write("hydrostatic/z_edge", h.z_edge);
+  w.write("hydrostatic/kinetic", h.kinetic);
+  w.write("hydrostatic/collisional", h.collisional);
+  w.write("hydrostatic/weight", h.weight);
+  w.write("hydrostatic/residual", h.residual);
+  w.write("hydrostatic/residual_err", h.residual_err);
+  w.write("hydrostatic/applies", h.applies);
+  w.attr("hydrostatic", "n_checked", static_cast<std::int64_t>(h.n_checked));
+  w.attr("hydrostatic", "max_pull", h.max_pull);
+  w.attr("hydrostatic", "max_rel", h.max_rel);
+  for (const auto& q : kTotals) {
+    const std::string n = q.name;
+    const core::Quantity& v = r.totals.*q.q;
+    w.attr("totals", n, v.value);
+    w.attr("totals", n + "_err", v.err);
+    w.attr("totals", n + "_err_seeds", v.err_seeds);
+    w.attr("totals", n + "_err_blocks", v.err_blocks);
+    w.attr("totals", n + "_unit", q.unit);
+  }
+  w.attr("totals", "N", r.totals.N);
+  w.attr("totals", "N_above_top", r.totals.N_above_top);
+  w.attr("totals", "N_rel_error", r.totals.N_rel_error);
+}
+
+// ---- reading
+
+[[noreturn]] void bad_value(const H5Reader& h, const std::string& dataset, std::size_t k,
+                            double v, const std::string& allowed) {
+  throw InputError(h.path() + ": dataset " + dataset + ": value " + num(v) + " at index " +
+                   std::to_string(k) + " outside " + allowed);
+}
+
+// A profile column of K values, each finite and >= 0 (phi also <= kMaxSlabPhi); an absent error
+// column reads as zeros.
+std::vector<double> column(const H5Reader& h, const std::string& dataset, std::size_t K,
+                           bool optional, double max = INFINITY) {
+  if (optional && !h.exists(dataset)) return std::vector<double>(K, 0.0);
+  auto v = h.doubles(dataset);
+  if (v.size() != K)
+    throw InputError(h.path() + ": dataset " + dataset + ": " + std::to_string(v.size()) +
+                     " values, profiles/z has " + std::to_string(K));
+  const std::string allowed = std::isinf(max) ? "[0, inf)"
+                                              : "[0, " + core::number_text(max, 4) +
+                                                    "] (one hexagonal layer)";
+  for (std::size_t k = 0; k < K; ++k)
+    if (!(v[k] >= 0 && v[k] <= max)) bad_value(h, dataset, k, v[k], allowed);
+  return v;
+}
+
+std::vector<double> z_grid(const H5Reader& h) {
+  const auto z = h.doubles("profiles/z");
+  if (z.size() < 2)
+    throw InputError(h.path() + ": dataset profiles/z: " + std::to_string(z.size()) +
+                     " slabs; needs at least 2");
+  const double dz = z[1] - z[0];
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    if (!std::isfinite(z[k]) || (k > 0 && !(z[k] > z[k - 1])))
+      throw InputError(h.path() + ": dataset profiles/z: must be finite and increasing (index " +
+                       std::to_string(k) + ")");
+    if (k > 0 && !(std::abs(z[k] - z[k - 1] - dz) <= 1e-9 * std::max(1.0, std::abs(z[k]))))
+      throw InputError(h.path() + ": dataset profiles/z: must be evenly spaced (index " +
+                       std::to_string(k) + ")");
+  }
+  return z;
+}
+
+// T = (1/3)(<v^2> - |<v>|^2) of older files can be a few ulps below 0 in a slab of one
+// sample: such round-off (>= -1e-9 max T) reads as 0, anything more negative is bad input.
+std::vector<double> temperature(const H5Reader& h, std::size_t K) {
+  auto T = h.doubles("profiles/T");
+  if (T.size() != K)
+    throw InputError(h.path() + ": dataset profiles/T: " + std::to_string(T.size()) +
+                     " values, profiles/z has " + std::to_string(K));
+  const double T_max = *std::max_element(T.begin(), T.end());
+  for (std::size_t k = 0; k < K; ++k) {
+    if (T[k] < 0 && T[k] >= -1e-9 * T_max) T[k] = 0;
+    if (!(T[k] >= 0) || !std::isfinite(T[k])) bad_value(h, "profiles/T", k, T[k], "[0, inf)");
+  }
+  return T;
+}
+
+void read_profiles(const H5Reader& h, core::FieldProfiles& p) {
+  p.z = z_grid(h);
+  const std::size_t K = p.z.size();
+  p.n_slabs = static_cast<int>(K);
+  p.dz = p.z[1] - p.z[0];
+  p.z_lo = p.z[0] - p.dz / 2;
+  p.phi.value = column(h, "profiles/phi", K, false, core::kMaxSlabPhi);
+  p.T.value = temperature(h, K);
+  p.phi.err = column(h, "profiles/phi_err", K, true);
+  p.T.err = column(h, "profiles/T_err", K, true);
+}
+
+double root_attr(const H5Reader& h, const char* name) {
+  if (!h.has_attr("/", name))
+    throw InputError(h.path() + ": root attribute " + name + " is missing");
+  const double v = h.attr_double("/", name);
+  if (!std::isfinite(v))
+    throw InputError(h.path() + ": root attribute " + name + " = " + num(v) +
+                     ": must be a finite number");
+  return v;
+}
+
+void read_system(const H5Reader& h, core::FieldsRecord& r) {
+  r.d = root_attr(h, "d");
+  r.l = root_attr(h, "l");
+  if (!h.has_attr("/", "N")) throw InputError(h.path() + ": root attribute N is missing");
+  r.N = h.attr_int("/", "N");
+  if (!(r.d > 0) || !(r.l > 0) || r.N < 1)
+    throw InputError(h.path() + ": root attributes d = " + num(r.d) + ", l = " + num(r.l) +
+                     ", N = " + std::to_string(r.N) + ": must be positive");
+  for (const auto& [name, v] : {std::pair<const char*, double*>{"mass", &r.mass},
+                                {"g", &r.g},
+                                {"r", &r.r},
+                                {"r_wall", &r.r_wall},
+                                {"A", &r.A},
+                                {"omega", &r.omega}})
+    *v = root_attr(h, name);
+  if (h.exists("totals") && h.has_attr("totals", "J_in")) {
+    r.totals.J_in.value = h.attr_double("totals", "J_in");
+    if (h.has_attr("totals", "J_in_err")) r.totals.J_in.err = h.attr_double("totals", "J_in_err");
+  }
+}
+
+void read_totals(const H5Reader& h, core::FieldsRecord& r) {
+  for (const auto& q : kTotals) {
+    core::Quantity& v = r.totals.*q.q;
+    const std::string n = q.name;
+    v.value = h.attr_double("totals", n);
+    v.err = h.attr_double("totals", n + "_err");
+    if (!std::isfinite(v.value) || !std::isfinite(v.err) || v.err < 0)
+      throw InputError(h.path() + ": attribute totals/" + n + " = " + num(v.value) + " +- " +
+                       num(v.err) + ": must be finite with a standard error >= 0");
+  }
+  r.totals.N = h.attr_double("totals", "N");
+  r.totals.N_above_top = h.attr_double("totals", "N_above_top");
+  r.totals.N_rel_error = h.attr_double("totals", "N_rel_error");
+  r.code_version = h.attr_string("/", "code_version");
+  r.inputs = h.attr_strings("/", "inputs");
+}
+
+}  // namespace
+
+void write_fields_h5(const std::string& path, const core::FieldsRecord& r) {
+  require_writable_parent(path);
+  const fs::path csv_dir = fs::path(path).parent_path() / "fields";
+  require_writable_parent(csv_dir / "profiles.csv");
+  H5Writer w(path);  // committed after the CSVs
+  write_root(w, r);
+  write_profiles_and_checks(w, r);
+  write_fields_csvs(csv_dir, r);
+  w.commit();
+}
+
+core::FieldsRecord read_fields_h5(const std::string& path, FieldsParts parts) {
+  const H5Reader h(path);
+  core::FieldsRecord r;
+  if (parts != FieldsParts::profiles) read_system(h, r);
+  read_profiles(h, r.profiles);
+  if (parts == FieldsParts::all) read_totals(h, r);
+  return r;
+}
+
+}  // namespace io
