@@ -226,29 +226,24 @@ std::string check_merge(const core::ProfileBlocks& p, int merge) {
   return "";
 }
 
-FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int merge) {
-  if (runs.empty()) throw std::invalid_argument("reduce_fields: no runs");
-  for (const auto* r : runs) {
-    if (auto m = check_run(*r); !m.empty()) throw std::invalid_argument(m);
-    if (auto m = check_same_system(*runs[0], *r); !m.empty()) throw std::invalid_argument(m);
-  }
-  if (auto m = check_merge(runs[0]->profiles, merge); !m.empty()) throw std::invalid_argument(m);
+namespace {
 
-  const auto& r0 = *runs[0];
-  const int K = r0.profiles.n_slabs;
-  const int KM = K / merge;
-  const double dz = r0.profiles.dz, dzm = dz * merge, z_lo = r0.profiles.z_lo;
-  const double area = r0.l * r0.l;
-  const double vp = kPi * r0.d * r0.d * r0.d / 6.0;
-  const int R = static_cast<int>(runs.size());
-  FieldsResult out;
+using Runs = std::vector<const core::RunRecord*>;
+using Rows = std::vector<std::vector<double>>;
 
-  // ---- profile rows: [samples, then per merged slab: vol, vx, vy, vz, v2]
-  std::vector<std::vector<double>> prow, trow, hrow;
-  std::vector<int> pseed;
-  std::int64_t samples_total = 0, above_total = 0;
-  for (int ir = 0; ir < R; ++ir) {
-    const auto& p = runs[static_cast<std::size_t>(ir)]->profiles;
+// The run grid and its merged grid.
+struct Grid {
+  int K = 0, KM = 0, merge = 1;  // run slabs, merged slabs, run slabs per merged slab
+  double dz = 0, dzm = 0, z_lo = 0, area = 0, vp = 0;
+};
+
+// Per profile block of every seed: prow [samples, then per merged slab: vol, vx, vy, vz, v2] and
+// trow, the same sums over the whole column [samples, vol, vx, vy, vz, v2].
+void block_rows(const Runs& runs, const Grid& G, Rows& prow, Rows& trow, std::vector<int>& pseed,
+                std::int64_t& samples_total, std::int64_t& above_total) {
+  const int K = G.K, KM = G.KM, merge = G.merge;
+  for (std::size_t ir = 0; ir < runs.size(); ++ir) {
+    const auto& p = runs[ir]->profiles;
     above_total += p.samples_above_top;
     for (int b = 0; b < p.n_blocks(); ++b) {
       const auto ub = static_cast<std::size_t>(b);
@@ -269,15 +264,19 @@ FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int 
       }
       prow.push_back(std::move(row));
       trow.push_back(std::move(tot));
-      pseed.push_back(ir);
+      pseed.push_back(static_cast<int>(ir));
     }
   }
+}
+
+FieldProfiles profiles_of(const Rows& prow, const std::vector<int>& pseed, int R, const Grid& G) {
+  const int KM = G.KM;
   const auto est_profiles = [&](const std::vector<double>& s) {
     std::vector<double> o(3 * static_cast<std::size_t>(KM), 0.0);
     const double ns = s[0];
     for (std::size_t k = 0; k < static_cast<std::size_t>(KM); ++k) {
       const double* q = &s[1 + 5 * k];
-      o[k] = ns > 0 ? q[0] / (area * dzm * ns) : 0.0;
+      o[k] = ns > 0 ? q[0] / (G.area * G.dzm * ns) : 0.0;
       if (q[0] > 0) {
         const double m2 = (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / (q[0] * q[0]);
         // A variance: (<v^2> - |<v>|^2) / 3 >= 0 exactly, but in a slab of one sample the two
@@ -290,39 +289,39 @@ FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int 
     return o;
   };
   const auto pe = estimate_with_errors(prow, pseed, R, est_profiles);
-  auto& pr = out.profiles;
-  pr.z_lo = z_lo;
-  pr.dz = dzm;
+  FieldProfiles pr;
+  pr.z_lo = G.z_lo;
+  pr.dz = G.dzm;
   pr.n_slabs = KM;
-  pr.merge = merge;
-  for (int k = 0; k < KM; ++k) pr.z.push_back(z_lo + (k + 0.5) * dzm);
+  pr.merge = G.merge;
+  for (int k = 0; k < KM; ++k) pr.z.push_back(G.z_lo + (k + 0.5) * G.dzm);
   pr.phi = column(pe, 0, static_cast<std::size_t>(KM));
   pr.T = column(pe, static_cast<std::size_t>(KM), static_cast<std::size_t>(KM));
   pr.u_z = column(pe, 2 * static_cast<std::size_t>(KM), static_cast<std::size_t>(KM));
+  return pr;
+}
 
-  // ---- T*_tot and N recovered from the column sums: [samples, vol, vx, vy, vz, v2]
+// T*_tot and N recovered from the column sums.
+void column_totals(const Rows& trow, const std::vector<int>& pseed, int R, const Grid& G,
+                   FieldTotals& tt) {
   const auto est_tot = [&](const std::vector<double>& s) {
     std::vector<double> o(2, 0.0);
     if (s[1] > 0)
       o[0] = (s[5] / s[1] - (s[2] * s[2] + s[3] * s[3] + s[4] * s[4]) / (s[1] * s[1])) / 3.0;
-    if (s[0] > 0) o[1] = s[1] / (vp * s[0]);
+    if (s[0] > 0) o[1] = s[1] / (G.vp * s[0]);
     return o;
   };
   const auto te = estimate_with_errors(trow, pseed, R, est_tot);
-  auto& tt = out.totals;
   tt.T_tot = quantity(te, 0);
   tt.N_recovered = quantity(te, 1);
-  tt.N = static_cast<double>(r0.N);
-  tt.N_above_top = static_cast<double>(above_total) / static_cast<double>(samples_total);
-  tt.N_rel_error = std::abs(tt.N_recovered.value + tt.N_above_top - tt.N) / tt.N;
-  tt.runs = R;
-  tt.blocks = static_cast<int>(prow.size());
+}
 
-  // ---- I_d, J_in from the time series: chunks [dD, dW, dt]
+// I_d, J_in and J_in - I_d from the time series: 64 chunks per seed [dD, dW, dt].
+void energy_totals(const Runs& runs, const Grid& G, FieldTotals& tt) {
   std::vector<std::vector<double>> erow;
   std::vector<int> eseed;
-  for (int ir = 0; ir < R; ++ir) {
-    const auto& r = *runs[static_cast<std::size_t>(ir)];
+  for (std::size_t ir = 0; ir < runs.size(); ++ir) {
+    const auto& r = *runs[ir];
     const auto [i0, i1] = window(r);
     const std::size_t n = i1 - i0;
     const std::size_t M = std::min<std::size_t>(64, n);
@@ -332,41 +331,45 @@ FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int 
       erow.push_back({r.series.dissipated_energy[b] - r.series.dissipated_energy[a],
                       r.series.floor_work[b] - r.series.floor_work[a],
                       r.series.time[b] - r.series.time[a]});
-      eseed.push_back(ir);
+      eseed.push_back(static_cast<int>(ir));
     }
   }
   const auto est_energy = [&](const std::vector<double>& s) {
-    const double den = area * s[2];
+    const double den = G.area * s[2];
     return std::vector<double>{s[0] / den, s[1] / den, (s[1] - s[0]) / den};
   };
-  const auto ee = estimate_with_errors(erow, eseed, R, est_energy);
+  const auto ee = estimate_with_errors(erow, eseed, static_cast<int>(runs.size()), est_energy);
   tt.I_d = quantity(ee, 0);
   tt.J_in = quantity(ee, 1);
   tt.J_minus_I = quantity(ee, 2);
-  const double d = r0.d;
-  tt.I_d_over_d = {tt.I_d.value / d, tt.I_d.err / d, tt.I_d.err_seeds / d, tt.I_d.err_blocks / d};
-  {
-    const double I = tt.I_d.value, T = tt.T_tot.value;
-    auto& q = tt.I_d_over_dT;
-    q.value = T > 0 ? I / (d * T) : 0.0;
-    auto rel = [&](double eI, double eT) {
-      return std::sqrt((I != 0 ? eI * eI / (I * I) : 0.0) + (T != 0 ? eT * eT / (T * T) : 0.0));
-    };
-    q.err_blocks = std::abs(q.value) * rel(tt.I_d.err_blocks, tt.T_tot.err_blocks);
-    q.err_seeds = std::abs(q.value) * rel(tt.I_d.err_seeds, tt.T_tot.err_seeds);
-    q.err = std::max(q.err_blocks, q.err_seeds);
-    auto& c = tt.energy_closure;
-    const double aI = std::abs(I);
-    c.value = aI > 0 ? std::abs(tt.J_minus_I.value) / aI : 0.0;
-    c.err_blocks = aI > 0 ? tt.J_minus_I.err_blocks / aI : 0.0;
-    c.err_seeds = aI > 0 ? tt.J_minus_I.err_seeds / aI : 0.0;
-    c.err = std::max(c.err_blocks, c.err_seeds);
-  }
+}
 
-  // ---- hydrostatic balance on the run grid, edges j = 1 .. K-1:
-  // [samples, duration, then per edge: K_{j-1} + K_j, C_j, M_{>=j}]
-  for (int ir = 0; ir < R; ++ir) {
-    const auto& p = runs[static_cast<std::size_t>(ir)]->profiles;
+// I_d / d, I_d / (d T*_tot) and the energy closure, with errors propagated to first order.
+void derived_totals(double d, FieldTotals& tt) {
+  tt.I_d_over_d = {tt.I_d.value / d, tt.I_d.err / d, tt.I_d.err_seeds / d, tt.I_d.err_blocks / d};
+  const double I = tt.I_d.value, T = tt.T_tot.value;
+  auto& q = tt.I_d_over_dT;
+  q.value = T > 0 ? I / (d * T) : 0.0;
+  auto rel = [&](double eI, double eT) {
+    return std::sqrt((I != 0 ? eI * eI / (I * I) : 0.0) + (T != 0 ? eT * eT / (T * T) : 0.0));
+  };
+  q.err_blocks = std::abs(q.value) * rel(tt.I_d.err_blocks, tt.T_tot.err_blocks);
+  q.err_seeds = std::abs(q.value) * rel(tt.I_d.err_seeds, tt.T_tot.err_seeds);
+  q.err = std::max(q.err_blocks, q.err_seeds);
+  auto& c = tt.energy_closure;
+  const double aI = std::abs(I);
+  c.value = aI > 0 ? std::abs(tt.J_minus_I.value) / aI : 0.0;
+  c.err_blocks = aI > 0 ? tt.J_minus_I.err_blocks / aI : 0.0;
+  c.err_seeds = aI > 0 ? tt.J_minus_I.err_seeds / aI : 0.0;
+  c.err = std::max(c.err_blocks, c.err_seeds);
+}
+
+// Per profile block, on the run grid, edges j = 1 .. K-1:
+// [samples, duration, then per edge: K_{j-1} + K_j, C_j, M_{>=j}].
+Rows hydrostatic_rows(const Runs& runs, int K) {
+  Rows hrow;
+  for (const auto* r : runs) {
+    const auto& p = r->profiles;
     for (int b = 0; b < p.n_blocks(); ++b) {
       const auto ub = static_cast<std::size_t>(b);
       const std::size_t base = ub * static_cast<std::size_t>(K);
@@ -385,6 +388,14 @@ FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int 
       hrow.push_back(std::move(row));
     }
   }
+  return hrow;
+}
+
+HydrostaticCheck hydrostatic_check(const Runs& runs, const std::vector<int>& pseed,
+                                   const Grid& G, const FieldTotals& tt) {
+  const auto& r0 = *runs[0];
+  const int K = G.K;
+  const double dz = G.dz, area = G.area;
   const double above_mass_rate = r0.mass * tt.N_above_top;  // mass above the column per sample
   const double g = r0.g;
   const auto est_hydro = [&](const std::vector<double>& s) {
@@ -402,15 +413,17 @@ FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int 
     }
     return o;
   };
-  const auto he = estimate_with_errors(hrow, pseed, R, est_hydro);
-  auto& h = out.hydrostatic;
+  const auto he =
+      estimate_with_errors(hydrostatic_rows(runs, K), pseed, static_cast<int>(runs.size()),
+                           est_hydro);
+  HydrostaticCheck h;
   // the floor reaches centres up to A + d/2 <= -z_lo + d/2; the kinetic estimate uses the slab
   // below the edge too, so the check starts one run slab higher
-  const double floor_reach = -z_lo + 0.5 * d + dz * (1 - 1e-6);
+  const double floor_reach = -G.z_lo + 0.5 * r0.d + dz * (1 - 1e-6);
   const double w_total = tt.N * r0.mass * g / area;
-  for (int j = merge; j < K; j += merge) {
+  for (int j = G.merge; j < K; j += G.merge) {
     const auto e = static_cast<std::size_t>(j - 1);
-    const double z = z_lo + j * dz;
+    const double z = G.z_lo + j * dz;
     h.z_edge.push_back(z);
     h.kinetic.push_back(he.value[4 * e]);
     h.collisional.push_back(he.value[4 * e + 1]);
@@ -433,6 +446,46 @@ FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int 
       h.max_rel = std::max(h.max_rel, res / w_total);
     }
   }
+  return h;
+}
+
+}  // namespace
+
+FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int merge) {
+  if (runs.empty()) throw std::invalid_argument("reduce_fields: no runs");
+  for (const auto* r : runs) {
+    if (auto m = check_run(*r); !m.empty()) throw std::invalid_argument(m);
+    if (auto m = check_same_system(*runs[0], *r); !m.empty()) throw std::invalid_argument(m);
+  }
+  if (auto m = check_merge(runs[0]->profiles, merge); !m.empty()) throw std::invalid_argument(m);
+
+  const auto& r0 = *runs[0];
+  Grid G;
+  G.K = r0.profiles.n_slabs;
+  G.merge = merge;
+  G.KM = G.K / merge;
+  G.dz = r0.profiles.dz;
+  G.dzm = G.dz * merge;
+  G.z_lo = r0.profiles.z_lo;
+  G.area = r0.l * r0.l;
+  G.vp = kPi * r0.d * r0.d * r0.d / 6.0;
+  const int R = static_cast<int>(runs.size());
+  FieldsResult out;
+  Rows prow, trow;
+  std::vector<int> pseed;
+  std::int64_t samples_total = 0, above_total = 0;
+  block_rows(runs, G, prow, trow, pseed, samples_total, above_total);
+  out.profiles = profiles_of(prow, pseed, R, G);
+  auto& tt = out.totals;
+  column_totals(trow, pseed, R, G, tt);
+  tt.N = static_cast<double>(r0.N);
+  tt.N_above_top = static_cast<double>(above_total) / static_cast<double>(samples_total);
+  tt.N_rel_error = std::abs(tt.N_recovered.value + tt.N_above_top - tt.N) / tt.N;
+  tt.runs = R;
+  tt.blocks = static_cast<int>(prow.size());
+  energy_totals(runs, G, tt);
+  derived_totals(r0.d, tt);
+  out.hydrostatic = hydrostatic_check(runs, pseed, G, tt);
   return out;
 }
 
