@@ -9,6 +9,7 @@ add_library(granular_io STATIC
   run_h5.cpp
   lfo_h5.cpp
   fields_h5.cpp
+  manifest.cpp
   fit_h5.cpp
   start_profile.cpp
 )

@@ -25,6 +25,7 @@
 #include "io/fields_h5.h"
 #include "io/h5_file.h"
 #include "io/lfo_h5.h"
+#include "io/manifest.h"
 #include "io/run_h5.h"
 #include "render/claims.h"
 
@@ -300,55 +301,29 @@ inline Fig1Run read_fig1(const fs::path& file, double d) {
 
 // ---- manifest and study ----------------------------------------------------------------------
 
-inline nlohmann::json read_json_file(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw io::InputError(file.string() + ": cannot be read");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw io::InputError(file.string() + ": not valid JSON (" + e.what() + ")");
-  }
-}
-
-template <class T>
-T json_get(const nlohmann::json& j, const char* key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) throw io::InputError(where + ": missing key " + key);
-  try {
-    return j.at(key).get<T>();
-  } catch (const nlohmann::json::exception& e) {
-    throw io::InputError(where + ": key " + key + ": " + e.what());
-  }
-}
-
 inline Family read_family(const fs::path& study, const std::string& name,
                           std::vector<Fig1Run>& fig1) {
   const fs::path mf = study / name / "manifest.json";
-  require_file(mf, "manifest of family " + name + " (written by scale)");
-  const auto m = read_json_file(mf);
-  const auto runs = json_get<nlohmann::json>(m, "runs", mf.string());
-  if (!runs.is_array() || runs.empty())
-    throw io::InputError(mf.string() + ": key runs: must be a non-empty array");
+  const auto m = io::read_manifest(mf.string());
   Family fam;
   fam.name = name;
   std::map<std::string, std::size_t> by_tag;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const std::string where = mf.string() + ": runs[" + std::to_string(i) + "]";
-    const auto tag = json_get<std::string>(runs[i], "tag", where);
-    const auto d = json_get<double>(runs[i], "d", where);
-    const auto dir = json_get<std::string>(runs[i], "dir", where);
-    if (!(d > 0)) throw io::InputError(where + ": key d = " + fmt(d) + ": must be > 0");
-    if (!by_tag.count(tag)) {
-      by_tag[tag] = fam.sds.size();
+  for (std::size_t i = 0; i < m.runs.size(); ++i) {
+    const auto& run = m.runs[i];
+    if (!by_tag.count(run.tag)) {
+      by_tag[run.tag] = fam.sds.size();
       Sd sd;
       sd.family = name;
-      sd.tag = tag;
-      sd.d = d;
-      sd.dir = name + "/" + tag;
+      sd.tag = run.tag;
+      sd.d = run.d;
+      sd.dir = name + "/" + run.tag;
       fam.sds.push_back(sd);
     }
-    auto& sd = fam.sds[by_tag[tag]];
-    if (sd.d != d) throw io::InputError(where + ": d = " + fmt(d) + " differs from tag " + tag);
-    sd.runs.push_back(read_run_info(study / dir / "RUN.h5"));
+    auto& sd = fam.sds[by_tag[run.tag]];
+    if (sd.d != run.d)
+      throw io::InputError(mf.string() + ": runs[" + std::to_string(i) + "]: d = " + fmt(run.d) +
+                           " differs from tag " + run.tag);
+    sd.runs.push_back(read_run_info(study / run.dir / "RUN.h5"));
   }
   std::sort(fam.sds.begin(), fam.sds.end(), [](const Sd& a, const Sd& b) { return a.d > b.d; });
   for (auto& sd : fam.sds) {
@@ -357,15 +332,7 @@ inline Family read_family(const fs::path& study, const std::string& name,
     read_continuum(study / sd.dir / "CONTINUUM.h5", sd);
   }
   fam.fit = read_fit(study / name / "FIT.h5", fam.sds.size(), name);
-  if (m.contains("fig1")) {
-    const auto f1 = m["fig1"];
-    if (!f1.is_array()) throw io::InputError(mf.string() + ": key fig1: must be an array");
-    for (std::size_t i = 0; i < f1.size(); ++i) {
-      const std::string where = mf.string() + ": fig1[" + std::to_string(i) + "]";
-      fig1.push_back(read_fig1(study / json_get<std::string>(f1[i], "dir", where) / "RUN.h5",
-                               json_get<double>(f1[i], "d", where)));
-    }
-  }
+  for (const auto& f : m.fig1) fig1.push_back(read_fig1(study / f.dir / "RUN.h5", f.d));
   return fam;
 }
 

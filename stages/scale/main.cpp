@@ -12,6 +12,7 @@
 #include "core/scaling.h"
 #include "io/atomic_file.h"
 #include "io/errors.h"
+#include "io/manifest.h"
 #include "io/params.h"
 
 namespace fs = std::filesystem;
@@ -73,6 +74,112 @@ bool same_content(const fs::path& path, const std::string& text) {
   return old == text;
 }
 
+// Every family of the study must have its reference beside this one, and the study must list
+// this family (with decreasing diameters when each S_d starts from the one before it).
+void check_family(const core::Reference& ref, const io::Study& study, const std::string& ref_file,
+                  const std::string& study_file) {
+  for (const auto& [fam, ds] : study.diameters) {
+    const auto sibling = fs::path(ref_file).parent_path() / (fam + ".json");
+    if (!fs::exists(sibling))
+      throw io::InputError(study_file + ": key families." + fam + ": unknown family (no " +
+                           sibling.string() + ")");
+  }
+  if (!study.diameters.count(ref.family))
+    throw io::InputError(study_file + ": key families: has no family \"" + ref.family +
+                         "\" (the family of " + ref_file + ")");
+  const auto& ds = study.diameters.at(ref.family);
+  for (std::size_t i = 1; study.start == "chained" && i < ds.size(); ++i)
+    if (!(ds[i] < ds[i - 1]))
+      throw io::InputError(study_file + ": key families." + ref.family +
+                           ".diameters: must decrease when start is \"chained\" (each S_d "
+                           "starts from the one before it)");
+}
+
+// Everything scale writes, built before anything is written so that bad input writes nothing.
+struct Outputs {
+  std::vector<std::pair<fs::path, nlohmann::json>> files;  // the RUN.json files
+  io::Manifest manifest;
+  std::string mk;  // runs.mk
+};
+
+// The runs of the family's S_d: one RUN.json per seed, their manifest entries and runs.mk lines.
+void add_scaled_runs(const core::Reference& ref, const io::Study& study,
+                     const std::string& study_file, const std::string& out_dir, Outputs& o) {
+  std::string sd_list, run_list, start_deps;
+  const auto& ds = study.diameters.at(ref.family);
+  const bool chained = study.start == "chained";
+  for (std::size_t i = 0; i < ds.size(); ++i) {
+    const auto s = scale_checked(ref, ds[i], 0, study_file,
+                                 "families." + ref.family + ".diameters[" + std::to_string(i) + "]");
+    const auto tag = io::diameter_tag(ds[i]);
+    sd_list += " " + ref.family + "/" + tag;
+    std::string seeds;
+    for (auto seed : study.seeds_for(ref.family, i)) {
+      auto settings = study.family_run.at(ref.family);
+      settings.seed = seed;
+      const auto rel = fs::path(ref.family) / tag / ("seed" + std::to_string(seed));
+      auto run = make_run(ref, s, settings, study.name, "scaled");
+      if (chained && i > 0) {
+        // The parent's coarse-grained profile: a prerequisite of this run in runs.mk.
+        const auto parent = fs::path(ref.family) / io::diameter_tag(ds[i - 1]) / "FIELDS.h5";
+        run.start_profile =
+            (fs::path("..") / ".." / io::diameter_tag(ds[i - 1]) / "FIELDS.h5").string();
+        start_deps += "$(R)/" + rel.string() + "/RUN.h5: $(R)/" + parent.string() + "\n";
+      }
+      o.files.emplace_back(fs::path(out_dir) / rel / "RUN.json", io::to_json(run));
+      o.manifest.runs.push_back({s.d, tag, seed, static_cast<std::int64_t>(s.N), rel.string()});
+      run_list += " " + rel.string();
+      seeds += " " + rel.string();
+    }
+    o.mk += ref.family + "/" + tag + "_RUNS :=" + seeds + "\n";
+  }
+  o.mk += ref.family + "_SDS :=" + sd_list + "\n";
+  o.mk += "RUN_DIRS +=" + run_list + "\n";
+  o.mk += "SD_DIRS +=" + sd_list + "\n";
+  o.mk += start_deps;
+  o.mk += "LFO_SEGMENT := " + nlohmann::json(study.lfo_segment).dump() + "\n";
+}
+
+// The paper's Fig. 1 runs (base not scaled), when the study has them for this family.
+void add_fig1_runs(const core::Reference& ref, const io::Study& study,
+                   const std::string& study_file, const std::string& out_dir, Outputs& o) {
+  if (!study.has_fig1 || study.fig1_family != ref.family) return;
+  std::string fig1_list;
+  for (std::size_t i = 0; i < study.fig1_diameters.size(); ++i) {
+    const double d = study.fig1_diameters[i];
+    const auto s = scale_checked(ref, d, study.fig1_base, study_file,
+                                 "fig1.diameters[" + std::to_string(i) + "]");
+    auto settings = study.run;
+    settings.seed = study.fig1_seed;
+    settings.t_eq = study.fig1_t_eq;
+    settings.t_meas = study.fig1_t_meas;
+    settings.dt_block = std::min(settings.dt_block, settings.t_meas);
+    settings.dt_prof = std::min(settings.dt_prof, settings.dt_block);
+    settings.dt_snap = 0;
+    const auto rel = fs::path("fig1") / io::diameter_tag(d);
+    o.files.emplace_back(fs::path(out_dir) / rel / "RUN.json",
+                         io::to_json(make_run(ref, s, settings, study.name, "fig1_unscaled_base")));
+    o.manifest.fig1.push_back({d, static_cast<std::int64_t>(s.N), rel.string()});
+    fig1_list += " " + rel.string();
+  }
+  o.mk += "FIG1_DIRS :=" + fig1_list + "\n";
+}
+
+// The RUN.json files (an unchanged run keeps its file and time stamp, so make reruns only what
+// changed), then manifest.json and runs.mk; returns the family's folder.
+fs::path write_outputs(const Outputs& o, const std::string& out_dir, const std::string& family) {
+  for (auto& [path, json] : o.files) io::parse_run_json(json, path.string());  // round trip
+  for (auto& [path, json] : o.files) {
+    io::require_writable_parent(path);
+    const auto text = json.dump(2) + "\n";
+    if (!same_content(path, text)) io::write_text_atomic(path, text);
+  }
+  const auto fam_dir = fs::path(out_dir) / family;
+  io::write_text_atomic(fam_dir / "manifest.json", io::manifest_text(o.manifest));
+  io::write_text_atomic(fam_dir / "runs.mk", o.mk);
+  return fam_dir;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -90,101 +197,18 @@ int main(int argc, char** argv) {
   return io::run_stage("scale", [&] {
     const auto ref = io::read_reference(ref_file);
     const auto study = io::read_study(study_file);
-    // Every family of the study must have its reference beside this one.
-    for (const auto& [fam, ds] : study.diameters) {
-      const auto sibling = fs::path(ref_file).parent_path() / (fam + ".json");
-      if (!fs::exists(sibling))
-        throw io::InputError(study_file + ": key families." + fam + ": unknown family (no " +
-                             sibling.string() + ")");
-    }
-    if (!study.diameters.count(ref.family))
-      throw io::InputError(study_file + ": key families: has no family \"" + ref.family +
-                           "\" (the family of " + ref_file + ")");
-
-    // Build everything first so that bad input writes nothing.
-    std::vector<std::pair<fs::path, nlohmann::json>> files;
-    nlohmann::json manifest = {{"study", study.name},
-                               {"family", ref.family},
-                               {"runs", nlohmann::json::array()},
-                               {"fig1", nlohmann::json::array()}};
-    std::string mk =
-        "# Generated by scale from " + study_file + " and " + ref_file + "; do not edit.\n";
-    std::string sd_list, run_list, start_deps;
-    const auto& ds = study.diameters.at(ref.family);
-    const bool chained = study.start == "chained";
-    for (std::size_t i = 1; chained && i < ds.size(); ++i)
-      if (!(ds[i] < ds[i - 1]))
-        throw io::InputError(study_file + ": key families." + ref.family +
-                             ".diameters: must decrease when start is \"chained\" (each S_d "
-                             "starts from the one before it)");
-    for (std::size_t i = 0; i < ds.size(); ++i) {
-      const auto s =
-          scale_checked(ref, ds[i], 0, study_file,
-                        "families." + ref.family + ".diameters[" + std::to_string(i) + "]");
-      const auto tag = io::diameter_tag(ds[i]);
-      sd_list += " " + ref.family + "/" + tag;
-      std::string seeds;
-      for (auto seed : study.seeds_for(ref.family, i)) {
-        auto settings = study.family_run.at(ref.family);
-        settings.seed = seed;
-        const auto rel = fs::path(ref.family) / tag / ("seed" + std::to_string(seed));
-        auto run = make_run(ref, s, settings, study.name, "scaled");
-        if (chained && i > 0) {
-          // The parent's coarse-grained profile: a prerequisite of this run in runs.mk.
-          const auto parent = fs::path(ref.family) / io::diameter_tag(ds[i - 1]) / "FIELDS.h5";
-          run.start_profile =
-              (fs::path("..") / ".." / io::diameter_tag(ds[i - 1]) / "FIELDS.h5").string();
-          start_deps += "$(R)/" + rel.string() + "/RUN.h5: $(R)/" + parent.string() + "\n";
-        }
-        files.emplace_back(fs::path(out_dir) / rel / "RUN.json", io::to_json(run));
-        manifest["runs"].push_back(
-            {{"d", s.d}, {"tag", tag}, {"seed", seed}, {"N", s.N}, {"dir", rel.string()}});
-        run_list += " " + rel.string();
-        seeds += " " + rel.string();
-      }
-      mk += ref.family + "/" + tag + "_RUNS :=" + seeds + "\n";
-    }
-    mk += ref.family + "_SDS :=" + sd_list + "\n";
-    mk += "RUN_DIRS +=" + run_list + "\n";
-    mk += "SD_DIRS +=" + sd_list + "\n";
-    mk += start_deps;
-    mk += "LFO_SEGMENT := " + nlohmann::json(study.lfo_segment).dump() + "\n";
-    if (study.has_fig1 && study.fig1_family == ref.family) {
-      std::string fig1_list;
-      for (std::size_t i = 0; i < study.fig1_diameters.size(); ++i) {
-        const double d = study.fig1_diameters[i];
-        const auto s = scale_checked(ref, d, study.fig1_base, study_file,
-                                     "fig1.diameters[" + std::to_string(i) + "]");
-        auto settings = study.run;
-        settings.seed = study.fig1_seed;
-        settings.t_eq = study.fig1_t_eq;
-        settings.t_meas = study.fig1_t_meas;
-        settings.dt_block = std::min(settings.dt_block, settings.t_meas);
-        settings.dt_prof = std::min(settings.dt_prof, settings.dt_block);
-        settings.dt_snap = 0;
-        const auto rel = fs::path("fig1") / io::diameter_tag(d);
-        files.emplace_back(
-            fs::path(out_dir) / rel / "RUN.json",
-            io::to_json(make_run(ref, s, settings, study.name, "fig1_unscaled_base")));
-        manifest["fig1"].push_back({{"d", d}, {"N", s.N}, {"dir", rel.string()}});
-        fig1_list += " " + rel.string();
-      }
-      mk += "FIG1_DIRS :=" + fig1_list + "\n";
-    }
-    for (auto& [path, json] : files) io::parse_run_json(json, path.string());  // round trip
-    for (auto& [path, json] : files) {
-      io::require_writable_parent(path);
-      // An unchanged run keeps its file (and time stamp), so make reruns only what changed.
-      const auto text = json.dump(2) + "\n";
-      if (!same_content(path, text)) io::write_text_atomic(path, text);
-    }
-    const auto fam_dir = fs::path(out_dir) / ref.family;
-    io::write_text_atomic(fam_dir / "manifest.json", manifest.dump(2) + "\n");
-    io::write_text_atomic(fam_dir / "runs.mk", mk);
+    check_family(ref, study, ref_file, study_file);
+    Outputs o;
+    o.manifest.study = study.name;
+    o.manifest.family = ref.family;
+    o.mk = "# Generated by scale from " + study_file + " and " + ref_file + "; do not edit.\n";
+    add_scaled_runs(ref, study, study_file, out_dir, o);
+    add_fig1_runs(ref, study, study_file, out_dir, o);
+    const auto fam_dir = write_outputs(o, out_dir, ref.family);
     std::cout << nlohmann::json{{"family", ref.family},
                                 {"study", study.name},
-                                {"runs", manifest["runs"].size()},
-                                {"fig1_runs", manifest["fig1"].size()},
+                                {"runs", o.manifest.runs.size()},
+                                {"fig1_runs", o.manifest.fig1.size()},
                                 {"out", fam_dir.string()}}
                      .dump()
               << "\n";

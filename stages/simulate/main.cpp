@@ -78,6 +78,53 @@ void add_box_summary(const core::Simulation& sim, nlohmann::json& out) {
   out["collision_rate_err"] = er.err;
 }
 
+// The simulation of the RUN.json, continued from `resume_from` when that checkpoint exists and
+// is one of this run (a checkpoint of other parameters, or a damaged one, is not ours to
+// continue: the run starts anew).
+std::unique_ptr<core::Simulation> start_simulation(const io::RunFile& run,
+                                                   const std::string& params_file, bool validate,
+                                                   const core::StartProfile* start,
+                                                   const fs::path& resume_from) {
+  std::unique_ptr<core::Simulation> sim;
+  try {
+    sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate, start);
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(params_file + ": " + e.what());
+  }
+  if (resume_from.empty() || !fs::exists(resume_from)) return sim;
+  try {
+    sim->restore(io::read_bytes(resume_from));
+    std::cerr << "simulate: resumed from " << resume_from.string() << " at t = " << sim->time()
+              << "\n";
+  } catch (const std::runtime_error& e) {
+    std::cerr << "simulate: ignoring " << resume_from.string() << " (" << e.what()
+              << "); starting anew\n";
+    sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate, start);
+  }
+  return sim;
+}
+
+// The stdout summary of a finished run: event counts, speed and the energy balance.
+nlohmann::json run_summary(core::Simulation& sim, const std::string& out_file, double wall,
+                           std::int64_t events0) {
+  const auto& c = sim.engine().counts();
+  const auto& rec = sim.record();
+  return {{"out", out_file},
+          {"events", c.total()},
+          {"collisions_pair", c.pair},
+          {"collisions_floor", c.floor},
+          {"cell_crossings", c.cell},
+          {"stale_events", c.stale},
+          {"wall_s", wall},
+          {"events_per_s", static_cast<double>(c.total() - events0) / wall},
+          {"engine_bytes_per_particle", sim.engine().bytes_per_particle()},
+          {"pair_tests", sim.engine().work().pair_tests},
+          {"pair_roots", sim.engine().work().roots},
+          {"predictions", sim.engine().work().predictions},
+          {"t_end", rec.t_end},
+          {"energy_balance_rel_err", rec.energy_balance_rel_err}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -109,27 +156,8 @@ int main(int argc, char** argv) {
       start_file = io::start_profile_path(run, params_file);
       start = io::read_start_profile(start_file, params_file);
     }
-    const core::StartProfile* start_ptr = start ? &*start : nullptr;
-    std::unique_ptr<core::Simulation> sim;
-    try {
-      sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate,
-                                               start_ptr);
-    } catch (const std::invalid_argument& e) {
-      throw io::InputError(params_file + ": " + e.what());
-    }
-    if (resume && fs::exists(ckpt)) {
-      try {
-        sim->restore(io::read_bytes(ckpt));
-        std::cerr << "simulate: resumed from " << ckpt.string() << " at t = " << sim->time()
-                  << "\n";
-      } catch (const std::runtime_error& e) {
-        // A checkpoint of other parameters (or a damaged one) is not ours to continue.
-        std::cerr << "simulate: ignoring " << ckpt.string() << " (" << e.what()
-                  << "); starting anew\n";
-        sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate,
-                                                 start_ptr);
-      }
-    }
+    auto sim = start_simulation(run, params_file, validate, start ? &*start : nullptr,
+                                resume ? ckpt : fs::path());
     std::signal(SIGTERM, on_signal);
     std::signal(SIGINT, on_signal);
 
@@ -167,22 +195,8 @@ int main(int argc, char** argv) {
     io::write_run_h5(out_file, rec);
     fs::remove(ckpt);
 
-    const auto& c = sim->engine().counts();
-    nlohmann::json summary = {{"out", out_file},
-                              {"events", c.total()},
-                              {"collisions_pair", c.pair},
-                              {"collisions_floor", c.floor},
-                              {"cell_crossings", c.cell},
-                              {"stale_events", c.stale},
-                              {"wall_s", wall},
-                              {"events_per_s", static_cast<double>(c.total() - events0) / wall},
-                              {"engine_bytes_per_particle", sim->engine().bytes_per_particle()},
-                              {"pair_tests", sim->engine().work().pair_tests},
-                              {"pair_roots", sim->engine().work().roots},
-                              {"predictions", sim->engine().work().predictions},
-                              {"t_end", rec.t_end},
-                              {"energy_balance_rel_err", rec.energy_balance_rel_err},
-                              {"start_profile", start_file}};
+    auto summary = run_summary(*sim, out_file, wall, events0);
+    summary["start_profile"] = start_file;
     if (run.params.scene == core::Scene::box) add_box_summary(*sim, summary);
     std::cout << summary.dump() << "\n";
     return 0;
