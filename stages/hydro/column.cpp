@@ -344,6 +344,81 @@ void finish(ColumnSolution& s, const Shot& shot, const ColumnSystem& sys) {
 
 namespace {
 
+// Brent's method (inverse quadratic interpolation with bisection fallback) for a root of f in
+// the bracket [a, b] (fa = f(a), fb = f(b) of opposite signs), to within tol; b holds the root
+// on success. Returns false after 100 steps or as soon as stop() says so after a step.
+template <class F, class Stop>
+bool brent_root(F&& f, double a, double fa, double& b, double fb, double tol, Stop&& stop) {
+  double cc = a, fc = fa, dd = b - a, ee = dd;
+  for (int it = 0; it < 100; ++it) {
+    if ((fb > 0 && fc > 0) || (fb < 0 && fc < 0)) cc = a, fc = fa, dd = ee = b - a;
+    if (std::abs(fc) < std::abs(fb)) a = b, b = cc, cc = a, fa = fb, fb = fc, fc = fa;
+    const double m = 0.5 * (cc - b);
+    if (std::abs(m) <= tol || fb == 0) return true;
+    if (std::abs(ee) >= tol && std::abs(fa) > std::abs(fb)) {
+      double p, q, s = fb / fa;
+      if (a == cc) {
+        p = 2 * m * s, q = 1 - s;
+      } else {
+        const double qa = fa / fc, r = fb / fc;
+        p = s * (2 * m * qa * (qa - r) - (b - a) * (r - 1));
+        q = (qa - 1) * (r - 1) * (s - 1);
+      }
+      if (p > 0) q = -q;
+      p = std::abs(p);
+      if (2 * p < std::min(3 * m * q - std::abs(tol * q), std::abs(ee * q))) {
+        ee = dd, dd = p / q;
+      } else {
+        dd = m, ee = m;
+      }
+    } else {
+      dd = m, ee = m;
+    }
+    a = b, fa = fb;
+    b += std::abs(dd) > tol ? dd : (m > 0 ? tol : -tol);
+    fb = f(b);
+    if (stop()) return false;
+  }
+  return false;
+}
+
+// What keeps a solution from counting as converged ("" when nothing does).
+std::string convergence_problems(const ColumnSolution& sol, const Shot& shot,
+                                 const SolveOptions& opt) {
+  std::string why;
+  const double q_ref = sol.p0 * std::sqrt(sol.T0);
+  if (sol.p_end_rel > 1e-5) why += "the profile ends (" + shot.reason + ") before the mass does; ";
+  if (std::abs(sol.nodes.q.back()) > 1e-6 * sol.q0 + 1e-12 * q_ref)
+    why += "q at the top is not ~0; ";
+  if (!(std::abs(sol.mass_error) < 1e-5)) why += "mass constraint missed; ";
+  if (!(sol.min_well_posed > 0)) why += "heat-flux system singular; ";
+  if (opt.floor == FloorModel::wall_input && !(std::abs(sol.wall_residual) < 1e-6))
+    why += "wall flux balance missed; ";
+  return why;
+}
+
+// The solution at the floor temperature T0 from the final q(0) bracket of `in`.
+Shot final_profile(ColumnSolution& sol, Shooter& sh, const InnerResult& in, double T0,
+                   const ColumnSystem& sys, const SolveOptions& opt) {
+  sol.T0 = T0;
+  sol.phi0 = phi_from_pressure(sol.p0, T0, sol.closure);
+  sh.lnT0 = std::log(T0);
+  sh.q_scale = sol.p0 * std::sqrt(T0);
+  // The two ends of the final bracket follow the same profile until round-off makes them part;
+  // keep the one that gets further up (to the lower pressure).
+  ColumnNodes n_lo, n_hi;
+  const Shot s_lo = sh.shoot(in.q_lo, &n_lo), s_hi = sh.shoot(in.q_hi, &n_hi);
+  const bool take_hi = n_hi.p.back() < n_lo.p.back();
+  const Shot shot = take_hi ? s_hi : s_lo;
+  sol.nodes = take_hi ? std::move(n_hi) : std::move(n_lo);
+  sol.q0 = take_hi ? in.q_hi : in.q_lo;
+  sol.integrations = sh.count;
+  finish(sol, shot, sys);
+  sol.J_wall = sys.A > 0 && sys.omega > 0 ? wall_flux(sol.phi0, sol.T0, sys, opt) : 0;
+  sol.wall_residual = sol.J_wall != 0 ? (sol.q0 - sol.J_wall) / sol.J_wall : 0;
+  return shot;
+}
+
 ColumnSolution solve_once(const ColumnSystem& sys, const SolveOptions& opt) {
   ColumnSolution sol;
   sol.mu_scale = opt.mu_scale;
@@ -418,41 +493,7 @@ ColumnSolution solve_once(const ColumnSystem& sys, const SolveOptions& opt) {
       sol.integrations = sh.count;
       return sol;
     }
-    // Brent's method on x = ln T0 (inverse quadratic interpolation with bisection fallback).
-    double cc = a, fc = fa, dd = b - a, ee = dd;
-    bool brent_ok = false;
-    for (int it = 0; it < 100; ++it) {
-      if ((fb > 0 && fc > 0) || (fb < 0 && fc < 0)) cc = a, fc = fa, dd = ee = b - a;
-      if (std::abs(fc) < std::abs(fb)) a = b, b = cc, cc = a, fa = fb, fb = fc, fc = fa;
-      const double tol = 0.5 * opt.T_tol, m = 0.5 * (cc - b);
-      if (std::abs(m) <= tol || fb == 0) {
-        brent_ok = true;
-        break;
-      }
-      if (std::abs(ee) >= tol && std::abs(fa) > std::abs(fb)) {
-        double p, q, s = fb / fa;
-        if (a == cc) {
-          p = 2 * m * s, q = 1 - s;
-        } else {
-          const double qa = fa / fc, r = fb / fc;
-          p = s * (2 * m * qa * (qa - r) - (b - a) * (r - 1));
-          q = (qa - 1) * (r - 1) * (s - 1);
-        }
-        if (p > 0) q = -q;
-        p = std::abs(p);
-        if (2 * p < std::min(3 * m * q - std::abs(tol * q), std::abs(ee * q))) {
-          ee = dd, dd = p / q;
-        } else {
-          dd = m, ee = m;
-        }
-      } else {
-        dd = m, ee = m;
-      }
-      a = b, fa = fb;
-      b += std::abs(dd) > tol ? dd : (m > 0 ? tol : -tol);
-      fb = F(b);
-      if (inner_failed) break;
-    }
+    const bool brent_ok = brent_root(F, a, fa, b, fb, 0.5 * opt.T_tol, [&] { return inner_failed; });
     if (!brent_ok || inner_failed) {
       sol.message = inner_failed ? "inner q(0) search failed: " + in.message
                                  : "Brent iteration on T0 did not converge";
@@ -464,32 +505,8 @@ ColumnSolution solve_once(const ColumnSystem& sys, const SolveOptions& opt) {
     at_T0(T0, in);
   }
 
-  sol.T0 = T0;
-  sol.phi0 = phi_from_pressure(sol.p0, T0, c);
-  sh.lnT0 = std::log(T0);
-  sh.q_scale = sol.p0 * std::sqrt(T0);
-  // The two ends of the final bracket follow the same profile until round-off makes them part;
-  // keep the one that gets further up (to the lower pressure).
-  ColumnNodes n_lo, n_hi;
-  const Shot s_lo = sh.shoot(in.q_lo, &n_lo), s_hi = sh.shoot(in.q_hi, &n_hi);
-  const bool take_hi = n_hi.p.back() < n_lo.p.back();
-  const Shot shot = take_hi ? s_hi : s_lo;
-  sol.nodes = take_hi ? std::move(n_hi) : std::move(n_lo);
-  sol.q0 = take_hi ? in.q_hi : in.q_lo;
-  sol.integrations = sh.count;
-  finish(sol, shot, sys);
-  sol.J_wall = sys.A > 0 && sys.omega > 0 ? wall_flux(sol.phi0, sol.T0, sys, opt) : 0;
-  sol.wall_residual = sol.J_wall != 0 ? (sol.q0 - sol.J_wall) / sol.J_wall : 0;
-
-  std::string why;
-  const double q_ref = sol.p0 * std::sqrt(T0);
-  if (sol.p_end_rel > 1e-5) why += "the profile ends (" + shot.reason + ") before the mass does; ";
-  if (std::abs(sol.nodes.q.back()) > 1e-6 * sol.q0 + 1e-12 * q_ref)
-    why += "q at the top is not ~0; ";
-  if (!(std::abs(sol.mass_error) < 1e-5)) why += "mass constraint missed; ";
-  if (!(sol.min_well_posed > 0)) why += "heat-flux system singular; ";
-  if (opt.floor == FloorModel::wall_input && !(std::abs(sol.wall_residual) < 1e-6))
-    why += "wall flux balance missed; ";
+  const Shot shot = final_profile(sol, sh, in, T0, sys, opt);
+  const std::string why = convergence_problems(sol, shot, opt);
   sol.converged = why.empty();
   sol.message = why.empty() ? "converged" : why;
   return sol;
