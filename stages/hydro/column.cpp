@@ -260,15 +260,16 @@ ColumnSystem column_system(const core::SystemParams& s) {
 }
 
 ColumnSystem column_system(const core::ScaledSystem& s) {
-  ColumnSystem c;
-  c.d = s.d;
-  c.r = s.r;
-  c.r_wall = s.r_wall;
-  c.g = s.g;
-  c.filling = static_cast<double>(s.N) * pi * s.d * s.d * s.d / (6 * s.l * s.l);
-  c.A = s.A;
-  c.omega = s.omega;
-  return c;
+  core::SystemParams p;
+  p.d = s.d;
+  p.N = s.N;
+  p.l = s.l;
+  p.r = s.r;
+  p.r_wall = s.r_wall;
+  p.g = s.g;
+  p.floor.A = s.A;
+  p.floor.omega = s.omega;
+  return column_system(p);
 }
 
 double wall_flux(double phi0, double T0, const ColumnSystem& sys, const SolveOptions& opt) {

@@ -83,4 +83,13 @@ std::vector<char> read_bytes(const std::filesystem::path& file) {
   return std::vector<char>((std::istreambuf_iterator<char>(in)), {});
 }
 
+std::filesystem::path csv_folder_beside(const std::filesystem::path& target,
+                                        const std::string& csv_folder,
+                                        const std::string& csv_file) {
+  require_writable_parent(target);
+  const auto dir = target.parent_path() / csv_folder;
+  require_writable_parent(dir / csv_file);
+  return dir;
+}
+
 }  // namespace io

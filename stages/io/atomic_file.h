@@ -19,6 +19,12 @@ void commit_file(const std::filesystem::path& temporary, const std::filesystem::
 // Throws InputError when the directory of `target` cannot be created or written.
 void require_writable_parent(const std::filesystem::path& target);
 
+// The folder `csv_folder` beside `target` where a stage writes the CSVs of its target, after
+// require_writable_parent of both (`csv_file` names one of the CSVs, for the message).
+std::filesystem::path csv_folder_beside(const std::filesystem::path& target,
+                                        const std::string& csv_folder,
+                                        const std::string& csv_file);
+
 }  // namespace io
 
 namespace io {

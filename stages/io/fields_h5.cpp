@@ -258,9 +258,7 @@ void read_totals(const H5Reader& h, core::FieldsRecord& r) {
 }  // namespace
 
 void write_fields_h5(const std::string& path, const core::FieldsRecord& r) {
-  require_writable_parent(path);
-  const fs::path csv_dir = fs::path(path).parent_path() / "fields";
-  require_writable_parent(csv_dir / "profiles.csv");
+  const fs::path csv_dir = csv_folder_beside(path, "fields", "profiles.csv");
   H5Writer w(path);  // committed after the CSVs
   write_root(w, r);
   write_profiles_and_checks(w, r);

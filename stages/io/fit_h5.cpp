@@ -16,6 +16,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The numeric columns of /table, in the order they are written.
+const std::pair<const char*, std::vector<double> core::FitRecord::*> kTable[] = {
+    {"d", &core::FitRecord::d},
+    {"N", &core::FitRecord::N},
+    {"n_seeds", &core::FitRecord::n_seeds},
+    {"a_0", &core::FitRecord::a_0},
+    {"a_0_err", &core::FitRecord::a_0_err},
+    {"omega_0", &core::FitRecord::omega_0},
+    {"omega_0_err", &core::FitRecord::omega_0_err},
+    {"Q", &core::FitRecord::Q},
+    {"Q_err", &core::FitRecord::Q_err}};
+
 void write_fit_csvs(const fs::path& dir, const core::FitRecord& r) {
   const std::vector<std::string> comment = {
       std::string("fit ") + code_version() + ": family " + r.family +
@@ -47,40 +59,44 @@ void write_fit_csvs(const fs::path& dir, const core::FitRecord& r) {
       comment);
 }
 
+// The attribute names of one fit line: <C>, <C>_err, <beta>, <beta>_err (when beta is fitted),
+// <chi2>, <dof> (when given).
+struct LineNames {
+  std::string C, beta, chi2, dof;
+};
+const LineNames kHalf{"C_half", "", "chi2_dof_half", "dof_half"};
+const LineNames kFree{"C", "beta", "chi2_dof", "dof"};
+const LineNames kOmega{"omega_amp", "omega_slope", "omega_slope_chi2_dof", ""};
+const LineNames kSmallD{"small_d_C", "small_d_beta", "small_d_chi2_dof", "small_d_dof"};
+
+void write_line(H5Writer& h5, const LineNames& n, const core::FitLine& l) {
+  h5.attr("/", n.C, l.C);
+  h5.attr("/", n.C + "_err", l.C_err);
+  if (!n.beta.empty()) {
+    h5.attr("/", n.beta, l.beta);
+    h5.attr("/", n.beta + "_err", l.beta_err);
+  }
+  h5.attr("/", n.chi2, l.chi2_dof);
+  if (!n.dof.empty()) h5.attr("/", n.dof, l.dof);
+}
+
 void write_fit_attrs(H5Writer& h5, const core::FitRecord& r) {
   h5.attr("/", "family", r.family);
   h5.attr("/", "n_diameters", static_cast<std::int64_t>(r.d.size()));
   h5.attr("/", "peaks_unresolved", r.peaks_unresolved);
   h5.attr("/", "inputs", r.inputs);
   h5.attr("/", "code_version", code_version());
-  h5.attr("/", "C_half", r.half.C);
-  h5.attr("/", "C_half_err", r.half.C_err);
-  h5.attr("/", "chi2_dof_half", r.half.chi2_dof);
-  h5.attr("/", "dof_half", r.half.dof);
-  h5.attr("/", "C", r.free.C);
-  h5.attr("/", "C_err", r.free.C_err);
-  h5.attr("/", "beta", r.free.beta);
-  h5.attr("/", "beta_err", r.free.beta_err);
+  write_line(h5, kHalf, r.half);
+  write_line(h5, kFree, r.free);
   h5.attr("/", "cov_lnC_beta", r.free.cov_lnC_beta);
-  h5.attr("/", "chi2_dof", r.free.chi2_dof);
-  h5.attr("/", "dof", r.free.dof);
   h5.attr("/", "omega_mean", r.omega_mean.value);
   h5.attr("/", "omega_mean_err", r.omega_mean.err);
   h5.attr("/", "omega_mean_chi2_dof", r.omega_mean_chi2_dof);
-  h5.attr("/", "omega_amp", r.omega.C);
-  h5.attr("/", "omega_amp_err", r.omega.C_err);
-  h5.attr("/", "omega_slope", r.omega.beta);
-  h5.attr("/", "omega_slope_err", r.omega.beta_err);
-  h5.attr("/", "omega_slope_chi2_dof", r.omega.chi2_dof);
+  write_line(h5, kOmega, r.omega);
   h5.attr("/", "small_d_max", r.small_d_max);
   h5.attr("/", "small_d_ok", static_cast<std::int64_t>(r.small_d_ok));
   h5.attr("/", "small_d_why", r.small_d_why);
-  h5.attr("/", "small_d_C", r.small_d.C);
-  h5.attr("/", "small_d_C_err", r.small_d.C_err);
-  h5.attr("/", "small_d_beta", r.small_d.beta);
-  h5.attr("/", "small_d_beta_err", r.small_d.beta_err);
-  h5.attr("/", "small_d_chi2_dof", r.small_d.chi2_dof);
-  h5.attr("/", "small_d_dof", r.small_d.dof);
+  write_line(h5, kSmallD, r.small_d);
 }
 
 std::string num(double x) { return core::number_text(x, 6); }
@@ -102,17 +118,16 @@ double fit_err(const H5Reader& h, const std::string& name) {
   return v;
 }
 
-core::FitLine read_line(const H5Reader& h, const std::string& C, const std::string& beta,
-                        const std::string& chi2, const std::string& dof) {
+core::FitLine read_line(const H5Reader& h, const LineNames& n) {
   core::FitLine l;
-  l.C = fit_attr(h, C);
-  l.C_err = fit_err(h, C + "_err");
-  if (!beta.empty()) {
-    l.beta = fit_attr(h, beta);
-    l.beta_err = fit_err(h, beta + "_err");
+  l.C = fit_attr(h, n.C);
+  l.C_err = fit_err(h, n.C + "_err");
+  if (!n.beta.empty()) {
+    l.beta = fit_attr(h, n.beta);
+    l.beta_err = fit_err(h, n.beta + "_err");
   }
-  l.chi2_dof = fit_attr(h, chi2, true);
-  if (!dof.empty()) l.dof = h.attr_int("/", dof);
+  l.chi2_dof = fit_attr(h, n.chi2, true);
+  if (!n.dof.empty()) l.dof = h.attr_int("/", n.dof);
   return l;
 }
 
@@ -127,20 +142,10 @@ std::vector<double> table(const H5Reader& h, const std::string& name, std::size_
 }  // namespace
 
 void write_fit_h5(const std::string& path, const core::FitRecord& r) {
-  require_writable_parent(path);
-  const fs::path csv_dir = fs::path(path).parent_path() / "fit";
-  require_writable_parent(csv_dir / "table.csv");
+  const fs::path csv_dir = csv_folder_beside(path, "fit", "table.csv");
   write_fit_csvs(csv_dir, r);
   H5Writer h5(path);
-  h5.write("table/d", r.d);
-  h5.write("table/N", r.N);
-  h5.write("table/n_seeds", r.n_seeds);
-  h5.write("table/a_0", r.a_0);
-  h5.write("table/a_0_err", r.a_0_err);
-  h5.write("table/omega_0", r.omega_0);
-  h5.write("table/omega_0_err", r.omega_0_err);
-  h5.write("table/Q", r.Q);
-  h5.write("table/Q_err", r.Q_err);
+  for (const auto& [name, column] : kTable) h5.write(std::string("table/") + name, r.*column);
   h5.write_strings("table/file", r.inputs);
   std::vector<std::int64_t> in_small(r.d.size(), 0);  // a flag per row: no empty datasets
   for (std::size_t i = 0; i < r.d.size(); ++i)
@@ -160,27 +165,18 @@ core::FitRecord read_fit_h5(const std::string& path) {
   r.code_version = h.attr_string("/", "code_version");
   r.inputs = h.attr_strings("/", "inputs");
   r.peaks_unresolved = h.attr_int("/", "peaks_unresolved");
-  r.half = read_line(h, "C_half", "", "chi2_dof_half", "dof_half");
-  r.free = read_line(h, "C", "beta", "chi2_dof", "dof");
+  r.half = read_line(h, kHalf);
+  r.free = read_line(h, kFree);
   r.free.cov_lnC_beta = fit_attr(h, "cov_lnC_beta");
   r.omega_mean = {fit_attr(h, "omega_mean"), fit_err(h, "omega_mean_err")};
   r.omega_mean_chi2_dof = fit_attr(h, "omega_mean_chi2_dof", true);
-  r.omega = read_line(h, "omega_amp", "omega_slope", "omega_slope_chi2_dof", "");
+  r.omega = read_line(h, kOmega);
   r.small_d_max = fit_attr(h, "small_d_max");
   r.small_d_ok = h.attr_int("/", "small_d_ok") != 0;
   r.small_d_why = h.attr_string("/", "small_d_why");
-  r.small_d = read_line(h, "small_d_C", "small_d_beta", "small_d_chi2_dof", "small_d_dof");
+  r.small_d = read_line(h, kSmallD);
   const auto D = static_cast<std::size_t>(n);
-  for (const auto& [name, v] : {std::pair<const char*, std::vector<double>*>{"d", &r.d},
-                                {"N", &r.N},
-                                {"n_seeds", &r.n_seeds},
-                                {"a_0", &r.a_0},
-                                {"a_0_err", &r.a_0_err},
-                                {"omega_0", &r.omega_0},
-                                {"omega_0_err", &r.omega_0_err},
-                                {"Q", &r.Q},
-                                {"Q_err", &r.Q_err}})
-    *v = table(h, name, D);
+  for (const auto& [name, column] : kTable) r.*column = table(h, name, D);
   const auto in_small = h.int64s("table/in_small_d");
   if (in_small.size() != D)
     throw InputError(path + ": table/in_small_d: " + std::to_string(in_small.size()) +

@@ -51,37 +51,31 @@ void value_attr(H5Writer& h5, const std::string& name, const core::ValueErr& v) 
   h5.attr("/", name + "_err", v.err);
 }
 
+// The columns of /runs, in the order they are written.
+const std::pair<const char*, double core::LfoRun::*> kRunDoubles[] = {
+    {"a_0", &core::LfoRun::a_0},           {"omega_0", &core::LfoRun::omega_0},
+    {"fwhm", &core::LfoRun::fwhm},         {"Q", &core::LfoRun::Q},
+    {"psd_peak", &core::LfoRun::psd_peak}, {"z_mean", &core::LfoRun::z_mean},
+    {"t_window", &core::LfoRun::t_window}, {"a_0_err_blocked", &core::LfoRun::a_0_err_blocked},
+    {"drift", &core::LfoRun::drift}};
+const std::pair<const char*, std::int64_t core::LfoRun::*> kRunInts[] = {
+    {"seed", &core::LfoRun::seed},
+    {"resolved", &core::LfoRun::resolved},
+    {"interpolated", &core::LfoRun::interpolated}};
+
 void write_lfo_runs(H5Writer& h5, const core::LfoRecord& r) {
-  std::vector<std::int64_t> seeds, resolved, interpolated;
-  std::vector<double> a0, w0, fw, Q, pk, zm, tw, be, dr;
-  std::vector<std::string> files;
-  for (const auto& x : r.runs) {
-    seeds.push_back(x.seed);
-    resolved.push_back(x.resolved);
-    interpolated.push_back(x.interpolated);
-    a0.push_back(x.a_0);
-    w0.push_back(x.omega_0);
-    fw.push_back(x.fwhm);
-    Q.push_back(x.Q);
-    pk.push_back(x.psd_peak);
-    zm.push_back(x.z_mean);
-    tw.push_back(x.t_window);
-    be.push_back(x.a_0_err_blocked);
-    dr.push_back(x.drift);
-    files.push_back(x.file);
+  for (const auto& [name, member] : kRunInts) {
+    std::vector<std::int64_t> v;
+    for (const auto& x : r.runs) v.push_back(x.*member);
+    h5.write(std::string("runs/") + name, v);
   }
-  h5.write("runs/seed", seeds);
-  h5.write("runs/a_0", a0);
-  h5.write("runs/omega_0", w0);
-  h5.write("runs/fwhm", fw);
-  h5.write("runs/Q", Q);
-  h5.write("runs/psd_peak", pk);
-  h5.write("runs/z_mean", zm);
-  h5.write("runs/t_window", tw);
-  h5.write("runs/a_0_err_blocked", be);
-  h5.write("runs/drift", dr);
-  h5.write("runs/resolved", resolved);
-  h5.write("runs/interpolated", interpolated);
+  for (const auto& [name, member] : kRunDoubles) {
+    std::vector<double> v;
+    for (const auto& x : r.runs) v.push_back(x.*member);
+    h5.write(std::string("runs/") + name, v);
+  }
+  std::vector<std::string> files;
+  for (const auto& x : r.runs) files.push_back(x.file);
   h5.write_strings("runs/file", files);
 }
 
@@ -165,29 +159,30 @@ void read_lfo_spectrum(const H5Reader& h, core::LfoRecord& r) {
 }
 
 void read_lfo_runs(const H5Reader& h, core::LfoRecord& r) {
-  const auto seeds = h.int64s("runs/seed");
-  const auto n = seeds.size();
-  const auto col = [&](const char* name) { return h.doubles(std::string("runs/") + name); };
-  const auto a0 = col("a_0"), w0 = col("omega_0"), fw = col("fwhm"), Q = col("Q");
-  const auto pk = col("psd_peak"), zm = col("z_mean"), tw = col("t_window");
-  const auto be = col("a_0_err_blocked"), dr = col("drift");
-  const auto res = h.int64s("runs/resolved"), itp = h.int64s("runs/interpolated");
   const auto files = h.strings("runs/file");
-  for (const auto* v : {&a0, &w0, &fw, &Q, &pk, &zm, &tw, &be, &dr})
-    if (v->size() != n) throw InputError(h.path() + ": runs/*: datasets of unequal length");
-  if (res.size() != n || itp.size() != n || files.size() != n)
-    throw InputError(h.path() + ": runs/*: datasets of unequal length");
-  for (std::size_t i = 0; i < n; ++i)
-    r.runs.push_back({files[i], seeds[i], a0[i], be[i], w0[i], fw[i], Q[i], pk[i], zm[i], tw[i],
-                      dr[i], res[i], itp[i]});
+  r.runs.assign(files.size(), {});
+  const auto check = [&](std::size_t n, const char* name) {
+    if (n != files.size())
+      throw InputError(h.path() + ": runs/" + name + ": " + std::to_string(n) +
+                       " values, runs/file has " + std::to_string(files.size()));
+  };
+  for (std::size_t i = 0; i < files.size(); ++i) r.runs[i].file = files[i];
+  for (const auto& [name, member] : kRunDoubles) {
+    const auto v = h.doubles(std::string("runs/") + name);
+    check(v.size(), name);
+    for (std::size_t i = 0; i < v.size(); ++i) r.runs[i].*member = v[i];
+  }
+  for (const auto& [name, member] : kRunInts) {
+    const auto v = h.int64s(std::string("runs/") + name);
+    check(v.size(), name);
+    for (std::size_t i = 0; i < v.size(); ++i) r.runs[i].*member = v[i];
+  }
 }
 
 }  // namespace
 
 void write_lfo_h5(const std::string& path, const core::LfoRecord& r) {
-  require_writable_parent(path);
-  const fs::path csv_dir = fs::path(path).parent_path() / "lfo";
-  require_writable_parent(csv_dir / "summary.csv");
+  const fs::path csv_dir = csv_folder_beside(path, "lfo", "summary.csv");
   write_lfo_csvs(csv_dir, r);
   H5Writer h5(path);
   write_lfo_attrs(h5, r);
