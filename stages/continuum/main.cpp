@@ -51,21 +51,12 @@ void check_options(const Options& o) {
     throw io::InputError("--out " + o.out + ": is also an input");
 }
 
-// The column of the S_d of a FIELDS.h5: its system as a RUN.json would give it.
+// The column of the S_d of a FIELDS.h5 (the system coarsegrain copied from its RUN.json).
 hydro::ColumnSystem column_of(const core::FieldsRecord& f, const std::string& file) {
   if (!(f.A > 0 && f.omega > 0))
     throw io::InputError(file + ": root attributes A = " + core::number_text(f.A, 12) +
                          ", omega = " + core::number_text(f.omega, 12) + ", both must be > 0");
-  core::SystemParams s;
-  s.d = f.d;
-  s.N = static_cast<long>(f.N);
-  s.l = f.l;
-  s.r = f.r;
-  s.r_wall = f.r_wall;
-  s.g = f.g;
-  s.floor.A = f.A;
-  s.floor.omega = f.omega;
-  return hydro::column_system(s);
+  return hydro::column_system(f);
 }
 
 // The floor temperature of the floor_T mode and where it comes from.

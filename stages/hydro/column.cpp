@@ -247,29 +247,34 @@ const char* wall_density_name(WallDensity w) {
   return w == WallDensity::contact ? "contact" : "bulk";
 }
 
-ColumnSystem column_system(const core::SystemParams& s) {
+namespace {
+
+ColumnSystem make_column(double d, double N, double l, double r, double r_wall, double g,
+                         double A, double omega) {
   ColumnSystem c;
-  c.d = s.d;
-  c.r = s.r;
-  c.r_wall = s.r_wall;
-  c.g = s.g;
-  c.filling = static_cast<double>(s.N) * pi * s.d * s.d * s.d / (6 * s.l * s.l);
-  c.A = s.floor.A;
-  c.omega = s.floor.omega;
+  c.d = d;
+  c.r = r;
+  c.r_wall = r_wall;
+  c.g = g;
+  c.filling = N * pi * d * d * d / (6 * l * l);
+  c.A = A;
+  c.omega = omega;
   return c;
 }
 
+}  // namespace
+
+ColumnSystem column_system(const core::SystemParams& s) {
+  return make_column(s.d, static_cast<double>(s.N), s.l, s.r, s.r_wall, s.g, s.floor.A,
+                     s.floor.omega);
+}
+
 ColumnSystem column_system(const core::ScaledSystem& s) {
-  core::SystemParams p;
-  p.d = s.d;
-  p.N = s.N;
-  p.l = s.l;
-  p.r = s.r;
-  p.r_wall = s.r_wall;
-  p.g = s.g;
-  p.floor.A = s.A;
-  p.floor.omega = s.omega;
-  return column_system(p);
+  return make_column(s.d, static_cast<double>(s.N), s.l, s.r, s.r_wall, s.g, s.A, s.omega);
+}
+
+ColumnSystem column_system(const core::FieldsRecord& f) {
+  return make_column(f.d, static_cast<double>(f.N), f.l, f.r, f.r_wall, f.g, f.A, f.omega);
 }
 
 double wall_flux(double phi0, double T0, const ColumnSystem& sys, const SolveOptions& opt) {

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "core/fields_record.h"
 #include "core/run_params.h"
 #include "core/scaling.h"
 #include "hydro/closures.h"
@@ -39,9 +40,11 @@ struct ColumnSystem {
   double omega = 0;    // floor angular frequency [sqrt(g/d_1)]
 };
 
-// From a RUN.json system section (leidenfrost scene), or from a scaled S_d.
+// From a RUN.json system section (leidenfrost scene), a scaled S_d, or the system a FIELDS.h5
+// carries.
 ColumnSystem column_system(const core::SystemParams& s);
 ColumnSystem column_system(const core::ScaledSystem& s);
+ColumnSystem column_system(const core::FieldsRecord& f);
 
 enum class FloorModel { wall_input, floor_temperature };
 enum class WallDensity { contact, bulk };
