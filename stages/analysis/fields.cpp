@@ -391,8 +391,8 @@ Rows hydrostatic_rows(const Runs& runs, int K) {
   return hrow;
 }
 
-HydrostaticCheck hydrostatic_check(const Runs& runs, const std::vector<int>& pseed,
-                                   const Grid& G, const FieldTotals& tt) {
+HydrostaticCheck hydrostatic_check(const Runs& runs, const std::vector<int>& pseed, const Grid& G,
+                                   const FieldTotals& tt) {
   const auto& r0 = *runs[0];
   const int K = G.K;
   const double dz = G.dz, area = G.area;
@@ -413,9 +413,8 @@ HydrostaticCheck hydrostatic_check(const Runs& runs, const std::vector<int>& pse
     }
     return o;
   };
-  const auto he =
-      estimate_with_errors(hydrostatic_rows(runs, K), pseed, static_cast<int>(runs.size()),
-                           est_hydro);
+  const auto he = estimate_with_errors(hydrostatic_rows(runs, K), pseed,
+                                       static_cast<int>(runs.size()), est_hydro);
   HydrostaticCheck h;
   // the floor reaches centres up to A + d/2 <= -z_lo + d/2; the kinetic estimate uses the slab
   // below the edge too, so the check starts one run slab higher

@@ -14,9 +14,13 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-std::string num(double x) { return core::number_text(x, 6); }
+std::string num(double x) {
+  return core::number_text(x, 6);
+}
 
-[[noreturn]] void bad(const std::string& message) { throw std::invalid_argument(message); }
+[[noreturn]] void bad(const std::string& message) {
+  throw std::invalid_argument(message);
+}
 
 // The index of the first sample of the measurement window t >= t_eq.
 std::size_t window_start(std::span<const double> t, double t_eq) {
@@ -26,12 +30,12 @@ std::size_t window_start(std::span<const double> t, double t_eq) {
 }
 
 // The window's samples must be finite and uniformly spaced; returns the spacing.
-double check_window(const std::string& file, std::span<const double> t,
-                    std::span<const double> x, std::size_t i0, double t_eq) {
+double check_window(const std::string& file, std::span<const double> t, std::span<const double> x,
+                    std::size_t i0, double t_eq) {
   const std::size_t n = x.size();
   if (n < 2)
-    bad(file + ": observables/z_cm: " + std::to_string(n) + " samples at t >= t_eq = " +
-        num(t_eq) + "; need a window");
+    bad(file + ": observables/z_cm: " + std::to_string(n) + " samples at t >= t_eq = " + num(t_eq) +
+        "; need a window");
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(x[i]))
       bad(file + ": observables/z_cm: sample at t = " + num(t[i0 + i]) + " is " + num(x[i]) +
@@ -39,8 +43,8 @@ double check_window(const std::string& file, std::span<const double> t,
   const double dt = (t.back() - t[i0]) / static_cast<double>(n - 1);
   for (std::size_t i = 0; i < n; ++i)
     if (std::abs(t[i0 + i] - t[i0] - static_cast<double>(i) * dt) > 1e-3 * dt)
-      bad(file + ": observables/z_cm/time: sample " + std::to_string(i0 + i) + " at t = " +
-          num(t[i0 + i]) + " is off the uniform grid of step " + num(dt) +
+      bad(file + ": observables/z_cm/time: sample " + std::to_string(i0 + i) +
+          " at t = " + num(t[i0 + i]) + " is off the uniform grid of step " + num(dt) +
           "; the spectrum needs uniform sampling");
   return dt;
 }
@@ -55,8 +59,8 @@ std::size_t segment_samples(const std::string& file, const RunLfo& r, std::size_
         " (aliasing); need dt_ts < pi/omega_d = " + num(pi / r.omega_d));
   const auto M = static_cast<std::size_t>(std::llround(opt.segment / r.dt));
   if (M < 4)
-    bad("--segment " + num(opt.segment) + ": " + std::to_string(M) + " samples at dt = " +
-        num(r.dt) + " (" + file + "); need at least 4 samples");
+    bad("--segment " + num(opt.segment) + ": " + std::to_string(M) +
+        " samples at dt = " + num(r.dt) + " (" + file + "); need at least 4 samples");
   if (n < M)
     bad(file + ": observables/z_cm: the window t >= t_eq = " + num(t_eq) + " holds " +
         std::to_string(n) + " samples (" + num(r.t_window) +
@@ -146,9 +150,9 @@ void check_same_system(const std::vector<RunLfo>& runs) {
   for (std::size_t i = 1; i < runs.size(); ++i) {
     const RunLfo& b = runs[i];
     if (b.d != a.d || b.N != a.N || b.l != a.l || b.omega_d != a.omega_d)
-      bad(b.file + ": system d = " + num(b.d) + ", N = " + std::to_string(b.N) + ", l = " +
-          num(b.l) + ", omega_d = " + num(b.omega_d) + " differs from " + a.file + " (d = " +
-          num(a.d) + ", N = " + std::to_string(a.N) + ", l = " + num(a.l) +
+      bad(b.file + ": system d = " + num(b.d) + ", N = " + std::to_string(b.N) +
+          ", l = " + num(b.l) + ", omega_d = " + num(b.omega_d) + " differs from " + a.file +
+          " (d = " + num(a.d) + ", N = " + std::to_string(a.N) + ", l = " + num(a.l) +
           ", omega_d = " + num(a.omega_d) + "): give the seeds of one S_d");
     if (b.spectrum.segment_samples != a.spectrum.segment_samples ||
         std::abs(b.dt - a.dt) > 1e-9 * a.dt)
@@ -296,12 +300,17 @@ void check_fit_inputs(const std::vector<core::LfoRecord>& sds,
     }
   }
   if (sds.size() < 2)
-    bad((files.empty() ? std::string("fit") : files.front()) + ": " +
-        std::to_string(sds.size()) + " diameter(s); a fit against d needs at least two");
+    bad((files.empty() ? std::string("fit") : files.front()) + ": " + std::to_string(sds.size()) +
+        " diameter(s); a fit against d needs at least two");
 }
 
 core::FitLine line(const PowerLawFit& f) {
-  return {f.C, f.C_err, f.beta, f.beta_err, f.cov_lnC_beta, f.chi2_dof,
+  return {f.C,
+          f.C_err,
+          f.beta,
+          f.beta_err,
+          f.cov_lnC_beta,
+          f.chi2_dof,
           static_cast<std::int64_t>(f.dof)};
 }
 
@@ -316,8 +325,8 @@ void small_d_fit(core::FitRecord& o) {
       e.push_back(o.a_0_err[i]);
     }
   if (o.small_d_diameters.size() < 2) {
-    o.small_d_why = std::to_string(o.small_d_diameters.size()) + " diameter(s) with d <= " +
-                    core::number_text(kSmallD);
+    o.small_d_why = std::to_string(o.small_d_diameters.size()) +
+                    " diameter(s) with d <= " + core::number_text(kSmallD);
     return;
   }
   try {

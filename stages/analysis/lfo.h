@@ -24,9 +24,9 @@ namespace analysis {
 inline constexpr double kSmallD = 1.0;
 
 struct LfoOptions {
-  double segment = 100;                      // Welch segment length [time units]
+  double segment = 100;                          // Welch segment length [time units]
   double omega_lo = 2 * std::numbers::pi / 100;  // peak search band [sqrt(g/d_1)]
-  double omega_hi = 0;                       // 0: omega_d / 2
+  double omega_hi = 0;                           // 0: omega_d / 2
 };
 
 // One run's oscillation. file, family, seed, d, l, N identify it (set by the caller).

@@ -22,9 +22,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "continuum/outputs.h"
 #include "core/number_text.h"
 #include "hydro/column.h"
-#include "continuum/outputs.h"
 #include "hydro/compare.h"
 #include "io/atomic_file.h"
 #include "io/errors.h"
@@ -40,11 +40,9 @@ void check_options(const Options& o) {
   if (o.floor_T_given && !(o.floor_T > 0 && std::isfinite(o.floor_T)))
     throw io::InputError("--floor-T " + core::number_text(o.floor_T, 12) + ": must be > 0");
   if (!(o.mu_scale >= 0 && o.mu_scale <= 1))
-    throw io::InputError("--mu-scale " + core::number_text(o.mu_scale, 12) +
-                         ": must be in [0, 1]");
+    throw io::InputError("--mu-scale " + core::number_text(o.mu_scale, 12) + ": must be in [0, 1]");
   if (!(o.mask_phi > 0 && o.mask_phi < 1))
-    throw io::InputError("--mask-phi " + core::number_text(o.mask_phi, 12) +
-                         ": must be in (0, 1)");
+    throw io::InputError("--mask-phi " + core::number_text(o.mask_phi, 12) + ": must be in (0, 1)");
   if (o.wall_density != "contact" && o.wall_density != "bulk")
     throw io::InputError("--wall-density " + o.wall_density + ": must be contact or bulk");
   if (fs::weakly_canonical(o.fields_file) == fs::weakly_canonical(fs::path(o.out)))

@@ -40,16 +40,14 @@ struct Options {
 };
 
 inline void write_csv(const fs::path& csv_path, const core::FieldsRecord& f,
-               const hydro::ColumnSystem& sys, const std::vector<Mode>& modes,
-               const Options& o) {
+                      const hydro::ColumnSystem& sys, const std::vector<Mode>& modes,
+                      const Options& o) {
   std::vector<std::string> comment = {
       std::string("continuum ") + io::code_version() + ": d = " + core::number_text(f.d, 12) +
           ", N = " + std::to_string(f.N) + ", l = " + core::number_text(f.l, 12) + ", r = " +
           core::number_text(f.r, 12) + ", filling = " + core::number_text(sys.filling, 12),
-      std::string("closures: ") + kClosures,
-      std::string("method: ") + kMethod,
-      std::string("wall model: ") + kWall,
-      "fields: " + o.fields_file};
+      std::string("closures: ") + kClosures, std::string("method: ") + kMethod,
+      std::string("wall model: ") + kWall, "fields: " + o.fields_file};
   for (const auto& md : modes)
     if (!md.sol.fallback_reason.empty()) comment.push_back(md.name + ": " + md.sol.fallback_reason);
   const auto& a = modes[0].sample;
@@ -60,8 +58,7 @@ inline void write_csv(const fs::path& csv_path, const core::FieldsRecord& f,
                 {"z [d_1]", "phi_wall_input [1]", "T_wall_input [g d_1]", "q_wall_input" + qu,
                  "phi_floor_T [1]", "T_floor_T [g d_1]", "q_floor_T" + qu, "phi_sim [1]",
                  "phi_sim_err [1]", "T_sim [g d_1]", "T_sim_err [g d_1]"},
-                {p.z, a.phi, a.T, a.q, b.phi, b.T, b.q, p.phi.value, p.phi.err, p.T.value,
-                 p.T.err},
+                {p.z, a.phi, a.T, a.q, b.phi, b.T, b.q, p.phi.value, p.phi.err, p.T.value, p.T.err},
                 comment);
 }
 
@@ -117,9 +114,12 @@ inline void write_mode(io::H5Writer& w, const Mode& md, const std::vector<double
 // The stdout summary of a mode: the distances, the mass error, T_floor, q0 and iterations.
 inline nlohmann::json mode_summary(const Mode& md) {
   const auto& s = md.sol;
-  nlohmann::json j = {{"n_compared", md.dist.n},        {"T_floor", s.T0},
-                      {"mu_scale", s.mu_scale},         {"outer_iterations", s.outer_iterations},
-                      {"inner_iterations", s.inner_iterations}, {"integrations", s.integrations}};
+  nlohmann::json j = {{"n_compared", md.dist.n},
+                      {"T_floor", s.T0},
+                      {"mu_scale", s.mu_scale},
+                      {"outer_iterations", s.outer_iterations},
+                      {"inner_iterations", s.inner_iterations},
+                      {"integrations", s.integrations}};
   for (const auto& [k, v] : mode_numbers(md)) {
     const std::string key = k;
     if (key.find("_L") != std::string::npos || key == "mass_error" || key == "q_end_rel" ||

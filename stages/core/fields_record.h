@@ -69,7 +69,7 @@ struct FieldsRecord {
   double d = 0, l = 0, mass = 0, g = 0;
   std::int64_t N = 0;
   double r = 0, r_wall = 0, A = 0, omega = 0;  // RUN.json system.r, r_wall, floor.A, floor.omega
-  double dz_run = 0;                            // the runs' slab height
+  double dz_run = 0;                           // the runs' slab height
   FieldProfiles profiles;
   HydrostaticCheck hydrostatic;
   FieldTotals totals;

@@ -34,8 +34,8 @@ int run(const std::vector<std::string>& inputs, const std::string& out) {
   std::cerr << "fit: over " << fit.d.size() << " diameters: a_0 = (" << num(fit.half.C) << " +- "
             << num(fit.half.C_err) << ") d^1/2 (chi2/dof " << num(fit.half.chi2_dof)
             << "); beta = " << num(fit.free.beta) << " +- " << num(fit.free.beta_err)
-            << " (chi2/dof " << num(fit.free.chi2_dof) << "); omega_0 slope "
-            << num(fit.omega.beta) << " +- " << num(fit.omega.beta_err) << "\n";
+            << " (chi2/dof " << num(fit.free.chi2_dof) << "); omega_0 slope " << num(fit.omega.beta)
+            << " +- " << num(fit.omega.beta_err) << "\n";
   io::write_fit_h5(out, fit);
   std::cout << nlohmann::json{{"family", fit.family},
                               {"n_diameters", fit.d.size()},
@@ -65,8 +65,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "fit: the family fits a_0 = C d^(1/2), a_0 = C d^beta (all d and d <= 1) and omega_0 vs d "
       "over the LFO.h5 files of one family"};
-  std::vector<std::string> inputs;
   std::string out;
+  std::vector<std::string> inputs;
   app.add_option("--out", out, "output file (FIT.h5)")->required();
   app.add_option("inputs", inputs, "LFO.h5 files of one family, one per diameter")->required();
   try {

@@ -249,8 +249,8 @@ const char* wall_density_name(WallDensity w) {
 
 namespace {
 
-ColumnSystem make_column(double d, double N, double l, double r, double r_wall, double g,
-                         double A, double omega) {
+ColumnSystem make_column(double d, double N, double l, double r, double r_wall, double g, double A,
+                         double omega) {
   ColumnSystem c;
   c.d = d;
   c.r = r;
@@ -499,7 +499,8 @@ ColumnSolution solve_once(const ColumnSystem& sys, const SolveOptions& opt) {
       sol.integrations = sh.count;
       return sol;
     }
-    const bool brent_ok = brent_root(F, a, fa, b, fb, 0.5 * opt.T_tol, [&] { return inner_failed; });
+    const bool brent_ok =
+        brent_root(F, a, fa, b, fb, 0.5 * opt.T_tol, [&] { return inner_failed; });
     if (!brent_ok || inner_failed) {
       sol.message = inner_failed ? "inner q(0) search failed: " + in.message
                                  : "Brent iteration on T0 did not converge";

@@ -22,8 +22,7 @@ void require_writable_parent(const std::filesystem::path& target);
 // The folder `csv_folder` beside `target` where a stage writes the CSVs of its target, after
 // require_writable_parent of both (`csv_file` names one of the CSVs, for the message).
 std::filesystem::path csv_folder_beside(const std::filesystem::path& target,
-                                        const std::string& csv_folder,
-                                        const std::string& csv_file);
+                                        const std::string& csv_folder, const std::string& csv_file);
 
 }  // namespace io
 

@@ -35,7 +35,9 @@ const NamedQuantity kTotals[] = {
     {"energy_closure", "1", &core::FieldTotals::energy_closure},
     {"N_recovered", "1", &core::FieldTotals::N_recovered}};
 
-std::string num(double x) { return core::number_text(x, 12); }
+std::string num(double x) {
+  return core::number_text(x, 12);
+}
 
 std::vector<std::string> csv_comment(const core::FieldsRecord& r) {
   std::vector<std::string> comment = {
@@ -53,8 +55,8 @@ void write_fields_csvs(const fs::path& dir, const core::FieldsRecord& r) {
   const auto& h = r.hydrostatic;
   const auto& t = r.totals;
   write_csv((dir / "profiles.csv").string(),
-            {"z [d_1]", "phi [1]", "phi_err [1]", "T [g d_1]", "T_err [g d_1]",
-             "u_z [sqrt(g d_1)]", "u_z_err [sqrt(g d_1)]"},
+            {"z [d_1]", "phi [1]", "phi_err [1]", "T [g d_1]", "T_err [g d_1]", "u_z [sqrt(g d_1)]",
+             "u_z_err [sqrt(g d_1)]"},
             {p.z, p.phi.value, p.phi.err, p.T.value, p.T.err, p.u_z.value, p.u_z.err}, comment);
   std::vector<double> applies(h.applies.begin(), h.applies.end());
   const std::string flux = " [m_1 g d_1^-2]";
@@ -105,10 +107,9 @@ void write_profiles_and_checks(H5Writer& w, const core::FieldsRecord& r) {
   const auto& p = r.profiles;
   const auto& h = r.hydrostatic;
   w.write("profiles/z", p.z);
-  for (const auto& [name, c] :
-       {std::pair<std::string, const core::ProfileColumn*>{"phi", &p.phi},
-        {"T", &p.T},
-        {"u_z", &p.u_z}}) {
+  for (const auto& [name, c] : {std::pair<std::string, const core::ProfileColumn*>{"phi", &p.phi},
+                                {"T", &p.T},
+                                {"u_z", &p.u_z}}) {
     w.write("profiles/" + name, c->value);
     w.write("profiles/" + name + "_err", c->err);
     w.write("profiles/" + name + "_err_seeds", c->err_seeds);
@@ -140,8 +141,8 @@ void write_profiles_and_checks(H5Writer& w, const core::FieldsRecord& r) {
 
 // ---- reading
 
-[[noreturn]] void bad_value(const H5Reader& h, const std::string& dataset, std::size_t k,
-                            double v, const std::string& allowed) {
+[[noreturn]] void bad_value(const H5Reader& h, const std::string& dataset, std::size_t k, double v,
+                            const std::string& allowed) {
   throw InputError(h.path() + ": dataset " + dataset + ": value " + num(v) + " at index " +
                    std::to_string(k) + " outside " + allowed);
 }
@@ -155,9 +156,8 @@ std::vector<double> column(const H5Reader& h, const std::string& dataset, std::s
   if (v.size() != K)
     throw InputError(h.path() + ": dataset " + dataset + ": " + std::to_string(v.size()) +
                      " values, profiles/z has " + std::to_string(K));
-  const std::string allowed = std::isinf(max) ? "[0, inf)"
-                                              : "[0, " + core::number_text(max, 4) +
-                                                    "] (one hexagonal layer)";
+  const std::string allowed =
+      std::isinf(max) ? "[0, inf)" : "[0, " + core::number_text(max, 4) + "] (one hexagonal layer)";
   for (std::size_t k = 0; k < K; ++k)
     if (!(v[k] >= 0 && v[k] <= max)) bad_value(h, dataset, k, v[k], allowed);
   return v;

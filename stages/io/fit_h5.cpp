@@ -36,27 +36,26 @@ void write_fit_csvs(const fs::path& dir, const core::FitRecord& r) {
             {"d [d_1]", "a_0 [d_1]", "a_0_err [d_1]", "omega_0 [sqrt(g/d_1)]",
              "omega_0_err [sqrt(g/d_1)]", "Q [1]", "Q_err [1]"},
             {r.d, r.a_0, r.a_0_err, r.omega_0, r.omega_0_err, r.Q, r.Q_err}, comment);
-  write_csv(
-      (dir / "fits.csv").string(),
-      {"C_half [d_1^(1/2)]", "C_half_err [d_1^(1/2)]", "chi2_dof_half [1]", "C [d_1]",
-       "C_err [d_1]", "beta [1]", "beta_err [1]", "chi2_dof [1]", "omega_mean [sqrt(g/d_1)]",
-       "omega_mean_err [sqrt(g/d_1)]", "omega_amp [sqrt(g/d_1)]", "omega_amp_err [sqrt(g/d_1)]",
-       "omega_slope [1]", "omega_slope_err [1]"},
-      {{r.half.C},
-       {r.half.C_err},
-       {r.half.chi2_dof},
-       {r.free.C},
-       {r.free.C_err},
-       {r.free.beta},
-       {r.free.beta_err},
-       {r.free.chi2_dof},
-       {r.omega_mean.value},
-       {r.omega_mean.err},
-       {r.omega.C},
-       {r.omega.C_err},
-       {r.omega.beta},
-       {r.omega.beta_err}},
-      comment);
+  write_csv((dir / "fits.csv").string(),
+            {"C_half [d_1^(1/2)]", "C_half_err [d_1^(1/2)]", "chi2_dof_half [1]", "C [d_1]",
+             "C_err [d_1]", "beta [1]", "beta_err [1]", "chi2_dof [1]", "omega_mean [sqrt(g/d_1)]",
+             "omega_mean_err [sqrt(g/d_1)]", "omega_amp [sqrt(g/d_1)]",
+             "omega_amp_err [sqrt(g/d_1)]", "omega_slope [1]", "omega_slope_err [1]"},
+            {{r.half.C},
+             {r.half.C_err},
+             {r.half.chi2_dof},
+             {r.free.C},
+             {r.free.C_err},
+             {r.free.beta},
+             {r.free.beta_err},
+             {r.free.chi2_dof},
+             {r.omega_mean.value},
+             {r.omega_mean.err},
+             {r.omega.C},
+             {r.omega.C_err},
+             {r.omega.beta},
+             {r.omega.beta_err}},
+            comment);
 }
 
 // The attribute names of one fit line: <C>, <C>_err, <beta>, <beta>_err (when beta is fitted),
@@ -99,7 +98,9 @@ void write_fit_attrs(H5Writer& h5, const core::FitRecord& r) {
   write_line(h5, kSmallD, r.small_d);
 }
 
-std::string num(double x) { return core::number_text(x, 6); }
+std::string num(double x) {
+  return core::number_text(x, 6);
+}
 
 // A fit value: finite, or NaN where allowed (chi2/dof with no degree of freedom).
 double fit_attr(const H5Reader& h, const std::string& name, bool nan_ok = false) {

@@ -16,13 +16,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double x) { return core::number_text(x, 6); }
+std::string num(double x) {
+  return core::number_text(x, 6);
+}
 
 void write_lfo_csvs(const fs::path& dir, const core::LfoRecord& r) {
   const std::vector<std::string> comment = {
-      std::string("lfo ") + code_version() + ": d = " + num(r.d) + ", N = " +
-      std::to_string(r.N) + ", " + std::to_string(r.n_seeds) + " seeds, Welch segment " +
-      num(r.segment) + " (Hann, 50% overlap), one-sided PSD in omega (integral = variance)"};
+      std::string("lfo ") + code_version() + ": d = " + num(r.d) + ", N = " + std::to_string(r.N) +
+      ", " + std::to_string(r.n_seeds) + " seeds, Welch segment " + num(r.segment) +
+      " (Hann, 50% overlap), one-sided PSD in omega (integral = variance)"};
   write_csv((dir / "spectrum.csv").string(),
             {"omega [sqrt(g/d_1)]", "psd [d_1^2 sqrt(d_1/g)]", "psd_err [d_1^2 sqrt(d_1/g)]"},
             {r.omega, r.psd, r.psd_err}, comment);

@@ -68,8 +68,8 @@ Manifest read_manifest(const std::string& path) {
     if (!f1.is_array()) throw InputError(path + ": key fig1: must be an array");
     for (std::size_t i = 0; i < f1.size(); ++i) {
       const std::string where = path + ": fig1[" + std::to_string(i) + "]";
-      m.fig1.push_back({json_get<double>(f1[i], "d", where), 0,
-                        json_get<std::string>(f1[i], "dir", where)});
+      m.fig1.push_back(
+          {json_get<double>(f1[i], "d", where), 0, json_get<std::string>(f1[i], "dir", where)});
     }
   }
   return m;

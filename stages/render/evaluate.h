@@ -57,7 +57,9 @@ inline std::vector<ContinuumDistance> continuum_distances(const Family& f) {
 }
 
 // a_0 = C d^beta over the diameters d <= kSmallD, as the fit stage wrote it in FIT.h5.
-inline const SmallDFit& small_d_fit(const Family& f) { return f.fit.small_d; }
+inline const SmallDFit& small_d_fit(const Family& f) {
+  return f.fit.small_d;
+}
 
 // The S_d of a family whose LFO peak was not resolved in every seed ("" if none).
 inline std::string unresolved_peaks(const Family& f) {

@@ -1,8 +1,8 @@
 // The render stage's inputs, read and validated before anything is written:
 //   <study>/<family>/manifest.json   (scale)      runs [{d, tag, seed, N, dir}], fig1 [{d, N, dir}]
 //   <study>/<family>/<tag>/FIELDS.h5 (coarsegrain) profiles/{z, phi, phi_err, T, T_err}, totals
-//   <study>/<family>/<tag>/LFO.h5    (lfo)         a_0, omega_0, fwhm, Q, spectrum/{omega, psd, ...}
-//   <study>/<family>/FIT.h5          (fit)         C_half, beta, omega_mean, omega_slope, the
+//   <study>/<family>/<tag>/LFO.h5    (lfo)         a_0, omega_0, fwhm, Q, spectrum/{omega, psd,
+//   ...} <study>/<family>/FIT.h5          (fit)         C_half, beta, omega_mean, omega_slope, the
 //                                                  small-d fit, ...
 //   <study>/<run dir>/RUN.h5         (simulate)    root attributes for provenance; the last
 //                                                  snapshot of each fig1 run
@@ -148,7 +148,9 @@ inline void check_d(const std::string& file, double found, double expected) {
 
 // ---- FIELDS.h5, LFO.h5, FIT.h5, RUN.h5 -------------------------------------------------------
 
-inline Value value_of(const core::Quantity& q) { return {q.value, q.err}; }
+inline Value value_of(const core::Quantity& q) {
+  return {q.value, q.err};
+}
 
 inline void read_fields(const fs::path& file, Sd& sd) {
   const auto f = io::read_fields_h5(file.string());
@@ -177,7 +179,9 @@ inline void check_family(const std::string& file, const std::string& found,
                          "\" but the manifest is of family \"" + family + "\"");
 }
 
-inline Value value_of(const core::ValueErr& v) { return {v.value, v.err}; }
+inline Value value_of(const core::ValueErr& v) {
+  return {v.value, v.err};
+}
 
 inline void read_lfo(const fs::path& file, Sd& sd) {
   const auto r = io::read_lfo_h5(file.string());
@@ -230,9 +234,9 @@ inline Fit read_fit(const fs::path& file, std::size_t n_sd, const std::string& f
   Fit f;
   f.n_diameters = static_cast<std::int64_t>(r.d.size());
   if (f.n_diameters != static_cast<std::int64_t>(n_sd))
-    throw io::InputError(file.string() + ": attribute n_diameters = " +
-                         std::to_string(f.n_diameters) + " but the manifest lists " +
-                         std::to_string(n_sd) + " diameters");
+    throw io::InputError(file.string() +
+                         ": attribute n_diameters = " + std::to_string(f.n_diameters) +
+                         " but the manifest lists " + std::to_string(n_sd) + " diameters");
   f.C_half = {r.half.C, r.half.C_err};
   f.C = {r.free.C, r.free.C_err};
   f.beta = {r.free.beta, r.free.beta_err};

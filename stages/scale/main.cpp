@@ -109,8 +109,9 @@ void add_scaled_runs(const core::Reference& ref, const io::Study& study,
   const auto& ds = study.diameters.at(ref.family);
   const bool chained = study.start == "chained";
   for (std::size_t i = 0; i < ds.size(); ++i) {
-    const auto s = scale_checked(ref, ds[i], 0, study_file,
-                                 "families." + ref.family + ".diameters[" + std::to_string(i) + "]");
+    const auto s =
+        scale_checked(ref, ds[i], 0, study_file,
+                      "families." + ref.family + ".diameters[" + std::to_string(i) + "]");
     const auto tag = io::diameter_tag(ds[i]);
     sd_list += " " + ref.family + "/" + tag;
     std::string seeds;

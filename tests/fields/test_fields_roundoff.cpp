@@ -45,7 +45,8 @@ TEST(Fields, SingleSampleSlabTemperatureIsNotNegative) {
       if (p.phi.value[static_cast<std::size_t>(j)] <= 0) continue;
       ++occupied;
       ASSERT_GE(p.T.value[static_cast<std::size_t>(j)], 0.0) << "velocity " << k << ", slab " << j;
-      ASSERT_LE(p.T.value[static_cast<std::size_t>(j)], 1e-12) << "velocity " << k << ", slab " << j;
+      ASSERT_LE(p.T.value[static_cast<std::size_t>(j)], 1e-12)
+          << "velocity " << k << ", slab " << j;
     }
   }
   EXPECT_GT(occupied, 64);

@@ -137,8 +137,9 @@ class LfoStage : public ::testing::Test {
   int lfo(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
     const auto o = dir_ / "stdout.txt", e = dir_ / "stderr.txt";
     const bool fit = args.rfind("--fit ", 0) == 0;
-    const std::string cmd = std::string(BIN_DIR) + (fit ? "/fit " + args.substr(6) : "/lfo " + args) +
-                            " >" + o.string() + " 2>" + e.string();
+    const std::string cmd = std::string(BIN_DIR) +
+                            (fit ? "/fit " + args.substr(6) : "/lfo " + args) + " >" + o.string() +
+                            " 2>" + e.string();
     const int status = std::system(cmd.c_str());
     auto slurp = [](const fs::path& p) {
       std::ifstream in(p);

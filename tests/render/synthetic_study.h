@@ -228,8 +228,8 @@ inline std::string build_family(const fs::path& study, const FamilySpec& f) {
   }
   std::string files, err;
   for (const auto& x : lfo_files) files += " " + x;
-  if (run_cmd(bin + "/fit --out " + (study / f.name / "FIT.h5").string() + files, nullptr,
-              &err) != 0)
+  if (run_cmd(bin + "/fit --out " + (study / f.name / "FIT.h5").string() + files, nullptr, &err) !=
+      0)
     return "fit " + f.name + ": " + err;
   for (double d : f.fig1) {
     const std::string dir = "fig1/" + io::diameter_tag(d);
