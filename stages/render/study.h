@@ -228,15 +228,10 @@ inline void read_continuum(const fs::path& file, Sd& sd) {
   }
 }
 
-inline Fit read_fit(const fs::path& file, std::size_t n_sd, const std::string& family) {
-  const auto r = io::read_fit_h5(file.string());
-  check_family(file.string(), r.family, family);
+// The render view of a family's fits (FIT.h5).
+inline Fit fit_of(const core::FitRecord& r) {
   Fit f;
   f.n_diameters = static_cast<std::int64_t>(r.d.size());
-  if (f.n_diameters != static_cast<std::int64_t>(n_sd))
-    throw io::InputError(file.string() +
-                         ": attribute n_diameters = " + std::to_string(f.n_diameters) +
-                         " but the manifest lists " + std::to_string(n_sd) + " diameters");
   f.C_half = {r.half.C, r.half.C_err};
   f.C = {r.free.C, r.free.C_err};
   f.beta = {r.free.beta, r.free.beta_err};
@@ -252,6 +247,16 @@ inline Fit read_fit(const fs::path& file, std::size_t n_sd, const std::string& f
   f.small_d.C = r.small_d.C;
   f.small_d.beta = {r.small_d.beta, r.small_d.beta_err};
   return f;
+}
+
+inline Fit read_fit(const fs::path& file, std::size_t n_sd, const std::string& family) {
+  const auto r = io::read_fit_h5(file.string());
+  check_family(file.string(), r.family, family);
+  if (r.d.size() != n_sd)
+    throw io::InputError(file.string() + ": attribute n_diameters = " +
+                         std::to_string(r.d.size()) + " but the manifest lists " +
+                         std::to_string(n_sd) + " diameters");
+  return fit_of(r);
 }
 
 inline RunInfo read_run_info(const fs::path& file) {

@@ -129,13 +129,31 @@ TEST(RenderClaims, QuasiElasticFasterFlipsWithTheDistances) {
             Verdict::inconclusive);
 }
 
+// The family's fits as the fit stage makes them (FIT.h5) from its S_d's a_0.
+void fit_family(render::Family& f) {
+  std::vector<core::LfoRecord> sds;
+  std::vector<std::string> files, notes;
+  for (const auto& s : f.sds) {
+    core::LfoRecord r;
+    r.family = f.name;
+    r.d = s.d;
+    r.a_0 = {s.a_0.v, s.a_0.err};
+    r.omega_0 = {1, 0.01};
+    sds.push_back(r);
+    files.push_back("d" + std::to_string(s.d));
+  }
+  f.fit = render::fit_of(analysis::fit_family(sds, files, notes));
+}
+
 TEST(RenderClaims, BetaOverSmallDiameters) {
   auto f = family("dissipative", {2, 1, 0.5, 0.25}, [](double) { return 0.5; });
   f.sds[0].a_0.v *= 3;  // d = 2 is excluded from the small-d fit (d <= 1)
+  fit_family(f);
   auto c = render::claim_beta(f);
   EXPECT_EQ(c.verdict, Verdict::supported);
   EXPECT_NEAR(c.value, 0.5, 1e-12);
   for (auto& s : f.sds) s.a_0 = {0.1 * s.d, 0.004 * s.d};  // beta = 1
+  fit_family(f);
   c = render::claim_beta(f);
   EXPECT_EQ(c.verdict, Verdict::not_supported);
   EXPECT_NEAR(c.value, 1.0, 1e-12);
