@@ -19,6 +19,27 @@
 
 namespace {
 
+// The stdout summary: the fit results.
+nlohmann::json summary(const core::FitRecord& fit, const std::string& out) {
+  return nlohmann::json{{"family", fit.family},
+                        {"n_diameters", fit.d.size()},
+                        {"C_half", fit.half.C},
+                        {"C_half_err", fit.half.C_err},
+                        {"chi2_dof_half", fit.half.chi2_dof},
+                        {"C", fit.free.C},
+                        {"C_err", fit.free.C_err},
+                        {"beta", fit.free.beta},
+                        {"beta_err", fit.free.beta_err},
+                        {"chi2_dof", fit.free.chi2_dof},
+                        {"omega_mean", fit.omega_mean.value},
+                        {"omega_mean_err", fit.omega_mean.err},
+                        {"omega_slope", fit.omega.beta},
+                        {"omega_slope_err", fit.omega.beta_err},
+                        {"small_d_beta", fit.small_d.beta},
+                        {"small_d_beta_err", fit.small_d.beta_err},
+                        {"out", out}};
+}
+
 int run(const std::vector<std::string>& inputs, const std::string& out) {
   std::vector<core::LfoRecord> sds;
   for (const auto& f : inputs) sds.push_back(io::read_lfo_h5(f));
@@ -37,25 +58,7 @@ int run(const std::vector<std::string>& inputs, const std::string& out) {
             << " (chi2/dof " << num(fit.free.chi2_dof) << "); omega_0 slope " << num(fit.omega.beta)
             << " +- " << num(fit.omega.beta_err) << "\n";
   io::write_fit_h5(out, fit);
-  std::cout << nlohmann::json{{"family", fit.family},
-                              {"n_diameters", fit.d.size()},
-                              {"C_half", fit.half.C},
-                              {"C_half_err", fit.half.C_err},
-                              {"chi2_dof_half", fit.half.chi2_dof},
-                              {"C", fit.free.C},
-                              {"C_err", fit.free.C_err},
-                              {"beta", fit.free.beta},
-                              {"beta_err", fit.free.beta_err},
-                              {"chi2_dof", fit.free.chi2_dof},
-                              {"omega_mean", fit.omega_mean.value},
-                              {"omega_mean_err", fit.omega_mean.err},
-                              {"omega_slope", fit.omega.beta},
-                              {"omega_slope_err", fit.omega.beta_err},
-                              {"small_d_beta", fit.small_d.beta},
-                              {"small_d_beta_err", fit.small_d.beta_err},
-                              {"out", out}}
-                   .dump()
-            << "\n";
+  std::cout << summary(fit, out).dump() << "\n";
   return 0;
 }
 
