@@ -61,7 +61,8 @@ core::RunRecord record(std::uint64_t seed, double d = 1, std::int64_t N = 3, dou
     s.close_block(10 + b, 1, pb);
   }
   core::RunRecord r;
-  r.run_json = "{\"scene\": \"leidenfrost\"}";
+  // coarsegrain copies the restitutions and the floor drive from the run's RUN.json
+  r.run_json = slurp(fs::path(PROJECT_SOURCE_DIR) / "tests/fields/leidenfrost_short.json");
   r.seed = seed;
   r.code_version = "test";
   r.scene = "leidenfrost";
