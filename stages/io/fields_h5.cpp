@@ -143,8 +143,9 @@ void write_profiles_and_checks(H5Writer& w, const core::FieldsRecord& r) {
 
 [[noreturn]] void bad_value(const H5Reader& h, const std::string& dataset, std::size_t k, double v,
                             const std::string& allowed) {
+  const std::string name = dataset.substr(dataset.rfind('/') + 1);
   throw InputError(h.path() + ": dataset " + dataset + ": value " + num(v) + " at index " +
-                   std::to_string(k) + " outside " + allowed);
+                   std::to_string(k) + ": need " + name + " in " + allowed);
 }
 
 // A profile column of K values, each finite and >= 0 (phi also <= kMaxSlabPhi); an absent error

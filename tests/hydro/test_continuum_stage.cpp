@@ -190,7 +190,7 @@ TEST_F(ContinuumStage, BadInputExitsTwoAndWritesNothing) {
   write_fields(dir / "noT.h5", [](auto& f) { f.drop_T = true; });
   expect_bad(args(dir / "noT.h5", out), "profiles/T");
   write_fields(dir / "neg.h5", [](auto& f) { f.phi[10] = -0.1; });
-  expect_bad(args(dir / "neg.h5", out), "outside [0, 0.9069]");
+  expect_bad(args(dir / "neg.h5", out), "phi in [0, 0.9069]");
   write_fields(dir / "negT.h5", [](auto& f) { f.T[100] = -0.01; });
   expect_bad(args(dir / "negT.h5", out), "profiles/T");
   write_fields(dir / "empty.h5", [](auto& f) {
