@@ -669,7 +669,7 @@ TEST_F(GoodInputs, EveryStageSucceedsOnTheUndamagedFixture) {
       {"simulate", "--params " + kRoot + "/" + kLeid + " --out @O/RUN.h5 --quiet"},
       {"coarsegrain", kCg + kD1s1 + " " + kD1s2},
       {"lfo", kLfo + kD1s1 + " " + kD1s2},
-      {"lfo", kFit + kLfoD2 + " " + kLfoD1},
+      {"fit", kFit + kLfoD2 + " " + kLfoD1},
       {"render", "--gnuplot-dir " + kRoot +
                      "/stages/render/gnuplot --families dissipative --out @O/report --study "
                      "@F/study"}};
