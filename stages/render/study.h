@@ -253,9 +253,8 @@ inline Fit read_fit(const fs::path& file, std::size_t n_sd, const std::string& f
   const auto r = io::read_fit_h5(file.string());
   check_family(file.string(), r.family, family);
   if (r.d.size() != n_sd)
-    throw io::InputError(file.string() + ": attribute n_diameters = " +
-                         std::to_string(r.d.size()) + " but the manifest lists " +
-                         std::to_string(n_sd) + " diameters");
+    throw io::InputError(file.string() + ": attribute n_diameters = " + std::to_string(r.d.size()) +
+                         " but the manifest lists " + std::to_string(n_sd) + " diameters");
   return fit_of(r);
 }
 
