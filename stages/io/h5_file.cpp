@@ -440,7 +440,7 @@ H5Reader::H5Reader(const std::string& path) : path_(path) {
   silence_hdf5();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(path + ": no such file (expected an HDF5 file)");
+    throw InputError(path + ": no such file (not found; expected an HDF5 file)");
   const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
   if (is_hdf5 <= 0) {
     const std::string detail = hdf5_detail();
