@@ -2,7 +2,8 @@
 //   <study>/<family>/manifest.json   (scale)      runs [{d, tag, seed, N, dir}], fig1 [{d, N, dir}]
 //   <study>/<family>/<tag>/FIELDS.h5 (coarsegrain) profiles/{z, phi, phi_err, T, T_err}, totals
 //   <study>/<family>/<tag>/LFO.h5    (lfo)         a_0, omega_0, fwhm, Q, spectrum/{omega, psd,
-//   ...} <study>/<family>/FIT.h5          (lfo --fit)   C_half, beta, omega_mean, omega_slope, ...
+//   ...} <study>/<family>/FIT.h5          (fit)         C_half, beta, omega_mean, omega_slope, the
+//                                                  small-d fit, ...
 //   <study>/<run dir>/RUN.h5         (simulate)    root attributes for provenance; the last
 //                                                  snapshot of each fig1 run
 //   <study>/timing.log               lines "<stage> <target> <wall seconds>" (optional)
@@ -21,7 +22,10 @@
 #include <vector>
 
 #include "io/errors.h"
+#include "io/fields_h5.h"
 #include "io/h5_file.h"
+#include "io/lfo_h5.h"
+#include "io/manifest.h"
 #include "io/run_h5.h"
 #include "render/claims.h"
 
@@ -70,8 +74,18 @@ struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   double n_per_area() const { return static_cast<double>(N) / (l * l); }
 };
 
+// a_0 = C d^beta over the diameters d <= analysis::kSmallD (FIT.h5 small_d_*).
+struct SmallDFit {
+  bool ok = false;
+  double C = 0;
+  Value beta;
+  std::vector<double> d;
+  std::string why;  // when not ok
+};
+
 struct Fit {  // FIT.h5 of a family
   Value C_half, C, beta, omega_mean, omega_amp, omega_slope;
+  SmallDFit small_d;
   double chi2_dof_half = 0, chi2_dof = 0, omega_slope_chi2_dof = 0;
   std::int64_t n_diameters = 0;
 };
@@ -111,16 +125,6 @@ inline void require_finite(const std::string& file, const std::string& what, dou
     throw io::InputError(file + ": " + what + " = " + fmt(v) + ": must be a finite number");
 }
 
-inline Value read_value(const io::H5Reader& h, const std::string& object, const std::string& name) {
-  Value v{h.attr_double(object, name), h.attr_double(object, name + "_err")};
-  require_finite(h.path(), "attribute " + object + "/" + name, v.v);
-  require_finite(h.path(), "attribute " + object + "/" + name + "_err", v.err);
-  if (v.err < 0)
-    throw io::InputError(h.path() + ": attribute " + object + "/" + name + "_err = " + fmt(v.err) +
-                         ": a standard error must be >= 0");
-  return v;
-}
-
 inline std::vector<double> read_column(const io::H5Reader& h, const std::string& dataset,
                                        std::size_t n) {
   auto v = h.doubles(dataset);
@@ -144,69 +148,58 @@ inline void check_d(const std::string& file, double found, double expected) {
 
 // ---- FIELDS.h5, LFO.h5, FIT.h5, RUN.h5 -------------------------------------------------------
 
+inline Value value_of(const core::Quantity& q) {
+  return {q.value, q.err};
+}
+
 inline void read_fields(const fs::path& file, Sd& sd) {
-  require_file(file, "coarsegrain output of " + sd.dir);
-  const io::H5Reader h(file.string());
-  check_d(h.path(), h.attr_double("/", "d"), sd.d);
-  sd.l = h.attr_double("/", "l");
-  sd.N = h.attr_int("/", "N");
-  if (!(sd.l > 0) || sd.N < 1)
-    throw io::InputError(h.path() + ": attributes l = " + fmt(sd.l) +
-                         ", N = " + std::to_string(sd.N) + ": must be positive");
-  sd.fields_version = h.attr_string("/", "code_version");
-  const auto z = read_column(h, "profiles/z", 0);
-  if (z.size() < 2)
-    throw io::InputError(h.path() + ": profiles/z: " + std::to_string(z.size()) +
-                         " slabs; need at least 2");
-  for (std::size_t k = 1; k < z.size(); ++k)
-    if (!(z[k] > z[k - 1]))
-      throw io::InputError(h.path() + ": profiles/z: not increasing at index " + std::to_string(k));
-  sd.phi = {z, read_column(h, "profiles/phi", z.size()),
-            read_column(h, "profiles/phi_err", z.size())};
-  sd.T = {z, read_column(h, "profiles/T", z.size()), read_column(h, "profiles/T_err", z.size())};
-  for (std::size_t k = 0; k < z.size(); ++k)
-    if (sd.phi.y[k] < 0 || sd.phi.y[k] > 1)
-      throw io::InputError(h.path() + ": profiles/phi[" + std::to_string(k) +
-                           "] = " + fmt(sd.phi.y[k]) + ": a packing fraction lies in [0, 1]");
-  sd.I_d = read_value(h, "totals", "I_d");
-  sd.J_in = read_value(h, "totals", "J_in");
-  sd.I_d_over_d = read_value(h, "totals", "I_d_over_d");
-  sd.T_tot = read_value(h, "totals", "T_tot");
-  sd.I_d_over_dT = read_value(h, "totals", "I_d_over_dT");
-  sd.closure = read_value(h, "totals", "energy_closure");
-  sd.N_recovered = read_value(h, "totals", "N_recovered");
+  const auto f = io::read_fields_h5(file.string());
+  check_d(file.string(), f.d, sd.d);
+  sd.l = f.l;
+  sd.N = f.N;
+  sd.fields_version = f.code_version;
+  const auto& p = f.profiles;
+  sd.phi = {p.z, p.phi.value, p.phi.err};
+  sd.T = {p.z, p.T.value, p.T.err};
+  const auto& t = f.totals;
+  sd.I_d = value_of(t.I_d);
+  sd.J_in = value_of(t.J_in);
+  sd.I_d_over_d = value_of(t.I_d_over_d);
+  sd.T_tot = value_of(t.T_tot);
+  sd.I_d_over_dT = value_of(t.I_d_over_dT);
+  sd.closure = value_of(t.energy_closure);
+  sd.N_recovered = value_of(t.N_recovered);
 }
 
 // An LFO.h5 or FIT.h5 of another family in this family's folder must not be judged as ours.
-inline void check_family(const io::H5Reader& h, const std::string& family) {
-  const auto f = h.attr_string("/", "family");
-  if (f != family)
-    throw io::InputError(h.path() + ": attribute family = \"" + f +
+inline void check_family(const std::string& file, const std::string& found,
+                         const std::string& family) {
+  if (found != family)
+    throw io::InputError(file + ": attribute family = \"" + found +
                          "\" but the manifest is of family \"" + family + "\"");
 }
 
+inline Value value_of(const core::ValueErr& v) {
+  return {v.value, v.err};
+}
+
 inline void read_lfo(const fs::path& file, Sd& sd) {
-  require_file(file, "lfo output of " + sd.dir);
-  const io::H5Reader h(file.string());
-  check_d(h.path(), h.attr_double("/", "d"), sd.d);
-  check_family(h, sd.family);
-  sd.lfo_version = h.attr_string("/", "code_version");
-  sd.a_0 = read_value(h, "/", "a_0");
-  sd.omega_0 = read_value(h, "/", "omega_0");
-  sd.fwhm = read_value(h, "/", "fwhm");
-  sd.Q = read_value(h, "/", "Q");
-  sd.Q_mean_spectrum = h.attr_double("/", "Q_mean_spectrum");
-  sd.omega_d = h.attr_double("/", "omega_d");
-  if (h.has_attr("/", "drift_over_a0"))
-    sd.drift = {h.attr_double("/", "drift_over_a0"), h.attr_double("/", "drift_over_a0_err")};
-  sd.lfo_seeds = h.attr_int("/", "n_seeds");
-  // (LFO.h5 files written before lfo flagged unresolved peaks count as resolved)
-  sd.peaks_resolved =
-      h.has_attr("/", "peaks_resolved") ? h.attr_int("/", "peaks_resolved") : sd.lfo_seeds;
-  sd.omega = read_column(h, "spectrum/omega", 0);
-  sd.psd = read_column(h, "spectrum/psd", sd.omega.size());
-  sd.psd_err = read_column(h, "spectrum/psd_err", sd.omega.size());
-  if (sd.omega.size() < 2) throw io::InputError(h.path() + ": spectrum/omega: fewer than 2 bins");
+  const auto r = io::read_lfo_h5(file.string());
+  check_d(file.string(), r.d, sd.d);
+  check_family(file.string(), r.family, sd.family);
+  sd.lfo_version = r.code_version;
+  sd.a_0 = value_of(r.a_0);
+  sd.omega_0 = value_of(r.omega_0);
+  sd.fwhm = value_of(r.fwhm);
+  sd.Q = value_of(r.Q);
+  sd.Q_mean_spectrum = r.Q_mean_spectrum;
+  sd.omega_d = r.omega_d;
+  sd.drift = value_of(r.drift_over_a0);
+  sd.lfo_seeds = r.n_seeds;
+  sd.peaks_resolved = r.peaks_resolved;
+  sd.omega = r.omega;
+  sd.psd = r.psd;
+  sd.psd_err = r.psd_err;
 }
 
 // CONTINUUM.h5 of an S_d when it exists (the continuum stage is optional for a study).
@@ -235,25 +228,34 @@ inline void read_continuum(const fs::path& file, Sd& sd) {
   }
 }
 
-inline Fit read_fit(const fs::path& file, std::size_t n_sd, const std::string& family) {
-  require_file(file, "lfo --fit output");
-  const io::H5Reader h(file.string());
-  check_family(h, family);
+// The render view of a family's fits (FIT.h5).
+inline Fit fit_of(const core::FitRecord& r) {
   Fit f;
-  f.n_diameters = h.attr_int("/", "n_diameters");
-  if (f.n_diameters != static_cast<std::int64_t>(n_sd))
-    throw io::InputError(h.path() + ": attribute n_diameters = " + std::to_string(f.n_diameters) +
-                         " but the manifest lists " + std::to_string(n_sd) + " diameters");
-  f.C_half = read_value(h, "/", "C_half");
-  f.C = read_value(h, "/", "C");
-  f.beta = read_value(h, "/", "beta");
-  f.omega_mean = read_value(h, "/", "omega_mean");
-  f.omega_amp = read_value(h, "/", "omega_amp");
-  f.omega_slope = read_value(h, "/", "omega_slope");
-  f.chi2_dof_half = h.attr_double("/", "chi2_dof_half");  // NaN when dof = 0
-  f.chi2_dof = h.attr_double("/", "chi2_dof");
-  f.omega_slope_chi2_dof = h.attr_double("/", "omega_slope_chi2_dof");
+  f.n_diameters = static_cast<std::int64_t>(r.d.size());
+  f.C_half = {r.half.C, r.half.C_err};
+  f.C = {r.free.C, r.free.C_err};
+  f.beta = {r.free.beta, r.free.beta_err};
+  f.omega_mean = value_of(r.omega_mean);
+  f.omega_amp = {r.omega.C, r.omega.C_err};
+  f.omega_slope = {r.omega.beta, r.omega.beta_err};
+  f.chi2_dof_half = r.half.chi2_dof;  // NaN when dof = 0
+  f.chi2_dof = r.free.chi2_dof;
+  f.omega_slope_chi2_dof = r.omega.chi2_dof;
+  f.small_d.ok = r.small_d_ok;
+  f.small_d.why = r.small_d_why;
+  f.small_d.d = r.small_d_diameters;
+  f.small_d.C = r.small_d.C;
+  f.small_d.beta = {r.small_d.beta, r.small_d.beta_err};
   return f;
+}
+
+inline Fit read_fit(const fs::path& file, std::size_t n_sd, const std::string& family) {
+  const auto r = io::read_fit_h5(file.string());
+  check_family(file.string(), r.family, family);
+  if (r.d.size() != n_sd)
+    throw io::InputError(file.string() + ": attribute n_diameters = " + std::to_string(r.d.size()) +
+                         " but the manifest lists " + std::to_string(n_sd) + " diameters");
+  return fit_of(r);
 }
 
 inline RunInfo read_run_info(const fs::path& file) {
@@ -307,55 +309,29 @@ inline Fig1Run read_fig1(const fs::path& file, double d) {
 
 // ---- manifest and study ----------------------------------------------------------------------
 
-inline nlohmann::json read_json_file(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw io::InputError(file.string() + ": cannot be read");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw io::InputError(file.string() + ": not valid JSON (" + e.what() + ")");
-  }
-}
-
-template <class T>
-T json_get(const nlohmann::json& j, const char* key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) throw io::InputError(where + ": missing key " + key);
-  try {
-    return j.at(key).get<T>();
-  } catch (const nlohmann::json::exception& e) {
-    throw io::InputError(where + ": key " + key + ": " + e.what());
-  }
-}
-
 inline Family read_family(const fs::path& study, const std::string& name,
                           std::vector<Fig1Run>& fig1) {
   const fs::path mf = study / name / "manifest.json";
-  require_file(mf, "manifest of family " + name + " (written by scale)");
-  const auto m = read_json_file(mf);
-  const auto runs = json_get<nlohmann::json>(m, "runs", mf.string());
-  if (!runs.is_array() || runs.empty())
-    throw io::InputError(mf.string() + ": key runs: must be a non-empty array");
+  const auto m = io::read_manifest(mf.string());
   Family fam;
   fam.name = name;
   std::map<std::string, std::size_t> by_tag;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const std::string where = mf.string() + ": runs[" + std::to_string(i) + "]";
-    const auto tag = json_get<std::string>(runs[i], "tag", where);
-    const auto d = json_get<double>(runs[i], "d", where);
-    const auto dir = json_get<std::string>(runs[i], "dir", where);
-    if (!(d > 0)) throw io::InputError(where + ": key d = " + fmt(d) + ": must be > 0");
-    if (!by_tag.count(tag)) {
-      by_tag[tag] = fam.sds.size();
+  for (std::size_t i = 0; i < m.runs.size(); ++i) {
+    const auto& run = m.runs[i];
+    if (!by_tag.count(run.tag)) {
+      by_tag[run.tag] = fam.sds.size();
       Sd sd;
       sd.family = name;
-      sd.tag = tag;
-      sd.d = d;
-      sd.dir = name + "/" + tag;
+      sd.tag = run.tag;
+      sd.d = run.d;
+      sd.dir = name + "/" + run.tag;
       fam.sds.push_back(sd);
     }
-    auto& sd = fam.sds[by_tag[tag]];
-    if (sd.d != d) throw io::InputError(where + ": d = " + fmt(d) + " differs from tag " + tag);
-    sd.runs.push_back(read_run_info(study / dir / "RUN.h5"));
+    auto& sd = fam.sds[by_tag[run.tag]];
+    if (sd.d != run.d)
+      throw io::InputError(mf.string() + ": runs[" + std::to_string(i) + "]: d = " + fmt(run.d) +
+                           " differs from tag " + run.tag);
+    sd.runs.push_back(read_run_info(study / run.dir / "RUN.h5"));
   }
   std::sort(fam.sds.begin(), fam.sds.end(), [](const Sd& a, const Sd& b) { return a.d > b.d; });
   for (auto& sd : fam.sds) {
@@ -364,15 +340,7 @@ inline Family read_family(const fs::path& study, const std::string& name,
     read_continuum(study / sd.dir / "CONTINUUM.h5", sd);
   }
   fam.fit = read_fit(study / name / "FIT.h5", fam.sds.size(), name);
-  if (m.contains("fig1")) {
-    const auto f1 = m["fig1"];
-    if (!f1.is_array()) throw io::InputError(mf.string() + ": key fig1: must be an array");
-    for (std::size_t i = 0; i < f1.size(); ++i) {
-      const std::string where = mf.string() + ": fig1[" + std::to_string(i) + "]";
-      fig1.push_back(read_fig1(study / json_get<std::string>(f1[i], "dir", where) / "RUN.h5",
-                               json_get<double>(f1[i], "d", where)));
-    }
-  }
+  for (const auto& f : m.fig1) fig1.push_back(read_fig1(study / f.dir / "RUN.h5", f.d));
   return fam;
 }
 

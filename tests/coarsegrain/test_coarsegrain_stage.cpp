@@ -46,7 +46,9 @@ core::RunRecord record(std::uint64_t seed, double d = 1, std::int64_t N = 3, dou
     s.close_block(10 + b, 1, pb);
   }
   auto r = test_support::leidenfrost_record(d, l, N, 10, 10);
-  r.run_json = "{\"scene\": \"leidenfrost\"}";
+  // coarsegrain copies the restitutions and the floor drive from the run's RUN.json
+  r.run_json = test_support::slurp(fs::path(test_support::kSourceDir) /
+                                   "tests/coarsegrain/leidenfrost_short.json");
   r.seed = seed;
   r.code_version = "test";
   r.z_top = z_top;

@@ -122,8 +122,10 @@ class LfoStage : public ::testing::Test {
     return path;
   }
 
-  // Runs build/bin/lfo with `args`; returns the exit code, stdout and stderr.
+  // Runs build/bin/lfo with `args` (build/bin/fit with the rest when args start with "--fit ");
+  // returns the exit code, stdout and stderr.
   static int lfo(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
+    if (args.rfind("--fit ", 0) == 0) return test_support::run_stage("fit", args.substr(6), out, err);
     return test_support::run_stage("lfo", args, out, err);
   }
 

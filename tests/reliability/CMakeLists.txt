@@ -3,7 +3,7 @@
 foreach(suite bad_input faults)
   add_test_suite(test_reliability_${suite} test_${suite}.cpp)
   target_include_directories(test_reliability_${suite} PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
-  add_dependencies(test_reliability_${suite} scale simulate coarsegrain lfo continuum render)
+  add_dependencies(test_reliability_${suite} scale simulate coarsegrain lfo fit continuum render)
 endforeach()
 # Two `make -j2` at once in a scratch copy of the tree, and make killed and rerun (about 40 s
 # in Release; not in the sanitizer build, where the four runs alone would take minutes).
