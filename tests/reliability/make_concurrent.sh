@@ -29,7 +29,7 @@ mkdir -p "$W/params/study" "$W/build/bin"
 cp "$SRC/Makefile" "$W/"
 cp -r "$SRC/params/reference" "$W/params/"
 [ -d "$SRC/mk" ] && cp -r "$SRC/mk" "$W/"
-for b in scale simulate coarsegrain lfo continuum render; do ln -s "$BIN/$b" "$W/build/bin/$b"; done
+for b in scale simulate coarsegrain lfo fit continuum render; do ln -s "$BIN/$b" "$W/build/bin/$b"; done
 # render finds its gnuplot scripts beside its binary's source tree or in ./stages/render/gnuplot
 # (a build folder outside the source tree has no ../../stages).
 mkdir -p "$W/stages/render"
