@@ -208,10 +208,38 @@ double Engine::pair_bound(int k) const {
   return std::min(base, list[kPairEntries - 1].t);
 }
 
-// The first pass, kLanes candidates at a time in GCC vector types: relative()'s arithmetic,
-// operation for operation, in every lane (no fused operations), so that the outcome is that
-// of the scalar code on any target. On x86-64 it is compiled twice, for AVX2 (4 lanes in one
-// register) and for the baseline (SSE2, 2 x 2 lanes), and the loader picks the one the CPU runs.
+namespace {
+// A candidate's position and velocity, or those of a few candidates in lanes (GCC vector type).
+template <class T>
+struct Motion {
+  T x, y, z, vx, vy, vz;
+};
+
+// The position and velocity of slot a (at now) relative to candidate b (stored tau before now;
+// its image shifted by s), b advanced to now in free fall under g. One body for the scalar
+// second pass and the lanes of the first, so that both compute the same numbers operation
+// for operation.
+template <bool Gravity, class A, class B, class T>
+inline Motion<T> relative_motion(const A& a, const B& b, T tau, T sx, T sy, T sz, double g) {
+  Motion<T> r;
+  r.z = (a.z - sz) - (b.z + tau * b.vz);
+  r.vz = a.vz - b.vz;
+  if constexpr (Gravity) {
+    r.z += 0.5 * g * tau * tau;  // b's free fall since its stored time
+    r.vz += g * tau;
+  }
+  r.x = (a.x - sx) - (b.x + tau * b.vx);
+  r.y = (a.y - sy) - (b.y + tau * b.vy);
+  r.vx = a.vx - b.vx;
+  r.vy = a.vy - b.vy;
+  return r;
+}
+}  // namespace
+
+// The first pass, kLanes candidates at a time in GCC vector types: relative_motion() in every
+// lane (no fused operations), so that the outcome is that of the scalar code on any target. On
+// x86-64 it is compiled twice, for AVX2 (4 lanes in one register) and for the baseline (SSE2, 2 x 2
+// lanes), and the loader picks the one the CPU runs.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define ENGINE_LANE_CLONES __attribute__((target_clones("avx2", "default")))
 #else
@@ -238,19 +266,11 @@ ENGINE_LANE_CLONES int Engine::Lanes::pass(const Probe& p, const SlotState* __re
         sx[l] = s.x, sy[l] = s.y, sz[l] = s.z;
       }
     }
-    const V tau = p.now - tb;
-    V dz = (a.z - sz) - (bz + tau * bvz);
-    V dvz = a.vz - bvz;
-    if constexpr (Gravity) {
-      dz += 0.5 * p.g * tau * tau;
-      dvz += p.g * tau;
-    }
-    const V dx = (a.x - sx) - (bx + tau * bvx);
-    const V dy = (a.y - sy) - (by + tau * bvy);
-    const V dvx = a.vx - bvx, dvy = a.vy - bvy;
-    const V bb = dx * dvx + dy * dvy + dz * dvz;
-    const V c = dx * dx + dy * dy + dz * dz - p.sigma2;
-    const V v2 = dvx * dvx + dvy * dvy + dvz * dvz;
+    const Motion<V> b{bx, by, bz, bvx, bvy, bvz};
+    const auto r = relative_motion<Gravity>(a, b, V(p.now - tb), sx, sy, sz, p.g);
+    const V bb = r.x * r.vx + r.y * r.vy + r.z * r.vz;
+    const V c = r.x * r.x + r.y * r.y + r.z * r.z - p.sigma2;
+    const V v2 = r.vx * r.vx + r.vy * r.vy + r.vz * r.vz;
     const auto ok = (bb < 0) & (c < -2 * bb * p.horizon) & (bb * bb - v2 * c > 0);
     for (int l = 0; l < kLanes; ++l) {
       out[np] = m + l;
@@ -361,18 +381,11 @@ void Engine::gather(int cell, int face_axis, int face_side) {
 // Relative position and velocity of slot k and candidate m (j advanced to now in registers).
 template <bool Gravity>
 inline void Engine::relative(int k, int m, Vec3& dr, Vec3& dv) const {
-  const auto& a = s_[k];
   const auto& b = s_[cand_.slot[m]];
   const Vec3 sh = cand_.shifted ? grid_.image_shift(cand_.code[m]) : Vec3{0, 0, 0};
-  const double tau = now_ - b.t;
-  double dz = (a.z - sh.z) - (b.z + tau * b.vz);
-  double dvz = a.vz - b.vz;
-  if constexpr (Gravity) {
-    dz += 0.5 * cfg_.g * tau * tau;  // b's free fall since its stored time
-    dvz += cfg_.g * tau;
-  }
-  dr = {(a.x - sh.x) - (b.x + tau * b.vx), (a.y - sh.y) - (b.y + tau * b.vy), dz};
-  dv = {a.vx - b.vx, a.vy - b.vy, dvz};
+  const auto r = relative_motion<Gravity>(s_[k], b, now_ - b.t, sh.x, sh.y, sh.z, cfg_.g);
+  dr = {r.x, r.y, r.z};
+  dv = {r.vx, r.vy, r.vz};
 }
 
 // The first pass of search_candidates: the indices of the candidates that may touch slot k
