@@ -122,11 +122,12 @@ class LfoStage : public ::testing::Test {
     return path;
   }
 
-  // Runs build/bin/lfo with `args` (build/bin/fit with the rest when args start with "--fit ");
-  // returns the exit code, stdout and stderr.
+  // Run build/bin/lfo and build/bin/fit with `args`; return the exit code, stdout and stderr.
   static int lfo(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
-    if (args.rfind("--fit ", 0) == 0) return test_support::run_stage("fit", args.substr(6), out, err);
     return test_support::run_stage("lfo", args, out, err);
+  }
+  static int fit(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
+    return test_support::run_stage("fit", args, out, err);
   }
 
   static nlohmann::json last_json(const std::string& out) {
@@ -134,10 +135,12 @@ class LfoStage : public ::testing::Test {
   }
 
   // The stage must fail with exit 2, name `fragment` (and the file when given) and write nothing.
-  void expect_bad(const std::string& args, const std::string& fragment, const std::string& file,
-                  const fs::path& target) {
+  // `stage` (lfo or fit) refuses `args` with exit 2, a message holding `fragment` and `file`,
+  // and no output.
+  void expect_bad(const std::string& stage, const std::string& args, const std::string& fragment,
+                  const std::string& file, const fs::path& target) {
     std::string out, err;
-    EXPECT_EQ(lfo(args, &out, &err), 2) << err;
+    EXPECT_EQ(test_support::run_stage(stage, args, &out, &err), 2) << err;
     EXPECT_NE(err.find(fragment), std::string::npos) << "message: " << err;
     if (!file.empty()) {
       EXPECT_NE(err.find(file), std::string::npos) << "message: " << err;
@@ -223,12 +226,12 @@ TEST_F(LfoStage, FamilyFitRecoversKnownExponents) {
     ASSERT_EQ(lfo("--out " + target.string() + runs, nullptr, &err), 0) << err;
     lfo_files.push_back(target.string());
   }
-  const auto fit = dir_ / "family" / "FIT.h5";
+  const auto fit_h5 = dir_ / "family" / "FIT.h5";
   std::string out, err;
-  ASSERT_EQ(lfo("--fit --out " + fit.string() + " " + lfo_files[1] + " " + lfo_files[0] + " " +
-                    lfo_files[2],
-                &out, &err),
-            0)
+  ASSERT_EQ(
+      fit("--out " + fit_h5.string() + " " + lfo_files[1] + " " + lfo_files[0] + " " + lfo_files[2],
+          &out, &err),
+      0)
       << err;
   const auto j = last_json(out);
   const double beta = j["beta"], beta_err = j["beta_err"];
@@ -243,7 +246,7 @@ TEST_F(LfoStage, FamilyFitRecoversKnownExponents) {
   EXPECT_NEAR(j["C_half"].get<double>(), 0.04, 3.5 * j["C_half_err"].get<double>());
   EXPECT_NEAR(slope, -0.25, 0.02);  // omega_0 of a pure tone is found to ~0.02 bins
   EXPECT_EQ(j["family"], "dissipative");
-  const io::H5Reader h5(fit.string());
+  const io::H5Reader h5(fit_h5.string());
   EXPECT_EQ(h5.doubles("table/d"), (std::vector<double>{2, 1, 0.5}));
   const auto table = io::read_csv((dir_ / "family" / "fit" / "table.csv").string());
   ASSERT_EQ(table.columns.size(), 7u);
@@ -257,7 +260,7 @@ TEST_F(LfoStage, RejectsSeriesShorterThanOneSegment) {
   Synthetic s = syn(1, 1);
   s.t_end = 180;
   const auto f = write_run("short.h5", s);
-  expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + f,
+  expect_bad("lfo", "--out " + (dir_ / "o" / "LFO.h5").string() + " " + f,
              "too short for one Welch segment", f, dir_ / "o" / "LFO.h5");
 }
 
@@ -266,7 +269,7 @@ TEST_F(LfoStage, RejectsSamplingBelowTheDriveNyquist) {
   Synthetic s = syn(1, 1);
   s.dt = 0.2;
   const auto f = write_run("alias.h5", s);
-  expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "aliasing", f,
+  expect_bad("lfo", "--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "aliasing", f,
              dir_ / "o" / "LFO.h5");
 }
 
@@ -277,7 +280,7 @@ TEST_F(LfoStage, RejectsNanAndInfiniteSamples) {
       return t > 300 && t < 300.015 ? bad : std::sin(t);
     };
     const auto f = write_run("nan.h5", s);
-    expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "finite", f,
+    expect_bad("lfo", "--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "finite", f,
                dir_ / "o" / "LFO.h5");
   }
 }
@@ -286,25 +289,25 @@ TEST_F(LfoStage, RejectsConstantSeries) {
   Synthetic s;
   s.z = [](double, test_support::Rng&) { return 7.25; };
   const auto f = write_run("const.h5", s);
-  expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "constant", f,
+  expect_bad("lfo", "--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "constant", f,
              dir_ / "o" / "LFO.h5");
 }
 
 TEST_F(LfoStage, RejectsMixedSystemsAndRepeatedSeeds) {
   const auto a = write_run("a.h5", syn(1, 1));
   const auto b = write_run("b.h5", syn(0.5, 2));
-  expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + a + " " + b, "one S_d", b,
+  expect_bad("lfo", "--out " + (dir_ / "o" / "LFO.h5").string() + " " + a + " " + b, "one S_d", b,
              dir_ / "o" / "LFO.h5");
   const auto c = write_run("c.h5", syn(1, 1));
-  expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + a + " " + c, "seed 1 repeats", c,
-             dir_ / "o" / "LFO.h5");
+  expect_bad("lfo", "--out " + (dir_ / "o" / "LFO.h5").string() + " " + a + " " + c,
+             "seed 1 repeats", c, dir_ / "o" / "LFO.h5");
 }
 
 TEST_F(LfoStage, RejectsMissingFiles) {
   const auto missing = (dir_ / "nope.h5").string();
-  expect_bad("--out " + (dir_ / "o" / "LFO.h5").string() + " " + missing, "no such file", missing,
-             dir_ / "o" / "LFO.h5");
-  expect_bad("--fit --out " + (dir_ / "o" / "FIT.h5").string() + " " + missing, "no such file",
+  expect_bad("lfo", "--out " + (dir_ / "o" / "LFO.h5").string() + " " + missing, "no such file",
+             missing, dir_ / "o" / "LFO.h5");
+  expect_bad("fit", "--out " + (dir_ / "o" / "FIT.h5").string() + " " + missing, "no such file",
              missing, dir_ / "o" / "FIT.h5");
 }
 
@@ -315,21 +318,21 @@ TEST_F(LfoStage, FitRejectsFewerThanTwoDiameters) {
   const auto lfo1 = dir_ / "d1" / "LFO.h5";
   ASSERT_EQ(lfo("--out " + lfo1.string() + " " + f1 + " " + f2, nullptr, &err), 0) << err;
   const auto target = dir_ / "fam" / "FIT.h5";
-  expect_bad("--fit --out " + target.string() + " " + lfo1.string(), "at least two", lfo1.string(),
+  expect_bad("fit", "--out " + target.string() + " " + lfo1.string(), "at least two", lfo1.string(),
              target);
   // The same diameter twice is still one diameter.
   const auto copy = dir_ / "copy_LFO.h5";
   fs::copy_file(lfo1, copy);
-  expect_bad("--fit --out " + target.string() + " " + lfo1.string() + " " + copy.string(),
+  expect_bad("fit", "--out " + target.string() + " " + lfo1.string() + " " + copy.string(),
              "repeats", copy.string(), target);
 }
 
 TEST_F(LfoStage, RejectsBadOptions) {
   const auto f = write_run("s.h5", syn(1, 1));
-  expect_bad("--segment -5 --out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "--segment", "",
-             dir_ / "o" / "LFO.h5");
-  expect_bad("--omega-hi 400 --out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "search band", f,
-             dir_ / "o" / "LFO.h5");
+  expect_bad("lfo", "--segment -5 --out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "--segment",
+             "", dir_ / "o" / "LFO.h5");
+  expect_bad("lfo", "--omega-hi 400 --out " + (dir_ / "o" / "LFO.h5").string() + " " + f,
+             "search band", f, dir_ / "o" / "LFO.h5");
   std::string out;
   EXPECT_EQ(lfo("--help", &out), 0);
   EXPECT_NE(out.find("--segment"), std::string::npos);
