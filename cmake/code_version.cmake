@@ -1,5 +1,5 @@
 # Writes OUT (a one-line text file) with the code version from `git describe`; rewrites only on
-# change. The binaries read it at run time (stages/io/code_version.cpp), so a new commit or a
+# change. The binaries read it at run time (stages/lib/io/code_version.cpp), so a new commit or a
 # dirty tree changes no binary and makes no pipeline target rerun.
 execute_process(COMMAND git -C ${SRC} describe --always --dirty --tags
                 OUTPUT_VARIABLE version OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET

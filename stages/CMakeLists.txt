@@ -1,17 +1,19 @@
-# Four libraries under thin stage executables:
+# Four libraries (lib/) under thin stage executables:
 #   granular_core     the physics: scaling laws, the event-driven engine, sphere-slab volumes (no I/O)
 #   granular_analysis reductions of simulation data: profiles, spectra, fits (no I/O)
 #   granular_io       JSON parameter files, HDF5 run/field files, CSV, atomic output, exit codes
 #   granular_hydro    the steady 1D hydrodynamics of the column (no I/O; the continuum stage only)
-add_subdirectory(core)
-add_subdirectory(analysis)
-add_subdirectory(io)
-add_subdirectory(hydro)
+add_subdirectory(lib/core)
+add_subdirectory(lib/analysis)
+add_subdirectory(lib/io)
+add_subdirectory(lib/hydro)
 
 # add_stage(name [extra sources...]): build/bin/<name> from <name>/main.cpp.
 function(add_stage name)
   add_executable(${name} ${name}/main.cpp ${ARGN})
-  target_link_libraries(${name} PRIVATE granular_io granular_analysis granular_core CLI11::CLI11)
+  # A stage's own headers are included as "<stage>/<header>.h".
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE granular_io granular_analysis granular_core)
   add_project_warnings(${name})
 endfunction()
 

@@ -8,7 +8,6 @@
 // restitutions and floor drive (from the runs' RUN.json), which the continuum stage needs.
 // Bad input (a missing, truncated or corrupt RUN.h5, another scene, runs of different S_d, a dz
 // that does not tile the column) exits 2 with a message naming the file; nothing is written.
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -21,6 +20,7 @@
 #include "io/errors.h"
 #include "io/fields_h5.h"
 #include "io/run_h5.h"
+#include "io/stage_main.h"
 
 namespace fs = std::filesystem;
 
@@ -136,17 +136,10 @@ int main(int argc, char** argv) {
   app.add_option("--dz", dz,
                  "output slab height: a multiple of the runs' dz (default: the runs' dz)");
   app.add_option("runs", inputs, "RUN.h5 files: the seeds of one S_d")->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  return io::run_stage("coarsegrain", [&] {
+  return io::parse_and_run("coarsegrain", app, argc, argv, [&] {
     const auto runs = read_inputs(inputs);
     const int merge = merge_factor(runs[0], inputs[0], dz, app.count("--dz") > 0);
-    for (const auto& f : inputs)
-      if (fs::weakly_canonical(f) == fs::weakly_canonical(fs::path(out)))
-        throw io::InputError("--out " + out + ": is also an input");
+    io::require_not_an_input(out, inputs);
     std::vector<const core::RunRecord*> ptrs;
     for (const auto& r : runs) ptrs.push_back(&r);
     analysis::FieldsResult res;

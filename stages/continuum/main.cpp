@@ -1,6 +1,6 @@
 // continuum: the steady granular-hydrodynamics prediction of one S_d's Leidenfrost profiles
 // phi(z), T*(z), beside the simulation's. Equations, closures and method:
-// stages/hydro/column.h and docs/CONTINUUM.md.
+// stages/lib/hydro/column.h and docs/CONTINUUM.md.
 //   continuum --fields FIELDS.h5 --out DIR/CONTINUUM.h5
 //             [--floor-T X] [--mu-scale S] [--wall-density contact|bulk] [--mask-phi M]
 // FIELDS.h5: the coarsegrain output of the S_d (profiles/z, phi, T and the system: d, N, l, g,
@@ -15,7 +15,6 @@
 // Stdout: one JSON line with, per mode, the distances, mass error, T_floor, q0 and iterations.
 // Bad input (missing or malformed files, FIELDS of another S_d, bad options) exits 2 with a
 // message naming the file and key; nothing is written. A mode that does not converge exits 1.
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -27,8 +26,10 @@
 #include "hydro/column.h"
 #include "hydro/compare.h"
 #include "io/atomic_file.h"
+#include "io/continuum_h5.h"
 #include "io/errors.h"
 #include "io/fields_h5.h"
+#include "io/stage_main.h"
 
 namespace fs = std::filesystem;
 
@@ -45,8 +46,7 @@ void check_options(const Options& o) {
     throw io::InputError("--mask-phi " + core::number_text(o.mask_phi, 12) + ": must be in (0, 1)");
   if (o.wall_density != "contact" && o.wall_density != "bulk")
     throw io::InputError("--wall-density " + o.wall_density + ": must be contact or bulk");
-  if (fs::weakly_canonical(o.fields_file) == fs::weakly_canonical(fs::path(o.out)))
-    throw io::InputError("--out " + o.out + ": is also an input");
+  io::require_not_an_input(o.out, {o.fields_file});
 }
 
 // The column of the S_d of a FIELDS.h5 (the system coarsegrain copied from its RUN.json).
@@ -113,7 +113,7 @@ int run(const Options& o) {
   for (const auto& md : modes) summary[md.name] = mode_summary(md);
   summary["J_in_sim"] = f.totals.J_in.value;
   summary["J_in_sim_err"] = f.totals.J_in.err;
-  write_continuum_h5(o, f, sys, modes);
+  io::write_continuum_h5(o.out, continuum_record(o, f, sys, modes));
   std::cerr << "continuum: wrote " << o.out << " and " << csv_path.string() << "\n";
   std::cout << summary.dump() << "\n";
   return 0;
@@ -135,11 +135,8 @@ int main(int argc, char** argv) {
                  "density in the wall flux: contact (p(0)/T0, default) or bulk (rho_p phi(0))");
   app.add_option("--mask-phi", o.mask_phi,
                  "distances only where the simulation has phi >= this, in (0, 1); default 1e-3");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  o.floor_T_given = app.count("--floor-T") > 0;
-  return io::run_stage("continuum", [&] { return run(o); });
+  return io::parse_and_run("continuum", app, argc, argv, [&] {
+    o.floor_T_given = app.count("--floor-T") > 0;
+    return run(o);
+  });
 }

@@ -4,16 +4,15 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "core/continuum_record.h"
 #include "core/fields_record.h"
 #include "core/number_text.h"
 #include "hydro/column.h"
 #include "hydro/compare.h"
 #include "io/code_version.h"
 #include "io/csv.h"
-#include "io/h5_file.h"
 
 namespace continuum {
 
@@ -62,53 +61,33 @@ inline void write_csv(const fs::path& csv_path, const core::FieldsRecord& f,
                 comment);
 }
 
-inline std::vector<std::pair<const char*, double>> mode_numbers(const Mode& md) {
+// The scalar results of a mode: the solver's and the distances to the simulation.
+inline core::ContinuumNumbers mode_numbers(const Mode& md) {
   const auto& s = md.sol;
-  return {{"phi0", s.phi0},
-          {"p0", s.p0},
-          {"q0", s.q0},
-          {"J_wall", s.J_wall},
-          {"wall_residual", s.wall_residual},
-          {"z_end", s.z_end},
-          {"p_end_rel", s.p_end_rel},
-          {"q_end_rel", s.q_end_rel},
-          {"mass_quadrature", s.mass_quadrature},
-          {"mass_error", s.mass_error},
-          {"energy_residual", s.energy_residual},
-          {"min_well_posed", s.min_well_posed},
-          {"phi_L2", md.dist.phi_L2},
-          {"phi_Linf", md.dist.phi_Linf},
-          {"phi_rel_L2", md.dist.phi_rel_L2},
-          {"T_L2", md.dist.T_L2},
-          {"T_Linf", md.dist.T_Linf},
-          {"T_rel_L2", md.dist.T_rel_L2},
-          {"phi_L2_zd", md.dist_zd.phi_L2},
-          {"phi_Linf_zd", md.dist_zd.phi_Linf},
-          {"phi_rel_L2_zd", md.dist_zd.phi_rel_L2},
-          {"T_L2_zd", md.dist_zd.T_L2},
-          {"T_Linf_zd", md.dist_zd.T_Linf},
-          {"T_rel_L2_zd", md.dist_zd.T_rel_L2}};
-}
-
-inline void write_mode(io::H5Writer& w, const Mode& md, const std::vector<double>& z) {
-  const auto& s = md.sol;
-  const std::string g = md.name;
-  w.write(g + "/z", z);
-  w.write(g + "/phi", md.sample.phi);
-  w.write(g + "/T", md.sample.T);
-  w.write(g + "/q", md.sample.q);
-  w.attr(g, "converged", static_cast<std::int64_t>(s.converged));
-  w.attr(g, "message", s.message);
-  w.attr(g, "mu_scale", s.mu_scale);
-  w.attr(g, "fallback_reason", s.fallback_reason);
-  w.attr(g, "T_floor", s.T0);
-  w.attr(g, "T_floor_source", md.T_source);
-  for (const auto& [k, v] : mode_numbers(md)) w.attr(g, k, v);
-  w.attr(g, "end_reason", s.end_reason);
-  w.attr(g, "n_compared", static_cast<std::int64_t>(md.dist.n));
-  w.attr(g, "outer_iterations", static_cast<std::int64_t>(s.outer_iterations));
-  w.attr(g, "inner_iterations", static_cast<std::int64_t>(s.inner_iterations));
-  w.attr(g, "integrations", static_cast<std::int64_t>(s.integrations));
+  return {s.phi0,
+          s.p0,
+          s.q0,
+          s.J_wall,
+          s.wall_residual,
+          s.z_end,
+          s.p_end_rel,
+          s.q_end_rel,
+          s.mass_quadrature,
+          s.mass_error,
+          s.energy_residual,
+          s.min_well_posed,
+          md.dist.phi_L2,
+          md.dist.phi_Linf,
+          md.dist.phi_rel_L2,
+          md.dist.T_L2,
+          md.dist.T_Linf,
+          md.dist.T_rel_L2,
+          md.dist_zd.phi_L2,
+          md.dist_zd.phi_Linf,
+          md.dist_zd.phi_rel_L2,
+          md.dist_zd.T_L2,
+          md.dist_zd.T_Linf,
+          md.dist_zd.T_rel_L2};
 }
 
 // The stdout summary of a mode: the distances, the mass error, T_floor, q0 and iterations.
@@ -120,37 +99,57 @@ inline nlohmann::json mode_summary(const Mode& md) {
                       {"outer_iterations", s.outer_iterations},
                       {"inner_iterations", s.inner_iterations},
                       {"integrations", s.integrations}};
-  for (const auto& [k, v] : mode_numbers(md)) {
+  const core::ContinuumNumbers numbers = mode_numbers(md);
+  for (const auto& [k, member] : core::kContinuumNumbers) {
     const std::string key = k;
     if (key.find("_L") != std::string::npos || key == "mass_error" || key == "q_end_rel" ||
         key == "q0")
-      j[key] = v;
+      j[key] = numbers.*member;
   }
   return j;
 }
 
-// CONTINUUM.h5: the provenance at the root, one group per mode.
-inline void write_continuum_h5(const Options& o, const core::FieldsRecord& f,
-                               const hydro::ColumnSystem& sys, const std::vector<Mode>& modes) {
-  io::H5Writer w(o.out);
-  w.attr("/", "creator", "granular-leidenfrost continuum");
-  w.attr("/", "code_version", io::code_version());
-  w.attr("/", "fields", o.fields_file);
-  w.attr("/", "d", f.d);
-  w.attr("/", "N", f.N);
-  w.attr("/", "l", f.l);
-  w.attr("/", "filling", sys.filling);
-  w.attr("/", "closures", kClosures);
-  w.attr("/", "method", kMethod);
-  w.attr("/", "wall_model", kWall);
-  w.attr("/", "wall_density", o.wall_density);
-  w.attr("/", "comparison",
-         "over slabs z >= 0 with simulated phi >= " + core::number_text(o.mask_phi, 12) +
-             ": L2 = RMS difference, Linf = max |difference|, rel_L2 = |difference|_2 / "
-             "|sim|_2; the _zd twins only over z >= d (without the floor layer)");
-  w.attr("/", "mask_phi", o.mask_phi);
-  for (const auto& md : modes) write_mode(w, md, f.profiles.z);
-  w.commit();
+// The CONTINUUM.h5 record: the provenance and one entry per mode on the FIELDS z grid.
+inline core::ContinuumRecord continuum_record(const Options& o, const core::FieldsRecord& f,
+                                              const hydro::ColumnSystem& sys,
+                                              const std::vector<Mode>& modes) {
+  core::ContinuumRecord r{
+      .code_version = "",  // stamped by the writer
+      .fields = o.fields_file,
+      .closures = kClosures,
+      .method = kMethod,
+      .wall_model = kWall,
+      .wall_density = o.wall_density,
+      .comparison = "over slabs z >= 0 with simulated phi >= " + core::number_text(o.mask_phi, 12) +
+                    ": L2 = RMS difference, Linf = max |difference|, rel_L2 = |difference|_2 / "
+                    "|sim|_2; the _zd twins only over z >= d (without the floor layer)",
+      .d = f.d,
+      .l = f.l,
+      .filling = sys.filling,
+      .mask_phi = o.mask_phi,
+      .N = f.N,
+      .modes = {}};
+  for (const auto& md : modes) {
+    const auto& s = md.sol;
+    r.modes.push_back({.name = md.name,
+                       .message = s.message,
+                       .fallback_reason = s.fallback_reason,
+                       .end_reason = s.end_reason,
+                       .T_floor_source = md.T_source,
+                       .converged = s.converged,
+                       .mu_scale = s.mu_scale,
+                       .T_floor = s.T0,
+                       .z = f.profiles.z,
+                       .phi = md.sample.phi,
+                       .T = md.sample.T,
+                       .q = md.sample.q,
+                       .numbers = mode_numbers(md),
+                       .n_compared = static_cast<std::int64_t>(md.dist.n),
+                       .outer_iterations = static_cast<std::int64_t>(s.outer_iterations),
+                       .inner_iterations = static_cast<std::int64_t>(s.inner_iterations),
+                       .integrations = static_cast<std::int64_t>(s.integrations)});
+  }
+  return r;
 }
 
 }  // namespace continuum

@@ -7,7 +7,6 @@
 // C_omega d^omega_slope. Weighted least squares in log space with the errors of the seeds
 // (analysis/powerlaw_fit.h). Writes FIT.h5 and, beside it, fit/table.csv and fit/fits.csv
 // (docs/FORMATS.md).
-#include <CLI/CLI.hpp>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -16,6 +15,7 @@
 #include "core/number_text.h"
 #include "io/errors.h"
 #include "io/lfo_h5.h"
+#include "io/stage_main.h"
 
 namespace {
 
@@ -72,10 +72,5 @@ int main(int argc, char** argv) {
   std::vector<std::string> inputs;
   app.add_option("--out", out, "output file (FIT.h5)")->required();
   app.add_option("inputs", inputs, "LFO.h5 files of one family, one per diameter")->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  return io::run_stage("fit", [&] { return run(inputs, out); });
+  return io::parse_and_run("fit", app, argc, argv, [&] { return run(inputs, out); });
 }

@@ -8,16 +8,17 @@
 // omega_d / 2, omega_d from the run's RUN.json), the drift; across seeds their means and
 // standard errors and the mean spectrum. Writes LFO.h5 and, beside it, lfo/spectrum.csv and
 // lfo/summary.csv (docs/FORMATS.md). The family fits across diameters are the fit stage's.
-#include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "analysis/lfo.h"
+#include "core/number_text.h"
 #include "io/errors.h"
 #include "io/lfo_h5.h"
 #include "io/run_h5.h"
+#include "io/stage_main.h"
 
 namespace {
 
@@ -34,6 +35,12 @@ analysis::RunLfo analyse_run(const std::string& file, const analysis::LfoOptions
   } catch (const std::invalid_argument& e) {
     throw io::InputError(e.what());
   }
+  // The Nyquist rule is RUN.json's (io::read_run_file); the series must keep to its dt_ts.
+  if (std::abs(r.dt - run.params.run.dt_ts) > 1e-3 * run.params.run.dt_ts)
+    throw io::InputError(file + ": observables/z_cm is sampled every " +
+                         core::number_text(r.dt, 6) +
+                         " but its attribute run_json has run.dt_ts = " +
+                         core::number_text(run.params.run.dt_ts, 6));
   r.seed = rec.seed;
   r.d = rec.d;
   r.l = rec.l;
@@ -94,10 +101,5 @@ int main(int argc, char** argv) {
   app.add_option("--omega-hi", opt.omega_hi,
                  "upper end of the peak search band [sqrt(g/d_1)] (default omega_d / 2)");
   app.add_option("inputs", inputs, "RUN.h5 files of one S_d")->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  return io::run_stage("lfo", [&] { return run(inputs, out, opt); });
+  return io::parse_and_run("lfo", app, argc, argv, [&] { return run(inputs, out, opt); });
 }

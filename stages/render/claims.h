@@ -15,6 +15,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <utility>
@@ -58,15 +59,10 @@ inline constexpr double kPhiMinForT = 0.01;
 enum class Verdict { supported, not_supported, inconclusive };
 
 inline const char* verdict_name(Verdict v) {
-  switch (v) {
-    case Verdict::supported:
-      return "supported";
-    case Verdict::not_supported:
-      return "not supported";
-    case Verdict::inconclusive:
-      return "inconclusive";
-  }
-  return "?";
+  // In the order of the enumerators.
+  static constexpr const char* kNames[] = {"supported", "not supported", "inconclusive"};
+  static_assert(std::size(kNames) == static_cast<std::size_t>(Verdict::inconclusive) + 1);
+  return kNames[static_cast<std::size_t>(v)];
 }
 
 // Report text of a number (core::number_text), with the report's words for non-finite values.

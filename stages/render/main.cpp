@@ -16,7 +16,6 @@
 // DIR and moved into place only when all of them exist, so bad input (exit 2, the message
 // names the file) or a gnuplot failure (exit 1) leaves DIR untouched.
 #include <unistd.h>
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -25,7 +24,9 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "io/csv.h"
 #include "io/errors.h"
+#include "io/stage_main.h"
 #include "render/evaluate.h"
 #include "render/figures.h"
 #include "render/report.h"
@@ -34,21 +35,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == ',') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
 
 // Writes every CSV and image into stage/figures; returns the figures.
 std::vector<render::Figure> draw_figures(const render::Study& s, const fs::path& stage,
@@ -115,7 +101,7 @@ nlohmann::json summary(const fs::path& out, const std::vector<render::Figure>& f
 int render_study(const std::string& study_dir, const std::string& out_dir,
                  const std::string& families, const std::string& params,
                  const std::string& gnuplot_dir) {
-  const auto study = render::read_study(study_dir, split_commas(families), params);
+  const auto study = render::read_study(study_dir, io::split(families, ',', true), params);
   const auto scripts = render::find_scripts(gnuplot_dir);
   const auto claims = render::evaluate_claims(study);
 
@@ -154,11 +140,6 @@ int main(int argc, char** argv) {
   app.add_option("--gnuplot-dir", gnuplot_dir,
                  "folder of the figN.gp scripts (default: stages/render/gnuplot of the source "
                  "tree the binary was built in)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  return io::run_stage("render",
-                       [&] { return render_study(study, out, families, params, gnuplot_dir); });
+  return io::parse_and_run("render", app, argc, argv,
+                           [&] { return render_study(study, out, families, params, gnuplot_dir); });
 }

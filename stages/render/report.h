@@ -312,13 +312,14 @@ inline std::string section_provenance(const Study& s) {
   for (const auto& f : s.families)
     for (const auto& sd : f.sds)
       for (const auto& r : sd.runs) {
+        const std::int64_t n = r.event_total();
         t.row({family_label(f.name), fmt(sd.d), std::to_string(r.seed), std::to_string(r.N),
-               std::to_string(r.events), std::to_string(r.pair), std::to_string(r.floor),
-               fmt(r.t_end), fmt(r.wall_s),
-               fmt(r.wall_s > 0 ? static_cast<double>(r.events) / r.wall_s : 0, 3),
+               std::to_string(n), std::to_string(r.event_count("pair")),
+               std::to_string(r.event_count("floor")), fmt(r.t_end), fmt(r.wall_s),
+               fmt(r.wall_s > 0 ? static_cast<double>(n) / r.wall_s : 0, 3),
                fmt(r.energy_balance_rel_err, 2)});
         wall += r.wall_s;
-        events += r.events;
+        events += n;
       }
   o += "Runs (from the attributes of each RUN.h5):\n\n" + t.str();
   o += "Simulation total: " + std::to_string(events) + " events in " + fmt(wall) +

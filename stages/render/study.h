@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
+#include "io/continuum_h5.h"
 #include "io/errors.h"
 #include "io/fields_h5.h"
-#include "io/h5_file.h"
 #include "io/lfo_h5.h"
 #include "io/manifest.h"
 #include "io/run_h5.h"
@@ -35,13 +35,6 @@ namespace fs = std::filesystem;
 
 struct Value {
   double v = 0, err = 0;
-};
-
-struct RunInfo {  // one seed of one S_d, from RUN.h5's root attributes
-  std::string file, code_version;
-  std::uint64_t seed = 0;
-  double d = 0, wall_s = 0, t_end = 0, energy_balance_rel_err = 0;
-  std::int64_t N = 0, events = 0, pair = 0, floor = 0;
 };
 
 // The continuum (steady hydrodynamics) solution of one S_d, from CONTINUUM.h5 (continuum stage,
@@ -68,7 +61,7 @@ struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   std::int64_t lfo_seeds = 0;
   std::int64_t peaks_resolved = 0;  // runs whose LFO peak lfo resolved (a local maximum)
   std::vector<double> omega, psd, psd_err;
-  std::vector<RunInfo> runs;
+  std::vector<core::RunRecord> runs;  // the root attributes of each seed's RUN.h5
   std::string fields_version, lfo_version;
   std::vector<ContinuumMode> continuum;  // empty when the S_d has no CONTINUUM.h5
   double n_per_area() const { return static_cast<double>(N) / (l * l); }
@@ -119,22 +112,6 @@ struct Study {
 };
 
 // ---- small readers ---------------------------------------------------------------------------
-
-inline void require_finite(const std::string& file, const std::string& what, double v) {
-  if (!std::isfinite(v))
-    throw io::InputError(file + ": " + what + " = " + fmt(v) + ": must be a finite number");
-}
-
-inline std::vector<double> read_column(const io::H5Reader& h, const std::string& dataset,
-                                       std::size_t n) {
-  auto v = h.doubles(dataset);
-  if (n != 0 && v.size() != n)
-    throw io::InputError(h.path() + ": " + dataset + ": " + std::to_string(v.size()) +
-                         " values, expected " + std::to_string(n));
-  for (std::size_t i = 0; i < v.size(); ++i)
-    require_finite(h.path(), dataset + "[" + std::to_string(i) + "]", v[i]);
-  return v;
-}
 
 inline void require_file(const fs::path& p, const std::string& what) {
   if (!fs::exists(p)) throw io::InputError(p.string() + ": no such file (" + what + ")");
@@ -205,25 +182,19 @@ inline void read_lfo(const fs::path& file, Sd& sd) {
 // CONTINUUM.h5 of an S_d when it exists (the continuum stage is optional for a study).
 inline void read_continuum(const fs::path& file, Sd& sd) {
   if (!fs::exists(file)) return;
-  const io::H5Reader h(file.string());
-  check_d(h.path(), h.attr_double("/", "d"), sd.d);
-  for (const char* name : {"floor_T", "wall_input"}) {
-    if (!h.exists(name)) continue;
+  const core::ContinuumRecord r = io::read_continuum_h5(file.string());
+  check_d(file.string(), r.d, sd.d);
+  for (const auto& c : r.modes) {
     ContinuumMode m;
-    m.name = name;
-    const std::string g = name;
-    m.converged = h.attr_int(g, "converged") != 0;
-    m.message = h.attr_string(g, "message");
-    m.T_floor = h.attr_double(g, "T_floor");
-    if (!m.converged) {  // kept for the report's table, without profiles
-      sd.continuum.push_back(m);
-      continue;
+    m.name = c.name;
+    m.converged = c.converged;
+    m.message = c.message;
+    m.T_floor = c.T_floor;
+    if (m.converged) {  // an unconverged mode is kept for the report's table, without profiles
+      const std::vector<double> zero(c.z.size(), 0.0);
+      m.phi = {c.z, c.phi, zero};
+      m.T = {c.z, c.T, zero};
     }
-    const auto z = read_column(h, g + "/z", 0);
-    const auto phi = read_column(h, g + "/phi", z.size());
-    const auto T = read_column(h, g + "/T", z.size());
-    m.phi = {z, phi, std::vector<double>(z.size(), 0.0)};
-    m.T = {z, T, std::vector<double>(z.size(), 0.0)};
     sd.continuum.push_back(m);
   }
 }
@@ -258,26 +229,9 @@ inline Fit read_fit(const fs::path& file, std::size_t n_sd, const std::string& f
   return fit_of(r);
 }
 
-inline RunInfo read_run_info(const fs::path& file) {
+inline core::RunRecord read_run_info(const fs::path& file) {
   require_file(file, "simulate output");
-  const io::H5Reader h(file.string());
-  RunInfo r;
-  r.file = file.string();
-  r.code_version = h.attr_string("/", "code_version");
-  r.seed = h.attr_uint64("/", "seed");
-  r.d = h.attr_double("/", "d");
-  r.N = h.attr_int("/", "N");
-  r.wall_s = h.attr_double("/", "wall_s");
-  r.t_end = h.attr_double("/", "t_end");
-  r.energy_balance_rel_err = h.attr_double("/", "energy_balance_rel_err");
-  for (const auto& a : h.attr_names("/")) {
-    if (a.rfind("events_", 0) != 0) continue;
-    const auto n = h.attr_int("/", a);
-    r.events += n;
-    if (a == "events_pair") r.pair = n;
-    if (a == "events_floor") r.floor = n;
-  }
-  return r;
+  return io::read_run_h5_attributes(file.string());
 }
 
 inline Fig1Run read_fig1(const fs::path& file, double d) {

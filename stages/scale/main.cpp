@@ -4,7 +4,6 @@
 // writes DIR/<family>/<d>/seed<k>/RUN.json for every diameter and seed, the Fig. 1 variant
 // DIR/fig1/<d>/RUN.json when the study's fig1 names this family, and DIR/<family>/runs.mk and
 // manifest.json listing them. Everything is validated before the first file is written.
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,6 +13,7 @@
 #include "io/errors.h"
 #include "io/manifest.h"
 #include "io/params.h"
+#include "io/stage_main.h"
 
 namespace fs = std::filesystem;
 
@@ -190,12 +190,7 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--study", study_file, "study definition (params/study/<name>.json)")->required();
   app.add_option("--out", out_dir, "output folder (results/<study>)")->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  return io::run_stage("scale", [&] {
+  return io::parse_and_run("scale", app, argc, argv, [&] {
     const auto ref = io::read_reference(ref_file);
     const auto study = io::read_study(study_file);
     check_family(ref, study, ref_file, study_file);

@@ -6,7 +6,6 @@
 // datasets bit-identical to an uninterrupted run. Progress goes to stderr at most once a
 // second; the last stdout line is the JSON summary.
 #include <signal.h>
-#include <CLI/CLI.hpp>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -23,6 +22,7 @@
 #include "io/errors.h"
 #include "io/params.h"
 #include "io/run_h5.h"
+#include "io/stage_main.h"
 #include "io/start_profile.h"
 
 namespace fs = std::filesystem;
@@ -139,12 +139,7 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_option("--checkpoint-every", checkpoint_every, "seconds of wall time between checkpoints")
       ->check(CLI::PositiveNumber);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  return io::run_stage("simulate", [&] {
+  return io::parse_and_run("simulate", app, argc, argv, [&] {
     const auto run = io::read_run_file(params_file);
     io::require_writable_parent(out_file);
     const fs::path ckpt = out_file + ".ckpt";

@@ -1,4 +1,4 @@
-// Closures (stages/hydro/closures.h) against their known limits: the dilute ideal gas, the
+// Closures (stages/lib/hydro/closures.h) against their known limits: the dilute ideal gas, the
 // elastic limit, Chapman-Enskog dilute transport, Carnahan-Starling, the Enskog sink written
 // in its Jenkins-Savage form, the contact value above freezing, and the equation-of-state inverse.
 #include <gtest/gtest.h>

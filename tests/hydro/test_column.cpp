@@ -1,4 +1,4 @@
-// The column solver (stages/hydro/column.h): closed-form atmospheres, the boundary conditions
+// The column solver (stages/lib/hydro/column.h): closed-form atmospheres, the boundary conditions
 // (mass, top flux, wall flux) and the constitutive relations met by the solution, and
 // convergence for every S_d of the paper study.
 #include <gtest/gtest.h>

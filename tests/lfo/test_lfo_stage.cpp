@@ -18,6 +18,7 @@
 #include "io/h5_file.h"
 #include "io/params.h"
 #include "io/run_h5.h"
+#include "leidenfrost_record.h"
 #include "stage_runner.h"
 #include "test_rng.h"
 
@@ -63,20 +64,13 @@ core::RunRecord make_record(const Synthetic& s) {
   p.run.dt_ts = s.json_dt_ts;
   run.provenance = {{"family", "dissipative"}};
 
-  core::RunRecord r;
+  core::RunRecord r =
+      test_support::leidenfrost_record(d, p.system.l, p.system.N, s.t_eq, s.t_end - s.t_eq);
   r.run_json = io::to_json(run).dump(2);
   r.seed = s.seed;
   r.code_version = "test";
-  r.scene = "leidenfrost";
-  r.d = d;
-  r.l = p.system.l;
   r.z_top = 60;
-  r.mass = d * d * d;
-  r.g = 1;
-  r.N = p.system.N;
-  r.t_eq = s.t_eq;
-  r.t_meas = s.t_end - s.t_eq;
-  r.t_end = s.t_end;
+  r.profiles.dz = d / 20;  // no profile blocks: lfo reads only the series
   test_support::Rng rng(1000 + s.seed);
   const auto n = static_cast<std::size_t>(std::llround(s.t_end / s.dt)) + 1;
   for (std::size_t i = 0; i < n; ++i) {
@@ -264,12 +258,14 @@ TEST_F(LfoStage, RejectsSeriesShorterThanOneSegment) {
              "too short for one Welch segment", f, dir_ / "o" / "LFO.h5");
 }
 
-TEST_F(LfoStage, RejectsSamplingBelowTheDriveNyquist) {
-  // Sampled every 0.2: pi / 0.2 = 15.7 is below omega_d = 30.
+TEST_F(LfoStage, RejectsASeriesOffItsRunJsonSampling) {
+  // Sampled every 0.2 (pi / 0.2 = 15.7 is below omega_d = 30) where RUN.json, whose reader holds
+  // the Nyquist rule, claims dt_ts = 0.01.
   Synthetic s = syn(1, 1);
   s.dt = 0.2;
   const auto f = write_run("alias.h5", s);
-  expect_bad("lfo", "--out " + (dir_ / "o" / "LFO.h5").string() + " " + f, "aliasing", f,
+  expect_bad("lfo", "--out " + (dir_ / "o" / "LFO.h5").string() + " " + f,
+             "sampled every 0.2 but its attribute run_json has run.dt_ts = 0.01", f,
              dir_ / "o" / "LFO.h5");
 }
 

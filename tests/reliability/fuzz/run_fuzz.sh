@@ -15,12 +15,12 @@ CXX=${CXX:-clang++}
 FLAGS=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
        -I"$SRC/stages" -I/usr/include/hdf5/serial)
 echo "run_fuzz: building the harnesses with $CXX"
-"$CXX" "${FLAGS[@]}" "$SRC/tests/reliability/fuzz/fuzz_params.cpp" "$SRC/stages/io/json_reader.cpp" \
-  "$SRC/stages/io/params.cpp" "$SRC/stages/io/errors.cpp" "$SRC/stages/core/scaling.cpp" \
-  "$SRC/stages/core/run_params.cpp" -o "$OUT/fuzz_params"
-"$CXX" "${FLAGS[@]}" "$SRC/tests/reliability/fuzz/fuzz_run_h5.cpp" "$SRC/stages/io/run_h5.cpp" \
-  "$SRC/stages/io/h5_file.cpp" "$SRC/stages/io/atomic_file.cpp" "$SRC/stages/io/errors.cpp" \
-  "$SRC/stages/core/scaling.cpp" -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5 \
+"$CXX" "${FLAGS[@]}" "$SRC/tests/reliability/fuzz/fuzz_params.cpp" "$SRC/stages/lib/io/json_reader.cpp" \
+  "$SRC/stages/lib/io/params.cpp" "$SRC/stages/lib/io/errors.cpp" "$SRC/stages/lib/core/scaling.cpp" \
+  "$SRC/stages/lib/core/run_params.cpp" -o "$OUT/fuzz_params"
+"$CXX" "${FLAGS[@]}" "$SRC/tests/reliability/fuzz/fuzz_run_h5.cpp" "$SRC/stages/lib/io/run_h5.cpp" \
+  "$SRC/stages/lib/io/h5_file.cpp" "$SRC/stages/lib/io/atomic_file.cpp" "$SRC/stages/lib/io/errors.cpp" \
+  "$SRC/stages/lib/core/scaling.cpp" -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5 \
   -o "$OUT/fuzz_run_h5"
 cp "$SRC"/params/reference/*.json "$SRC"/params/study/*.json "$SRC"/tests/simulate/*.json \
    "$SRC"/tests/coarsegrain/*.json "$OUT/corpus_params/"

@@ -52,11 +52,6 @@ double check_window(const std::string& file, std::span<const double> t, std::spa
 // Welch segment samples for the run's sampling, checked against the window's length.
 std::size_t segment_samples(const std::string& file, const RunLfo& r, std::size_t n, double t_eq,
                             const LfoOptions& opt) {
-  const double nyquist = pi / r.dt;
-  if (nyquist <= r.omega_d)
-    bad(file + ": sampling interval dt = " + num(r.dt) + ": Nyquist frequency pi/dt = " +
-        num(nyquist) + " is below the drive's omega_d = " + num(r.omega_d) +
-        " (aliasing); need dt_ts < pi/omega_d = " + num(pi / r.omega_d));
   const auto M = static_cast<std::size_t>(std::llround(opt.segment / r.dt));
   if (M < 4)
     bad("--segment " + num(opt.segment) + ": " + std::to_string(M) +

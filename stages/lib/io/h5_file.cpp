@@ -6,12 +6,15 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <limits>
 #include <type_traits>
 
+#include "core/number_text.h"
 #include "io/atomic_file.h"
+#include "io/csv.h"
 #include "io/errors.h"
 
 static_assert(std::is_same_v<hid_t, std::int64_t>, "h5_file.h stores hid_t as int64");
@@ -62,18 +65,7 @@ class Handle {
 
 // "a/b/c" or "/a/b/c" -> {"a", "b", "c"}; "/" -> {}.
 std::vector<std::string> split_path(const std::string& path) {
-  std::vector<std::string> parts;
-  std::string part;
-  for (char c : path) {
-    if (c == '/') {
-      if (!part.empty()) parts.push_back(part);
-      part.clear();
-    } else {
-      part += c;
-    }
-  }
-  if (!part.empty()) parts.push_back(part);
-  return parts;
+  return split(path, '/', true);
 }
 
 std::string absolute(const std::string& path) {
@@ -769,6 +761,44 @@ std::vector<std::string> H5Reader::members(const std::string& group) const {
     fail(obj, "cannot list members");
   std::sort(names.begin(), names.end());
   return names;
+}
+
+// ---- checked reads
+
+namespace {
+
+std::string attr_label(const std::string& object, const std::string& name) {
+  return (object == "/" ? "attribute " : object + " attribute ") + name;
+}
+
+}  // namespace
+
+double finite_attr(const H5Reader& h, const std::string& object, const std::string& name) {
+  const double v = h.attr_double(object, name);
+  if (!std::isfinite(v))
+    throw InputError(h.path() + ": " + attr_label(object, name) + " = " + core::number_text(v, 6) +
+                     ": must be a finite number");
+  return v;
+}
+
+double positive_attr(const H5Reader& h, const std::string& object, const std::string& name) {
+  const double v = h.attr_double(object, name);
+  if (!(v > 0) || !std::isfinite(v))
+    throw InputError(h.path() + ": " + attr_label(object, name) + " = " + core::number_text(v, 6) +
+                     ": need > 0");
+  return v;
+}
+
+std::vector<double> finite_column(const H5Reader& h, const std::string& dataset, std::size_t n) {
+  auto v = h.doubles(dataset);
+  if (n != 0 && v.size() != n)
+    throw InputError(h.path() + ": " + dataset + ": " + std::to_string(v.size()) +
+                     " values, expected " + std::to_string(n));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw InputError(h.path() + ": " + dataset + "[" + std::to_string(i) +
+                       "] = " + core::number_text(v[i], 6) + ": must be a finite number");
+  return v;
 }
 
 }  // namespace io

@@ -21,6 +21,10 @@ core::RunRecord read_run_h5(const std::string& path);
 // the series, the profiles and every attribute, validated the same way.
 core::RunRecord read_run_h5_series(const std::string& path);
 
+// Only the root attributes (the run's identity, its totals and event counts), validated the same
+// way: for a summary of many runs without loading their data.
+core::RunRecord read_run_h5_attributes(const std::string& path);
+
 // The RUN.json a run was started from (its attribute run_json), parsed and validated as
 // read_run_file does; `file` is the RUN.h5 the record was read from, for messages.
 RunFile run_file_of(const core::RunRecord& record, const std::string& file);

@@ -66,6 +66,15 @@ struct RunRecord {
   double wall_s = 0;
   double energy_balance_rel_err = 0;
   std::map<std::string, std::int64_t> events;  // counts by kind: "pair", "floor", "cell", ...
+  std::int64_t event_count(const std::string& kind) const {
+    const auto it = events.find(kind);
+    return it == events.end() ? 0 : it->second;
+  }
+  std::int64_t event_total() const {
+    std::int64_t n = 0;
+    for (const auto& [kind, count] : events) n += count;
+    return n;
+  }
   TimeSeries series;
   std::vector<Snapshot> snapshots;  // every dt_snap, and the final state last
   ProfileBlocks profiles;           // empty outside the leidenfrost scene

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/number_text.h"
 #include "io/errors.h"
 #include "io/h5_file.h"
 
@@ -12,12 +13,15 @@ namespace {
 constexpr const char* kParticles = "/particles/all";
 constexpr const char* kProfiles = "/profiles";
 
-// The observables of core::TimeSeries, in file order, with their member pointers.
-struct ObservableField {
+// A dataset or attribute name and the record member it holds.
+template <class Record, class T>
+struct Named {
   const char* name;
-  std::vector<double> core::TimeSeries::*member;
+  T Record::*member;
 };
-constexpr std::array<ObservableField, 6> kObservables{{
+
+// The observables of core::TimeSeries, in file order.
+constexpr std::array<Named<core::TimeSeries, std::vector<double>>, 6> kObservables{{
     {"z_cm", &core::TimeSeries::z_cm},
     {"kinetic_energy", &core::TimeSeries::kinetic_energy},
     {"potential_energy", &core::TimeSeries::potential_energy},
@@ -41,12 +45,8 @@ constexpr std::array<ProfileField, 6> kProfileFields{{
     {"collision_flux", &core::ProfileBlocks::collision_flux, 1},
 }};
 
-// The double-valued root attributes and their RunRecord members.
-struct RootDouble {
-  const char* name;
-  double core::RunRecord::*member;
-};
-constexpr std::array<RootDouble, 11> kRootDoubles{{
+// The double-valued root attributes.
+constexpr std::array<Named<core::RunRecord, double>, 11> kRootDoubles{{
     {"d", &core::RunRecord::d},
     {"l", &core::RunRecord::l},
     {"L", &core::RunRecord::L},
@@ -317,8 +317,10 @@ void read_profiles(const H5Reader& r, core::RunRecord& rec) {
   auto& p = rec.profiles;
   p.z_lo = r.attr_double(kProfiles, "z_lo");
   p.dz = r.attr_double(kProfiles, "dz");
-  if (!std::isfinite(p.z_lo) || !std::isfinite(p.dz))
-    bad(r, std::string(kProfiles) + " attributes z_lo, dz", "not finite");
+  if (!std::isfinite(p.z_lo) || !(p.dz > 0) || !std::isfinite(p.dz))
+    bad(r, std::string(kProfiles) + " attributes z_lo, dz",
+        "z_lo = " + core::number_text(p.z_lo, 12) + ", dz = " + core::number_text(p.dz, 12) +
+            ": need z_lo finite and dz > 0");
   const std::int64_t K = r.attr_int(kProfiles, "n_slabs");
   if (K < 0 || K > 100000000)
     bad(r, std::string(kProfiles) + " attribute n_slabs", std::to_string(K) + " out of range");
@@ -336,12 +338,15 @@ void read_profiles(const H5Reader& r, core::RunRecord& rec) {
   }
 }
 
-core::RunRecord read(const std::string& path, bool snapshots) {
+enum class Parts { attributes, series, all };
+
+core::RunRecord read(const std::string& path, Parts parts) {
   const H5Reader r(path);
   core::RunRecord rec;
   read_h5md(r);
   read_attributes(r, rec);
-  read_trajectory(r, rec, snapshots);
+  if (parts == Parts::attributes) return rec;
+  read_trajectory(r, rec, parts == Parts::all);
   read_observables(r, rec.series);
   read_profiles(r, rec);
   return rec;
@@ -373,11 +378,15 @@ void write_run_h5(const std::string& path, const core::RunRecord& record) {
 }
 
 core::RunRecord read_run_h5(const std::string& path) {
-  return read(path, true);
+  return read(path, Parts::all);
 }
 
 core::RunRecord read_run_h5_series(const std::string& path) {
-  return read(path, false);
+  return read(path, Parts::series);
+}
+
+core::RunRecord read_run_h5_attributes(const std::string& path) {
+  return read(path, Parts::attributes);
 }
 
 RunFile run_file_of(const core::RunRecord& record, const std::string& file) {

@@ -128,4 +128,11 @@ class H5Reader {
   std::int64_t file_ = -1;  // hid_t
 };
 
+// Checked reads: an InputError naming the file, the object and the value when an attribute is
+// not finite (or not > 0), or a dataset holds a value that is not finite or not n values (n = 0:
+// any length).
+double finite_attr(const H5Reader& h, const std::string& object, const std::string& name);
+double positive_attr(const H5Reader& h, const std::string& object, const std::string& name);
+std::vector<double> finite_column(const H5Reader& h, const std::string& dataset, std::size_t n);
+
 }  // namespace io

@@ -21,6 +21,10 @@ struct CsvTable {
   std::vector<std::vector<double>> columns;
 };
 
+// `s` cut at every `sep`; with skip_empty the empty pieces are left out ("a,,b" -> {a, b}),
+// otherwise kept ("a,,b" -> {a, "", b}; "" -> {""}).
+std::vector<std::string> split(const std::string& s, char sep, bool skip_empty);
+
 // Reads a table written by write_csv. Throws InputError naming the file and the line for a
 // missing file, a missing header, a row of the wrong width or a field that is not a number.
 CsvTable read_csv(const std::string& path);

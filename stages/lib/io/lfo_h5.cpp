@@ -115,40 +115,13 @@ void write_lfo_attrs(H5Writer& h5, const core::LfoRecord& r) {
 
 // ---- reading
 
-double finite_attr(const H5Reader& h, const std::string& name) {
-  const double v = h.attr_double("/", name);
-  if (!std::isfinite(v))
-    throw InputError(h.path() + ": attribute " + name + " = " + num(v) +
-                     ": must be a finite number");
-  return v;
-}
-
-double positive_attr(const H5Reader& h, const std::string& name) {
-  const double v = h.attr_double("/", name);
-  if (!(v > 0) || !std::isfinite(v))
-    throw InputError(h.path() + ": attribute " + name + " = " + num(v) + ": need > 0");
-  return v;
-}
-
 // <name> (finite, or > 0 when `positive`) and <name>_err (finite and >= 0).
 core::ValueErr value_err(const H5Reader& h, const std::string& name, bool positive = false) {
-  core::ValueErr v{positive ? positive_attr(h, name) : finite_attr(h, name),
-                   finite_attr(h, name + "_err")};
+  core::ValueErr v{positive ? positive_attr(h, "/", name) : finite_attr(h, "/", name),
+                   finite_attr(h, "/", name + "_err")};
   if (v.err < 0)
     throw InputError(h.path() + ": attribute " + name + "_err = " + num(v.err) +
                      ": a standard error must be >= 0");
-  return v;
-}
-
-std::vector<double> finite_column(const H5Reader& h, const std::string& dataset, std::size_t n) {
-  auto v = h.doubles(dataset);
-  if (n != 0 && v.size() != n)
-    throw InputError(h.path() + ": " + dataset + ": " + std::to_string(v.size()) +
-                     " values, expected " + std::to_string(n));
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i]))
-      throw InputError(h.path() + ": " + dataset + "[" + std::to_string(i) + "] = " + num(v[i]) +
-                       ": must be a finite number");
   return v;
 }
 
@@ -200,7 +173,7 @@ void write_lfo_h5(const std::string& path, const core::LfoRecord& r) {
 core::LfoRecord read_lfo_h5(const std::string& path) {
   const H5Reader h(path);
   core::LfoRecord r;
-  r.d = positive_attr(h, "d");
+  r.d = positive_attr(h, "/", "d");
   r.N = h.attr_int("/", "N");
   r.n_seeds = h.attr_int("/", "n_seeds");
   r.peaks_resolved = h.attr_int("/", "peaks_resolved");

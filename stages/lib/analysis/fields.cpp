@@ -142,9 +142,6 @@ std::string check_run(const core::RunRecord& r) {
   if (B < 1 || p.n_slabs < 1)
     return "profiles: no profile blocks (n_blocks = " + std::to_string(B) +
            ", n_slabs = " + std::to_string(p.n_slabs) + ")";
-  if (!(p.dz > 0) || !std::isfinite(p.z_lo))
-    return "profiles: dz = " + core::number_text(p.dz, 12) +
-           " must be > 0 and z_lo = " + core::number_text(p.z_lo, 12) + " finite";
   const auto BK = static_cast<std::size_t>(B) * static_cast<std::size_t>(p.n_slabs);
   const auto ub = static_cast<std::size_t>(B);
   if (p.block_duration.size() != ub || p.block_samples.size() != ub)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iterator>
 #include <stdexcept>
 
 #include "core/geometry.h"
@@ -11,17 +12,10 @@
 namespace core {
 
 const char* event_kind_name(EventKind kind) {
-  switch (kind) {
-    case EventKind::none:
-      return "none";
-    case EventKind::pair:
-      return "pair";
-    case EventKind::cell:
-      return "cell";
-    case EventKind::floor:
-      return "floor";
-  }
-  return "unknown";
+  // In the order of the enumerators.
+  static constexpr const char* kNames[] = {"none", "pair", "cell", "floor"};
+  static_assert(std::size(kNames) == static_cast<std::size_t>(EventKind::floor) + 1);
+  return kNames[static_cast<std::size_t>(kind)];
 }
 
 namespace {

@@ -46,6 +46,7 @@ struct FieldsResult {
 
 // What is wrong with one record for this reduction ("" if nothing): not the leidenfrost scene,
 // no or inconsistent profile blocks, a time series that does not cover [t_eq, t_eq + t_meas].
+// dz > 0 and a finite z_lo are the RUN.h5 reader's checks (io/run_h5.h).
 std::string check_run(const core::RunRecord& run);
 // What differs between two records that must be seeds of one S_d ("" if nothing):
 // d, N, l, mass, g, and the profile grid (z_lo, dz, n_slabs).

@@ -11,10 +11,11 @@ add_library(granular_io STATIC
   fields_h5.cpp
   manifest.cpp
   fit_h5.cpp
+  continuum_h5.cpp
   start_profile.cpp
 )
 add_dependencies(granular_io code_version)
 target_include_directories(granular_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(granular_io PUBLIC ${HDF5_DEFINITIONS})
-target_link_libraries(granular_io PUBLIC granular_core nlohmann_json::nlohmann_json ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+target_link_libraries(granular_io PUBLIC granular_core nlohmann_json::nlohmann_json CLI11::CLI11 ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
 add_project_warnings(granular_io)

@@ -10,25 +10,6 @@
 #include "io/errors.h"
 
 namespace io {
-namespace {
-
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  for (char c : line) {
-    if (c == ',') {
-      fields.push_back(field);
-      field.clear();
-    } else {
-      field += c;
-    }
-  }
-  fields.push_back(field);
-  return fields;
-}
-
-}  // namespace
-
 void write_csv(const std::string& path, const std::vector<std::string>& header,
                const std::vector<std::vector<double>>& columns,
                const std::vector<std::string>& comment) {
@@ -85,13 +66,13 @@ CsvTable read_csv(const std::string& path) {
       continue;
     }
     if (!have_header) {
-      table.header = split_fields(line);
+      table.header = split(line, ',', false);
       table.columns.assign(table.header.size(), {});
       have_header = true;
       continue;
     }
     if (line.empty()) continue;
-    const auto fields = split_fields(line);
+    const auto fields = split(line, ',', false);
     if (fields.size() != table.header.size())
       throw InputError(path + ": line " + std::to_string(number) + " has " +
                        std::to_string(fields.size()) + " fields, the header has " +
@@ -109,6 +90,23 @@ CsvTable read_csv(const std::string& path) {
   }
   if (!have_header) throw InputError(path + ": no header line");
   return table;
+}
+
+std::vector<std::string> split(const std::string& s, char sep, bool skip_empty) {
+  std::vector<std::string> parts;
+  std::string part;
+  const auto cut = [&] {
+    if (!skip_empty || !part.empty()) parts.push_back(part);
+    part.clear();
+  };
+  for (char c : s) {
+    if (c == sep)
+      cut();
+    else
+      part += c;
+  }
+  cut();
+  return parts;
 }
 
 }  // namespace io
