@@ -30,6 +30,7 @@ endif()
 add_compile_options(-ffp-contract=off)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math (Student t quantiles)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)

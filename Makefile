@@ -24,7 +24,7 @@ LAUNCH ?= local
 
 # ---------------------------------------------------------------------------------------------
 # Debian packages: installed with apt-get when run as root, otherwise the exact command is shown.
-DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libhdf5-dev libfftw3-dev nlohmann-json3-dev \
+DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libboost-dev libhdf5-dev libfftw3-dev nlohmann-json3-dev \
                 libgtest-dev libcli11-dev gnuplot-nox python3 python3-mdanalysis python3-h5py gawk
 DEPS_STAMP := $(BUILD)/.deps-ok
 

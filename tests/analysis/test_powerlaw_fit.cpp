@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -59,11 +60,14 @@ TEST(PowerLawFit, MatchesClosedFormWeightedLine) {
   const auto f = fit_power_law(x, a, e);
   EXPECT_NEAR(f.lnC, p, 1e-12);
   EXPECT_NEAR(f.beta, q, 1e-12);
-  EXPECT_NEAR(f.lnC_err, std::sqrt(Sxx / Delta), 1e-12);
-  EXPECT_NEAR(f.beta_err, std::sqrt(S / Delta), 1e-12);
-  EXPECT_NEAR(f.cov_lnC_beta, -Sx / Delta, 1e-12);
   EXPECT_NEAR(f.chi2, chi2, 1e-10);
   EXPECT_NEAR(f.chi2_dof, chi2 / 2, 1e-10);
+  // The errors of the closed form, times the Birge ratio max(1, sqrt(chi2/dof)).
+  const double s = std::max(1.0, std::sqrt(chi2 / 2));
+  EXPECT_NEAR(f.err_scale, s, 1e-10);
+  EXPECT_NEAR(f.lnC_err, s * std::sqrt(Sxx / Delta), 1e-12);
+  EXPECT_NEAR(f.beta_err, s * std::sqrt(S / Delta), 1e-12);
+  EXPECT_NEAR(f.cov_lnC_beta, -s * s * Sx / Delta, 1e-12);
   // Fixed exponent 1/2: ln C is the weighted mean of ln a - ln x / 2.
   double sw = 0, swy = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -73,17 +77,22 @@ TEST(PowerLawFit, MatchesClosedFormWeightedLine) {
   }
   const auto h = fit_power_law_fixed(x, a, e, 0.5);
   EXPECT_NEAR(h.lnC, swy / sw, 1e-12);
-  EXPECT_NEAR(h.C_err, std::exp(swy / sw) / std::sqrt(sw), 1e-12);
+  EXPECT_NEAR(h.C_err, h.err_scale * std::exp(swy / sw) / std::sqrt(sw), 1e-12);
 }
 
 // Over many draws with Gaussian noise of the quoted size the true value lies within one quoted
-// standard error 68.3% of the time; 400 draws give a binomial spread of 2.3%, so [0.62, 0.74]
-// is +-2.7 sigma. The mean chi^2/dof is 1 within 3.5 sigma (sqrt(2 / dof / 400) each).
+// standard error (the fit's error over its Birge ratio) 68.3% of the time; 400 draws give a
+// binomial spread of 2.3%, so [0.62, 0.74] is +-2.7 sigma. The mean chi^2/dof is 1 within 3.5
+// sigma (sqrt(2 / dof / 400) each). With errors quoted `under` times too small, the quoted
+// errors cover far less, and the Birge-scaled ones as a Student t with dof = 4 (6 diameters, two
+// parameters): P(|t_4| < 1) = 0.626, so [0.55, 0.70] is +-3 binomial sigma.
 struct Coverage {
   double beta = 0, lnC_free = 0, lnC_half = 0, omega_mean = 0, chi2_dof = 0;
+  double beta_scaled = 0;  // within the Birge-scaled error
 };
 
-Coverage run_coverage(bool relative_noise_in_linear_space, std::uint64_t seed) {
+Coverage run_coverage(bool relative_noise_in_linear_space, std::uint64_t seed,
+                      double under = 1) {
   test_support::Rng rng(seed);
   const int draws = 400;
   const double C = 0.3, beta = 0.5;
@@ -98,7 +107,7 @@ Coverage run_coverage(bool relative_noise_in_linear_space, std::uint64_t seed) {
         e.push_back(s * a.back());  // the error quoted from the measured value, as in practice
       } else {
         a.push_back(truth * std::exp(s * rng.normal()));
-        e.push_back(s * a.back());
+        e.push_back(s * a.back() / under);
       }
       w.push_back(1.1 + 0.05 * rng.normal());
       we.push_back(0.05);
@@ -106,13 +115,15 @@ Coverage run_coverage(bool relative_noise_in_linear_space, std::uint64_t seed) {
     const auto f = fit_power_law(kD, a, e);
     const auto h = fit_power_law_fixed(kD, a, e, 0.5);
     const auto m = weighted_mean(w, we);
-    hits.beta += std::abs(f.beta - beta) <= f.beta_err;
-    hits.lnC_free += std::abs(f.lnC - std::log(C)) <= f.lnC_err;
-    hits.lnC_half += std::abs(h.lnC - std::log(C)) <= h.lnC_err;
-    hits.omega_mean += std::abs(m.value - 1.1) <= m.err;
+    hits.beta += std::abs(f.beta - beta) <= f.beta_err / f.err_scale;
+    hits.beta_scaled += std::abs(f.beta - beta) <= f.beta_err;
+    hits.lnC_free += std::abs(f.lnC - std::log(C)) <= f.lnC_err / f.err_scale;
+    hits.lnC_half += std::abs(h.lnC - std::log(C)) <= h.lnC_err / h.err_scale;
+    hits.omega_mean += std::abs(m.value - 1.1) <= m.err / m.err_scale;
     hits.chi2_dof += f.chi2_dof;
   }
   hits.beta /= draws;
+  hits.beta_scaled /= draws;
   hits.lnC_free /= draws;
   hits.lnC_half /= draws;
   hits.omega_mean /= draws;
@@ -137,6 +148,16 @@ TEST(PowerLawFit, ErrorBarsAreHonestLogNormalNoise) {
   EXPECT_NEAR(c.chi2_dof, 1.0, 0.125);
 }
 
+TEST(PowerLawFit, BirgeScaledErrorsCoverUnderQuotedNoise) {
+  // Errors quoted 3 times too small: chi2/dof ~ 9, the quoted errors cover ~26 %.
+  const auto c = run_coverage(false, 4242, 3);
+  std::printf("[ measured ] under-quoted errors: quoted %.3f, Birge-scaled %.3f, <chi2/dof> %.2f\n",
+              c.beta, c.beta_scaled, c.chi2_dof);
+  EXPECT_LT(c.beta, 0.40);
+  EXPECT_GE(c.beta_scaled, 0.55);
+  EXPECT_LE(c.beta_scaled, 0.70);
+}
+
 TEST(PowerLawFit, ErrorBarsAreHonestLinearNoise) {
   // Relative Gaussian noise on a itself (3-13%), errors quoted from the noisy values: the
   // first-order log propagation still gives honest error bars at this size.
@@ -153,11 +174,11 @@ TEST(PowerLawFit, WeightedMeanClosedForm) {
   const auto m = weighted_mean(y, e);
   const double sw = 100 + 25 + 100;
   EXPECT_NEAR(m.value, (100 * 1.0 + 25 * 1.2 + 100 * 0.9) / sw, 1e-14);
-  EXPECT_NEAR(m.err, 1 / std::sqrt(sw), 1e-14);
   const double chi2 = std::pow((1.0 - m.value) / 0.1, 2) + std::pow((1.2 - m.value) / 0.2, 2) +
                       std::pow((0.9 - m.value) / 0.1, 2);
   EXPECT_NEAR(m.chi2, chi2, 1e-12);
   EXPECT_EQ(m.dof, 2);
+  EXPECT_NEAR(m.err, std::max(1.0, std::sqrt(chi2 / 2)) / std::sqrt(sw), 1e-14);
 }
 
 TEST(PowerLawFit, RejectsBadInput) {

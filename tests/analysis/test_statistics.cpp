@@ -54,4 +54,45 @@ TEST(QuarterDrift, ZeroForAStationaryPatternAndTheRampForALinearTrend) {
   EXPECT_THROW(analysis::quarter_drift(std::vector<double>{1, 2, 3}), std::invalid_argument);
 }
 
+TEST(StudentT95, MatchesTheTablesAndTheNormalLimit) {
+  // Two-sided 95 % points of Student's t (any statistics table, e.g. Abramowitz & Stegun 26.7).
+  EXPECT_NEAR(analysis::student_t95(1), 12.7062, 1e-4);
+  EXPECT_NEAR(analysis::student_t95(2), 4.3027, 1e-4);
+  EXPECT_NEAR(analysis::student_t95(4), 2.7764, 1e-4);
+  EXPECT_NEAR(analysis::student_t95(10), 2.2281, 1e-4);
+  EXPECT_NEAR(analysis::student_t95(30), 2.0423, 1e-4);
+  EXPECT_NEAR(analysis::student_t95(INFINITY), 1.95996, 1e-5);
+  EXPECT_NEAR(analysis::student_t95(1e8), 1.95996, 1e-5);
+  EXPECT_THROW(analysis::student_t95(0.5), std::invalid_argument);
+  EXPECT_THROW(analysis::student_t95(NAN), std::invalid_argument);
+}
+
+TEST(StudentT95, ThreeSeedIntervalsCoverTheMean95PercentOfTheTime) {
+  // Mean +- t95(2) x standard error of 3 Gaussian replicas: 95 % coverage; the "two standard
+  // errors" rule covers only 81.6 % (P(|t_2| < 2)). 4000 draws: binomial sigma 0.34 % and 0.61 %.
+  test_support::Rng rng(3);
+  int t_hits = 0, two_hits = 0;
+  const int draws = 4000;
+  for (int k = 0; k < draws; ++k) {
+    const std::vector<double> x = {rng.normal(), rng.normal(), rng.normal()};
+    const auto e = analysis::mean_over_replicas(x);
+    t_hits += std::abs(e.value) <= analysis::student_t95(2) * e.err;
+    two_hits += std::abs(e.value) <= 2 * e.err;
+  }
+  EXPECT_NEAR(t_hits / static_cast<double>(draws), 0.95, 0.014);
+  EXPECT_NEAR(two_hits / static_cast<double>(draws), 0.816, 0.025);
+}
+
+TEST(CombinedDof, WelchSatterthwaite) {
+  // Two equal errors of one degree of freedom each: (2 e^2)^2 / (2 e^4) = 2.
+  EXPECT_NEAR(analysis::combined_dof(std::vector<double>{0.3, 0.3}, std::vector<double>{1, 1}), 2,
+              1e-12);
+  // An error without uncertainty of its own adds variance, not dof loss: (1 + 4)^2 / (1 / 2).
+  EXPECT_NEAR(
+      analysis::combined_dof(std::vector<double>{1, 2}, std::vector<double>{2, INFINITY}), 50,
+      1e-12);
+  EXPECT_TRUE(std::isinf(
+      analysis::combined_dof(std::vector<double>{1, 2}, std::vector<double>{INFINITY, INFINITY})));
+}
+
 }  // namespace

@@ -6,5 +6,6 @@ add_library(granular_analysis STATIC
   lfo.cpp
 )
 target_include_directories(granular_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(granular_analysis PUBLIC granular_core Eigen3::Eigen PkgConfig::FFTW3)
+target_link_libraries(granular_analysis PUBLIC granular_core Eigen3::Eigen PkgConfig::FFTW3
+                                               Boost::headers)
 add_project_warnings(granular_analysis)

@@ -52,6 +52,8 @@ PowerLawFit fit_power_law_fixed(std::span<const double> x, std::span<const doubl
   f.chi2 = (w.array() * (y.array() - f.lnC).square()).sum();
   f.dof = static_cast<int>(n) - 1;
   f.chi2_dof = f.dof > 0 ? f.chi2 / f.dof : nan;
+  f.err_scale = birge_ratio(f.chi2_dof);
+  f.lnC_err *= f.err_scale;
   f.C = std::exp(f.lnC);
   f.C_err = f.C * f.lnC_err;
   return f;
@@ -81,12 +83,13 @@ PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> a,
   f.n = x.size();
   f.lnC = c(0);
   f.beta = c(1);
-  f.lnC_err = std::sqrt(cov(0, 0));
-  f.beta_err = std::sqrt(cov(1, 1));
-  f.cov_lnC_beta = cov(0, 1);
   f.chi2 = (A * c - b).squaredNorm();
   f.dof = static_cast<int>(n) - 2;
   f.chi2_dof = f.dof > 0 ? f.chi2 / f.dof : nan;
+  f.err_scale = birge_ratio(f.chi2_dof);
+  f.lnC_err = f.err_scale * std::sqrt(cov(0, 0));
+  f.beta_err = f.err_scale * std::sqrt(cov(1, 1));
+  f.cov_lnC_beta = f.err_scale * f.err_scale * cov(0, 1);
   f.C = std::exp(f.lnC);
   f.C_err = f.C * f.lnC_err;
   return f;
@@ -115,7 +118,13 @@ WeightedMean weighted_mean(std::span<const double> y, std::span<const double> y_
   }
   m.dof = static_cast<int>(y.size()) - 1;
   m.chi2_dof = m.dof > 0 ? m.chi2 / m.dof : nan;
+  m.err_scale = birge_ratio(m.chi2_dof);
+  m.err *= m.err_scale;
   return m;
+}
+
+double birge_ratio(double chi2_dof) {
+  return chi2_dof > 1 ? std::sqrt(chi2_dof) : 1.0;
 }
 
 }  // namespace analysis

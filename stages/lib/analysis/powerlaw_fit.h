@@ -3,10 +3,12 @@
 //
 // Every fit is weighted least squares in log space: y_i = ln a_i with standard error
 // s_i = a_err_i / a_i (first-order propagation), weight 1 / s_i^2, model ln a = ln C + beta ln x.
-// Standard errors come from the covariance (A^T W A)^-1 with the quoted errors taken as exact
-// (not rescaled by chi^2/dof), so for Gaussian errors of the quoted size beta lies within
-// beta +- beta_err 68% of the time; chi^2/dof says whether the quoted errors explain the scatter.
-// C_err = C sigma(ln C) (first order). Inputs must be finite with x > 0, a > 0, a_err > 0;
+// Standard errors come from the covariance (A^T W A)^-1, multiplied by err_scale =
+// max(1, sqrt(chi^2/dof)) (the Birge ratio; 1 when dof = 0): when the quoted errors do not explain
+// the scatter about the model, the fit's errors grow with it instead of staying as small as the
+// quoted ones; when they do, the quoted errors are kept (for Gaussian errors of the quoted size,
+// beta lies within beta +- beta_err / err_scale 68% of the time). C_err = C sigma(ln C) (first
+// order). Inputs must be finite with x > 0, a > 0, a_err > 0;
 // otherwise std::invalid_argument.
 #pragma once
 #include <cstddef>
@@ -22,6 +24,7 @@ struct PowerLawFit {
   double chi2 = 0;                // sum of ((ln a - model) / s)^2
   int dof = 0;                    // n - number of fitted parameters
   double chi2_dof = 0;            // chi2 / dof (NaN when dof = 0)
+  double err_scale = 1;           // max(1, sqrt(chi2_dof)), included in the errors above
   std::size_t n = 0;
 };
 
@@ -33,13 +36,18 @@ PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> a,
                           std::span<const double> a_err);
 
 // Inverse-variance weighted mean of y (errors y_err > 0), with its standard error
-// 1/sqrt(sum w) and chi^2/dof (dof = n - 1; NaN when n = 1) of the constant model.
+// err_scale / sqrt(sum w) and chi^2/dof (dof = n - 1; NaN when n = 1) of the constant model;
+// err_scale = max(1, sqrt(chi^2/dof)) as for the fits.
 struct WeightedMean {
   double value = 0, err = 0;
   double chi2 = 0;
   int dof = 0;
   double chi2_dof = 0;
+  double err_scale = 1;
 };
+
+// max(1, sqrt(chi2_dof)); 1 when chi2_dof is NaN (no degree of freedom).
+double birge_ratio(double chi2_dof);
 WeightedMean weighted_mean(std::span<const double> y, std::span<const double> y_err);
 
 }  // namespace analysis

@@ -1,8 +1,11 @@
 #include "analysis/statistics.h"
 
 #include <algorithm>
+#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace analysis {
 
@@ -45,6 +48,26 @@ double quarter_drift(std::span<const double> x) {
   const std::size_t q = x.size() / 4;
   if (q == 0) throw std::invalid_argument("quarter_drift needs at least 4 values");
   return mean(x.subspan(x.size() - q)) - mean(x.first(q));
+}
+
+double student_t95(double dof) {
+  if (!(dof >= 1))
+    throw std::invalid_argument("student_t95: dof = " + std::to_string(dof) + ": need >= 1");
+  // Beyond 1e7 degrees of freedom t and the normal quantile agree to 1e-7.
+  if (dof > 1e7) return 1.959963984540054;
+  return boost::math::quantile(boost::math::students_t(dof), 0.975);
+}
+
+double combined_dof(std::span<const double> err, std::span<const double> dof) {
+  if (err.size() != dof.size())
+    throw std::invalid_argument("combined_dof: err and dof differ in length");
+  double var = 0, den = 0;
+  for (std::size_t i = 0; i < err.size(); ++i) {
+    const double e2 = err[i] * err[i];
+    var += e2;
+    if (std::isfinite(dof[i])) den += e2 * e2 / dof[i];
+  }
+  return den > 0 ? var * var / den : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace analysis
