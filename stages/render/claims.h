@@ -1,13 +1,17 @@
-// The paper's claims as tests fixed in advance: each claim quotes the sentence it
-// tests, states its criterion with the constants below, and turns measured numbers into a
+// The paper's claims as tests fixed in advance (docs/CLAIMS.md): each claim quotes the sentence
+// it tests, states its criterion with the constants below, and turns measured numbers into a
 // verdict. Pure functions, no I/O; render/main.cpp feeds them the study's numbers.
 //
-// Two kinds of criterion, both with the same "two standard errors" tolerance kSigmas:
-//   consistent-with-value  |x - v| <= kSigmas * err            -> supported, else not supported
-//                          (inconclusive when err is not a positive finite number)
+// The criteria are versioned (Criteria): version 2, the default, tolerates t95(nu) standard
+// errors (Student's t for the degrees of freedom nu of each error; a fit's error includes its
+// Birge ratio) and tests trends over every d of their range; version 1, the criteria of the
+// earlier reports, tolerates 2 standard errors (fits' quoted errors alone) and compares end
+// points. Both are evaluated on the same numbers; the report shows both verdicts.
+//   consistent-with-value  |x - v| <= k err                    -> supported, else not supported
 //   inside-a-range R       x in R                              -> supported
-//                          x outside R by more than kSigmas err -> not supported
+//                          x outside R by more than k err      -> not supported
 //                          otherwise (outside, but within errors) -> inconclusive
+// with k the tolerance; every test is inconclusive when its error (or k) is not a finite number.
 // A sign test (sign_verdict) is a range test with one infinite bound, inconclusive at exactly 0.
 // Every claim is built by make_claim from its fixed text; render/evaluate.h measures it.
 // Profile distances (the convergence claims) are relative L2 distances on the smallest d's grid,
@@ -17,26 +21,49 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "analysis/lfo.h"
+#include "analysis/powerlaw_fit.h"
+#include "analysis/statistics.h"
 #include "core/number_text.h"
 
 namespace render {
 
+// One version of the criteria of docs/CLAIMS.md.
+struct Criteria {
+  int version = 2;
+  bool student = true;      // tolerance t95(nu); else kSigmasV1 for every error
+  bool birge = true;        // fits' errors with their Birge ratio; else the quoted errors alone
+  bool trends = true;       // trends by slope and steps over every d; else by the end points
+  double small_d = 0.5;     // "for small d": d <= small_d (the a_0 fit)
+  double converge_d = 0.5;  // profiles_converge over d <= converge_d (infinite: every d)
+  bool oscillator = true;   // omega_0 and Q of the oscillator model; else of the Welch peak
+};
+inline constexpr double kSigmasV1 = 2.0;
+inline constexpr Criteria kCriteriaV2{};
+inline constexpr Criteria kCriteriaV1{
+    1, false, false, false, 1.0, std::numeric_limits<double>::infinity(), false};
+
+// The tolerance in standard errors of an error with `dof` degrees of freedom (NaN when version 2
+// has no degree of freedom to go on: every test with it is inconclusive).
+inline double tolerance(const Criteria& c, double dof) {
+  if (!c.student) return kSigmasV1;
+  return dof >= 1 ? analysis::student_t95(dof) : std::numeric_limits<double>::quiet_NaN();
+}
+
 // ---- criteria, fixed before looking at the data ----------------------------------------------
-inline constexpr double kSigmas = 2.0;  // tolerance of every criterion, in standard errors
 // "In dissipative systems deviations are of the order of ~20%": (max - min) / mean of I_d / d
 // over d within a factor two of 20 %.
 inline constexpr double kIdVariationDissLo = 0.10, kIdVariationDissHi = 0.40;
 // "while in quasi-elastic systems it is only ~5%": at most twice 5 %.
 inline constexpr double kIdVariationQeLo = 0.0, kIdVariationQeHi = 0.10;
 // "for d small enough, the behaviour of a_0(d) is consistent with a sqrt(N) law": the free fit
-// a_0 = C d^beta over the diameters d <= kSmallD.
+// a_0 = C d^beta over the diameters d <= Criteria::small_d.
 inline constexpr double kBetaExpected = 0.5;
-inline constexpr double kSmallD = analysis::kSmallD;
 // "equivalent systems with a difference of more than four orders of magnitude in N/l^2".
 inline constexpr double kDecadesNl2 = 4.0;
 // "In steady states the injected energy is equal to the total dissipated energy": the largest
@@ -44,13 +71,14 @@ inline constexpr double kDecadesNl2 = 4.0;
 inline constexpr double kClosureMax = 0.05;
 // Every claim assumes steady states. lfo measures each run's drift, the z_cm mean of the last
 // quarter of its window minus that of the first, in units of its a_0; an S_d is steady when the
-// mean over seeds is within kDriftMax of zero, or within kSigmas standard errors of it. (For a
-// stationary series one run's drift is ~0.5 a_0 of noise with quarters of 50 time units; the
+// mean over seeds is within kDriftMax of zero, or within k (the tolerance) standard errors of it.
+// (For a stationary series one run's drift is ~0.5 a_0 of noise with quarters of 50 time units; the
 // lattice-started small-d runs of the first paper run drifted by 2 to 3 a_0, all seeds alike.)
 inline constexpr double kDriftMax = 0.5;
 
-inline bool steady(double drift, double err) {
-  return std::abs(drift) <= kDriftMax || (std::isfinite(err) && std::abs(drift) <= kSigmas * err);
+inline bool steady(double drift, double err, double k) {
+  return std::abs(drift) <= kDriftMax ||
+         (std::isfinite(err) && std::isfinite(k) && std::abs(drift) <= k * err);
 }
 // T*(z) differences are compared only where both profiles have phi >= kPhiMinForT (above the
 // column T* is undefined and very noisy).
@@ -80,9 +108,12 @@ struct Claim {
   std::string title;     // a few words for the summary
   std::string sentence;  // the paper's words
   std::string criterion;
+  std::string range;                                        // the diameters it is tested over
   std::string measured;                                     // the numbers, as text
   double value = std::numeric_limits<double>::quiet_NaN();  // the tested number (JSON summary)
   Verdict verdict = Verdict::inconclusive;
+  Verdict verdict_v1 = Verdict::inconclusive;                  // the same numbers under version 1
+  double value_v1 = std::numeric_limits<double>::quiet_NaN();  // the number version 1 tests
 };
 
 // A claim with its fixed text, not yet measured (verdict inconclusive, value NaN).
@@ -97,32 +128,39 @@ inline Claim make_claim(std::string id, std::string title, std::string family, s
   return c;
 }
 
-// |x - v| <= kSigmas err
-inline Verdict consistent_with(double x, double err, double v) {
-  if (!std::isfinite(x) || !std::isfinite(err) || !(err > 0)) return Verdict::inconclusive;
-  return std::abs(x - v) <= kSigmas * err ? Verdict::supported : Verdict::not_supported;
+// |x - v| <= k err
+inline Verdict consistent_with(double x, double err, double v, double k) {
+  if (!std::isfinite(x) || !std::isfinite(err) || !(err > 0) || !std::isfinite(k))
+    return Verdict::inconclusive;
+  return std::abs(x - v) <= k * err ? Verdict::supported : Verdict::not_supported;
 }
 
 // x in [lo, hi] (either bound may be infinite)
-inline Verdict inside(double x, double err, double lo, double hi) {
+inline Verdict inside(double x, double err, double lo, double hi, double k) {
   if (!std::isfinite(x)) return Verdict::inconclusive;
   if (x >= lo && x <= hi) return Verdict::supported;
   const double gap = x < lo ? lo - x : x - hi;
-  const double e = std::isfinite(err) ? std::abs(err) : std::numeric_limits<double>::infinity();
-  return gap > kSigmas * e ? Verdict::not_supported : Verdict::inconclusive;
+  const double e = std::isfinite(err) && std::isfinite(k) ? k * std::abs(err)
+                                                          : std::numeric_limits<double>::infinity();
+  return gap > e ? Verdict::not_supported : Verdict::inconclusive;
+}
+
+// The tolerance as words: "2 standard errors" (version 1) or "t95(nu) standard errors".
+inline std::string tolerance_text(const Criteria& c) {
+  return c.student ? "t95(nu) standard errors" : fmt(kSigmasV1) + " standard errors";
 }
 
 // The sign tests of a difference x (sign +1: x > 0 expected, -1: x < 0): x has the expected
-// sign (supported), the other sign by more than kSigmas err (not supported); otherwise, and when
-// x is exactly 0, inconclusive.
-inline std::string sign_criterion(const std::string& x, int sign) {
+// sign (supported), the other sign by more than k err (not supported); otherwise, and when x
+// is exactly 0, inconclusive.
+inline std::string sign_criterion(const std::string& x, int sign, const Criteria& c) {
   return x + (sign > 0 ? " > 0 (supported), < 0" : " < 0 (supported), > 0") + " by more than " +
-         fmt(kSigmas) + " standard errors (not supported)";
+         tolerance_text(c) + " (not supported)";
 }
-inline Verdict sign_verdict(double x, double err, int sign) {
+inline Verdict sign_verdict(double x, double err, int sign, double k) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   if (x == 0) return Verdict::inconclusive;
-  return sign > 0 ? inside(x, err, 0, inf) : inside(x, err, -inf, 0);
+  return sign > 0 ? inside(x, err, 0, inf, k) : inside(x, err, -inf, 0, k);
 }
 
 // ---- profile distances -----------------------------------------------------------------------
@@ -213,9 +251,18 @@ inline std::vector<bool> dense_mask(const Profile& phi_a, const Profile& phi_ref
 
 // ---- the claims ------------------------------------------------------------------------------
 
-struct Point {  // a value with its error at one diameter
+struct Point {  // a value with its error (of dof degrees of freedom) at one diameter
   double d = 0, value = 0, err = 0;
+  double dof = std::numeric_limits<double>::quiet_NaN();
 };
+
+// The tolerance of the difference b - a of two independent points (Welch-Satterthwaite dof).
+inline double step_tolerance(const Criteria& c, const Point& a, const Point& b) {
+  const double e[2] = {a.err, b.err}, n[2] = {a.dof, b.dof};
+  if (!c.student) return kSigmasV1;
+  if (!(a.dof >= 1) || !(b.dof >= 1)) return std::numeric_limits<double>::quiet_NaN();
+  return tolerance(c, analysis::combined_dof(e, n));
+}
 
 // "<name> = a ± err (d = a.d) -> b ± err (d = b.d)": a quantity at two diameters.
 inline std::string largest_to_smallest(const std::string& name, const Point& a, const Point& b,
@@ -225,9 +272,10 @@ inline std::string largest_to_smallest(const std::string& name, const Point& a, 
 }
 
 // Distances ordered by decreasing d (the smallest d, the reference, excluded). Supported when
-// every step towards smaller d does not grow by more than kSigmas combined errors; inconclusive
-// with fewer than two distances.
-inline Verdict converges(const std::vector<Point>& dist, std::string* worst = nullptr) {
+// every step towards smaller d does not grow by more than the tolerance of its combined error;
+// inconclusive with fewer than two distances, or a step without a finite tolerance.
+inline Verdict converges(const std::vector<Point>& dist, const Criteria& crit,
+                         std::string* worst = nullptr) {
   if (dist.size() < 2) return Verdict::inconclusive;
   Verdict v = Verdict::supported;
   double worst_pull = -std::numeric_limits<double>::infinity();
@@ -235,7 +283,9 @@ inline Verdict converges(const std::vector<Point>& dist, std::string* worst = nu
     const auto& a = dist[i];
     const auto& b = dist[i + 1];
     const double e = std::hypot(a.err, b.err);
-    if (!std::isfinite(a.value) || !std::isfinite(b.value)) return Verdict::inconclusive;
+    const double k = step_tolerance(crit, a, b);
+    if (!std::isfinite(a.value) || !std::isfinite(b.value) || !std::isfinite(k))
+      return Verdict::inconclusive;
     const double pull = e > 0 ? (b.value - a.value) / e : (b.value > a.value ? 1e300 : -1e300);
     if (pull > worst_pull) {
       worst_pull = pull;
@@ -243,14 +293,72 @@ inline Verdict converges(const std::vector<Point>& dist, std::string* worst = nu
         *worst = "largest growth d = " + fmt(a.d) + " -> " + fmt(b.d) + ": " + fmt(a.value, 3) +
                  " -> " + fmt(b.value, 3) + " (" + fmt(pull, 2) + " sigma)";
     }
-    if (b.value > a.value + kSigmas * e) v = Verdict::not_supported;
+    if (b.value > a.value + k * e) v = Verdict::not_supported;
   }
   return v;
+}
+
+// The trend of q(d) towards small d over points ordered by decreasing d (sign +1: q rises as
+// d -> 0, -1: falls), by (a) the log-log slope b of the weighted fit q = C d^b (Birge-scaled,
+// dof n - 2), expected of sign -sign, and (b) every step to the next smaller d, none against the
+// trend by more than its tolerance. Supported: (a) significant and (b) holds; not supported: the
+// slope significant the other way, or a step against the trend beyond its tolerance; otherwise
+// inconclusive, also with fewer than 3 points or values that are not > 0.
+struct Trend {
+  Verdict verdict = Verdict::inconclusive;
+  double slope = std::numeric_limits<double>::quiet_NaN(), slope_err = slope, chi2_dof = slope;
+  std::string text;  // the slope and the worst step, for the report
+};
+inline Trend trend(const std::vector<Point>& p, int sign, const Criteria& crit) {
+  Trend t;
+  if (p.size() < 3) {
+    t.text = std::to_string(p.size()) + " diameters, need 3";
+    return t;
+  }
+  std::vector<double> d, q, e;
+  for (const auto& x : p) {
+    if (!(x.value > 0) || !(x.err > 0)) {
+      t.text = "a value or error not > 0 at d = " + fmt(x.d);
+      return t;
+    }
+    d.push_back(x.d), q.push_back(x.value), e.push_back(x.err);
+  }
+  const auto f = analysis::fit_power_law(d, q, e);
+  t.slope = f.beta, t.slope_err = f.beta_err, t.chi2_dof = f.chi2_dof;
+  const double k = tolerance(crit, f.dof);
+  // Rising towards small d is a negative exponent: x = -sign b > 0 along the trend, and it
+  // counts only when significant.
+  const double x = -sign * f.beta;
+  const Verdict by_slope = !std::isfinite(k) || !std::isfinite(f.beta_err) ? Verdict::inconclusive
+                           : x > k * f.beta_err                            ? Verdict::supported
+                           : x < -k * f.beta_err                           ? Verdict::not_supported
+                                                                           : Verdict::inconclusive;
+  double worst = std::numeric_limits<double>::infinity();
+  bool step_against = false;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    const double e2 = std::hypot(p[i].err, p[i + 1].err);
+    const double pull = sign * (p[i + 1].value - p[i].value) / e2;  // > 0 along the trend
+    const double ks = step_tolerance(crit, p[i], p[i + 1]);
+    if (std::isfinite(ks) && pull < -ks) step_against = true;
+    if (pull < worst) {
+      worst = pull;
+      t.text = "worst step d = " + fmt(p[i].d) + " -> " + fmt(p[i + 1].d) + ": " + fmt(pull, 2) +
+               " sigma along the trend";
+    }
+  }
+  t.text = "log-log slope " + pm(f.beta, f.beta_err, 3) + " (chi2/dof " + fmt(f.chi2_dof, 3) +
+           "); " + t.text;
+  if (step_against || by_slope == Verdict::not_supported)
+    t.verdict = Verdict::not_supported;
+  else
+    t.verdict = by_slope;
+  return t;
 }
 
 // Variation (max - min) / mean over d and its error sqrt(err_max^2 + err_min^2) / mean.
 struct Variation {
   double value = std::numeric_limits<double>::quiet_NaN(), err = value;
+  double dof = value;           // of err (Welch-Satterthwaite over the two points)
   double d_max = 0, d_min = 0;  // the diameters of the largest and the smallest value
 };
 inline Variation variation(const std::vector<Point>& p) {
@@ -266,6 +374,9 @@ inline Variation variation(const std::vector<Point>& p) {
   mean /= static_cast<double>(p.size());
   v.value = (p[hi].value - p[lo].value) / mean;
   v.err = std::hypot(p[hi].err, p[lo].err) / mean;
+  const double e[2] = {p[hi].err, p[lo].err}, n[2] = {p[hi].dof, p[lo].dof};
+  v.dof = p[hi].dof >= 1 && p[lo].dof >= 1 ? analysis::combined_dof(e, n)
+                                           : std::numeric_limits<double>::quiet_NaN();
   v.d_max = p[hi].d;
   v.d_min = p[lo].d;
   return v;

@@ -2,7 +2,9 @@
 // render/claims.h). No I/O.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,13 @@ inline Family down_to(const Family& f, double d_min) {
   return out;
 }
 
+// The family without its S_d larger than d_max.
+inline Family down_to_max(const Family& f, double d_max) {
+  Family out = f;
+  std::erase_if(out.sds, [&](const Sd& s) { return s.d > d_max * (1 + 1e-12); });
+  return out;
+}
+
 // Each S_d's distance from its own continuum solution (CONTINUUM.h5), per converged mode.
 struct ContinuumDistance {
   double d = 0;
@@ -56,9 +65,31 @@ inline std::vector<ContinuumDistance> continuum_distances(const Family& f) {
   return out;
 }
 
-// a_0 = C d^beta over the diameters d <= kSmallD, as the fit stage wrote it in FIT.h5.
+// a_0 = C d^beta over the small diameters, as the fit stage wrote it in FIT.h5.
 inline const SmallDFit& small_d_fit(const Family& f) {
   return f.fit.small_d;
+}
+
+// The small-d fit over d <= d_max: FIT.h5's when it is over that range; otherwise (the earlier
+// criteria's range, for the report's comparison) the same weighted fit of the S_d's a_0
+// (analysis::fit_power_law, as the fit stage does it).
+inline SmallDFit small_d_fit(const Family& f, double d_max) {
+  if (std::abs(f.fit.small_d.max - d_max) <= 1e-12 * d_max) return f.fit.small_d;
+  SmallDFit s;
+  s.max = d_max;
+  std::vector<double> a, e;
+  for (const auto& sd : f.sds)
+    if (sd.d <= d_max * (1 + 1e-12))
+      s.d.push_back(sd.d), a.push_back(sd.a_0.v), e.push_back(sd.a_0.err);
+  try {
+    const auto fit = analysis::fit_power_law(s.d, a, e);
+    s.ok = true;
+    s.C = fit.C;
+    s.beta = {fit.beta, fit.beta_err, static_cast<double>(fit.dof), fit.err_scale};
+  } catch (const std::invalid_argument& ex) {
+    s.why = ex.what();
+  }
+  return s;
 }
 
 // The S_d of a family whose LFO peak was not resolved in every seed ("" if none).
@@ -77,7 +108,7 @@ inline std::string family_label(const std::string& f) {
 
 inline std::vector<Point> points(const Family& f, Value Sd::*q) {
   std::vector<Point> p;
-  for (const auto& s : f.sds) p.push_back({s.d, (s.*q).v, (s.*q).err});
+  for (const auto& s : f.sds) p.push_back({s.d, (s.*q).v, (s.*q).err, (s.*q).dof});
   return p;
 }
 
@@ -88,33 +119,64 @@ inline std::string d_list(const Family& f) {
 }
 
 // ---- each claim ------------------------------------------------------------------------------
-// Every claim is make_claim(id, title, family, the paper's words, the criterion) plus the
-// measurement: the text `measured`, the tested `value` and the `verdict`.
+// Every claim is make_claim(id, title, family, the paper's words, the criterion) plus its range
+// and the measurement: the text `measured`, the tested `value` and the `verdict`, all under one
+// version of the criteria (docs/CLAIMS.md).
 
-inline Claim claim_convergence(const Family& f) {
+// The error a criterion uses: a fit's with its Birge ratio (version 2) or without (version 1).
+inline double err_of(const Value& v, const Criteria& c) {
+  return c.birge ? v.err : v.err / v.err_scale;
+}
+
+inline std::string all_d(const Family& f) {
+  return "all d (" + d_list(f) + ")";
+}
+
+// The degrees of freedom of a profile's errors: the seeds coarsegrain reduced, less one.
+inline double profile_dof(const Sd& s) {
+  return static_cast<double>(s.fields_seeds) - 1;
+}
+
+// Distances of every S_d of the range from the range's smallest d (decreasing d); each
+// distance's dof is that of the fewer seeds of the two profiles.
+inline std::vector<Point> distance_points(const Family& f, bool of_phi) {
+  std::vector<Point> p;
+  if (f.sds.empty()) return p;
+  const double ref_dof = profile_dof(f.sds.back());
+  for (const auto& x : convergence(f)) {
+    const auto& sd =
+        *std::find_if(f.sds.begin(), f.sds.end(), [&](const Sd& s) { return s.d == x.d; });
+    const Distance& dist = of_phi ? x.phi : x.T;
+    p.push_back({x.d, dist.l2, dist.l2_err, std::min(ref_dof, profile_dof(sd))});
+  }
+  return p;
+}
+
+inline std::string distance_text(const std::vector<Point>& p) {
+  std::string m;
+  for (const auto& x : p) m += " " + pm(x.value, x.err, 3) + " (d=" + fmt(x.d) + ")";
+  return m;
+}
+
+inline Claim claim_convergence(const Family& whole, const Criteria& crit) {
+  const Family f = std::isfinite(crit.converge_d) ? down_to_max(whole, crit.converge_d) : whole;
   Claim c = make_claim(
-      "profiles_converge", "profiles converge as d -> 0", f.name,
+      "profiles_converge", "profiles converge as d -> 0", whole.name,
       "\"Macroscopic fields are seen to converge in the limit d -> 0\" (Fig. 2; conclusions: "
-      "\"seen to converge to a limit macroscopic state as d -> 0\")",
+      "\"seen to converge to a limit macroscopic state as d -> 0\"; \"only for small d the "
+      "conserved fields converge\")",
       "noise-corrected relative L2 distance of <phi(z)> and of <T*(z)> (where phi >= " +
           fmt(kPhiMinForT) + ") from the smallest d's profile never grows by more than " +
-          fmt(kSigmas) +
-          " combined standard errors from one d to the next smaller one (needs >= 3 "
+          tolerance_text(crit) +
+          " of the step's combined error from one d to the next smaller one (needs >= 3 "
           "diameters)");
-  const auto dist = convergence(f);
-  std::vector<Point> pp, pt;
-  for (const auto& x : dist) {
-    pp.push_back({x.d, x.phi.l2, x.phi.l2_err});
-    pt.push_back({x.d, x.T.l2, x.T.l2_err});
-  }
+  c.range = std::isfinite(crit.converge_d) ? "d <= " + fmt(crit.converge_d) + " (" + d_list(f) + ")"
+                                           : all_d(f);
+  const auto pp = distance_points(f, true), pt = distance_points(f, false);
   std::string wp, wt;
-  const Verdict vp = converges(pp, &wp), vt = converges(pt, &wt);
-  std::string m = "phi:";
-  for (const auto& p : pp) m += " " + pm(p.value, p.err, 3) + " (d=" + fmt(p.d) + ")";
-  m += "; T*:";
-  for (const auto& p : pt) m += " " + pm(p.value, p.err, 3) + " (d=" + fmt(p.d) + ")";
-  if (!f.sds.empty()) m += "; reference d = " + fmt(f.sds.back().d);
-  c.measured = m;
+  const Verdict vp = converges(pp, crit, &wp), vt = converges(pt, crit, &wt);
+  c.measured = "phi:" + distance_text(pp) + "; T*:" + distance_text(pt);
+  if (!f.sds.empty()) c.measured += "; reference d = " + fmt(f.sds.back().d);
   if (vp == Verdict::not_supported || vt == Verdict::not_supported) {
     c.verdict = Verdict::not_supported;
     c.measured += "; " + (vp == Verdict::not_supported ? "phi " + wp : "T* " + wt);
@@ -127,7 +189,17 @@ inline Claim claim_convergence(const Family& f) {
   return c;
 }
 
-inline Claim claim_qe_faster(const Family* diss, const Family* qe) {
+// The common reference of the two families: the larger of their smallest d, if both have it.
+inline double shared_reference(const Family* diss, const Family* qe) {
+  if (!diss || !qe || diss->sds.empty() || qe->sds.empty()) return 0;
+  const double ref = std::max(diss->sds.back().d, qe->sds.back().d);
+  const auto has = [&](const Family* f) {
+    return std::any_of(f->sds.begin(), f->sds.end(), [&](const Sd& s) { return s.d == ref; });
+  };
+  return has(diss) && has(qe) ? ref : 0;
+}
+
+inline Claim claim_qe_faster(const Family* diss, const Family* qe, const Criteria& crit) {
   Claim c = make_claim(
       "quasi_elastic_converges_faster",
       "quasi-elastic profiles converge faster than dissipative ones", "",
@@ -136,38 +208,36 @@ inline Claim claim_qe_faster(const Family* diss, const Family* qe) {
       "at every d the two families share, both measured from the smallest d they share (same "
       "reference d), the quasi-elastic (noise-corrected) relative L2 distances of phi and T* are "
       "below the dissipative ones (supported); above them by more than " +
-          fmt(kSigmas) +
-          " combined standard errors at some d (not supported); otherwise inconclusive");
-  // The common reference: the larger of the two smallest d, if both families have it.
-  const double ref = diss && qe && !diss->sds.empty() && !qe->sds.empty()
-                         ? std::max(diss->sds.back().d, qe->sds.back().d)
-                         : 0;
-  const auto has = [&](const Family* f) {
-    return std::any_of(f->sds.begin(), f->sds.end(), [&](const Sd& s) { return s.d == ref; });
-  };
-  if (ref == 0 || !has(diss) || !has(qe)) {
+          tolerance_text(crit) +
+          " of the combined error at some d (not supported); otherwise inconclusive");
+  c.range = "every d both families share";
+  const double ref = shared_reference(diss, qe);
+  if (ref == 0) {
     c.measured = "needs a smallest d that both families share";
     return c;
   }
-  const auto a = convergence(down_to(*diss, ref)), b = convergence(down_to(*qe, ref));
+  const Family a = down_to(*diss, ref), b = down_to(*qe, ref);
+  const std::vector<Point> ap[2] = {distance_points(a, true), distance_points(a, false)};
+  const std::vector<Point> bp[2] = {distance_points(b, true), distance_points(b, false)};
   bool all_below = true, any_above = false;
   int common = 0;
   double worst = -1e300;
-  for (const auto& x : a)
-    for (const auto& y : b) {
-      if (x.d != y.d) continue;
+  for (std::size_t i = 0; i < ap[0].size(); ++i)
+    for (std::size_t j = 0; j < bp[0].size(); ++j) {
+      if (ap[0][i].d != bp[0][j].d) continue;
       ++common;
-      const Distance* dd[2][2] = {{&x.phi, &y.phi}, {&x.T, &y.T}};
-      for (auto& pair : dd) {
-        const double diff = pair[1]->l2 - pair[0]->l2;
-        const double e = std::hypot(pair[0]->l2_err, pair[1]->l2_err);
+      for (int q = 0; q < 2; ++q) {
+        const Point& x = ap[q][i];
+        const Point& y = bp[q][j];
+        const double diff = y.value - x.value;
+        const double e = std::hypot(x.err, y.err), k = step_tolerance(crit, x, y);
         worst = std::max(worst, diff);
         if (!(diff < 0)) all_below = false;
-        if (diff > kSigmas * e) any_above = true;
+        if (std::isfinite(k) && diff > k * e) any_above = true;
       }
-      c.measured += (c.measured.empty() ? "" : "; ") + std::string("d=") + fmt(x.d) + ": phi " +
-                    fmt(y.phi.l2, 3) + " vs " + fmt(x.phi.l2, 3) + ", T* " + fmt(y.T.l2, 3) +
-                    " vs " + fmt(x.T.l2, 3);
+      c.measured += (c.measured.empty() ? "" : "; ") + std::string("d=") + fmt(ap[0][i].d) +
+                    ": phi " + fmt(bp[0][j].value, 3) + " vs " + fmt(ap[0][i].value, 3) + ", T* " +
+                    fmt(bp[1][j].value, 3) + " vs " + fmt(ap[1][i].value, 3);
     }
   if (common == 0) {
     c.measured = "no common diameter";
@@ -181,7 +251,7 @@ inline Claim claim_qe_faster(const Family* diss, const Family* qe) {
   return c;
 }
 
-inline Claim claim_id_variation(const Family& f, bool dissipative) {
+inline Claim claim_id_variation(const Family& f, bool dissipative, const Criteria& crit) {
   const double lo = dissipative ? kIdVariationDissLo : kIdVariationQeLo;
   const double hi = dissipative ? kIdVariationDissHi : kIdVariationQeHi;
   Claim c = make_claim(
@@ -190,24 +260,25 @@ inline Claim claim_id_variation(const Family& f, bool dissipative) {
       dissipative
           ? "\"In dissipative systems deviations are of the order of ~20%\" (I_d/d, Fig. 3a)"
           : "\"while in quasi-elastic systems it is only ~5%\" (I_d/d, Fig. 3a)",
-      "(max - min) / mean of I_d/d over d = " + d_list(f) + " in [" + fmt(100 * lo) + " %, " +
-          fmt(100 * hi) + " %] (supported), outside by more than " + fmt(kSigmas) +
-          " standard errors (not supported)");
+      "(max - min) / mean of I_d/d in [" + fmt(100 * lo) + " %, " + fmt(100 * hi) +
+          " %] (supported), outside by more than " + tolerance_text(crit) + " (not supported)");
+  c.range = all_d(f);
   const auto v = variation(points(f, &Sd::I_d_over_d));
   c.value = v.value;
   c.measured = pm(100 * v.value, 100 * v.err, 3) + " % (max at d = " + fmt(v.d_max) +
                ", min at d = " + fmt(v.d_min) + ")";
-  c.verdict = inside(v.value, v.err, lo, hi);
+  c.verdict = inside(v.value, v.err, lo, hi, tolerance(crit, v.dof));
   return c;
 }
 
-inline Claim claim_variation_order(const Family* diss, const Family* qe) {
+inline Claim claim_variation_order(const Family* diss, const Family* qe, const Criteria& crit) {
   Claim c =
       make_claim("I_d_over_d_variation_smaller_quasi_elastic",
                  "I_d/d varies less in the quasi-elastic family", "",
                  "\"The improvement for higher r suggests that the deviations stem from neglecting "
                  "higher order epsilon dependencies\" (I_d/d varies less for quasi-elastic)",
-                 sign_criterion("variation(dissipative) - variation(quasi-elastic)", +1));
+                 sign_criterion("variation(dissipative) - variation(quasi-elastic)", +1, crit));
+  c.range = "all d of each family";
   if (!diss || !qe) {
     c.measured = "needs both families";
     return c;
@@ -217,32 +288,39 @@ inline Claim claim_variation_order(const Family* diss, const Family* qe) {
   c.value = a.value - b.value;
   c.measured = "dissipative " + pm(100 * a.value, 100 * a.err, 3) + " %, quasi-elastic " +
                pm(100 * b.value, 100 * b.err, 3) + " %";
-  c.verdict = sign_verdict(c.value, std::hypot(a.err, b.err), +1);
+  const double e[2] = {a.err, b.err}, n[2] = {a.dof, b.dof};
+  const double k = a.dof >= 1 && b.dof >= 1 ? tolerance(crit, analysis::combined_dof(e, n))
+                                            : tolerance(crit, NAN);
+  c.verdict = sign_verdict(c.value, std::hypot(a.err, b.err), +1, k);
   return c;
 }
 
-inline Claim claim_beta(const Family& f) {
-  Claim c =
-      make_claim("a0_sqrt_d", "a_0 ~ d^(1/2) at small d", f.name,
-                 "\"a_0 ... is seen to be proportional to d^(1/2)\"; \"for d small enough, the "
-                 "behaviour of a_0(d) is consistent with a sqrt(N) law\" (Fig. 4a)",
-                 "free fit a_0 = C d^beta over d <= " + fmt(kSmallD) + ": |beta - " +
-                     fmt(kBetaExpected) + "| <= " + fmt(kSigmas) + " standard errors");
-  const auto s = small_d_fit(f);
+inline Claim claim_beta(const Family& f, const Criteria& crit) {
+  Claim c = make_claim(
+      "a0_sqrt_d", "a_0 ~ d^(1/2) at small d", f.name,
+      "\"a_0 ... is seen to be proportional to d^(1/2)\"; \"for d small enough, the "
+      "behaviour of a_0(d) is consistent with a sqrt(N) law\" (Fig. 4a)",
+      "free fit a_0 = C d^beta: |beta - " + fmt(kBetaExpected) + "| <= " + tolerance_text(crit) +
+          (crit.birge ? " (Birge-scaled error, nu = n - 2)" : ""));
+  c.range = "d <= " + fmt(crit.small_d);
+  const auto s = small_d_fit(f, crit.small_d);
   if (!s.ok) {
     c.measured = "no fit: " + s.why + "; all d: beta = " + pm(f.fit.beta.v, f.fit.beta.err, 3);
     return c;
   }
+  const double err = err_of(s.beta, crit);
   c.value = s.beta.v;
-  c.measured = "beta = " + pm(s.beta.v, s.beta.err, 3) + " over d = ";
+  c.measured = "beta = " + pm(s.beta.v, err, 3) + " over d = ";
   for (std::size_t i = 0; i < s.d.size(); ++i) c.measured += (i ? ", " : "") + fmt(s.d[i]);
-  c.measured += " (" + fmt((s.beta.v - kBetaExpected) / s.beta.err, 2) +
-                " sigma from 1/2); all d: beta = " + pm(f.fit.beta.v, f.fit.beta.err, 3);
-  c.verdict = consistent_with(s.beta.v, s.beta.err, kBetaExpected);
+  c.measured += " (" + fmt((s.beta.v - kBetaExpected) / err, 2) + " sigma from 1/2; chi2/dof " +
+                fmt(s.beta.err_scale * s.beta.err_scale, 3) +
+                " or less); all d: beta = " + pm(f.fit.beta.v, err_of(f.fit.beta, crit), 3);
+  c.verdict = consistent_with(s.beta.v, err, kBetaExpected, tolerance(crit, s.beta.dof));
   return c;
 }
 
-// A claim about the LFO peaks is inconclusive when lfo did not resolve the peak of every run.
+// A version-1 claim about the LFO peaks is inconclusive when lfo did not resolve the peak of
+// every run.
 inline void require_resolved_peaks(Claim& c, const Family& f) {
   if (const auto u = unresolved_peaks(f); !u.empty()) {
     c.measured += "; peaks not resolved (runs resolved / seeds): " + u;
@@ -250,19 +328,23 @@ inline void require_resolved_peaks(Claim& c, const Family& f) {
   }
 }
 
-inline Claim claim_omega(const Family& f) {
+inline Claim claim_omega(const Family& f, const Criteria& crit) {
   Claim c = make_claim(
       "omega0_constant", "omega_0 independent of d", f.name,
       "\"the characteristic frequency omega_0 ... shows a roughly constant behaviour with "
       "d\" (Fig. 4b)",
-      "log-log slope of omega_0 vs d (fit, all d) within " + fmt(kSigmas) +
-          " standard errors of 0; inconclusive when lfo did not resolve the LFO peak of "
-          "every run");
-  c.value = f.fit.omega_slope.v;
-  c.measured = "slope = " + pm(f.fit.omega_slope.v, f.fit.omega_slope.err, 3) +
-               "; weighted mean omega_0 = " + pm(f.fit.omega_mean.v, f.fit.omega_mean.err, 4);
-  c.verdict = consistent_with(f.fit.omega_slope.v, f.fit.omega_slope.err, 0.0);
-  require_resolved_peaks(c, f);
+      "log-log slope of omega_0 vs d (fit) within " + tolerance_text(crit) + " of 0" +
+          (crit.oscillator ? ""
+                           : "; inconclusive when lfo did not resolve the LFO peak of "
+                             "every run"));
+  c.range = all_d(f);
+  const Value& slope = f.fit.omega_slope;
+  c.value = slope.v;
+  c.measured = "slope = " + pm(slope.v, err_of(slope, crit), 3) + " (chi2/dof " +
+               fmt(slope.err_scale * slope.err_scale, 3) + " or less); weighted mean omega_0 = " +
+               pm(f.fit.omega_mean.v, err_of(f.fit.omega_mean, crit), 4);
+  c.verdict = consistent_with(slope.v, err_of(slope, crit), 0.0, tolerance(crit, slope.dof));
+  if (!crit.oscillator) require_resolved_peaks(c, f);
   return c;
 }
 
@@ -272,6 +354,7 @@ inline Claim claim_decades(const Family& f) {
                  "\"equivalent systems with a difference of more than four orders of magnitude in "
                  "N/l^2\"",
                  "log10(max N/l^2 / min N/l^2) over the family's S_d > " + fmt(kDecadesNl2));
+  c.range = all_d(f);
   double lo = 1e300, hi = 0;
   for (const auto& s : f.sds) {
     lo = std::min(lo, s.n_per_area());
@@ -284,18 +367,19 @@ inline Claim claim_decades(const Family& f) {
   return c;
 }
 
-inline Claim claim_steady(const Family& f) {
+inline Claim claim_steady(const Family& f, const Criteria& crit) {
   Claim c = make_claim(
       "steady_state", "runs are steady (no z_cm drift)", f.name,
       "\"In steady states ...\" (every profile and LFO of the paper is of a steady state)",
       "for every S_d, the drift (mean z_cm of the window's last quarter minus its first "
       "quarter's, over seeds, in a_0) is within " +
-          fmt(kDriftMax) + " a_0 of zero or within " + fmt(kSigmas) + " standard errors of it");
+          fmt(kDriftMax) + " a_0 of zero or within " + tolerance_text(crit) + " of it");
+  c.range = all_d(f);
   const Sd* worst = nullptr;
   bool all = true;
   for (const auto& s : f.sds) {
     if (std::isnan(s.drift.v)) return c;  // an LFO file without the check: inconclusive
-    all = all && steady(s.drift.v, s.drift.err);
+    all = all && steady(s.drift.v, s.drift.err, tolerance(crit, s.drift.dof));
     if (!worst || std::abs(s.drift.v) > std::abs(worst->drift.v)) worst = &s;
   }
   if (!worst) return c;
@@ -308,36 +392,42 @@ inline Claim claim_steady(const Family& f) {
 
 // Beyond the paper: the phi distance of each S_d from its continuum solution
 // (floor-temperature mode) keeps falling as d -> 0 (the test of the Fig. 6 convergence claims).
-inline Claim claim_approaches_continuum(const Family& f) {
+inline Claim claim_approaches_continuum(const Family& f, const Criteria& crit) {
   Claim c =
       make_claim("approaches_continuum", "profiles approach the continuum solution", f.name,
                  "(beyond the paper) the profiles tend to the solution of the hydrodynamic "
                  "equations (the paper's eqs. 3) as d -> 0",
                  "the L2 distance of <phi(z)> from the continuum solution (measured floor T) does "
                  "not grow by more than " +
-                     fmt(kSigmas) + " standard errors at any step towards smaller d");
+                     tolerance_text(crit) + " at any step towards smaller d");
+  c.range = "all d with a converged continuum solution";
   std::vector<Point> p;
-  for (const auto& x : continuum_distances(f))
-    if (x.mode == "floor_T") p.push_back({x.d, x.phi.l2, x.phi.l2_err});
+  for (const auto& x : continuum_distances(f)) {
+    if (x.mode != "floor_T") continue;
+    const auto& sd =
+        *std::find_if(f.sds.begin(), f.sds.end(), [&](const Sd& s) { return s.d == x.d; });
+    p.push_back({x.d, x.phi.l2, x.phi.l2_err, profile_dof(sd)});
+  }
   if (p.size() < 2) {
     c.measured = std::to_string(p.size()) + " S_d with a converged continuum solution";
     return c;
   }
   std::string worst;
-  c.verdict = converges(p, &worst);
+  c.verdict = converges(p, crit, &worst);
   c.value = p.back().value;
   c.measured = "distance " + fmt(p.front().value, 3) + " at d = " + fmt(p.front().d) + ", " +
                fmt(p.back().value, 3) + " at d = " + fmt(p.back().d) + "; " + worst;
   return c;
 }
 
-inline Claim claim_closure(const Family& f) {
-  Claim c = make_claim(
-      "energy_closure", "energy closure J_in = I_d", f.name,
-      "\"In steady states the injected energy is equal to the total dissipated energy\" "
-      "(eq. 7: J_in = I_d)",
-      "largest |J_in - I_d| / I_d over the S_d <= " + fmt(100 * kClosureMax) +
-          " % (not supported when above by more than " + fmt(kSigmas) + " standard errors)");
+inline Claim claim_closure(const Family& f, const Criteria& crit) {
+  Claim c =
+      make_claim("energy_closure", "energy closure J_in = I_d", f.name,
+                 "\"In steady states the injected energy is equal to the total dissipated energy\" "
+                 "(eq. 7: J_in = I_d)",
+                 "largest |J_in - I_d| / I_d over the S_d <= " + fmt(100 * kClosureMax) +
+                     " % (not supported when above by more than " + tolerance_text(crit) + ")");
+  c.range = all_d(f);
   const Sd* worst = nullptr;
   for (const auto& s : f.sds)
     if (!worst || s.closure.v > worst->closure.v) worst = &s;
@@ -345,57 +435,80 @@ inline Claim claim_closure(const Family& f) {
   c.value = worst->closure.v;
   c.measured =
       pm(100 * worst->closure.v, 100 * worst->closure.err, 3) + " % at d = " + fmt(worst->d);
-  c.verdict = inside(worst->closure.v, worst->closure.err, 0, kClosureMax);
+  c.verdict = inside(worst->closure.v, worst->closure.err, 0, kClosureMax,
+                     tolerance(crit, worst->closure.dof));
   return c;
 }
 
-// The claims on how a quantity changes from the largest to the smallest d: the sign test of
-// (value at the smallest d) - (value at the largest d) (sign_criterion, sign_verdict).
-inline void judge_change(Claim& c, const std::vector<Point>& p, int sign) {
+// A claim on how a quantity changes as d -> 0 (sign +1: rises, -1: falls): version 2 tests the
+// trend over every d (trend), version 1 the sign of (value at the smallest d) - (value at the
+// largest d).
+inline void judge_change(Claim& c, const std::vector<Point>& p, int sign, const Criteria& crit) {
+  if (crit.trends) {
+    const Trend t = trend(p, sign, crit);
+    c.value = t.slope;
+    c.verdict = t.verdict;
+    c.measured += (c.measured.empty() ? "" : "; ") + t.text;
+    return;
+  }
   const auto ch = change_to_small_d(p);
   c.value = ch.value;
-  c.verdict = sign_verdict(ch.value, ch.err, sign);
+  c.verdict = sign_verdict(ch.value, ch.err, sign, kSigmasV1);
 }
 
-inline Claim claim_peaks_sharpen(const Family& f) {
-  Claim c = make_claim(
-      "lfo_peaks_sharpen", "LFO peaks sharpen as d -> 0", f.name,
-      "\"z_cm(t) is seen to become ... closer to a harmonic oscillation with a clearly "
-      "defined frequency as d -> 0, as increasingly steep peaks in the Fourier "
-      "transforms indicate (not shown)\"",
-      sign_criterion("Q = omega_0 / FWHM at the smallest d minus Q at the largest d", +1));
+inline std::string change_criterion(const std::string& q, int sign, const Criteria& crit) {
+  if (crit.trends)
+    return std::string(sign > 0 ? "rises" : "falls") + " as d -> 0: the log-log slope of " + q +
+           (sign > 0 ? " < 0" : " > 0") + " beyond " + tolerance_text(crit) +
+           " (nu = n - 2) and no step to a smaller d against the trend beyond " +
+           tolerance_text(crit) +
+           " (supported); the slope beyond it the other way or such a "
+           "step (not supported); otherwise, or fewer than 3 diameters, inconclusive";
+  return sign_criterion(q + " at the smallest d minus " + q + " at the largest d", sign, crit);
+}
+
+inline Claim claim_peaks_sharpen(const Family& f, const Criteria& crit) {
+  Claim c =
+      make_claim("lfo_peaks_sharpen", "LFO peaks sharpen as d -> 0", f.name,
+                 "\"z_cm(t) is seen to become ... closer to a harmonic oscillation with a clearly "
+                 "defined frequency as d -> 0, as increasingly steep peaks in the Fourier "
+                 "transforms indicate (not shown)\"",
+                 change_criterion("Q = omega_0 / FWHM", +1, crit));
+  c.range = all_d(f);
   const auto p = points(f, &Sd::Q);
   if (!p.empty()) c.measured = largest_to_smallest("Q", p.front(), p.back(), 3);
-  judge_change(c, p, +1);
-  require_resolved_peaks(c, f);
+  judge_change(c, p, +1, crit);
+  if (!crit.oscillator) require_resolved_peaks(c, f);
   return c;
 }
 
-inline Claim claim_T_rises(const Family& f) {
+inline Claim claim_T_rises(const Family& f, const Criteria& crit) {
   Claim c =
       make_claim("T_tot_rises", "T*_tot rises as d -> 0", f.name,
                  "\"<T*(z)> presents a twofold increase accompanied by a rising total temperature "
                  "T*_t as d -> 0\"; \"in the former [dissipative] case quantities increase as "
                  "d -> 0\" (Fig. 3b)",
-                 sign_criterion("T*_tot at the smallest d minus T*_tot at the largest d", +1));
+                 change_criterion("T*_tot", +1, crit));
+  c.range = all_d(f);
   const auto p = points(f, &Sd::T_tot);
   if (!p.empty()) c.measured = largest_to_smallest("T*_tot", p.front(), p.back());
-  judge_change(c, p, +1);
+  judge_change(c, p, +1, crit);
   return c;
 }
 
-inline Claim claim_phi_max_decreases(const Family& f) {
-  Claim c =
-      make_claim("phi_max_decreases", "max phi decreases as d -> 0", f.name,
-                 "\"the maximum of <phi(z)> also decreases slightly as d -> 0\" (Fig. 2)",
-                 sign_criterion("max phi at the smallest d minus max phi at the largest d", -1));
+inline Claim claim_phi_max_decreases(const Family& f, const Criteria& crit) {
+  Claim c = make_claim("phi_max_decreases", "max phi decreases as d -> 0", f.name,
+                       "\"the maximum of <phi(z)> also decreases slightly as d -> 0\" (Fig. 2)",
+                       change_criterion("max phi", -1, crit));
+  c.range = all_d(f);
   std::vector<Point> p;
   for (const auto& s : f.sds) {
     const auto it = std::max_element(s.phi.y.begin(), s.phi.y.end());
-    p.push_back({s.d, *it, s.phi.err[static_cast<std::size_t>(it - s.phi.y.begin())]});
+    p.push_back(
+        {s.d, *it, s.phi.err[static_cast<std::size_t>(it - s.phi.y.begin())], profile_dof(s)});
   }
   if (p.size() >= 2) c.measured = largest_to_smallest("max phi", p.front(), p.back());
-  judge_change(c, p, -1);
+  judge_change(c, p, -1, crit);
   return c;
 }
 
@@ -405,30 +518,42 @@ inline const Family* find_family(const Study& s, const std::string& name) {
   return nullptr;
 }
 
-// Every claim, in the order of the report. Families other than the two of the paper get the
-// per-family claims with the quasi-elastic band for I_d/d only when named quasi_elastic.
-inline std::vector<Claim> evaluate_claims(const Study& s) {
+// Every claim under one version of the criteria, in the order of the report. Families other
+// than the two of the paper get the per-family claims with the quasi-elastic band for I_d/d
+// only when named quasi_elastic.
+inline std::vector<Claim> evaluate_claims(const Study& s, const Criteria& crit) {
   std::vector<Claim> out;
   const Family* diss = find_family(s, "dissipative");
   const Family* qe = find_family(s, "quasi_elastic");
-  for (const auto& f : s.families) out.push_back(claim_convergence(f));
-  out.push_back(claim_qe_faster(diss, qe));
+  for (const auto& f : s.families) out.push_back(claim_convergence(f, crit));
+  out.push_back(claim_qe_faster(diss, qe, crit));
   for (const auto& f : s.families)
     if (f.name == "dissipative" || f.name == "quasi_elastic")
-      out.push_back(claim_id_variation(f, f.name == "dissipative"));
-  out.push_back(claim_variation_order(diss, qe));
-  if (diss) out.push_back(claim_T_rises(*diss));
-  if (diss) out.push_back(claim_phi_max_decreases(*diss));
-  for (const auto& f : s.families) out.push_back(claim_beta(f));
-  for (const auto& f : s.families) out.push_back(claim_omega(f));
-  for (const auto& f : s.families) out.push_back(claim_peaks_sharpen(f));
+      out.push_back(claim_id_variation(f, f.name == "dissipative", crit));
+  out.push_back(claim_variation_order(diss, qe, crit));
+  if (diss) out.push_back(claim_T_rises(*diss, crit));
+  if (diss) out.push_back(claim_phi_max_decreases(*diss, crit));
+  for (const auto& f : s.families) out.push_back(claim_beta(f, crit));
+  for (const auto& f : s.families) out.push_back(claim_omega(f, crit));
+  for (const auto& f : s.families) out.push_back(claim_peaks_sharpen(f, crit));
   for (const auto& f : s.families) out.push_back(claim_decades(f));
-  for (const auto& f : s.families) out.push_back(claim_closure(f));
-  for (const auto& f : s.families) out.push_back(claim_steady(f));
+  for (const auto& f : s.families) out.push_back(claim_closure(f, crit));
+  for (const auto& f : s.families) out.push_back(claim_steady(f, crit));
   for (const auto& f : s.families)  // only where the study ran the continuum stage
     if (std::any_of(f.sds.begin(), f.sds.end(), [](const Sd& x) { return !x.continuum.empty(); }))
-      out.push_back(claim_approaches_continuum(f));
+      out.push_back(claim_approaches_continuum(f, crit));
   return out;
+}
+
+// The claims under the current criteria (version 2), each with its version-1 verdict beside.
+inline std::vector<Claim> evaluate_claims(const Study& s) {
+  auto now = evaluate_claims(s, kCriteriaV2);
+  const auto before = evaluate_claims(s, kCriteriaV1);
+  for (std::size_t i = 0; i < now.size(); ++i) {
+    now[i].verdict_v1 = before[i].verdict;
+    now[i].value_v1 = before[i].value;
+  }
+  return now;
 }
 
 }  // namespace render

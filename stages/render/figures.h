@@ -158,11 +158,11 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
   Columns c(12);
   for (std::size_t k = 0; k < s.families.size(); ++k) {
     const auto& fam = s.families[k];
-    // The free fit over d <= kSmallD that the a_0 ~ d^(1/2) claim tests (the other fit lines
+    // The free fit over the small d that the a_0 ~ d^(1/2) claim tests (the other fit lines
     // span every d); drawn only over its own diameters (last column).
     const auto& small = small_d_fit(fam);
     for (const auto& sd : fam.sds) {
-      const bool in_small = small.ok && sd.d <= kSmallD * (1 + 1e-12);
+      const bool in_small = small.ok && sd.d <= small.max * (1 + 1e-12);
       const double row[12] = {static_cast<double>(k),
                               sd.d,
                               sd.a_0.v,
@@ -189,7 +189,9 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
                            "a_0 = C_half d^(1/2), a_0 = C d^beta, omega_0 = C_w d^slope; "
                            "a_0_fit_small_d: a_0 = C_s d^beta_s over the S_d with "
                            "in_small_d_fit = 1 (d <= " +
-                               fmt(kSmallD) + ", the claim's fit)"));
+                               (s.families.empty() ? std::string("?")
+                                                   : fmt(s.families.front().fit.small_d.max)) +
+                               ", the claim's fit)"));
   return f;
 }
 

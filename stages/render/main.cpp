@@ -86,9 +86,12 @@ nlohmann::json summary(const fs::path& out, const std::vector<render::Figure>& f
   j["claims"] = nlohmann::json::array();
   int n[3] = {0, 0, 0};
   for (const auto& c : claims) {
-    nlohmann::json cj = {{"id", c.id}, {"verdict", render::verdict_name(c.verdict)}};
+    nlohmann::json cj = {{"id", c.id},
+                         {"verdict", render::verdict_name(c.verdict)},
+                         {"verdict_v1", render::verdict_name(c.verdict_v1)}};
     if (!c.family.empty()) cj["family"] = c.family;
     if (std::isfinite(c.value)) cj["value"] = c.value;
+    if (std::isfinite(c.value_v1)) cj["value_v1"] = c.value_v1;
     j["claims"].push_back(cj);
     ++n[static_cast<int>(c.verdict)];
   }

@@ -131,7 +131,7 @@ inline std::string section_fig4(const Study& s, const Figure& f, const std::vect
   o += image("fig4", "Fig. 4") + data_files(f);
   o += "(a) a_0 = sigma(z_cm) vs d, log-log, with the one-parameter fit a_0 = C d^(1/2) "
        "(gray) and the free fits a_0 = C d^beta over every d (dashed) and over d <= " +
-       fmt(kSmallD) +
+       (s.families.empty() ? std::string("?") : fmt(s.families.front().fit.small_d.max)) +
        ", the fit the claim tests (dotted); (b) omega_0, the highest peak of the z_cm spectrum, vs "
        "d with the weighted mean "
        "(dashed). a_0 ~ d^(1/2): " +
@@ -147,20 +147,26 @@ inline std::string section_fig4(const Study& s, const Figure& f, const std::vect
              pm(sd.omega_0.v, sd.omega_0.err), std::to_string(sd.lfo_seeds),
              pm(sd.drift.v, sd.drift.err, 3)});
   o += t.str();
-  Table ft({"family", "C (a_0 = C d^1/2)", "chi2/dof", "beta, all d", "chi2/dof",
-            "beta, d <= " + fmt(kSmallD), "mean omega_0", "omega_0 slope"});
+  Table ft({"family", "C (a_0 = C d^1/2)", "chi2/dof", "beta, all d", "chi2/dof", "beta, small d",
+            "chi2/dof", "mean omega_0", "chi2/dof", "omega_0 slope", "chi2/dof"});
+  // chi2/dof of a fit from its Birge ratio when it exceeds 1 ("<= 1" otherwise).
+  const auto chi2 = [](const Value& v) {
+    return v.err_scale > 1 ? fmt(v.err_scale * v.err_scale, 3) : std::string("<= 1");
+  };
   for (const auto& fam : s.families) {
     const auto& sf = small_d_fit(fam);
     ft.row({family_label(fam.name), pm(fam.fit.C_half.v, fam.fit.C_half.err),
             fmt(fam.fit.chi2_dof_half, 3), pm(fam.fit.beta.v, fam.fit.beta.err, 3),
             fmt(fam.fit.chi2_dof, 3),
-            sf.ok ? pm(sf.beta.v, sf.beta.err, 3) : "n/a (" + sf.why + ")",
-            pm(fam.fit.omega_mean.v, fam.fit.omega_mean.err),
-            pm(fam.fit.omega_slope.v, fam.fit.omega_slope.err, 3)});
+            sf.ok ? pm(sf.beta.v, sf.beta.err, 3) + " (d <= " + fmt(sf.max) + ")"
+                  : "n/a (" + sf.why + ")",
+            sf.ok ? chi2(sf.beta) : "n/a", pm(fam.fit.omega_mean.v, fam.fit.omega_mean.err),
+            chi2(fam.fit.omega_mean), pm(fam.fit.omega_slope.v, fam.fit.omega_slope.err, 3),
+            fmt(fam.fit.omega_slope_chi2_dof, 3)});
   }
   return o +
-         "Fits (weighted least squares in log space; chi2/dof n/a when no degree of freedom "
-         "is left):\n\n" +
+         "Fits (weighted least squares in log space; every error includes the fit's Birge ratio "
+         "max(1, sqrt(chi2/dof)); chi2/dof n/a when no degree of freedom is left):\n\n" +
          ft.str();
 }
 
@@ -236,18 +242,23 @@ inline std::string section_continuum(const Study& s, const std::vector<Claim>& c
 
 inline std::string section_claims(const std::vector<Claim>& claims) {
   std::string o = "## The paper's claims\n\n";
-  o += "Each criterion was fixed before the data were seen (constants in "
-       "`stages/render/claims.h`). Tolerances are " +
-       fmt(kSigmas) +
-       " standard errors. A value-consistency test is supported when the measurement lies within "
-       "the tolerance of the value; a range test is supported when the measurement lies in the "
-       "range, not supported when it lies outside by more than the tolerance, and inconclusive "
-       "in between.\n\n";
-  Table t({"#", "claim (paper)", "family", "criterion", "measured", "verdict"});
+  o += "Each criterion was fixed before the data were seen: docs/CLAIMS.md, version 2 (constants "
+       "in `stages/render/claims.h`). A deviation counts when it exceeds t95(nu) standard "
+       "errors, the 95 % point of Student's t for the nu degrees of freedom of the error (seeds "
+       "- 1, blocks - 1, or a fit's n - p, whose errors include its Birge ratio max(1, "
+       "sqrt(chi2/dof))); trends are tested over every d of their range. A value-consistency "
+       "test is supported when the measurement lies within the tolerance of the value; a range "
+       "test is supported when the measurement lies in the range, not supported when it lies "
+       "outside by more than the tolerance, and inconclusive in between. The last column is the "
+       "verdict of the same numbers under the earlier criteria (version 1: 2 standard errors, "
+       "end points, small d = d <= 1, the Welch peak).\n\n";
+  Table t({"#", "claim (paper)", "family", "statistic and threshold", "range", "measured",
+           "verdict", "version 1"});
   int i = 0;
   for (const auto& c : claims)
     t.row({std::to_string(++i), c.sentence, c.family.empty() ? "both" : family_label(c.family),
-           c.criterion, c.measured, std::string("**") + verdict_name(c.verdict) + "**"});
+           c.criterion, c.range, c.measured, std::string("**") + verdict_name(c.verdict) + "**",
+           verdict_name(c.verdict_v1)});
   return o + t.str();
 }
 

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/powerlaw_fit.h"
 #include "io/continuum_h5.h"
 #include "io/errors.h"
 #include "io/fields_h5.h"
@@ -33,8 +34,13 @@ namespace render {
 
 namespace fs = std::filesystem;
 
+// A measured value, its standard error, the degrees of freedom of that error (NaN: unknown or
+// none, e.g. one seed without a blocked error; infinite: many blocks) and, for a fit, the Birge
+// ratio already included in err (docs/CLAIMS.md).
 struct Value {
   double v = 0, err = 0;
+  double dof = std::numeric_limits<double>::quiet_NaN();
+  double err_scale = 1;
 };
 
 // The continuum (steady hydrodynamics) solution of one S_d, from CONTINUUM.h5 (continuum stage,
@@ -58,6 +64,7 @@ struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   // mean over seeds of the z_cm drift / a_0 (lfo's steadiness check; NaN in older LFO.h5 files
   // and, for the error, with one seed)
   Value drift{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  std::int64_t fields_seeds = 0;  // the seeds coarsegrain reduced (the dof of seed errors + 1)
   std::int64_t lfo_seeds = 0;
   std::int64_t peaks_resolved = 0;  // runs whose LFO peak lfo resolved (a local maximum)
   std::vector<double> omega, psd, psd_err;
@@ -67,10 +74,10 @@ struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   double n_per_area() const { return static_cast<double>(N) / (l * l); }
 };
 
-// a_0 = C d^beta over the diameters d <= analysis::kSmallD (FIT.h5 small_d_*).
+// a_0 = C d^beta over the diameters d <= max (FIT.h5 small_d_*).
 struct SmallDFit {
   bool ok = false;
-  double C = 0;
+  double max = 0, C = 0;
   Value beta;
   std::vector<double> d;
   std::string why;  // when not ok
@@ -125,8 +132,12 @@ inline void check_d(const std::string& file, double found, double expected) {
 
 // ---- FIELDS.h5, LFO.h5, FIT.h5, RUN.h5 -------------------------------------------------------
 
-inline Value value_of(const core::Quantity& q) {
-  return {q.value, q.err};
+// A coarsegrain total: its error is the larger of the seed-to-seed error (n_seeds - 1 degrees
+// of freedom) and the blocked one (blocks - 1).
+inline Value value_of(const core::Quantity& q, std::size_t n_seeds, int blocks) {
+  const double dof = q.err_seeds >= q.err_blocks ? static_cast<double>(n_seeds) - 1
+                                                 : static_cast<double>(blocks) - 1;
+  return {q.value, q.err, dof, 1};
 }
 
 inline void read_fields(const fs::path& file, Sd& sd) {
@@ -139,13 +150,15 @@ inline void read_fields(const fs::path& file, Sd& sd) {
   sd.phi = {p.z, p.phi.value, p.phi.err};
   sd.T = {p.z, p.T.value, p.T.err};
   const auto& t = f.totals;
-  sd.I_d = value_of(t.I_d);
-  sd.J_in = value_of(t.J_in);
-  sd.I_d_over_d = value_of(t.I_d_over_d);
-  sd.T_tot = value_of(t.T_tot);
-  sd.I_d_over_dT = value_of(t.I_d_over_dT);
-  sd.closure = value_of(t.energy_closure);
-  sd.N_recovered = value_of(t.N_recovered);
+  const std::size_t n = f.seeds.size();
+  sd.fields_seeds = static_cast<std::int64_t>(n);
+  sd.I_d = value_of(t.I_d, n, t.blocks);
+  sd.J_in = value_of(t.J_in, n, t.blocks);
+  sd.I_d_over_d = value_of(t.I_d_over_d, n, t.blocks);
+  sd.T_tot = value_of(t.T_tot, n, t.blocks);
+  sd.I_d_over_dT = value_of(t.I_d_over_dT, n, t.blocks);
+  sd.closure = value_of(t.energy_closure, n, t.blocks);
+  sd.N_recovered = value_of(t.N_recovered, n, t.blocks);
 }
 
 // An LFO.h5 or FIT.h5 of another family in this family's folder must not be judged as ours.
@@ -156,8 +169,8 @@ inline void check_family(const std::string& file, const std::string& found,
                          "\" but the manifest is of family \"" + family + "\"");
 }
 
-inline Value value_of(const core::ValueErr& v) {
-  return {v.value, v.err};
+inline Value value_of(const core::ValueErr& v, double dof) {
+  return {v.value, v.err, dof, 1};
 }
 
 inline void read_lfo(const fs::path& file, Sd& sd) {
@@ -165,13 +178,17 @@ inline void read_lfo(const fs::path& file, Sd& sd) {
   check_d(file.string(), r.d, sd.d);
   check_family(file.string(), r.family, sd.family);
   sd.lfo_version = r.code_version;
-  sd.a_0 = value_of(r.a_0);
-  sd.omega_0 = value_of(r.omega_0);
-  sd.fwhm = value_of(r.fwhm);
-  sd.Q = value_of(r.Q);
+  // Seed-to-seed errors have n_seeds - 1 degrees of freedom; a single seed's a_0 has a blocked
+  // error (many blocks), its other values none.
+  const double seeds_dof = static_cast<double>(r.n_seeds) - 1;
+  const double inf = std::numeric_limits<double>::infinity();
+  sd.a_0 = value_of(r.a_0, r.n_seeds > 1 ? seeds_dof : inf);
+  sd.omega_0 = value_of(r.omega_0, seeds_dof);
+  sd.fwhm = value_of(r.fwhm, seeds_dof);
+  sd.Q = value_of(r.Q, seeds_dof);
   sd.Q_mean_spectrum = r.Q_mean_spectrum;
   sd.omega_d = r.omega_d;
-  sd.drift = value_of(r.drift_over_a0);
+  sd.drift = value_of(r.drift_over_a0, seeds_dof);
   sd.lfo_seeds = r.n_seeds;
   sd.peaks_resolved = r.peaks_resolved;
   sd.omega = r.omega;
@@ -200,23 +217,31 @@ inline void read_continuum(const fs::path& file, Sd& sd) {
 }
 
 // The render view of a family's fits (FIT.h5).
+// A fit's value with its error, the fit's dof and its Birge ratio (analysis::birge_ratio).
+inline Value fit_value(double v, double err, const core::FitLine& l) {
+  return {v, err, static_cast<double>(l.dof), analysis::birge_ratio(l.chi2_dof)};
+}
+
 inline Fit fit_of(const core::FitRecord& r) {
   Fit f;
   f.n_diameters = static_cast<std::int64_t>(r.d.size());
-  f.C_half = {r.half.C, r.half.C_err};
-  f.C = {r.free.C, r.free.C_err};
-  f.beta = {r.free.beta, r.free.beta_err};
-  f.omega_mean = value_of(r.omega_mean);
-  f.omega_amp = {r.omega.C, r.omega.C_err};
-  f.omega_slope = {r.omega.beta, r.omega.beta_err};
+  f.C_half = fit_value(r.half.C, r.half.C_err, r.half);
+  f.C = fit_value(r.free.C, r.free.C_err, r.free);
+  f.beta = fit_value(r.free.beta, r.free.beta_err, r.free);
+  const double n = static_cast<double>(r.d.size());
+  f.omega_mean = {r.omega_mean.value, r.omega_mean.err, n - 1,
+                  analysis::birge_ratio(r.omega_mean_chi2_dof)};
+  f.omega_amp = fit_value(r.omega.C, r.omega.C_err, r.omega);
+  f.omega_slope = fit_value(r.omega.beta, r.omega.beta_err, r.omega);
   f.chi2_dof_half = r.half.chi2_dof;  // NaN when dof = 0
   f.chi2_dof = r.free.chi2_dof;
   f.omega_slope_chi2_dof = r.omega.chi2_dof;
   f.small_d.ok = r.small_d_ok;
   f.small_d.why = r.small_d_why;
   f.small_d.d = r.small_d_diameters;
+  f.small_d.max = r.small_d_max;
   f.small_d.C = r.small_d.C;
-  f.small_d.beta = {r.small_d.beta, r.small_d.beta_err};
+  f.small_d.beta = fit_value(r.small_d.beta, r.small_d.beta_err, r.small_d);
   return f;
 }
 

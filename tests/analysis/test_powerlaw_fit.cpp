@@ -91,8 +91,7 @@ struct Coverage {
   double beta_scaled = 0;  // within the Birge-scaled error
 };
 
-Coverage run_coverage(bool relative_noise_in_linear_space, std::uint64_t seed,
-                      double under = 1) {
+Coverage run_coverage(bool relative_noise_in_linear_space, std::uint64_t seed, double under = 1) {
   test_support::Rng rng(seed);
   const int draws = 400;
   const double C = 0.3, beta = 0.5;

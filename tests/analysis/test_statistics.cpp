@@ -88,9 +88,8 @@ TEST(CombinedDof, WelchSatterthwaite) {
   EXPECT_NEAR(analysis::combined_dof(std::vector<double>{0.3, 0.3}, std::vector<double>{1, 1}), 2,
               1e-12);
   // An error without uncertainty of its own adds variance, not dof loss: (1 + 4)^2 / (1 / 2).
-  EXPECT_NEAR(
-      analysis::combined_dof(std::vector<double>{1, 2}, std::vector<double>{2, INFINITY}), 50,
-      1e-12);
+  EXPECT_NEAR(analysis::combined_dof(std::vector<double>{1, 2}, std::vector<double>{2, INFINITY}),
+              50, 1e-12);
   EXPECT_TRUE(std::isinf(
       analysis::combined_dof(std::vector<double>{1, 2}, std::vector<double>{INFINITY, INFINITY})));
 }

@@ -116,7 +116,8 @@ TEST(ContinuumH5, ReadsAFileWithOneMode) {
 }
 
 TEST(ContinuumH5, RefusesBadValues) {
-  const std::vector<std::pair<std::function<void(core::ContinuumRecord&)>, std::vector<std::string>>>
+  const std::vector<
+      std::pair<std::function<void(core::ContinuumRecord&)>, std::vector<std::string>>>
       cases = {
           {[](auto& r) { r.d = 0; }, {"attribute d", "need > 0"}},
           {[](auto& r) { r.l = NAN; }, {"attribute l", "need > 0"}},

@@ -9,23 +9,68 @@
 
 namespace {
 
+using render::kCriteriaV1;
+using render::kCriteriaV2;
 using render::Verdict;
 
 TEST(RenderClaims, ConsistentWithValue) {
-  EXPECT_EQ(render::consistent_with(0.5, 0.1, 0.5), Verdict::supported);
-  EXPECT_EQ(render::consistent_with(0.69, 0.1, 0.5), Verdict::supported);      // 1.9 sigma
-  EXPECT_EQ(render::consistent_with(0.71, 0.1, 0.5), Verdict::not_supported);  // 2.1 sigma
-  EXPECT_EQ(render::consistent_with(1.0, 0.0, 0.5), Verdict::inconclusive);    // no error
-  EXPECT_EQ(render::consistent_with(NAN, 0.1, 0.5), Verdict::inconclusive);
+  EXPECT_EQ(render::consistent_with(0.5, 0.1, 0.5, 2), Verdict::supported);
+  EXPECT_EQ(render::consistent_with(0.69, 0.1, 0.5, 2), Verdict::supported);      // 1.9 sigma
+  EXPECT_EQ(render::consistent_with(0.71, 0.1, 0.5, 2), Verdict::not_supported);  // 2.1 sigma
+  EXPECT_EQ(render::consistent_with(1.0, 0.0, 0.5, 2), Verdict::inconclusive);    // no error
+  EXPECT_EQ(render::consistent_with(NAN, 0.1, 0.5, 2), Verdict::inconclusive);
+  EXPECT_EQ(render::consistent_with(0.5, 0.1, 0.5, NAN), Verdict::inconclusive);  // no dof
 }
 
 TEST(RenderClaims, InsideRange) {
-  EXPECT_EQ(render::inside(0.2, 0.5, 0.1, 0.4), Verdict::supported);
-  EXPECT_EQ(render::inside(0.45, 0.03, 0.1, 0.4), Verdict::inconclusive);   // 1.7 sigma out
-  EXPECT_EQ(render::inside(0.47, 0.03, 0.1, 0.4), Verdict::not_supported);  // 2.3 sigma out
-  EXPECT_EQ(render::inside(0.0, 0.0, 0.1, 0.4), Verdict::not_supported);
-  EXPECT_EQ(render::inside(-5, 1, 0, INFINITY), Verdict::not_supported);
-  EXPECT_EQ(render::inside(5, 1, 0, INFINITY), Verdict::supported);
+  EXPECT_EQ(render::inside(0.2, 0.5, 0.1, 0.4, 2), Verdict::supported);
+  EXPECT_EQ(render::inside(0.45, 0.03, 0.1, 0.4, 2), Verdict::inconclusive);   // 1.7 sigma out
+  EXPECT_EQ(render::inside(0.47, 0.03, 0.1, 0.4, 2), Verdict::not_supported);  // 2.3 sigma out
+  EXPECT_EQ(render::inside(0.0, 0.0, 0.1, 0.4, 2), Verdict::not_supported);
+  EXPECT_EQ(render::inside(-5, 1, 0, INFINITY, 2), Verdict::not_supported);
+  EXPECT_EQ(render::inside(5, 1, 0, INFINITY, 2), Verdict::supported);
+  EXPECT_EQ(render::inside(0.47, 0.03, 0.1, 0.4, NAN), Verdict::inconclusive);
+}
+
+TEST(RenderClaims, ToleranceIsStudentsForTheDegreesOfFreedom) {
+  // Version 2: t95(nu); version 1: 2 whatever nu; nu < 1 leaves version 2 without a tolerance.
+  EXPECT_NEAR(render::tolerance(kCriteriaV2, 2), 4.3027, 1e-4);
+  EXPECT_NEAR(render::tolerance(kCriteriaV2, INFINITY), 1.95996, 1e-5);
+  EXPECT_TRUE(std::isnan(render::tolerance(kCriteriaV2, 0)));
+  EXPECT_EQ(render::tolerance(kCriteriaV1, 2), 2.0);
+  EXPECT_EQ(render::tolerance(kCriteriaV1, 0), 2.0);
+  // 3 seeds: a 3-sigma deviation is significant for version 1, not for version 2 (t95(2) = 4.30).
+  EXPECT_EQ(render::consistent_with(0.8, 0.1, 0.5, render::tolerance(kCriteriaV1, 2)),
+            Verdict::not_supported);
+  EXPECT_EQ(render::consistent_with(0.8, 0.1, 0.5, render::tolerance(kCriteriaV2, 2)),
+            Verdict::supported);
+}
+
+TEST(RenderClaims, TrendOverEveryDiameter) {
+  using P = render::Point;
+  const double inf = INFINITY;
+  // q = d^-0.2 (rises as d -> 0) with 1 % errors of many dof: supported, slope -0.2.
+  std::vector<P> rising;
+  for (double d : {2.0, 1.0, 0.5, 0.25, 0.125})
+    rising.push_back({d, std::pow(d, -0.2), 0.01 * std::pow(d, -0.2), inf});
+  auto t = render::trend(rising, +1, kCriteriaV2);
+  EXPECT_EQ(t.verdict, Verdict::supported) << t.text;
+  EXPECT_NEAR(t.slope, -0.2, 1e-12);
+  EXPECT_EQ(render::trend(rising, -1, kCriteriaV2).verdict, Verdict::not_supported);
+  // Rises down to d = 1/4, then falls by 10 errors: the end points still rise (version 1's
+  // test), but the last step goes against the trend beyond its tolerance.
+  auto downturn = rising;
+  downturn.back().value = rising[3].value - 10 * std::hypot(0.01 * rising[3].value, rising[4].err);
+  t = render::trend(downturn, +1, kCriteriaV2);
+  EXPECT_EQ(t.verdict, Verdict::not_supported) << t.text;
+  EXPECT_NE(t.text.find("d = 0.25 -> 0.125"), std::string::npos) << t.text;
+  const auto ch = render::change_to_small_d(downturn);
+  EXPECT_GT(ch.value, 2 * ch.err);
+  // Flat within errors: inconclusive; two diameters: inconclusive.
+  std::vector<P> flat = {{2, 1, 0.05, inf}, {1, 1.01, 0.05, inf}, {0.5, 0.99, 0.05, inf}};
+  EXPECT_EQ(render::trend(flat, +1, kCriteriaV2).verdict, Verdict::inconclusive);
+  flat.pop_back();
+  EXPECT_EQ(render::trend(flat, +1, kCriteriaV2).verdict, Verdict::inconclusive);
 }
 
 render::Profile line(int n, double offset, double err) {
@@ -68,12 +113,22 @@ TEST(RenderClaims, ProfileDistanceClosedForms) {
 
 TEST(RenderClaims, Converges) {
   using P = render::Point;
-  EXPECT_EQ(render::converges({{2, 0.4, 0.01}, {1, 0.1, 0.01}, {0.5, 0.05, 0.01}}),
+  EXPECT_EQ(render::converges({{2, 0.4, 0.01}, {1, 0.1, 0.01}, {0.5, 0.05, 0.01}}, kCriteriaV1),
             Verdict::supported);
-  // growth within two combined errors still counts as converging
-  EXPECT_EQ(render::converges({P{2, 0.10, 0.01}, P{1, 0.12, 0.01}}), Verdict::supported);
-  EXPECT_EQ(render::converges({P{2, 0.10, 0.01}, P{1, 0.13, 0.01}}), Verdict::not_supported);
-  EXPECT_EQ(render::converges({P{2, 0.1, 0.01}}), Verdict::inconclusive);
+  // growth within two combined errors still counts as converging (version 1)
+  EXPECT_EQ(render::converges({P{2, 0.10, 0.01}, P{1, 0.12, 0.01}}, kCriteriaV1),
+            Verdict::supported);
+  EXPECT_EQ(render::converges({P{2, 0.10, 0.01}, P{1, 0.13, 0.01}}, kCriteriaV1),
+            Verdict::not_supported);
+  EXPECT_EQ(render::converges({P{2, 0.1, 0.01}}, kCriteriaV1), Verdict::inconclusive);
+  // version 2, 2 seeds each (nu = 1 each, combined nu = 2: t95 = 4.30): a 3-sigma growth is
+  // within the tolerance; without degrees of freedom it is inconclusive
+  EXPECT_EQ(render::converges({P{2, 0.10, 0.01, 1}, P{1, 0.14, 0.01, 1}}, kCriteriaV2),
+            Verdict::supported);
+  EXPECT_EQ(render::converges({P{2, 0.10, 0.01, 1}, P{1, 0.17, 0.01, 1}}, kCriteriaV2),
+            Verdict::not_supported);
+  EXPECT_EQ(render::converges({P{2, 0.10, 0.01}, P{1, 0.12, 0.01}}, kCriteriaV2),
+            Verdict::inconclusive);
 }
 
 TEST(RenderClaims, Variation) {
@@ -96,8 +151,9 @@ render::Family family(const std::string& name, const std::vector<double>& ds,
     s.l = 5 * d;
     s.phi = line(200, phi(d) - 1, 1e-4);
     s.T = line(200, 2 * phi(d) - 1, 1e-4);
-    s.I_d_over_d = {20, 0.1};
-    s.a_0 = {0.1 * std::sqrt(d), 0.004 * std::sqrt(d)};
+    s.fields_seeds = 3;
+    s.I_d_over_d = {20, 0.1, 2, 1};
+    s.a_0 = {0.1 * std::sqrt(d), 0.004 * std::sqrt(d), 2, 1};
     f.sds.push_back(s);
   }
   return f;
@@ -106,26 +162,28 @@ render::Family family(const std::string& name, const std::vector<double>& ds,
 TEST(RenderClaims, QuasiElasticFasterFlipsWithTheDistances) {
   const auto close = family("quasi_elastic", {2, 1, 0.5}, [](double d) { return 0.5 + 0.01 * d; });
   const auto far = family("dissipative", {2, 1, 0.5}, [](double d) { return 0.5 + 0.1 * d; });
-  EXPECT_EQ(render::claim_qe_faster(&far, &close).verdict, Verdict::supported);
-  EXPECT_EQ(render::claim_qe_faster(&close, &far).verdict, Verdict::not_supported);
-  EXPECT_EQ(render::claim_qe_faster(&far, nullptr).verdict, Verdict::inconclusive);
+  EXPECT_EQ(render::claim_qe_faster(&far, &close, kCriteriaV1).verdict, Verdict::supported);
+  EXPECT_EQ(render::claim_qe_faster(&close, &far, kCriteriaV1).verdict, Verdict::not_supported);
+  EXPECT_EQ(render::claim_qe_faster(&far, nullptr, kCriteriaV1).verdict, Verdict::inconclusive);
   // Different smallest d: both measured from the smallest d they share (here 0.5), so the
   // extra quasi-elastic S_0.1 (far off) does not enter.
   const auto close_deeper = family("quasi_elastic", {2, 1, 0.5, 0.1},
                                    [](double d) { return d < 0.2 ? 0.9 : 0.5 + 0.01 * d; });
-  const auto c = render::claim_qe_faster(&far, &close_deeper);
+  const auto c = render::claim_qe_faster(&far, &close_deeper, kCriteriaV1);
   EXPECT_EQ(c.verdict, Verdict::supported) << c.measured;
   EXPECT_NE(c.measured.find("reference d = 0.5"), std::string::npos) << c.measured;
-  EXPECT_EQ(render::claim_qe_faster(&close_deeper, &far).verdict, Verdict::not_supported);
+  EXPECT_EQ(render::claim_qe_faster(&close_deeper, &far, kCriteriaV1).verdict,
+            Verdict::not_supported);
   // no shared smallest d: inconclusive
   const auto other = family("quasi_elastic", {2, 1, 0.3}, [](double d) { return 0.5 + 0.01 * d; });
-  EXPECT_EQ(render::claim_qe_faster(&far, &other).verdict, Verdict::inconclusive);
-  EXPECT_EQ(render::claim_convergence(far).verdict, Verdict::supported);
+  EXPECT_EQ(render::claim_qe_faster(&far, &other, kCriteriaV1).verdict, Verdict::inconclusive);
+  EXPECT_EQ(render::claim_convergence(far, kCriteriaV1).verdict, Verdict::supported);
   // distances from d = 1/4 (phi 0.575): 0.025, 0.075, 0.025: growing from d = 2 to d = 1
   const auto growing = family("dissipative", {2, 1, 0.5, 0.25},
                               [](double d) { return 0.5 + 0.1 * std::abs(d - 1); });
-  EXPECT_EQ(render::claim_convergence(growing).verdict, Verdict::not_supported);
-  EXPECT_EQ(render::claim_convergence(family("x", {2, 1}, [](double) { return 0.5; })).verdict,
+  EXPECT_EQ(render::claim_convergence(growing, kCriteriaV1).verdict, Verdict::not_supported);
+  EXPECT_EQ(render::claim_convergence(family("x", {2, 1}, [](double) { return 0.5; }), kCriteriaV1)
+                .verdict,
             Verdict::inconclusive);
 }
 
@@ -149,12 +207,12 @@ TEST(RenderClaims, BetaOverSmallDiameters) {
   auto f = family("dissipative", {2, 1, 0.5, 0.25}, [](double) { return 0.5; });
   f.sds[0].a_0.v *= 3;  // d = 2 is excluded from the small-d fit (d <= 1)
   fit_family(f);
-  auto c = render::claim_beta(f);
+  auto c = render::claim_beta(f, kCriteriaV1);
   EXPECT_EQ(c.verdict, Verdict::supported);
   EXPECT_NEAR(c.value, 0.5, 1e-12);
   for (auto& s : f.sds) s.a_0 = {0.1 * s.d, 0.004 * s.d};  // beta = 1
   fit_family(f);
-  c = render::claim_beta(f);
+  c = render::claim_beta(f, kCriteriaV1);
   EXPECT_EQ(c.verdict, Verdict::not_supported);
   EXPECT_NEAR(c.value, 1.0, 1e-12);
 }
@@ -166,25 +224,25 @@ namespace {
 TEST(RenderClaims, OmegaSlopeAndUnresolvedPeaks) {
   auto f = family("dissipative", {2, 1, 0.5}, [](double) { return 0.5; });
   f.fit.omega_slope = {0.15, 0.1};
-  EXPECT_EQ(render::claim_omega(f).verdict, Verdict::supported);  // 1.5 sigma
+  EXPECT_EQ(render::claim_omega(f, kCriteriaV1).verdict, Verdict::supported);  // 1.5 sigma
   f.fit.omega_slope = {0.25, 0.1};
-  EXPECT_EQ(render::claim_omega(f).verdict, Verdict::not_supported);  // 2.5 sigma
+  EXPECT_EQ(render::claim_omega(f, kCriteriaV1).verdict, Verdict::not_supported);  // 2.5 sigma
   f.fit.omega_slope = {0.0, 0.1};
   for (auto& s : f.sds) s.lfo_seeds = s.peaks_resolved = 3;
-  EXPECT_EQ(render::claim_omega(f).verdict, Verdict::supported);
+  EXPECT_EQ(render::claim_omega(f, kCriteriaV1).verdict, Verdict::supported);
   f.sds[1].peaks_resolved = 2;  // one run of d = 1 without a resolved peak
-  const auto c = render::claim_omega(f);
+  const auto c = render::claim_omega(f, kCriteriaV1);
   EXPECT_EQ(c.verdict, Verdict::inconclusive);
   EXPECT_NE(c.measured.find("d = 1 (2/3)"), std::string::npos) << c.measured;
 }
 
 TEST(RenderClaims, SteadyWhenTheDriftIsSmallOrWithinItsErrors) {
-  EXPECT_TRUE(render::steady(0.4, std::nan("")));  // small: steady with any error
-  EXPECT_TRUE(render::steady(-0.5, 0.01));
-  EXPECT_FALSE(render::steady(0.6, 0.2));           // 3 sigma and above kDriftMax
-  EXPECT_TRUE(render::steady(0.6, 0.4));            // within 2 sigma
-  EXPECT_FALSE(render::steady(-2.4, 0.3));          // the lattice start's small-d drift
-  EXPECT_FALSE(render::steady(0.8, std::nan("")));  // one seed: no error to hide behind
+  EXPECT_TRUE(render::steady(0.4, std::nan(""), 2));  // small: steady with any error
+  EXPECT_TRUE(render::steady(-0.5, 0.01, 2));
+  EXPECT_FALSE(render::steady(0.6, 0.2, 2));           // 3 sigma and above kDriftMax
+  EXPECT_TRUE(render::steady(0.6, 0.4, 2));            // within 2 sigma
+  EXPECT_FALSE(render::steady(-2.4, 0.3, 2));          // the lattice start's small-d drift
+  EXPECT_FALSE(render::steady(0.8, std::nan(""), 2));  // one seed: no error to hide behind
 }
 
 }  // namespace

@@ -89,18 +89,21 @@ class RenderStage : public ::testing::Test {
   test_support::ScratchDir dir{"render_stage"};
 };
 
-std::map<std::string, std::string> verdicts(const nlohmann::json& j) {
+// The verdicts of the summary's claims by "id/family" under one version of the criteria (key
+// "verdict": the current version 2, "verdict_v1": version 1).
+std::map<std::string, std::string> verdicts(const nlohmann::json& j, const char* key) {
   std::map<std::string, std::string> v;
   for (const auto& c : j["claims"])
     v[c["id"].get<std::string>() + "/" + c.value("family", std::string("both"))] =
-        c["verdict"].get<std::string>();
+        c[key].get<std::string>();
   return v;
 }
 
-double claim_value(const nlohmann::json& j, const std::string& id, const std::string& family) {
+double claim_value(const nlohmann::json& j, const std::string& id, const std::string& family,
+                   const char* key = "value") {
   for (const auto& c : j["claims"])
     if (c["id"] == id && c.value("family", std::string("both")) == family)
-      return c.value("value", std::nan(""));
+      return c.value(key, std::nan(""));
   return std::nan("");
 }
 
@@ -146,14 +149,17 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
   for (std::size_t i = 0; i < f1.columns[0].size(); ++i)
     ASSERT_DOUBLE_EQ(f1.columns[6][i], f1.columns[1][i] / 2);
 
-  // fig4.csv: the small-d fit line (the claim's fit) is drawn over d <= 1 only, and passes
-  // through the constructed a_0 = 0.1 d^(1/2) of the dissipative family there
+  // fig4.csv: the small-d fit line (the claim's fit) is drawn over d <= 1/2 only, where a family
+  // has two such diameters (the quasi-elastic 0.5 and 0.05; the dissipative family has one), and
+  // passes through the constructed a_0 = A d there
   const auto f4 = io::read_csv((figs / "fig4.csv").string());
   ASSERT_EQ(f4.header.size(), 12u);
   EXPECT_EQ(f4.header[11], "in_small_d_fit [1]");
   for (std::size_t i = 0; i < f4.columns[0].size(); ++i) {
-    EXPECT_EQ(f4.columns[11][i], f4.columns[1][i] <= 1 ? 1.0 : 0.0) << "row " << i;
-    if (f4.columns[0][i] == 0 && f4.columns[11][i] == 1) {
+    const bool quasi_elastic = f4.columns[0][i] == 1;
+    EXPECT_EQ(f4.columns[11][i], quasi_elastic && f4.columns[1][i] <= 0.5 ? 1.0 : 0.0)
+        << "row " << i;
+    if (f4.columns[11][i] == 1) {
       EXPECT_NEAR(f4.columns[10][i], f4.columns[2][i], 0.05 * f4.columns[2][i]) << "row " << i;
     }
   }
@@ -171,8 +177,10 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
   }
   EXPECT_EQ(j["figures"].size(), 6u);
 
-  // the verdicts the constructed inputs imply
-  const auto v = verdicts(j);
+  // the verdicts the constructed inputs imply under the criteria of version 1 (2 standard
+  // errors, end points, small d = d <= 1); version 2's rules are tested on constructed numbers
+  // in test_render_claims.cpp
+  const auto v = verdicts(j, "verdict_v1");
   const std::map<std::string, std::string> expected = {
       {"profiles_converge/dissipative", "supported"},
       {"profiles_converge/quasi_elastic", "not supported"},
@@ -199,10 +207,20 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
     EXPECT_EQ(v.at(k), want) << k;
   }
   EXPECT_EQ(v.size(), expected.size() + 2);  // + lfo_peaks_sharpen per family
+  // Version 2 judges every claim too; the count of decades has no error, so both agree.
+  const auto v2 = verdicts(j, "verdict");
+  EXPECT_EQ(v2.size(), v.size());
+  for (const auto* k :
+       {"N_per_area_four_decades/dissipative", "N_per_area_four_decades/quasi_elastic"})
+    EXPECT_EQ(v2.at(k), v.at(k)) << k;
   // the measured numbers behind them
-  EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "dissipative"), 0.5, 1e-6);
+  EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "dissipative", "value_v1"), 0.5, 1e-6);
   // (omega_0 varies with d, so the window holds a different fraction of a period: not exact)
+  EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "quasi_elastic", "value_v1"), 1.0, 0.01);
+  // version 2 fits over d <= 1/2: the quasi-elastic 0.5 and 0.05 (beta 1); the dissipative
+  // family has one such diameter, no fit
   EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "quasi_elastic"), 1.0, 0.01);
+  EXPECT_TRUE(std::isnan(claim_value(j, "a0_sqrt_d", "dissipative")));
   EXPECT_NEAR(claim_value(j, "I_d_over_d_variation", "dissipative"), 4.0 / 22, 1e-9);
   EXPECT_NEAR(claim_value(j, "I_d_over_d_variation", "quasi_elastic"), 12.0 / 46, 1e-9);
   EXPECT_NEAR(claim_value(j, "energy_closure", "dissipative"), 0.01, 1e-9);

@@ -20,8 +20,9 @@
 
 namespace analysis {
 
-// The family's small-d fit covers the diameters d <= kSmallD (the paper: "for d small enough").
-inline constexpr double kSmallD = 1.0;
+// The family's small-d fit covers the diameters d <= kSmallD (the paper: "for d small enough";
+// why 1/2: docs/CLAIMS.md, "Ranges of d").
+inline constexpr double kSmallD = 0.5;
 
 struct LfoOptions {
   double segment = 100;                          // Welch segment length [time units]

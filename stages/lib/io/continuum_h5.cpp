@@ -49,8 +49,8 @@ void write_mode(H5Writer& w, const core::ContinuumMode& m) {
 }
 
 // A profile of the mode's z grid, each value finite and in [lo, hi].
-std::vector<double> profile(const H5Reader& h, const std::string& dataset, std::size_t n,
-                            double lo, double hi) {
+std::vector<double> profile(const H5Reader& h, const std::string& dataset, std::size_t n, double lo,
+                            double hi) {
   auto v = finite_column(h, dataset, n);
   for (std::size_t i = 0; i < v.size(); ++i)
     if (!(v[i] >= lo && v[i] <= hi))
@@ -104,8 +104,7 @@ core::ContinuumRecord read_continuum_h5(const std::string& path) {
   core::ContinuumRecord r;
   r.code_version = h.attr_string("/", "code_version");
   r.N = h.attr_int("/", "N");
-  if (r.N < 1)
-    throw InputError(path + ": attribute N = " + std::to_string(r.N) + ": need >= 1");
+  if (r.N < 1) throw InputError(path + ": attribute N = " + std::to_string(r.N) + ": need >= 1");
   for (const auto& [name, member] : kRootTexts) r.*member = h.attr_string("/", name);
   for (const auto& [name, member] : kRootDoubles) r.*member = positive_attr(h, "/", name);
   r.mask_phi = finite_attr(h, "/", "mask_phi");
