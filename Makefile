@@ -98,12 +98,16 @@ fuzz: build
 
 # ---------------------------------------------------------------------------------------------
 # Studies: `make all` = the paper study; quick and ci are smaller studies through the same rules.
+# They use every core (JOBS, default: nproc) unless the command line gave -jN itself (then make
+# passes its job server on, which the recipe sees in MAKEFLAGS).
+JOBS ?= $(shell nproc)
+pipeline_jobs = $$(case "$$MAKEFLAGS" in *jobserver*) ;; *) echo -j$(JOBS) ;; esac)
 all:
-	$(MAKE) pipeline STUDY=paper
+	$(MAKE) $(pipeline_jobs) pipeline STUDY=paper
 quick:
-	$(MAKE) pipeline STUDY=quick
+	$(MAKE) $(pipeline_jobs) pipeline STUDY=quick
 ci:
-	$(MAKE) pipeline STUDY=ci
+	$(MAKE) $(pipeline_jobs) pipeline STUDY=ci
 
 # The stage binaries are rebuilt (by cmake) whenever their sources change; the pipeline rules
 # depend on them, so editing a stage reruns exactly what it produces.

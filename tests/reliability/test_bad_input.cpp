@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -684,6 +685,29 @@ TEST_F(GoodInputs, EveryStageSucceedsOnTheUndamagedFixture) {
   for (const char* f : {"results/dissipative/runs.mk", "RUN.h5", "FIELDS.h5", "LFO.h5", "FIT.h5",
                         "report/REPORT.md"})
     EXPECT_TRUE(fs::exists(O / f)) << f;
+}
+
+// Every stage answers --help and --version (the stage and the build's code version) with exit 0,
+// through the one frame every main uses (io/stage_main.h).
+TEST(EveryStage, AnswersHelpAndVersion) {
+  const std::string version = [] {
+    std::ifstream in(kBin + "/../generated/code_version.txt");
+    std::string v;
+    std::getline(in, v);
+    return v;
+  }();
+  ASSERT_FALSE(version.empty());
+  for (const char* stage :
+       {"scale", "simulate", "coarsegrain", "lfo", "fit", "continuum", "render"}) {
+    const auto h = reliability::launch(
+        {{kBin + "/" + stage, "--help"}, fs::temp_directory_path(), -1, nullptr});
+    EXPECT_EQ(h.code, 0) << stage;
+    EXPECT_NE(h.out.find("--version"), std::string::npos) << stage << ": " << h.out;
+    const auto v = reliability::launch(
+        {{kBin + "/" + stage, "--version"}, fs::temp_directory_path(), -1, nullptr});
+    EXPECT_EQ(v.code, 0) << stage;
+    EXPECT_EQ(v.out, std::string(stage) + " " + version + "\n") << stage;
+  }
 }
 
 }  // namespace

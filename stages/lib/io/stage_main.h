@@ -7,14 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "io/code_version.h"
 #include "io/errors.h"
 
 namespace io {
 
-// Parses argv into `app` (--help prints and exits 0; a usage error prints CLI11's message and
-// exits 2), then returns run_stage(stage, body).
+// Parses argv into `app` (--help and --version print and exit 0; a usage error prints CLI11's
+// message and exits 2), then returns run_stage(stage, body).
 inline int parse_and_run(const char* stage, CLI::App& app, int argc, char** argv,
                          const std::function<int()>& body) {
+  app.set_version_flag("--version", std::string(stage) + " " + code_version(),
+                       "print the stage and the code version (git describe) and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
