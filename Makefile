@@ -25,7 +25,8 @@ LAUNCH ?= local
 # ---------------------------------------------------------------------------------------------
 # Debian packages: installed with apt-get when run as root, otherwise the exact command is shown.
 DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libboost-dev libhdf5-dev libfftw3-dev nlohmann-json3-dev \
-                libgtest-dev libcli11-dev gnuplot-nox python3 python3-mdanalysis python3-h5py gawk
+                libgtest-dev libcli11-dev gnuplot-nox python3 python3-mdanalysis python3-h5py \
+                python3-jsonschema gawk
 DEPS_STAMP := $(BUILD)/.deps-ok
 
 $(DEPS_STAMP):

@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""The JSON Schemas of docs/schema/ against the files they describe.
+
+usage: schema_check.py SOURCE_DIR SCALE_BINARY
+
+Checks that each schema is a valid draft 2020-12 schema; that every params/reference/*.json,
+params/study/*.json and params/bench/*.json (RUN.json files and studies) validates; that every RUN.json the
+scale stage writes for the ci and paper studies validates; and that altered copies with a value
+out of range, a misspelt key or a missing key are refused. Exit 0 on success, 1 on a failure,
+77 when python3-jsonschema is missing (ctest: skipped).
+"""
+import copy
+import glob
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+try:
+    import jsonschema
+except ImportError:
+    print("schema_check: python3-jsonschema is not installed", file=sys.stderr)
+    sys.exit(77)
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def validator(src, name):
+    schema = load(os.path.join(src, "docs", "schema", name + ".schema.json"))
+    jsonschema.Draft202012Validator.check_schema(schema)
+    return jsonschema.Draft202012Validator(schema)
+
+
+def errors(v, doc):
+    return [e.message for e in v.iter_errors(doc)]
+
+
+def main(src, scale):
+    fail = []
+    v = {n: validator(src, n) for n in ("reference", "study", "run")}
+    # params/bench holds RUN.json files (with a scene) and studies.
+    bench = sorted(glob.glob(os.path.join(src, "params/bench/*.json")))
+    files = {"reference": sorted(glob.glob(os.path.join(src, "params/reference/*.json"))),
+             "study": sorted(glob.glob(os.path.join(src, "params/study/*.json")))
+             + [p for p in bench if "scene" not in load(p)],
+             "run": [p for p in bench if "scene" in load(p)]}
+    with tempfile.TemporaryDirectory() as tmp:
+        for study in ("ci", "paper"):
+            for ref in files["reference"]:
+                out = os.path.join(tmp, study)
+                subprocess.run([scale, "--reference", ref, "--study",
+                                os.path.join(src, "params/study", study + ".json"), "--out", out],
+                               check=True, stdout=subprocess.DEVNULL)
+        written = sorted(glob.glob(os.path.join(tmp, "**", "RUN.json"), recursive=True))
+        if len(written) < 20:
+            fail.append(f"scale wrote only {len(written)} RUN.json files")
+        runs = [(p, load(p)) for p in files["run"] + written]
+        for kind in ("reference", "study"):
+            for p in files[kind]:
+                fail += [f"{p}: {m}" for m in errors(v[kind], load(p))]
+        for p, doc in runs:
+            fail += [f"{p}: {m}" for m in errors(v["run"], doc)]
+        print(f"schema_check: {len(files['reference'])} reference, {len(files['study'])} study, "
+              f"{len(runs)} RUN.json files ({len(written)} written by scale) checked")
+        # Altered copies must be refused.
+        ref = load(files["reference"][0])
+        study = load(files["study"][0])
+        run = runs[-1][1]
+        bad = []
+        for kind, doc, change in (
+                ("reference", ref, lambda d: d.update(r=1.5)),
+                ("reference", ref, lambda d: d.update(A=1.0)),
+                ("reference", ref, lambda d: d.pop("F")),
+                ("study", study, lambda d: d.update(seeds=[-1])),
+                ("study", study, lambda d: d["run"].update(dt_tik=1)),
+                ("run", run, lambda d: d["system"].update(N=0)),
+                ("run", run, lambda d: d["run"].update(dt_ts=0)),
+                ("run", run, lambda d: d.update(scene="slab")),
+                ("run", run, lambda d: d["system"].pop("floor"))):
+            d = copy.deepcopy(doc)
+            change(d)
+            if not errors(v[kind], d):
+                bad.append(kind)
+        if bad:
+            fail.append(f"altered files accepted: {bad}")
+    for f in fail[:20]:
+        print("schema_check: " + f, file=sys.stderr)
+    return 1 if fail else 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        print(__doc__, file=sys.stderr)
+        sys.exit(2)
+    sys.exit(main(sys.argv[1], sys.argv[2]))
