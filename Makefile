@@ -12,7 +12,12 @@ BUILD ?= build
 ASAN_BUILD ?= build-asan
 BIN := $(BUILD)/bin
 STUDY ?= paper
-FAMILIES ?= dissipative quasi_elastic
+# The families of the study: the keys of its "families" (each needs params/reference/<family>.json);
+# the paper's two where python3 is not installed yet (a fresh machine's first make).
+ifeq ($(origin FAMILIES),undefined)
+FAMILIES := $(or $(shell python3 -c 'import json, sys; print(" ".join(json.load(open(sys.argv[1]))["families"]))' \
+              params/study/$(STUDY).json 2> /dev/null),dissipative quasi_elastic)
+endif
 R := results/$(STUDY)
 CMAKE_FLAGS ?=
 # LAUNCH=local (default) or LAUNCH=slurm: how simulate jobs are started (mk/launch.mk).

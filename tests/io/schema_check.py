@@ -87,6 +87,11 @@ def main(src, scale):
                 bad.append(kind)
         if bad:
             fail.append(f"altered files accepted: {bad}")
+        # A diameter given as a fraction is allowed.
+        d = copy.deepcopy(study)
+        next(iter(d["families"].values()))["diameters"].append("1/3")
+        if errors(v["study"], d):
+            fail.append(f"a fraction diameter refused: {errors(v['study'], d)}")
     for f in fail[:20]:
         print("schema_check: " + f, file=sys.stderr)
     return 1 if fail else 0

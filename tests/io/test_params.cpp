@@ -123,6 +123,38 @@ TEST(Params, BadRunInputNamesKeyAndRange) {
   EXPECT_NE(error_of(j).find("system.r: value nan is outside"), std::string::npos) << error_of(j);
 }
 
+// A study may give a diameter as a fraction "p/q": d = 1/3 exactly as a double, N = 300 / d = 900
+// whole, its folder d1_3; anything but two positive integers around one slash is refused.
+TEST(Params, StudyDiametersMayBeFractions) {
+  const test_support::ScratchDir dir("params_fraction");
+  const auto study = [&](const std::string& diameters, const std::string& by_d = "") {
+    const auto f = dir / "study.json";
+    test_support::write_file(f, R"({"name": "thirds", "seeds": [1],
+              "run": {"T0": 1, "t_eq": 10, "t_meas": 100, "dt_ts": 0.01, "dt_prof": 0.1,
+                      "dt_snap": 0, "dz": 0.05, "dt_block": 5},
+              "families": {"dissipative": {"diameters": )" +
+                                    diameters + by_d + "}}}");
+    return f.string();
+  };
+  const auto s = io::read_study(study(R"([1, "1/3", 0.25])", R"(, "seeds_by_d": {"1/3": [4, 5]})"));
+  ASSERT_EQ(s.diameters.at("dissipative").size(), 3u);
+  EXPECT_EQ(s.diameters.at("dissipative")[1], 1.0 / 3.0);
+  EXPECT_EQ(s.seeds_override.at({"dissipative", 1}), (std::vector<std::uint64_t>{4, 5}));
+  EXPECT_EQ(io::diameter_tag(1.0 / 3.0), "d1_3");
+  EXPECT_EQ(300 / s.diameters.at("dissipative")[1], 900.0);
+  for (const char* bad : {R"(["0/3"])", R"(["1/0"])", R"(["-1/3"])", R"(["1/3 "])", R"(["a/b"])",
+                          R"(["1.5/3"])", R"(["1//3"])", R"(["13"])"}) {
+    try {
+      io::read_study(study(bad));
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const io::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("must be a number or a fraction \"p/q\""),
+                std::string::npos)
+          << bad << ": " << e.what();
+    }
+  }
+}
+
 TEST(Params, DiameterTags) {
   EXPECT_EQ(io::diameter_tag(2), "d2");
   EXPECT_EQ(io::diameter_tag(1), "d1");

@@ -124,6 +124,36 @@ std::vector<double> JsonObject::numbers(const std::string& key, Range range) con
   return out;
 }
 
+std::vector<double> JsonObject::numbers_or_fractions(const std::string& key, Range range) const {
+  const auto& v = get(key);
+  if (!v.is_array() || v.empty()) fail(key, "must be a non-empty array of numbers or fractions");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string item = key + "[" + std::to_string(i) + "]";
+    std::optional<double> x;
+    if (v[i].is_number()) x = v[i].get<double>();
+    if (v[i].is_string()) x = parse_fraction(v[i].get<std::string>());
+    if (!x)
+      fail(item, "must be a number or a fraction \"p/q\" of positive integers, got " + v[i].dump());
+    if (!range.contains(*x))
+      fail(item, "value " + core::number_text(*x) + " is outside the allowed range " + range.str());
+    out.push_back(*x);
+  }
+  return out;
+}
+
+std::optional<double> parse_fraction(const std::string& s) {
+  const auto slash = s.find('/');
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() <= 15 && t[0] != '0' &&
+           t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (slash == std::string::npos) return std::nullopt;
+  const std::string p = s.substr(0, slash), q = s.substr(slash + 1);
+  if (!digits(p) || !digits(q)) return std::nullopt;
+  return std::stod(p) / std::stod(q);
+}
+
 std::vector<std::int64_t> JsonObject::integers(const std::string& key, std::int64_t lo,
                                                std::int64_t hi) const {
   const auto& v = get(key);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ struct Range {
   static Range unit_open_closed() { return {0, 1, true, false}; }  // (0, 1]
 };
 
+// "p/q" with p, q positive integers (no sign, no spaces) as p / q; nullopt for anything else.
+std::optional<double> parse_fraction(const std::string& s);
+
 // Parses a whole file; a syntax error names the file and the byte where it happened.
 nlohmann::json parse_json_file(const std::string& file);
 
@@ -39,6 +43,9 @@ class JsonObject {
   bool boolean(const std::string& key) const;
   std::string string(const std::string& key, const std::vector<std::string>& allowed = {}) const;
   std::vector<double> numbers(const std::string& key, Range range) const;
+  // Like numbers, but each entry may also be a fraction "p/q" of positive integers (a diameter
+  // such as "1/3", which no decimal number gives exactly).
+  std::vector<double> numbers_or_fractions(const std::string& key, Range range) const;
   std::vector<std::int64_t> integers(const std::string& key, std::int64_t lo,
                                      std::int64_t hi) const;
   JsonObject object(const std::string& key) const;

@@ -92,7 +92,7 @@ Study read_study(const std::string& file) {
   const auto fams = o.object("families");
   for (const auto& fam : fams.keys()) {
     const auto f = fams.object(fam);
-    s.diameters[fam] = f.numbers("diameters", Range::positive());
+    s.diameters[fam] = f.numbers_or_fractions("diameters", Range::positive());
     auto run = s.run;
     run.t_eq = f.number_or("t_eq", Range::non_negative(), run.t_eq);
     run.t_meas = f.number_or("t_meas", Range::positive(), run.t_meas);
@@ -101,7 +101,8 @@ Study read_study(const std::string& file) {
       for (const auto& key : by_d.keys()) {
         const auto& ds = s.diameters[fam];
         std::size_t i = 0;
-        while (i < ds.size() && !(std::abs(ds[i] - std::atof(key.c_str())) <= 1e-12 * ds[i])) ++i;
+        const double d = parse_fraction(key).value_or(std::atof(key.c_str()));
+        while (i < ds.size() && !(std::abs(ds[i] - d) <= 1e-12 * ds[i])) ++i;
         if (i == ds.size()) by_d.fail(key, "is not one of the family's diameters");
         for (auto seed : by_d.integers(key, 0, std::numeric_limits<std::int64_t>::max()))
           s.seeds_override[{fam, i}].push_back(static_cast<std::uint64_t>(seed));
@@ -119,7 +120,7 @@ Study read_study(const std::string& file) {
     const auto f = o.object("fig1");
     s.has_fig1 = true;
     s.fig1_family = f.string("family");
-    s.fig1_diameters = f.numbers("diameters", Range::positive());
+    s.fig1_diameters = f.numbers_or_fractions("diameters", Range::positive());
     s.fig1_base = f.number("base", Range::positive());
     s.fig1_seed =
         static_cast<std::uint64_t>(f.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
