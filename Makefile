@@ -31,7 +31,7 @@ LAUNCH ?= local
 # Debian packages: installed with apt-get when run as root, otherwise the exact command is shown.
 DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libboost-dev libhdf5-dev libfftw3-dev nlohmann-json3-dev \
                 libgtest-dev libcli11-dev gnuplot-nox python3 python3-mdanalysis python3-h5py \
-                python3-jsonschema gawk
+                python3-jsonschema hdf5-tools gawk
 DEPS_STAMP := $(BUILD)/.deps-ok
 
 $(DEPS_STAMP):
@@ -140,10 +140,13 @@ $(R)/%/runs.mk: params/study/$(STUDY).json params/reference/%.json $(BIN)/scale
 
 include $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)
 
-# simulate: one RUN.h5 per RUN.json; an interrupted run resumes from its checkpoint.
+# simulate: one RUN.h5 per RUN.json; an interrupted run resumes from its checkpoint. Each run
+# keeps RUN.h5.log beside it; after each, a line says how many runs are done and estimates the
+# time left (tools/pipeline_progress.py).
 # $(LAUNCH_SIMULATE) runs it where the launcher says (mk/launch.mk; empty = here).
 $(R)/%/RUN.h5: $(R)/%/RUN.json $(BIN)/simulate
 	$(call timed,simulate,$@,$(LAUNCH_SIMULATE) $(BIN)/simulate --params $< --out $@ --resume,$(R)/$*/simulate.json)
+	@python3 tools/pipeline_progress.py $(R) $(JOBS) $(RUN_DIRS) $(FIG1_DIRS) || true
 
 # coarsegrain and lfo: one FIELDS.h5 and one LFO.h5 per S_d, over its seeds; continuum: the
 # steady hydrodynamic solution of each S_d beside its FIELDS.h5, which also carries the system

@@ -4,12 +4,15 @@
 // checkpoint RUN.h5.ckpt, rewritten every --checkpoint-every seconds of wall time and on
 // SIGTERM/SIGINT (which then end the run with exit 1); --resume continues from it and gives
 // datasets bit-identical to an uninterrupted run. Progress goes to stderr at most once a
-// second; the last stdout line is the JSON summary.
+// second, each line naming the run, and with every start, resume and stop to RUN.h5.log beside
+// the output; the last stdout line is the JSON summary.
 #include <signal.h>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -78,13 +81,40 @@ void add_box_summary(const core::Simulation& sim, nlohmann::json& out) {
   out["collision_rate_err"] = er.err;
 }
 
+// The run's messages, each on stderr as "simulate: <RUN.h5>: ..." and appended with its UTC time
+// to <RUN.h5>.log beside the output, so that every run keeps its history (starts, resumes,
+// progress, stops, the end) across the reruns make or a batch system may give it.
+class RunLog {
+ public:
+  explicit RunLog(const std::string& out) : name_(out), file_(out + ".log", std::ios::app) {}
+  void line(const std::string& text, bool to_stderr = true) {
+    if (to_stderr) std::cerr << "simulate: " << name_ << ": " << text << "\n";
+    const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &utc);
+    file_ << stamp << " " << text << "\n" << std::flush;
+  }
+
+ private:
+  std::string name_;
+  std::ofstream file_;
+};
+
+std::string number(double x, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
+}
+
 // The simulation of the RUN.json, continued from `resume_from` when that checkpoint exists and
 // is one of this run (a checkpoint of other parameters, or a damaged one, is not ours to
 // continue: the run starts anew).
 std::unique_ptr<core::Simulation> start_simulation(const io::RunFile& run,
                                                    const std::string& params_file, bool validate,
                                                    const core::StartProfile* start,
-                                                   const fs::path& resume_from) {
+                                                   const fs::path& resume_from, RunLog& log) {
   std::unique_ptr<core::Simulation> sim;
   try {
     sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate, start);
@@ -94,11 +124,9 @@ std::unique_ptr<core::Simulation> start_simulation(const io::RunFile& run,
   if (resume_from.empty() || !fs::exists(resume_from)) return sim;
   try {
     sim->restore(io::read_bytes(resume_from));
-    std::cerr << "simulate: resumed from " << resume_from.string() << " at t = " << sim->time()
-              << "\n";
+    log.line("resumed from " + resume_from.string() + " at t = " + number(sim->time(), 6));
   } catch (const std::runtime_error& e) {
-    std::cerr << "simulate: ignoring " << resume_from.string() << " (" << e.what()
-              << "); starting anew\n";
+    log.line("ignoring " + resume_from.string() + " (" + e.what() + "); starting anew");
     sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate, start);
   }
   return sim;
@@ -151,8 +179,10 @@ int main(int argc, char** argv) {
       start_file = io::start_profile_path(run, params_file);
       start = io::read_start_profile(start_file, params_file);
     }
+    RunLog log(out_file);
+    log.line("started from " + params_file + " (code " + io::code_version() + ")", !quiet);
     auto sim = start_simulation(run, params_file, validate, start ? &*start : nullptr,
-                                resume ? ckpt : fs::path());
+                                resume ? ckpt : fs::path(), log);
     std::signal(SIGTERM, on_signal);
     std::signal(SIGINT, on_signal);
 
@@ -167,8 +197,10 @@ int main(int argc, char** argv) {
       const double wall = seconds_since(t0);
       const double rate = static_cast<double>(p.events - events0) / wall;
       const double left = wall / std::max(1e-9, p.t - t_start) * (p.t_end - p.t);
-      std::fprintf(stderr, "simulate: t = %.1f / %.1f (%.1f%%), %.3g events/s, about %.0f s left\n",
-                   p.t, p.t_end, 100 * p.t / p.t_end, rate, left);
+      char text[160];
+      std::snprintf(text, sizeof text, "t = %.1f / %.1f (%.1f%%), %.3g events/s, about %.0f s left",
+                    p.t, p.t_end, 100 * p.t / p.t_end, rate, left);
+      log.line(text);
     };
     hooks.checkpoint_due = [&] {
       return g_signal != 0 || seconds_since(last_ckpt) >= checkpoint_every;
@@ -179,8 +211,9 @@ int main(int argc, char** argv) {
     };
     hooks.stop_requested = [&] { return g_signal != 0; };
     if (!sim->run(hooks)) {
-      std::cerr << "simulate: stopped by signal " << g_signal << " at t = " << sim->time()
-                << "; checkpoint in " << ckpt.string() << ", rerun with --resume\n";
+      log.line("stopped by signal " + std::to_string(g_signal) +
+               " at t = " + number(sim->time(), 6) + "; checkpoint in " + ckpt.string() +
+               ", rerun with --resume");
       return 1;
     }
     const double wall = seconds_since(t0);
@@ -189,6 +222,10 @@ int main(int argc, char** argv) {
     rec.code_version = io::code_version();
     io::write_run_h5(out_file, rec);
     fs::remove(ckpt);
+    log.line("wrote " + out_file + " at t = " + number(sim->time(), 6) + " after " +
+                 number(wall, 4) + " s, " +
+                 std::to_string(sim->engine().counts().total() - events0) + " events",
+             !quiet);
 
     auto summary = run_summary(*sim, out_file, wall, events0);
     summary["start_profile"] = start_file;

@@ -158,7 +158,7 @@ for s in 1 2; do
   fi
 done
 make "${MAKE_ARGS[@]}" -j2 pipeline > make_d.log 2>&1 || { tail -20 make_d.log; fail "rerun after the kill"; }
-grep -q "simulate: resumed from results/tiny/dissipative/d1/seed1/RUN.h5.ckpt" make_d.log ||
+grep -q "simulate: results/tiny/dissipative/d1/seed1/RUN.h5: resumed from results/tiny/dissipative/d1/seed1/RUN.h5.ckpt" make_d.log ||
   fail "the rerun did not resume d1/seed1 from its checkpoint"
 echo "make_concurrent: the rerun: $(grep "resumed from" make_d.log | tr '\n' ';')"
 check_complete "after the kill and rerun"

@@ -271,7 +271,7 @@ done
 ckpts_a=$(find "$slurm_r" -name 'RUN.h5.ckpt' | wc -l)
 done_a=$(find "$slurm_r" -name 'RUN.h5' | wc -l)
 [ "$ckpts_a" -ge 1 ] || fail "no checkpoint after the interrupt ($tmp/interrupt.log)"
-[ "$(count 'simulate: stopped by signal 15' "$tmp/interrupt.log")" = "$ckpts_a" ] ||
+[ "$(count 'simulate: .*: stopped by signal 15' "$tmp/interrupt.log")" = "$ckpts_a" ] ||
   fail "interrupt: not every stopped simulate left a checkpoint ($tmp/interrupt.log)"
 say "interrupt: SIGINT to make after $(($(date +%s) - t)) s: $ckpts_a jobs cancelled with" \
   "checkpoints (SIGTERM), queue empty; runs already done: $done_a"
@@ -295,8 +295,8 @@ submitted_a=$(count '^srun_simulate: sim-.*: N = ' "$tmp/interrupt.log")
 submitted=$(count '^srun_simulate: sim-.*: N = ' "$tmp/slurm.log")
 resubmitted=$(count 'resubmitting \(1 of' "$tmp/slurm.log")
 allocated=$(count '_slurm_rpc_allocate_resources JobId=' "$tmp/log/slurmctld.log")
-stopped=$(count 'simulate: stopped by signal 15' "$tmp/slurm.log")
-resumed=$(count 'simulate: resumed from .* at t = [0-9.]*[1-9]' "$tmp/slurm.log")
+stopped=$(count 'simulate: .*: stopped by signal 15' "$tmp/slurm.log")
+resumed=$(count 'simulate: .*: resumed from .* at t = [0-9.]*[1-9]' "$tmp/slurm.log")
 check() { # what, got, want
   [ "$2" = "$3" ] || fail "$1: $2, expected $3 (logs: $tmp/slurm.log, $tmp/log/slurmctld.log)"
   say "  $1: $2"
