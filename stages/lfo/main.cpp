@@ -3,15 +3,18 @@
 //
 //   lfo --out DIR/LFO.h5 [--segment 100] [--omega-lo 0.0628] [--omega-hi W] RUN.h5 [RUN.h5 ...]
 //
-// Per run, over t >= t_eq: a_0, the Welch PSD of z_cm (segments of --segment time units),
-// omega_0, FWHM and Q of its highest peak in [--omega-lo, --omega-hi] (default omega_hi =
-// omega_d / 2, omega_d from the run's RUN.json), the drift; across seeds their means and
-// standard errors and the mean spectrum. Writes LFO.h5 and, beside it, lfo/spectrum.csv and
+// Per run, over t >= t_eq: a_0; the oscillator fit of z_cm (omega_0, gamma, Q = omega_0 / gamma,
+// s_osc, s_slow with their errors; fitted up to --omega-hi, default omega_d / 2, omega_d from
+// the run's RUN.json; started from the peak of a Welch PSD of segments of --segment time units);
+// the Welch peak (omega_peak, FWHM, Q_peak) in [--omega-lo, --omega-hi] of a Welch PSD whose
+// segment is chosen from the fitted gamma; the drift; across seeds their means and standard
+// errors and the mean spectrum. Writes LFO.h5 and, beside it, lfo/spectrum.csv and
 // lfo/summary.csv (docs/FORMATS.md). The family fits across diameters are the fit stage's.
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <utility>
 
 #include "analysis/lfo.h"
 #include "core/number_text.h"
@@ -57,13 +60,17 @@ int run(const std::vector<std::string>& inputs, const std::string& out,
   std::vector<analysis::RunLfo> runs;
   for (const auto& f : inputs) runs.push_back(analyse_run(f, opt));
   core::LfoRecord rec;
+  const std::size_t n_runs = runs.size();
+  std::vector<std::string> notes;
   try {
-    rec = analysis::reduce_lfo(runs, opt);
+    rec = analysis::reduce_lfo(std::move(runs), opt, notes);
   } catch (const std::invalid_argument& e) {
     throw io::InputError(e.what());
   }
-  if (runs.size() == 1)
-    std::cerr << "lfo: warning: one seed: omega_0, FWHM and Q have no standard error\n";
+  for (const auto& note : notes) std::cerr << "lfo: " << note << "\n";
+  if (n_runs == 1)
+    std::cerr << "lfo: warning: one seed: the fitted values carry their fit's errors, "
+                 "omega_peak, FWHM and Q_peak none\n";
   io::write_lfo_h5(out, rec);
   std::cout << nlohmann::json{{"d", rec.d},
                               {"N", rec.N},
@@ -76,6 +83,18 @@ int run(const std::vector<std::string>& inputs, const std::string& out,
                               {"fwhm_err", rec.fwhm.err},
                               {"Q", rec.Q.value},
                               {"Q_err", rec.Q.err},
+                              {"gamma", rec.gamma.value},
+                              {"gamma_err", rec.gamma.err},
+                              {"s_osc", rec.s_osc.value},
+                              {"s_osc_err", rec.s_osc.err},
+                              {"s_slow", rec.s_slow.value},
+                              {"s_slow_err", rec.s_slow.err},
+                              {"omega_peak", rec.omega_peak.value},
+                              {"omega_peak_err", rec.omega_peak.err},
+                              {"Q_peak", rec.Q_peak.value},
+                              {"Q_peak_err", rec.Q_peak.err},
+                              {"fits_converged", rec.fits_converged},
+                              {"segment", rec.segment},
                               {"out", out},
                               {"drift_over_a0", rec.drift_over_a0.value},
                               {"drift_over_a0_err", rec.drift_over_a0.err}}
@@ -88,18 +107,21 @@ int run(const std::vector<std::string>& inputs, const std::string& out,
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "lfo: the low-frequency oscillation spectrum of z_cm (a_0, omega_0, FWHM, Q) of one S_d "
-      "over its seeds"};
+      "lfo: the low-frequency oscillation of z_cm of one S_d over its seeds: a_0, an oscillator "
+      "fit (omega_0, gamma, Q) and the Welch peak (omega_peak, FWHM, Q_peak)"};
   std::vector<std::string> inputs;
   std::string out;
   analysis::LfoOptions opt;
   app.add_option("--out", out, "output file (LFO.h5)")->required();
-  app.add_option("--segment", opt.segment, "Welch segment length [time units]")
+  app.add_option("--segment", opt.segment,
+                 "Welch segment of the spectrum that starts the oscillator fit [time units]; the "
+                 "Welch-peak estimator chooses its own from the fitted gamma")
       ->capture_default_str();
   app.add_option("--omega-lo", opt.omega_lo, "lower end of the peak search band [sqrt(g/d_1)]")
       ->capture_default_str();
   app.add_option("--omega-hi", opt.omega_hi,
-                 "upper end of the peak search band [sqrt(g/d_1)] (default omega_d / 2)");
+                 "upper end of the peak search band and of the oscillator fit [sqrt(g/d_1)] "
+                 "(default omega_d / 2)");
   app.add_option("inputs", inputs, "RUN.h5 files of one S_d")->required();
   return io::parse_and_run("lfo", app, argc, argv, [&] { return run(inputs, out, opt); });
 }

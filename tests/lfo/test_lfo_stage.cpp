@@ -1,12 +1,14 @@
 // The lfo stage binary (build/bin/lfo) on synthetic RUN.h5 files: a known sinusoid plus white
-// noise as z_cm, a synthetic family whose a_0 and omega_0 follow known power laws, and every
-// bad-input case of the stage (exit 2, a message naming the problem, nothing written).
+// noise as z_cm, a noise-driven damped oscillator of known omega_0 and gamma, a synthetic family
+// whose a_0 and omega_0 follow known power laws, and every bad-input case of the stage (exit 2,
+// a message naming the problem, nothing written).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
@@ -165,17 +167,24 @@ TEST_F(LfoStage, SinusoidPlusNoise) {
   ASSERT_EQ(a.size(), 2u);
   EXPECT_NEAR(a[0], s1, 1e-13 * s1);
   EXPECT_NEAR(a[1], s2, 1e-13 * s2);
-  // omega_0 within a tenth of a bin (2 pi / 100) of the tone, in each run.
+  // The Welch peak within a tenth of a bin of the tone, in each run. A tone has no width, so
+  // the segment is the longest that leaves 4 segments in the window of 50001 samples.
   const double bin = h5.attr_double("/", "d_omega");
-  EXPECT_NEAR(bin, 2 * pi / 100, 1e-9);
-  for (double w : h5.doubles("runs/omega_0")) EXPECT_NEAR(w, 1.03, 0.1 * bin);
-  EXPECT_NEAR(j["omega_0"].get<double>(), 1.03, 0.1 * bin);
+  const double segment = h5.attr_double("/", "segment");
+  EXPECT_EQ(h5.attr_int("/", "segments"), 4);
+  EXPECT_NEAR(bin, 2 * pi / segment, 1e-9);
+  EXPECT_GE(h5.attr_int("/", "segment_samples"), 19000);
+  EXPECT_NE(h5.attr_string("/", "segment_choice").find("capped"), std::string::npos);
+  for (double w : h5.doubles("runs/omega_peak")) EXPECT_NEAR(w, 1.03, 0.1 * bin);
+  EXPECT_NEAR(j["omega_peak"].get<double>(), 1.03, 0.1 * bin);
+  // The oscillator fit keeps the tone's frequency (its damping is below the resolution).
+  for (double w : h5.doubles("runs/omega_0")) EXPECT_NEAR(w, 1.03, 0.1 * 2 * pi / 100);
   std::printf(
-      "[ measured ] stage: a_0 = %.6f (exact %.6f), omega_0 = %.5f (tone 1.03, %.3f bins)\n",
-      j["a_0"].get<double>(), 0.5 * (s1 + s2), j["omega_0"].get<double>(),
-      (j["omega_0"].get<double>() - 1.03) / bin);
+      "[ measured ] stage: a_0 = %.6f (exact %.6f), omega_peak = %.5f, omega_0 (fit) = %.5f "
+      "(tone 1.03), segment %.1f\n",
+      j["a_0"].get<double>(), 0.5 * (s1 + s2), j["omega_peak"].get<double>(),
+      j["omega_0"].get<double>(), segment);
   EXPECT_EQ(h5.attr_int("/", "n_seeds"), 2);
-  EXPECT_EQ(h5.attr_int("/", "segments"), 9);        // 50000 samples, segments of 10000, hop 5000
   EXPECT_EQ(h5.attr_double("/", "omega_hi"), 15.0);  // omega_d / 2
   // The spectrum tables: written up to 1.25 omega_d, identical in HDF5 and CSV.
   const auto omega = h5.doubles("spectrum/omega");
@@ -189,13 +198,104 @@ TEST_F(LfoStage, SinusoidPlusNoise) {
   EXPECT_EQ(csv.columns[1], psd);
   const auto summary = io::read_csv((dir_ / "d1" / "lfo" / "summary.csv").string());
   ASSERT_EQ(summary.columns[0].size(), 1u);
+  ASSERT_EQ(summary.columns.size(), 24u);
   EXPECT_EQ(summary.columns[3][0], j["a_0"].get<double>());
+  EXPECT_EQ(summary.columns[14][0], j["omega_peak"].get<double>());
   // Parseval on the written part: the tone's variance A^2 / 2 plus the share of the white
   // noise's variance below omega_max (the noise is flat up to pi / dt).
   double var_in = 0;
   for (double v : psd) var_in += v * bin;
   const double expected = 0.05 * 0.05 / 2 + 0.02 * 0.02 * (omega.back() + 0.5 * bin) / (pi / 0.01);
   EXPECT_NEAR(var_in / expected, 1.0, 0.03);
+}
+
+// x'' + gamma x' + omega_0^2 x = noise around z = 5, sampled every dt by the exact update of its
+// state (the propagator exp(A dt) plus a kick of covariance Sigma - P Sigma P^T), from its
+// stationary state; one generator per run, called at t = 0, dt, 2 dt, ...
+std::function<double(double, test_support::Rng&)> damped_oscillator(double omega_0, double gamma,
+                                                                    double s, double dt) {
+  struct State {
+    double P[2][2], L[2][2], x = 0, v = 0;
+    bool started = false;
+  };
+  auto st = std::make_shared<State>();
+  const double w1 = std::sqrt(omega_0 * omega_0 - 0.25 * gamma * gamma);
+  const double e = std::exp(-0.5 * gamma * dt), c = std::cos(w1 * dt), sn = std::sin(w1 * dt),
+               b = gamma / (2 * w1);
+  const double P[2][2] = {{e * (c + b * sn), e * sn / w1},
+                          {-omega_0 * omega_0 * e * sn / w1, e * (c - b * sn)}};
+  const double S0 = s * s, S1 = omega_0 * omega_0 * s * s;
+  // K = Sigma - P Sigma P^T and its Cholesky factor.
+  const double k00 = S0 - (P[0][0] * P[0][0] * S0 + P[0][1] * P[0][1] * S1);
+  const double k01 = -(P[0][0] * P[1][0] * S0 + P[0][1] * P[1][1] * S1);
+  const double k11 = S1 - (P[1][0] * P[1][0] * S0 + P[1][1] * P[1][1] * S1);
+  const double l00 = std::sqrt(k00), l10 = k01 / l00, l11 = std::sqrt(k11 - l10 * l10);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) st->P[i][j] = P[i][j];
+  st->L[0][0] = l00;
+  st->L[1][0] = l10;
+  st->L[1][1] = l11;
+  return [st, s, omega_0](double, test_support::Rng& rng) {
+    if (!st->started) {
+      st->x = s * rng.normal();
+      st->v = omega_0 * s * rng.normal();
+      st->started = true;
+    }
+    const double out = 5 + st->x;
+    const double n0 = rng.normal(), n1 = rng.normal();
+    const double x = st->P[0][0] * st->x + st->P[0][1] * st->v + st->L[0][0] * n0;
+    const double v =
+        st->P[1][0] * st->x + st->P[1][1] * st->v + st->L[1][0] * n0 + st->L[1][1] * n1;
+    st->x = x;
+    st->v = v;
+    return out;
+  };
+}
+
+TEST_F(LfoStage, DampedOscillatorRecoversOmegaAndGamma) {
+  const double omega_0 = 1.1, gamma = 0.3, dt = 0.01;
+  std::string files;
+  for (std::uint64_t seed : {1u, 2u}) {
+    Synthetic s = syn(1, seed);
+    s.t_end = 1100;  // a window of 1000 time units
+    s.z = damped_oscillator(omega_0, gamma, 0.05, dt);
+    files += " " + write_run("dho" + std::to_string(seed) + ".h5", s);
+  }
+  const auto target = dir_ / "dho" / "LFO.h5";
+  std::string out, err;
+  ASSERT_EQ(lfo("--out " + target.string() + files, &out, &err), 0) << err;
+  const auto j = last_json(out);
+  const double w = j["omega_0"], w_err = j["omega_0_err"], g = j["gamma"], g_err = j["gamma_err"];
+  std::printf(
+      "[ measured ] stage DHO: omega_0 = %.4f +- %.4f (true %.4f), gamma = %.4f +- %.4f (true "
+      "%.4f), Q = %.3f +- %.3f (true %.3f), s_osc = %.4f +- %.4f (true 0.05), omega_peak = %.4f, "
+      "Q_peak = %.3f, segment %.1f\n",
+      w, w_err, omega_0, g, g_err, gamma, j["Q"].get<double>(), j["Q_err"].get<double>(),
+      omega_0 / gamma, j["s_osc"].get<double>(), j["s_osc_err"].get<double>(),
+      j["omega_peak"].get<double>(), j["Q_peak"].get<double>(), j["segment"].get<double>());
+  EXPECT_EQ(j["fits_converged"], 2);
+  EXPECT_GT(w_err, 0);
+  EXPECT_GT(g_err, 0);
+  EXPECT_NEAR(w, omega_0, 3 * w_err);
+  EXPECT_NEAR(g, gamma, 3 * g_err);
+  EXPECT_NEAR(j["Q"].get<double>(), omega_0 / gamma, 3 * j["Q_err"].get<double>());
+  EXPECT_NEAR(j["s_osc"].get<double>(), 0.05, 3 * j["s_osc_err"].get<double>());
+  EXPECT_LT(j["s_slow"].get<double>(), 0.01);
+  // The PSD of a resonance peaks at sqrt(omega_0^2 - gamma^2 / 2) = 1.079; the Welch peak finds
+  // it to a fraction of the width.
+  EXPECT_NEAR(j["omega_peak"].get<double>(), 1.079, 0.1);
+  // The segment resolves gamma by 5 bins: 10 pi / gamma = 104.7 time units, 18 segments.
+  const io::H5Reader h5(target.string());
+  EXPECT_NEAR(h5.attr_double("/", "segment"), 10 * pi / g, 0.02);
+  EXPECT_GE(h5.attr_double("/", "bins_per_gamma"), 5.0);
+  EXPECT_GE(h5.attr_int("/", "segments"), 4);
+  EXPECT_EQ(h5.int64s("runs/converged"), (std::vector<std::int64_t>{1, 1}));
+  for (double x : h5.doubles("runs/fit_chi2_dof")) {
+    EXPECT_GT(x, 0.4);
+    EXPECT_LT(x, 2.0);
+  }
+  EXPECT_EQ(h5.doubles("runs/gamma").size(), 2u);
+  EXPECT_EQ(h5.attr_double("/", "gamma"), g);
 }
 
 TEST_F(LfoStage, FamilyFitRecoversKnownExponents) {

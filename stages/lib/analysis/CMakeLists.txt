@@ -4,6 +4,7 @@ add_library(granular_analysis STATIC
   fields.cpp
   statistics.cpp
   lfo.cpp
+  oscillator.cpp
 )
 target_include_directories(granular_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(granular_analysis PUBLIC granular_core Eigen3::Eigen PkgConfig::FFTW3)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "analysis/powerlaw_fit.h"
@@ -64,8 +65,8 @@ std::size_t segment_samples(const std::string& file, const RunLfo& r, std::size_
   return M;
 }
 
-// The peak of the run's spectrum in its search band, with the warnings it deserves.
-void find_run_peak(const std::string& file, RunLfo& r, const LfoOptions& opt) {
+// The search band [omega_lo, omega_hi] of the run, checked against the sampling.
+void set_band(const std::string& file, RunLfo& r, const LfoOptions& opt) {
   const double nyquist = pi / r.dt;
   r.omega_hi = opt.omega_hi > 0 ? opt.omega_hi : r.omega_d / 2;
   if (!(r.omega_hi > 0))
@@ -74,22 +75,48 @@ void find_run_peak(const std::string& file, RunLfo& r, const LfoOptions& opt) {
   if (r.omega_hi <= opt.omega_lo || r.omega_hi > nyquist)
     bad(file + ": search band [" + num(opt.omega_lo) + ", " + num(r.omega_hi) +
         "]: need omega_lo < omega_hi <= pi/dt = " + num(nyquist));
+}
+
+Peak band_peak(const std::string& file, const Spectrum& spectrum, double omega_lo,
+               double omega_hi) {
   try {
-    r.peak = find_peak(r.spectrum, opt.omega_lo, r.omega_hi);
+    return find_peak(spectrum, omega_lo, omega_hi);
   } catch (const std::invalid_argument& e) {
     bad(file + ": " + e.what() + "; use a longer --segment or a wider band");
   }
+}
+
+// The Welch peak of the run's spectrum in its search band, with the warnings it deserves.
+void find_run_peak(RunLfo& r, const LfoOptions& opt, std::vector<std::string>& notes) {
+  const std::string& file = r.file;
+  r.peak = band_peak(file, r.spectrum, opt.omega_lo, r.omega_hi);
   if (!std::isfinite(r.peak.fwhm))
     bad(file + ": the z_cm spectrum's peak at omega = " + num(r.peak.omega0) +
         " has no half-maximum crossing on either side; no width can be given");
   if (!r.peak.resolved)
-    r.notes.push_back("warning: " + file +
-                      ": no resolved peak in the band: no local maximum reaches half of the "
-                      "highest bin, at omega = " +
-                      num(r.peak.omega0) + "; omega_0 is that bin");
+    notes.push_back("warning: " + file +
+                    ": no resolved peak in the band: no local maximum reaches half of the "
+                    "highest bin, at omega = " +
+                    num(r.peak.omega0) + "; omega_peak is that bin");
   else if (!r.peak.interpolated)
-    r.notes.push_back("warning: " + file + ": the peak at omega = " + num(r.peak.omega0) +
-                      " could not be interpolated; omega_0 is its bin centre");
+    notes.push_back("warning: " + file + ": the peak at omega = " + num(r.peak.omega0) +
+                    " could not be interpolated; omega_peak is its bin centre");
+}
+
+// The oscillator fit of the window, started from the pilot spectrum's peak.
+void fit_run(RunLfo& r, std::span<const double> x, const LfoOptions& opt) {
+  const Peak pilot = band_peak(r.file, r.spectrum, opt.omega_lo, r.omega_hi);
+  r.start = start_from_peak(r.spectrum, pilot);
+  OscillatorOptions o;
+  o.omega_max = r.omega_hi;
+  try {
+    r.fit = fit_oscillator(x, r.dt, r.start, o);
+  } catch (const std::invalid_argument& e) {
+    bad(r.file + ": observables/z_cm: " + e.what());
+  }
+  if (!r.fit.converged)
+    r.notes.push_back("warning: " + r.file + ": the oscillator fit did not converge: " +
+                      r.fit.reason + "; its values are kept, flagged converged = 0");
 }
 
 }  // namespace
@@ -128,12 +155,18 @@ RunLfo analyse_run_lfo(const std::string& file, std::span<const double> t,
   for (std::size_t i = 0; i < n; ++i) dev2[i] = (x[i] - r.z_mean) * (x[i] - r.z_mean);
   r.a_0_err_blocked = mean_blocked(dev2).err / (2 * r.a_0);
   r.drift = quarter_drift(x);
-  r.spectrum = welch_psd(x, r.dt, M);
-  find_run_peak(file, r, opt);
-  r.notes.push_back(file + ": " + std::to_string(n) + " samples, " +
-                    std::to_string(r.spectrum.segments) + " segments of " + std::to_string(M) +
-                    ": a_0 = " + num(r.a_0) + ", omega_0 = " + num(r.peak.omega0) +
-                    ", FWHM = " + num(r.peak.fwhm) + ", Q = " + num(r.peak.Q));
+  set_band(file, r, opt);
+  r.spectrum = welch_psd(x, r.dt, M);  // the pilot, replaced in reduce_lfo
+  fit_run(r, x, opt);
+  r.window.assign(x.begin(), x.end());
+  const auto& f = r.fit;
+  r.notes.push_back(file + ": " + std::to_string(n) + " samples: a_0 = " + num(r.a_0) +
+                    ", oscillator fit omega_0 = " + num(f.omega_0) + " +- " + num(f.omega_0_err) +
+                    ", gamma = " + num(f.gamma) + " +- " + num(f.gamma_err) + ", Q = " + num(f.Q) +
+                    " +- " + num(f.Q_err) + ", s_osc = " + num(f.s_osc) +
+                    ", s_slow = " + num(f.s_slow) + ", chi2/dof = " + num(f.chi2_dof) + " over " +
+                    std::to_string(f.bins) + " bins (started at omega_0 = " + num(r.start.omega_0) +
+                    ", gamma = " + num(r.start.gamma) + ")");
   return r;
 }
 
@@ -149,8 +182,7 @@ void check_same_system(const std::vector<RunLfo>& runs) {
           ", l = " + num(b.l) + ", omega_d = " + num(b.omega_d) + " differs from " + a.file +
           " (d = " + num(a.d) + ", N = " + std::to_string(a.N) + ", l = " + num(a.l) +
           ", omega_d = " + num(a.omega_d) + "): give the seeds of one S_d");
-    if (b.spectrum.segment_samples != a.spectrum.segment_samples ||
-        std::abs(b.dt - a.dt) > 1e-9 * a.dt)
+    if (std::abs(b.dt - a.dt) > 1e-9 * a.dt)
       bad(b.file + ": sampling dt = " + num(b.dt) + " differs from " + a.file +
           " (dt = " + num(a.dt) + "); the spectra cannot be averaged");
     for (std::size_t k = 0; k < i; ++k)
@@ -160,12 +192,58 @@ void check_same_system(const std::vector<RunLfo>& runs) {
   }
 }
 
+// One Welch segment for all seeds: the sharpest fitted peak (smallest gamma among the converged
+// fits, else the pilot's starting gamma) resolved by 5 bins, within the shortest window.
+void welch_peaks(std::vector<RunLfo>& runs, const LfoOptions& opt, core::LfoRecord& o,
+                 std::vector<std::string>& notes) {
+  double gamma = std::numeric_limits<double>::infinity(), gamma_start = gamma;
+  std::size_t n = runs.front().window.size();
+  for (const auto& r : runs) {
+    if (r.fit.converged) gamma = std::min(gamma, r.fit.gamma);
+    gamma_start = std::min(gamma_start, r.start.gamma);
+    n = std::min(n, r.window.size());
+  }
+  const bool from_fit = std::isfinite(gamma);
+  const SegmentChoice c = choose_welch_segment(from_fit ? gamma : gamma_start, runs.front().dt, n);
+  o.segment = static_cast<double>(c.samples) * runs.front().dt;
+  o.segment_samples = static_cast<std::int64_t>(c.samples);
+  o.segments = static_cast<std::int64_t>(c.segments);
+  o.bins_per_gamma = c.bins_per_gamma;
+  o.segment_choice =
+      std::string(from_fit ? "" : "no converged fit, from the starting gamma: ") + c.reason;
+  notes.push_back("Welch segment " + num(o.segment) + " (" + std::to_string(c.samples) +
+                  " samples): " + o.segment_choice);
+  if (c.capped) notes.push_back("warning: the Welch peak is resolved by fewer than 5 bins");
+  for (auto& r : runs) {
+    r.spectrum = welch_psd(r.window, r.dt, c.samples);
+    find_run_peak(r, opt, notes);
+  }
+}
+
 template <class Get>
 core::ValueErr over_seeds(const std::vector<RunLfo>& runs, Get get) {
   std::vector<double> v;
   for (const auto& r : runs) v.push_back(get(r));
   const auto e = mean_over_replicas(v);
   return {e.value, e.err};
+}
+
+// A fitted value over seeds: the mean, with the larger of the seeds' standard error and the
+// pooled fit error sqrt(sum sigma_i^2) / R (non-finite fit errors, of a singular fit, count as 0),
+// so that seeds agreeing by chance, or a single seed, do not make the value exact.
+template <class Get, class GetErr>
+core::ValueErr fitted_over_seeds(const std::vector<RunLfo>& runs, Get get, GetErr get_err,
+                                 double* pooled_out = nullptr) {
+  core::ValueErr v = over_seeds(runs, get);
+  double pooled = 0;
+  for (const auto& r : runs) {
+    const double e = get_err(r);
+    if (std::isfinite(e)) pooled += e * e;
+  }
+  pooled = std::sqrt(pooled) / static_cast<double>(runs.size());
+  v.err = std::max(v.err, pooled);
+  if (pooled_out) *pooled_out = pooled;
+  return v;
 }
 
 // The seed-averaged spectrum (written up to max(omega_hi, 1.25 omega_d)) and its peak.
@@ -197,24 +275,47 @@ void mean_spectrum(const std::vector<RunLfo>& runs, const LfoOptions& opt, core:
   o.psd_err = psd_err;
 }
 
+void fit_means(const std::vector<RunLfo>& runs, core::LfoRecord& o) {
+  o.omega_0 = fitted_over_seeds(
+      runs, [](const RunLfo& r) { return r.fit.omega_0; },
+      [](const RunLfo& r) { return r.fit.omega_0_err; }, &o.omega_0_err_floor);
+  o.gamma = fitted_over_seeds(
+      runs, [](const RunLfo& r) { return r.fit.gamma; },
+      [](const RunLfo& r) { return r.fit.gamma_err; });
+  o.Q = fitted_over_seeds(
+      runs, [](const RunLfo& r) { return r.fit.Q; }, [](const RunLfo& r) { return r.fit.Q_err; });
+  o.s_osc = fitted_over_seeds(
+      runs, [](const RunLfo& r) { return r.fit.s_osc; },
+      [](const RunLfo& r) { return r.fit.s_osc_err; });
+  o.s_slow = fitted_over_seeds(
+      runs, [](const RunLfo& r) { return r.fit.s_slow; },
+      [](const RunLfo& r) { return r.fit.s_slow_err; });
+  for (const auto& r : runs) {
+    o.fits_converged += r.fit.converged ? 1 : 0;
+    o.fit_chi2_dof_max = std::max(o.fit_chi2_dof_max, r.fit.chi2_dof);
+  }
+}
+
 void seed_means(const std::vector<RunLfo>& runs, core::LfoRecord& o) {
   const RunLfo& first = runs.front();
   const std::size_t R = runs.size();
   o.a_0 = over_seeds(runs, [](const RunLfo& r) { return r.a_0; });
-  o.omega_0 = over_seeds(runs, [](const RunLfo& r) { return r.peak.omega0; });
+  fit_means(runs, o);
+  o.omega_peak = over_seeds(runs, [](const RunLfo& r) { return r.peak.omega0; });
   // A peak located on the bin grid is uncertain by at least the quantisation error of one bin,
-  // d_omega / sqrt(12) per run: seeds that agree to the bin do not make omega_0 exact.
-  o.omega_0_err_floor = first.spectrum.d_omega / std::sqrt(12.0 * static_cast<double>(R));
-  o.omega_0.err = std::max(o.omega_0.err, o.omega_0_err_floor);
+  // d_omega / sqrt(12) per run: seeds that agree to the bin do not make omega_peak exact.
+  o.omega_peak_err_floor = first.spectrum.d_omega / std::sqrt(12.0 * static_cast<double>(R));
+  o.omega_peak.err = std::max(o.omega_peak.err, o.omega_peak_err_floor);
   o.fwhm = over_seeds(runs, [](const RunLfo& r) { return r.peak.fwhm; });
-  o.Q = over_seeds(runs, [](const RunLfo& r) { return r.peak.Q; });
+  o.Q_peak = over_seeds(runs, [](const RunLfo& r) { return r.peak.Q; });
   // A relaxing bed drifts the same way in every seed; noise averages out over seeds.
   o.drift_over_a0 = over_seeds(runs, [](const RunLfo& r) { return r.drift / r.a_0; });
   if (R == 1) o.drift_over_a0.err = std::nan("");
-  o.error_kind = "replicas";
+  o.error_kind = "replicas (fitted values: at least the pooled fit error)";
   if (R == 1) {
     o.a_0.err = first.a_0_err_blocked;
-    o.error_kind = "single seed: blocking for a_0, none for the rest";
+    o.error_kind =
+        "single seed: blocking for a_0, the fit's errors for the fitted values, none for the rest";
   }
   double within = 0, drift_max = 0;
   for (const auto& r : runs) {
@@ -232,9 +333,26 @@ core::LfoRun run_row(const RunLfo& r) {
   w.seed = static_cast<std::int64_t>(r.seed);
   w.a_0 = r.a_0;
   w.a_0_err_blocked = r.a_0_err_blocked;
-  w.omega_0 = r.peak.omega0;
+  const auto& f = r.fit;
+  w.omega_0 = f.omega_0;
+  w.omega_0_err = f.omega_0_err;
+  w.gamma = f.gamma;
+  w.gamma_err = f.gamma_err;
+  w.Q = f.Q;
+  w.Q_err = f.Q_err;
+  w.s_osc = f.s_osc;
+  w.s_osc_err = f.s_osc_err;
+  w.s_slow = f.s_slow;
+  w.s_slow_err = f.s_slow_err;
+  w.s_floor = f.s_floor;
+  w.nu = f.nu;
+  w.fit_chi2_dof = f.chi2_dof;
+  w.fit_deviance_per_bin = f.deviance_per_bin;
+  w.converged = f.converged ? 1 : 0;
+  w.fit_reason = f.reason;
+  w.omega_peak = r.peak.omega0;
   w.fwhm = r.peak.fwhm;
-  w.Q = r.peak.Q;
+  w.Q_peak = r.peak.Q;
   w.psd_peak = r.peak.psd_peak;
   w.z_mean = r.z_mean;
   w.t_window = r.t_window;
@@ -246,7 +364,8 @@ core::LfoRun run_row(const RunLfo& r) {
 
 }  // namespace
 
-core::LfoRecord reduce_lfo(const std::vector<RunLfo>& runs, const LfoOptions& opt) {
+core::LfoRecord reduce_lfo(std::vector<RunLfo> runs, const LfoOptions& opt,
+                           std::vector<std::string>& notes) {
   if (runs.empty()) bad("lfo: no runs");
   check_same_system(runs);
   const RunLfo& first = runs.front();
@@ -257,9 +376,8 @@ core::LfoRecord reduce_lfo(const std::vector<RunLfo>& runs, const LfoOptions& op
   o.omega_d = first.omega_d;
   o.family = first.family;
   o.n_seeds = static_cast<std::int64_t>(runs.size());
-  o.segment = opt.segment;
-  o.segment_samples = static_cast<std::int64_t>(first.spectrum.segment_samples);
-  o.segments = static_cast<std::int64_t>(first.spectrum.segments);
+  o.segment_pilot = opt.segment;
+  welch_peaks(runs, opt, o, notes);
   o.dt = first.dt;
   o.d_omega = first.spectrum.d_omega;
   o.omega_lo = opt.omega_lo;
@@ -272,7 +390,6 @@ core::LfoRecord reduce_lfo(const std::vector<RunLfo>& runs, const LfoOptions& op
   }
   return o;
 }
-
 namespace {
 
 // The fit inputs: one family, each diameter once, errors usable as weights.

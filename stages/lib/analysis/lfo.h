@@ -1,11 +1,19 @@
 // The low-frequency oscillation of the bed's centre of mass (docs/PHYSICS.md section 4) and the
 // family fits across diameters. Per run, over the measurement window t >= t_eq: a_0 = sample
-// standard deviation of z_cm (n - 1 denominator); the Welch PSD of z_cm - mean (spectrum.h);
-// omega_0, FWHM and Q from the highest local maximum in [omega_lo, omega_hi] (find_peak;
-// default omega_hi = omega_d / 2); the drift (mean of the window's last quarter minus its
-// first's). Across seeds: means and standard errors (mean_over_replicas; with a single seed
-// a_0_err comes from block averaging of (z - mean)^2 and the other errors are 0) and the mean
-// spectrum. Family fits: a_0 = C d^(1/2), a_0 = C d^beta over all d and over d <= kSmallD,
+// standard deviation of z_cm (n - 1 denominator); two estimators of the oscillation:
+//   - the oscillator fit (oscillator.h): omega_0, gamma, Q = omega_0 / gamma, s_osc, s_slow,
+//     with standard errors from the Fisher information, fitted up to omega_hi (default
+//     omega_d / 2), started from the peak of a pilot Welch PSD of segments of LfoOptions::segment;
+//   - the Welch peak (spectrum.h): omega_peak, FWHM and Q_peak = omega_peak / FWHM of the highest
+//     local maximum in [omega_lo, omega_hi] (find_peak) of a Welch PSD whose segment is chosen
+//     from the data (choose_welch_segment: the smallest fitted gamma over the seeds spans at
+//     least 5 bins, but the shortest window holds at least 4 segments), one segment for all the
+//     seeds of an S_d so that their spectra average;
+// and the drift (mean of the window's last quarter minus its first's). Across seeds: means and
+// standard errors (mean_over_replicas; the errors of the fitted values are at least the pooled
+// fit error sqrt(sum sigma_i^2) / R, so a single seed keeps its fit's error; with a single seed
+// a_0_err comes from block averaging of (z - mean)^2 and the Welch values' errors are 0) and the
+// mean spectrum. Family fits: a_0 = C d^(1/2), a_0 = C d^beta over all d and over d <= kSmallD,
 // omega_0 as a weighted mean and as C_omega d^omega_slope (powerlaw_fit.h).
 // Bad input throws std::invalid_argument with a message naming the file; no I/O here.
 #pragma once
@@ -15,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/oscillator.h"
 #include "analysis/spectrum.h"
 #include "core/lfo_record.h"
 
@@ -24,7 +33,7 @@ namespace analysis {
 inline constexpr double kSmallD = 1.0;
 
 struct LfoOptions {
-  double segment = 100;                          // Welch segment length [time units]
+  double segment = 100;  // pilot Welch segment (starting values of the fit) [time units]
   double omega_lo = 2 * std::numbers::pi / 100;  // peak search band [sqrt(g/d_1)]
   double omega_hi = 0;                           // 0: omega_d / 2
 };
@@ -39,8 +48,11 @@ struct RunLfo {
   double a_0 = 0, a_0_err_blocked = 0;
   double drift = 0;  // z_cm mean of the window's last quarter minus its first quarter's
   double omega_hi = 0;
-  Spectrum spectrum;
-  Peak peak;
+  std::vector<double> window;  // z_cm over t >= t_eq, for the Welch spectrum of reduce_lfo
+  OscillatorStart start;       // from the pilot spectrum's peak
+  OscillatorFit fit;
+  Spectrum spectrum;               // the Welch PSD of the chosen segment (set by reduce_lfo)
+  Peak peak;                       // its peak
   std::vector<std::string> notes;  // warnings and a one-line summary, for the log
 };
 
@@ -53,8 +65,10 @@ RunLfo analyse_run_lfo(const std::string& file, std::span<const double> t,
                        const LfoOptions& opt);
 
 // The seeds of one S_d (checked to be one system with one sampling) reduced to its record
-// (code_version left empty).
-core::LfoRecord reduce_lfo(const std::vector<RunLfo>& runs, const LfoOptions& opt);
+// (code_version left empty): chooses the Welch segment, computes each run's Welch spectrum and
+// peak, averages over seeds. notes receives warnings and the segment choice.
+core::LfoRecord reduce_lfo(std::vector<RunLfo> runs, const LfoOptions& opt,
+                           std::vector<std::string>& notes);
 
 // The family fits over the LFO records of one family's diameters (files: where each was read,
 // for messages). Needs two or more diameters, one family, no diameter twice, and a_0_err,

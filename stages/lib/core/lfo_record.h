@@ -11,11 +11,20 @@ struct ValueErr {
   double value = 0, err = 0;
 };
 
-// One seed's oscillation (LFO.h5 runs/*).
+// One seed's oscillation (LFO.h5 runs/*): the oscillator fit (analysis/oscillator.h) and the
+// Welch peak (analysis/spectrum.h) of its z_cm.
 struct LfoRun {
   std::string file;
   std::int64_t seed = 0;
-  double a_0 = 0, a_0_err_blocked = 0, omega_0 = 0, fwhm = 0, Q = 0, psd_peak = 0;
+  double a_0 = 0, a_0_err_blocked = 0;
+  // the oscillator fit: omega_0, gamma, Q = omega_0 / gamma, the terms' standard deviations
+  double omega_0 = 0, omega_0_err = 0, gamma = 0, gamma_err = 0, Q = 0, Q_err = 0;
+  double s_osc = 0, s_osc_err = 0, s_slow = 0, s_slow_err = 0, s_floor = 0, nu = 0;
+  double fit_chi2_dof = 0, fit_deviance_per_bin = 0;
+  std::int64_t converged = 0;  // 0/1
+  std::string fit_reason;      // why not converged, "" when converged
+  // the Welch peak: omega_peak, its FWHM and Q_peak = omega_peak / fwhm
+  double omega_peak = 0, fwhm = 0, Q_peak = 0, psd_peak = 0;
   double z_mean = 0, t_window = 0, drift = 0;
   std::int64_t resolved = 0, interpolated = 0;  // 0/1 (analysis::Peak)
 };
@@ -24,12 +33,20 @@ struct LfoRecord {
   std::string family, code_version, error_kind;
   double d = 0, l = 0, omega_d = 0;
   std::int64_t N = 0, n_seeds = 0;
-  double segment = 0, dt = 0, d_omega = 0, omega_lo = 0, omega_hi = 0;
+  // the Welch segment chosen from the data (segment_choice says why), and the --segment of the
+  // spectrum that gave the fit its starting values
+  double segment = 0, segment_pilot = 0, bins_per_gamma = 0;
+  std::string segment_choice;
+  double dt = 0, d_omega = 0, omega_lo = 0, omega_hi = 0;
   std::int64_t segment_samples = 0, segments = 0;
-  ValueErr a_0, omega_0, fwhm, Q;  // means over seeds and their standard errors
-  double a_0_err_within = 0, omega_0_err_floor = 0;
+  // Means over seeds and their standard errors. omega_0, gamma, Q, s_osc, s_slow: the
+  // oscillator fit; omega_peak, fwhm, Q_peak: the Welch peak.
+  ValueErr a_0, omega_0, fwhm, Q;
+  ValueErr gamma, s_osc, s_slow, omega_peak, Q_peak;
+  double a_0_err_within = 0, omega_0_err_floor = 0, omega_peak_err_floor = 0;
   double omega_0_mean_spectrum = 0, fwhm_mean_spectrum = 0, Q_mean_spectrum = 0;
-  std::int64_t peaks_resolved = 0;
+  std::int64_t peaks_resolved = 0, fits_converged = 0;
+  double fit_chi2_dof_max = 0;
   ValueErr drift_over_a0;  // err NaN with one seed
   double drift_max_over_a0 = 0;
   std::vector<std::string> inputs;

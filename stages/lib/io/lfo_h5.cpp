@@ -28,10 +28,32 @@ void write_lfo_csvs(const fs::path& dir, const core::LfoRecord& r) {
   write_csv((dir / "spectrum.csv").string(),
             {"omega [sqrt(g/d_1)]", "psd [d_1^2 sqrt(d_1/g)]", "psd_err [d_1^2 sqrt(d_1/g)]"},
             {r.omega, r.psd, r.psd_err}, comment);
+  // The columns before omega_d are those of the first layout; the rest were added after it.
   write_csv((dir / "summary.csv").string(),
-            {"d [d_1]", "N [1]", "n_seeds [1]", "a_0 [d_1]", "a_0_err [d_1]",
-             "omega_0 [sqrt(g/d_1)]", "omega_0_err [sqrt(g/d_1)]", "fwhm [sqrt(g/d_1)]",
-             "fwhm_err [sqrt(g/d_1)]", "Q [1]", "Q_err [1]", "omega_d [sqrt(g/d_1)]"},
+            {"d [d_1]",
+             "N [1]",
+             "n_seeds [1]",
+             "a_0 [d_1]",
+             "a_0_err [d_1]",
+             "omega_0 [sqrt(g/d_1)]",
+             "omega_0_err [sqrt(g/d_1)]",
+             "fwhm [sqrt(g/d_1)]",
+             "fwhm_err [sqrt(g/d_1)]",
+             "Q [1]",
+             "Q_err [1]",
+             "omega_d [sqrt(g/d_1)]",
+             "gamma [sqrt(g/d_1)]",
+             "gamma_err [sqrt(g/d_1)]",
+             "omega_peak [sqrt(g/d_1)]",
+             "omega_peak_err [sqrt(g/d_1)]",
+             "Q_peak [1]",
+             "Q_peak_err [1]",
+             "s_osc [d_1]",
+             "s_osc_err [d_1]",
+             "s_slow [d_1]",
+             "s_slow_err [d_1]",
+             "fits_converged [1]",
+             "segment [sqrt(d_1/g)]"},
             {{r.d},
              {static_cast<double>(r.N)},
              {static_cast<double>(r.n_seeds)},
@@ -43,7 +65,19 @@ void write_lfo_csvs(const fs::path& dir, const core::LfoRecord& r) {
              {r.fwhm.err},
              {r.Q.value},
              {r.Q.err},
-             {r.omega_d}},
+             {r.omega_d},
+             {r.gamma.value},
+             {r.gamma.err},
+             {r.omega_peak.value},
+             {r.omega_peak.err},
+             {r.Q_peak.value},
+             {r.Q_peak.err},
+             {r.s_osc.value},
+             {r.s_osc.err},
+             {r.s_slow.value},
+             {r.s_slow.err},
+             {static_cast<double>(r.fits_converged)},
+             {r.segment}},
             comment);
 }
 
@@ -55,15 +89,34 @@ void value_attr(H5Writer& h5, const std::string& name, const core::ValueErr& v) 
 
 // The columns of /runs, in the order they are written.
 const std::pair<const char*, double core::LfoRun::*> kRunDoubles[] = {
-    {"a_0", &core::LfoRun::a_0},           {"omega_0", &core::LfoRun::omega_0},
-    {"fwhm", &core::LfoRun::fwhm},         {"Q", &core::LfoRun::Q},
-    {"psd_peak", &core::LfoRun::psd_peak}, {"z_mean", &core::LfoRun::z_mean},
-    {"t_window", &core::LfoRun::t_window}, {"a_0_err_blocked", &core::LfoRun::a_0_err_blocked},
-    {"drift", &core::LfoRun::drift}};
+    {"a_0", &core::LfoRun::a_0},
+    {"omega_0", &core::LfoRun::omega_0},
+    {"fwhm", &core::LfoRun::fwhm},
+    {"Q", &core::LfoRun::Q},
+    {"psd_peak", &core::LfoRun::psd_peak},
+    {"z_mean", &core::LfoRun::z_mean},
+    {"t_window", &core::LfoRun::t_window},
+    {"a_0_err_blocked", &core::LfoRun::a_0_err_blocked},
+    {"drift", &core::LfoRun::drift},
+    {"omega_0_err", &core::LfoRun::omega_0_err},
+    {"gamma", &core::LfoRun::gamma},
+    {"gamma_err", &core::LfoRun::gamma_err},
+    {"Q_err", &core::LfoRun::Q_err},
+    {"s_osc", &core::LfoRun::s_osc},
+    {"s_osc_err", &core::LfoRun::s_osc_err},
+    {"s_slow", &core::LfoRun::s_slow},
+    {"s_slow_err", &core::LfoRun::s_slow_err},
+    {"s_floor", &core::LfoRun::s_floor},
+    {"nu", &core::LfoRun::nu},
+    {"fit_chi2_dof", &core::LfoRun::fit_chi2_dof},
+    {"fit_deviance_per_bin", &core::LfoRun::fit_deviance_per_bin},
+    {"omega_peak", &core::LfoRun::omega_peak},
+    {"Q_peak", &core::LfoRun::Q_peak}};
 const std::pair<const char*, std::int64_t core::LfoRun::*> kRunInts[] = {
     {"seed", &core::LfoRun::seed},
     {"resolved", &core::LfoRun::resolved},
-    {"interpolated", &core::LfoRun::interpolated}};
+    {"interpolated", &core::LfoRun::interpolated},
+    {"converged", &core::LfoRun::converged}};
 
 void write_lfo_runs(H5Writer& h5, const core::LfoRecord& r) {
   for (const auto& [name, member] : kRunInts) {
@@ -76,9 +129,13 @@ void write_lfo_runs(H5Writer& h5, const core::LfoRecord& r) {
     for (const auto& x : r.runs) v.push_back(x.*member);
     h5.write(std::string("runs/") + name, v);
   }
-  std::vector<std::string> files;
-  for (const auto& x : r.runs) files.push_back(x.file);
+  std::vector<std::string> files, reasons;
+  for (const auto& x : r.runs) {
+    files.push_back(x.file);
+    reasons.push_back(x.fit_reason);
+  }
   h5.write_strings("runs/file", files);
+  h5.write_strings("runs/fit_reason", reasons);
 }
 
 void write_lfo_attrs(H5Writer& h5, const core::LfoRecord& r) {
@@ -89,6 +146,9 @@ void write_lfo_attrs(H5Writer& h5, const core::LfoRecord& r) {
   h5.attr("/", "family", r.family);
   h5.attr("/", "n_seeds", r.n_seeds);
   h5.attr("/", "segment", r.segment);
+  h5.attr("/", "segment_pilot", r.segment_pilot);
+  h5.attr("/", "segment_choice", r.segment_choice);
+  h5.attr("/", "bins_per_gamma", r.bins_per_gamma);
   h5.attr("/", "segment_samples", r.segment_samples);
   h5.attr("/", "segments", r.segments);
   h5.attr("/", "dt", r.dt);
@@ -101,6 +161,14 @@ void write_lfo_attrs(H5Writer& h5, const core::LfoRecord& r) {
   h5.attr("/", "omega_0_err_floor", r.omega_0_err_floor);
   value_attr(h5, "fwhm", r.fwhm);
   value_attr(h5, "Q", r.Q);
+  value_attr(h5, "gamma", r.gamma);
+  value_attr(h5, "s_osc", r.s_osc);
+  value_attr(h5, "s_slow", r.s_slow);
+  value_attr(h5, "omega_peak", r.omega_peak);
+  h5.attr("/", "omega_peak_err_floor", r.omega_peak_err_floor);
+  value_attr(h5, "Q_peak", r.Q_peak);
+  h5.attr("/", "fits_converged", r.fits_converged);
+  h5.attr("/", "fit_chi2_dof_max", r.fit_chi2_dof_max);
   h5.attr("/", "omega_0_mean_spectrum", r.omega_0_mean_spectrum);
   h5.attr("/", "fwhm_mean_spectrum", r.fwhm_mean_spectrum);
   h5.attr("/", "Q_mean_spectrum", r.Q_mean_spectrum);
@@ -141,7 +209,12 @@ void read_lfo_runs(const H5Reader& h, core::LfoRecord& r) {
       throw InputError(h.path() + ": runs/" + name + ": " + std::to_string(n) +
                        " values, runs/file has " + std::to_string(files.size()));
   };
-  for (std::size_t i = 0; i < files.size(); ++i) r.runs[i].file = files[i];
+  const auto reasons = h.strings("runs/fit_reason");
+  check(reasons.size(), "fit_reason");
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    r.runs[i].file = files[i];
+    r.runs[i].fit_reason = reasons[i];
+  }
   for (const auto& [name, member] : kRunDoubles) {
     const auto v = h.doubles(std::string("runs/") + name);
     check(v.size(), name);
@@ -182,12 +255,23 @@ core::LfoRecord read_lfo_h5(const std::string& path) {
   r.omega_0 = value_err(h, "omega_0", true);
   r.fwhm = value_err(h, "fwhm");
   r.Q = value_err(h, "Q");
+  r.gamma = value_err(h, "gamma", true);
+  r.s_osc = value_err(h, "s_osc", true);
+  r.s_slow = value_err(h, "s_slow");
+  r.omega_peak = value_err(h, "omega_peak", true);
+  r.Q_peak = value_err(h, "Q_peak");
+  r.fits_converged = h.attr_int("/", "fits_converged");
+  r.segment_choice = h.attr_string("/", "segment_choice");
   r.code_version = h.attr_string("/", "code_version");
   r.error_kind = h.attr_string("/", "error_kind");
   r.inputs = h.attr_strings("/", "inputs");
   for (const auto& [name, v] : {std::pair<const char*, double*>{"l", &r.l},
                                 {"omega_d", &r.omega_d},
                                 {"segment", &r.segment},
+                                {"segment_pilot", &r.segment_pilot},
+                                {"bins_per_gamma", &r.bins_per_gamma},
+                                {"omega_peak_err_floor", &r.omega_peak_err_floor},
+                                {"fit_chi2_dof_max", &r.fit_chi2_dof_max},
                                 {"dt", &r.dt},
                                 {"d_omega", &r.d_omega},
                                 {"omega_lo", &r.omega_lo},
