@@ -4,6 +4,7 @@
 // a message naming the problem, nothing written).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -284,9 +285,12 @@ TEST_F(LfoStage, DampedOscillatorRecoversOmegaAndGamma) {
   // The PSD of a resonance peaks at sqrt(omega_0^2 - gamma^2 / 2) = 1.079; the Welch peak finds
   // it to a fraction of the width.
   EXPECT_NEAR(j["omega_peak"].get<double>(), 1.079, 0.1);
-  // The segment resolves gamma by 5 bins: 10 pi / gamma = 104.7 time units, 18 segments.
+  // The segment resolves the smaller fitted gamma of the two seeds by 5 bins: 10 pi / gamma.
   const io::H5Reader h5(target.string());
-  EXPECT_NEAR(h5.attr_double("/", "segment"), 10 * pi / g, 0.02);
+  const auto gammas = h5.doubles("runs/gamma");
+  ASSERT_EQ(gammas.size(), 2u);
+  const double g_min = std::min(gammas[0], gammas[1]);
+  EXPECT_NEAR(h5.attr_double("/", "segment"), 10 * pi / g_min, dt);
   EXPECT_GE(h5.attr_double("/", "bins_per_gamma"), 5.0);
   EXPECT_GE(h5.attr_int("/", "segments"), 4);
   EXPECT_EQ(h5.int64s("runs/converged"), (std::vector<std::int64_t>{1, 1}));
@@ -294,7 +298,6 @@ TEST_F(LfoStage, DampedOscillatorRecoversOmegaAndGamma) {
     EXPECT_GT(x, 0.4);
     EXPECT_LT(x, 2.0);
   }
-  EXPECT_EQ(h5.doubles("runs/gamma").size(), 2u);
   EXPECT_EQ(h5.attr_double("/", "gamma"), g);
 }
 

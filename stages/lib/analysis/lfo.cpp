@@ -108,7 +108,7 @@ void fit_run(RunLfo& r, std::span<const double> x, const LfoOptions& opt) {
   const Peak pilot = band_peak(r.file, r.spectrum, opt.omega_lo, r.omega_hi);
   r.start = start_from_peak(r.spectrum, pilot);
   OscillatorOptions o;
-  o.omega_max = r.omega_hi;
+  o.omega_max = std::min(r.omega_hi, leakage_band_top(r.start.omega_0, r.start.gamma, r.t_window));
   try {
     r.fit = fit_oscillator(x, r.dt, r.start, o);
   } catch (const std::invalid_argument& e) {

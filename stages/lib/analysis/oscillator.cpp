@@ -126,6 +126,10 @@ double expected_periodogram(const OscillatorModel& m, double dt, std::size_t n, 
          m.var_slow * slow_unit(m.nu, dt, n, k) + m.var_floor * dt / pi;
 }
 
+double leakage_band_top(double omega_0, double gamma, double T) {
+  return omega_0 * std::max(3.0, std::sqrt(0.05 * gamma * T));
+}
+
 OscillatorStart start_from_peak(const Spectrum& s, const Peak& p) {
   // The Hann window widens a resonance by about its own resolution; never start below 2 bins.
   const double fwhm = std::isfinite(p.fwhm) ? p.fwhm : 4 * s.d_omega;

@@ -24,8 +24,12 @@
 // a chi^2 likelihood would ignore); and the expectation of the periodogram is known in closed
 // form for this model, so neither the steep w^-4 fall of the oscillator nor the Nyquist
 // frequency biases the fit (a plain Whittle fit to S(w) sees the window's leakage above the
-// peak as a broader resonance). The periodogram at the Fourier frequencies k >= 1 does not
-// depend on the mean, so subtracting the sample mean costs nothing.
+// peak as a broader resonance). What the expectation cannot fix: the mismatch of the window's
+// ends leaks power falling as w^-2 into every bin, shared by all of them, while the oscillator
+// falls as w^-4; the leak's share of a bin is about w^2 / (gamma T omega_0^2), and where it is
+// large the bins are neither independent nor exponential (chi2_dof grows, s_osc is biased
+// low). Keep the band below leakage_band_top (a share of 5 %). The periodogram at the Fourier
+// frequencies k >= 1 does not depend on the mean, so subtracting the sample mean costs nothing.
 //
 // The optimisation is Fisher scoring (Gauss-Newton for the Whittle likelihood) with
 // Levenberg-Marquardt damping and simple bounds. Parameters: ln omega_0, ln gamma, ln s_osc^2,
@@ -68,6 +72,11 @@ struct OscillatorStart {
   double omega_0 = 0, gamma = 0;
 };
 OscillatorStart start_from_peak(const Spectrum& spectrum, const Peak& peak);
+
+// The top of a fit band where the window's end leak stays below 5 % of the oscillator's
+// spectrum: omega_0 sqrt(0.05 gamma T), but at least 3 omega_0 (the band must hold the peak's
+// upper flank).
+double leakage_band_top(double omega_0, double gamma, double T);
 
 struct OscillatorOptions {
   double omega_max = 0;  // top of the fit band [rad/time]; 0: half the Nyquist frequency
