@@ -2,8 +2,9 @@
 // family fits across diameters. Per run, over the measurement window t >= t_eq: a_0 = sample
 // standard deviation of z_cm (n - 1 denominator); two estimators of the oscillation:
 //   - the oscillator fit (oscillator.h): omega_0, gamma, Q = omega_0 / gamma, s_osc, s_slow,
-//     with standard errors from the Fisher information, fitted up to omega_hi (default
-//     omega_d / 2), started from the peak of a pilot Welch PSD of segments of LfoOptions::segment;
+//     with standard errors from the Fisher information, fitted up to the lower of omega_hi
+//     (default omega_d / 2) and leakage_band_top, started from the peak of a pilot Welch PSD
+//     of segments of LfoOptions::segment;
 //   - the Welch peak (spectrum.h): omega_peak, FWHM and Q_peak = omega_peak / FWHM of the highest
 //     local maximum in [omega_lo, omega_hi] (find_peak) of a Welch PSD whose segment is chosen
 //     from the data (choose_welch_segment: the smallest fitted gamma over the seeds spans at
