@@ -319,6 +319,34 @@ inline Claim claim_beta(const Family& f, const Criteria& crit) {
   return c;
 }
 
+// The log-log slope of the Welch peak's omega_peak against d (Birge-scaled, dof n - 2); NaN when
+// it cannot be fitted.
+inline Value peak_slope(const Family& f) {
+  std::vector<double> d, w, e;
+  for (const auto& s : f.sds)
+    d.push_back(s.d), w.push_back(s.omega_peak.v), e.push_back(s.omega_peak.err);
+  try {
+    const auto fit = analysis::fit_power_law(d, w, e);
+    return {fit.beta, fit.beta_err, static_cast<double>(fit.dof), fit.err_scale};
+  } catch (const std::invalid_argument&) {
+    return {NAN, NAN, NAN, 1};
+  }
+}
+
+// A version-2 claim about the oscillator is inconclusive when the fit of some run did not
+// converge.
+inline void require_converged_fits(Claim& c, const Family& f) {
+  std::string u;
+  for (const auto& sd : f.sds)
+    if (sd.fits_converged < sd.lfo_seeds)
+      u += (u.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
+           std::to_string(sd.fits_converged) + "/" + std::to_string(sd.lfo_seeds) + ")";
+  if (!u.empty()) {
+    c.measured += "; oscillator fits not converged (converged / seeds): " + u;
+    c.verdict = Verdict::inconclusive;
+  }
+}
+
 // A version-1 claim about the LFO peaks is inconclusive when lfo did not resolve the peak of
 // every run.
 inline void require_resolved_peaks(Claim& c, const Family& f) {
@@ -338,13 +366,21 @@ inline Claim claim_omega(const Family& f, const Criteria& crit) {
                            : "; inconclusive when lfo did not resolve the LFO peak of "
                              "every run"));
   c.range = all_d(f);
-  const Value& slope = f.fit.omega_slope;
+  // Version 2: the oscillator's omega_0 (FIT.h5); version 1: the Welch peak's, fitted here as
+  // the fit stage fits omega_0.
+  const Value slope = crit.oscillator ? f.fit.omega_slope : peak_slope(f);
   c.value = slope.v;
-  c.measured = "slope = " + pm(slope.v, err_of(slope, crit), 3) + " (chi2/dof " +
-               fmt(slope.err_scale * slope.err_scale, 3) + " or less); weighted mean omega_0 = " +
-               pm(f.fit.omega_mean.v, err_of(f.fit.omega_mean, crit), 4);
+  c.measured = std::string(crit.oscillator ? "oscillator" : "Welch peak") +
+               " slope = " + pm(slope.v, err_of(slope, crit), 3) + " (chi2/dof " +
+               (slope.err_scale > 1 ? fmt(slope.err_scale * slope.err_scale, 3) : "<= 1") + ")";
+  if (crit.oscillator)
+    c.measured +=
+        "; weighted mean omega_0 = " + pm(f.fit.omega_mean.v, err_of(f.fit.omega_mean, crit), 4);
   c.verdict = consistent_with(slope.v, err_of(slope, crit), 0.0, tolerance(crit, slope.dof));
-  if (!crit.oscillator) require_resolved_peaks(c, f);
+  if (crit.oscillator)
+    require_converged_fits(c, f);
+  else
+    require_resolved_peaks(c, f);
   return c;
 }
 
@@ -473,12 +509,17 @@ inline Claim claim_peaks_sharpen(const Family& f, const Criteria& crit) {
                  "\"z_cm(t) is seen to become ... closer to a harmonic oscillation with a clearly "
                  "defined frequency as d -> 0, as increasingly steep peaks in the Fourier "
                  "transforms indicate (not shown)\"",
-                 change_criterion("Q = omega_0 / FWHM", +1, crit));
+                 change_criterion(crit.oscillator ? "Q = omega_0 / gamma (oscillator)"
+                                                  : "Q = omega_peak / FWHM (Welch peak)",
+                                  +1, crit));
   c.range = all_d(f);
-  const auto p = points(f, &Sd::Q);
+  const auto p = points(f, crit.oscillator ? &Sd::Q : &Sd::Q_peak);
   if (!p.empty()) c.measured = largest_to_smallest("Q", p.front(), p.back(), 3);
   judge_change(c, p, +1, crit);
-  if (!crit.oscillator) require_resolved_peaks(c, f);
+  if (crit.oscillator)
+    require_converged_fits(c, f);
+  else
+    require_resolved_peaks(c, f);
   return c;
 }
 

@@ -155,38 +155,46 @@ inline Figure fig3_csv(const Study& s, const fs::path& dir) {
 
 inline Figure fig4_csv(const Study& s, const fs::path& dir) {
   Figure f{"fig4", "fig4.gp", {"fig4.csv"}, family_legend(s)};
-  Columns c(12);
+  Columns c(15);
   for (std::size_t k = 0; k < s.families.size(); ++k) {
     const auto& fam = s.families[k];
+    const Fit& fit = fam.fit;
     // The free fit over the small d that the a_0 ~ d^(1/2) claim tests (the other fit lines
     // span every d); drawn only over its own diameters (last column).
     const auto& small = small_d_fit(fam);
     for (const auto& sd : fam.sds) {
       const bool in_small = small.ok && sd.d <= small.max * (1 + 1e-12);
-      const double row[12] = {static_cast<double>(k),
-                              sd.d,
-                              sd.a_0.v,
-                              sd.a_0.err,
-                              fam.fit.C_half.v * std::sqrt(sd.d),
-                              fam.fit.C.v * std::pow(sd.d, fam.fit.beta.v),
-                              sd.omega_0.v,
-                              sd.omega_0.err,
-                              fam.fit.omega_mean.v,
-                              fam.fit.omega_amp.v * std::pow(sd.d, fam.fit.omega_slope.v),
-                              small.ok ? small.C * std::pow(sd.d, small.beta.v) : 0.0,
-                              in_small ? 1.0 : 0.0};
-      for (int j = 0; j < 12; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
+      const double row[15] = {
+          static_cast<double>(k),
+          sd.d,
+          sd.a_0.v,
+          sd.a_0.err,
+          fam.fit.C_half.v * std::sqrt(sd.d),
+          fam.fit.C.v * std::pow(sd.d, fam.fit.beta.v),
+          sd.omega_0.v,
+          sd.omega_0.err,
+          fam.fit.omega_mean.v,
+          fam.fit.omega_amp.v * std::pow(sd.d, fam.fit.omega_slope.v),
+          small.ok ? small.C * std::pow(sd.d, small.beta.v) : 0.0,
+          in_small ? 1.0 : 0.0,
+          sd.gamma.v,
+          sd.gamma.err,
+          fit.gamma_ok ? fit.gamma_amp.v * std::pow(sd.d, fit.gamma_slope.v) : 0.0};
+      for (int j = 0; j < 15; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
     }
   }
   io::write_csv((dir / "fig4.csv").string(),
                 {"family [1]", "d [d_1]", "a_0 [d_1]", "a_0_err [d_1]", "a_0_fit_half [d_1]",
                  "a_0_fit_beta [d_1]", "omega_0 [sqrt(g/d_1)]", "omega_0_err [sqrt(g/d_1)]",
                  "omega_0_mean [sqrt(g/d_1)]", "omega_0_fit_slope [sqrt(g/d_1)]",
-                 "a_0_fit_small_d [d_1]", "in_small_d_fit [1]"},
+                 "a_0_fit_small_d [d_1]", "in_small_d_fit [1]", "gamma [sqrt(g/d_1)]",
+                 "gamma_err [sqrt(g/d_1)]", "gamma_fit [sqrt(g/d_1)]"},
                 c,
                 provenance(s,
-                           "Fig. 4: LFO amplitude and frequency per S_d (lfo), fits (fit): "
-                           "a_0 = C_half d^(1/2), a_0 = C d^beta, omega_0 = C_w d^slope; "
+                           "Fig. 4: LFO amplitude, frequency and damping per S_d (lfo: "
+                           "omega_0 and gamma of the oscillator model), fits (fit): "
+                           "a_0 = C_half d^(1/2), a_0 = C d^beta, omega_0 = C_w d^slope, "
+                           "gamma = C_g d^slope_g (gamma_fit 0 when not fitted); "
                            "a_0_fit_small_d: a_0 = C_s d^beta_s over the S_d with "
                            "in_small_d_fit = 1 (d <= " +
                                (s.families.empty() ? std::string("?")
@@ -197,17 +205,18 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
 
 inline Figure fig5_csv(const Study& s, const fs::path& dir) {
   Figure f{"fig5", "fig5.gp", {"fig5_spectra.csv", "fig5_q.csv"}, family_legend(s)};
-  Columns c(5), q(9);
+  Columns c(5), q(13);
   for (std::size_t k = 0; k < s.families.size(); ++k)
     for (const auto& sd : s.families[k].sds) {
       for (std::size_t i = 0; i < sd.omega.size(); ++i) {
         const double row[5] = {static_cast<double>(k), sd.d, sd.omega[i], sd.psd[i], sd.psd_err[i]};
         for (int j = 0; j < 5; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
       }
-      const double r2[9] = {static_cast<double>(k), sd.d,           sd.Q.v,    sd.Q.err,
-                            sd.omega_0.v,           sd.omega_0.err, sd.fwhm.v, sd.fwhm.err,
-                            sd.Q_mean_spectrum};
-      for (int j = 0; j < 9; ++j) q[static_cast<std::size_t>(j)].push_back(r2[j]);
+      const double r2[13] = {static_cast<double>(k), sd.d,           sd.Q.v,        sd.Q.err,
+                             sd.omega_0.v,           sd.omega_0.err, sd.fwhm.v,     sd.fwhm.err,
+                             sd.Q_mean_spectrum,     sd.Q_peak.v,    sd.Q_peak.err, sd.omega_peak.v,
+                             sd.omega_peak.err};
+      for (int j = 0; j < 13; ++j) q[static_cast<std::size_t>(j)].push_back(r2[j]);
     }
   io::write_csv((dir / "fig5_spectra.csv").string(),
                 {"family [1]", "d [d_1]", "omega [sqrt(g/d_1)]", "psd [d_1^2 sqrt(d_1/g)]",
@@ -216,8 +225,12 @@ inline Figure fig5_csv(const Study& s, const fs::path& dir) {
   io::write_csv((dir / "fig5_q.csv").string(),
                 {"family [1]", "d [d_1]", "Q [1]", "Q_err [1]", "omega_0 [sqrt(g/d_1)]",
                  "omega_0_err [sqrt(g/d_1)]", "fwhm [sqrt(g/d_1)]", "fwhm_err [sqrt(g/d_1)]",
-                 "Q_mean_spectrum [1]"},
-                q, provenance(s, "Fig. 5: LFO peak quality Q = omega_0 / FWHM per S_d (lfo)"));
+                 "Q_mean_spectrum [1]", "Q_peak [1]", "Q_peak_err [1]", "omega_peak [sqrt(g/d_1)]",
+                 "omega_peak_err [sqrt(g/d_1)]"},
+                q,
+                provenance(s,
+                           "Fig. 5: LFO quality per S_d (lfo): Q = omega_0 / gamma of the "
+                           "oscillator model; Q_peak = omega_peak / fwhm of the Welch peak"));
   return f;
 }
 

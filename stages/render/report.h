@@ -132,23 +132,32 @@ inline std::string section_fig4(const Study& s, const Figure& f, const std::vect
   o += "(a) a_0 = sigma(z_cm) vs d, log-log, with the one-parameter fit a_0 = C d^(1/2) "
        "(gray) and the free fits a_0 = C d^beta over every d (dashed) and over d <= " +
        (s.families.empty() ? std::string("?") : fmt(s.families.front().fit.small_d.max)) +
-       ", the fit the claim tests (dotted); (b) omega_0, the highest peak of the z_cm spectrum, vs "
-       "d with the weighted mean "
-       "(dashed). a_0 ~ d^(1/2): " +
+       ", the fit the claim tests (dotted); (b) omega_0 of the oscillator model (a damped "
+       "harmonic oscillator driven by noise, with a slow background, fitted to each run's "
+       "z_cm spectrum) vs d with the weighted mean (dashed); (c) its damping rate gamma with "
+       "the fit gamma = C d^slope (dashed): a damping that shrinks with d would make the mode "
+       "sharper as d -> 0, one that stays put says the mode itself is macroscopic. "
+       "a_0 ~ d^(1/2): " +
        verdicts_for(claims, "a0_sqrt_d") +
        "; omega_0 constant: " + verdicts_for(claims, "omega0_constant") +
        ". The last column is the steadiness check (z_cm mean of the window's last quarter minus "
        "its first quarter's, in units of a_0, mean over seeds): " +
        verdicts_for(claims, "steady_state") + ".\n\n";
-  Table t({"family", "d [d_1]", "a_0 [d_1]", "omega_0 [sqrt(g/d_1)]", "seeds", "z_cm drift [a_0]"});
+  Table t({"family", "d [d_1]", "a_0 [d_1]", "s_osc [d_1]", "s_slow [d_1]", "omega_0 [sqrt(g/d_1)]",
+           "gamma [sqrt(g/d_1)]", "Q = omega_0/gamma", "omega_peak (Welch) [sqrt(g/d_1)]",
+           "fits converged / seeds", "z_cm drift [a_0]"});
   for (const auto& fam : s.families)
     for (const auto& sd : fam.sds)
       t.row({family_label(fam.name), fmt(sd.d), pm(sd.a_0.v, sd.a_0.err),
-             pm(sd.omega_0.v, sd.omega_0.err), std::to_string(sd.lfo_seeds),
+             pm(sd.s_osc.v, sd.s_osc.err), pm(sd.s_slow.v, sd.s_slow.err),
+             pm(sd.omega_0.v, sd.omega_0.err), pm(sd.gamma.v, sd.gamma.err, 3),
+             pm(sd.Q.v, sd.Q.err, 3), pm(sd.omega_peak.v, sd.omega_peak.err),
+             std::to_string(sd.fits_converged) + " / " + std::to_string(sd.lfo_seeds),
              pm(sd.drift.v, sd.drift.err, 3)});
   o += t.str();
   Table ft({"family", "C (a_0 = C d^1/2)", "chi2/dof", "beta, all d", "chi2/dof", "beta, small d",
-            "chi2/dof", "mean omega_0", "chi2/dof", "omega_0 slope", "chi2/dof"});
+            "chi2/dof", "mean omega_0", "chi2/dof", "omega_0 slope", "chi2/dof", "gamma slope",
+            "chi2/dof"});
   // chi2/dof of a fit from its Birge ratio when it exceeds 1 ("<= 1" otherwise).
   const auto chi2 = [](const Value& v) {
     return v.err_scale > 1 ? fmt(v.err_scale * v.err_scale, 3) : std::string("<= 1");
@@ -162,7 +171,10 @@ inline std::string section_fig4(const Study& s, const Figure& f, const std::vect
                   : "n/a (" + sf.why + ")",
             sf.ok ? chi2(sf.beta) : "n/a", pm(fam.fit.omega_mean.v, fam.fit.omega_mean.err),
             chi2(fam.fit.omega_mean), pm(fam.fit.omega_slope.v, fam.fit.omega_slope.err, 3),
-            fmt(fam.fit.omega_slope_chi2_dof, 3)});
+            fmt(fam.fit.omega_slope_chi2_dof, 3),
+            fam.fit.gamma_ok ? pm(fam.fit.gamma_slope.v, fam.fit.gamma_slope.err, 3)
+                             : "n/a (" + fam.fit.gamma_why + ")",
+            fam.fit.gamma_ok ? chi2(fam.fit.gamma_slope) : "n/a"});
   }
   return o +
          "Fits (weighted least squares in log space; every error includes the fit's Birge ratio "
@@ -174,15 +186,17 @@ inline std::string section_fig5(const Study& s, const Figure& f, const std::vect
   std::string o = "## Fig. 5 (beyond the paper): z_cm spectra and peak quality\n\n";
   o += image("fig5", "Fig. 5") + data_files(f);
   o += "Seed-averaged Welch power spectral density of z_cm - <z_cm> per S_d (one panel per "
-       "family) and the quality factor Q = omega_0/FWHM of the LFO peak vs d. The paper says the "
-       "peaks steepen as d -> 0 without showing it: " +
+       "family) and the quality factor Q = omega_0/gamma of the oscillator model vs d (the "
+       "table also gives the Welch peak's omega_peak/FWHM). The paper says the peaks steepen as "
+       "d -> 0 without showing it: " +
        verdicts_for(claims, "lfo_peaks_sharpen") + ".\n\n";
-  Table t({"family", "d [d_1]", "omega_0", "FWHM [sqrt(g/d_1)]", "Q", "Q of the mean spectrum",
-           "peaks resolved / seeds"});
+  Table t({"family", "d [d_1]", "Q = omega_0/gamma", "omega_peak (Welch)", "FWHM [sqrt(g/d_1)]",
+           "Q_peak = omega_peak/FWHM", "Q of the mean spectrum", "peaks resolved / seeds"});
   for (const auto& fam : s.families)
     for (const auto& sd : fam.sds)
-      t.row({family_label(fam.name), fmt(sd.d), pm(sd.omega_0.v, sd.omega_0.err),
-             pm(sd.fwhm.v, sd.fwhm.err), pm(sd.Q.v, sd.Q.err), fmt(sd.Q_mean_spectrum),
+      t.row({family_label(fam.name), fmt(sd.d), pm(sd.Q.v, sd.Q.err),
+             pm(sd.omega_peak.v, sd.omega_peak.err), pm(sd.fwhm.v, sd.fwhm.err),
+             pm(sd.Q_peak.v, sd.Q_peak.err), fmt(sd.Q_mean_spectrum),
              std::to_string(sd.peaks_resolved) + " / " + std::to_string(sd.lfo_seeds)});
   return o + t.str();
 }

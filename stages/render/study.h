@@ -59,7 +59,10 @@ struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   std::int64_t N = 0;
   Profile phi, T;
   Value I_d, J_in, I_d_over_d, T_tot, I_d_over_dT, closure, N_recovered;
-  Value a_0, omega_0, fwhm, Q;
+  Value a_0, omega_0, fwhm, Q;      // omega_0, Q = omega_0 / gamma: the oscillator model's
+  Value gamma, s_osc, s_slow;       // its damping rate and the a_0 parts of its two terms
+  Value omega_peak, Q_peak;         // the Welch peak's frequency and omega_peak / FWHM
+  std::int64_t fits_converged = 0;  // runs whose oscillator fit converged
   double Q_mean_spectrum = 0, omega_d = 0;
   // mean over seeds of the z_cm drift / a_0 (lfo's steadiness check; NaN in older LFO.h5 files
   // and, for the error, with one seed)
@@ -85,6 +88,9 @@ struct SmallDFit {
 
 struct Fit {  // FIT.h5 of a family
   Value C_half, C, beta, omega_mean, omega_amp, omega_slope;
+  Value gamma_amp, gamma_slope;  // gamma = C d^slope (when gamma_ok)
+  bool gamma_ok = false;
+  std::string gamma_why;
   SmallDFit small_d;
   double chi2_dof_half = 0, chi2_dof = 0, omega_slope_chi2_dof = 0;
   std::int64_t n_diameters = 0;
@@ -186,6 +192,12 @@ inline void read_lfo(const fs::path& file, Sd& sd) {
   sd.omega_0 = value_of(r.omega_0, seeds_dof);
   sd.fwhm = value_of(r.fwhm, seeds_dof);
   sd.Q = value_of(r.Q, seeds_dof);
+  sd.gamma = value_of(r.gamma, seeds_dof);
+  sd.s_osc = value_of(r.s_osc, seeds_dof);
+  sd.s_slow = value_of(r.s_slow, seeds_dof);
+  sd.omega_peak = value_of(r.omega_peak, seeds_dof);
+  sd.Q_peak = value_of(r.Q_peak, seeds_dof);
+  sd.fits_converged = r.fits_converged;
   sd.Q_mean_spectrum = r.Q_mean_spectrum;
   sd.omega_d = r.omega_d;
   sd.drift = value_of(r.drift_over_a0, seeds_dof);
@@ -233,6 +245,10 @@ inline Fit fit_of(const core::FitRecord& r) {
                   analysis::birge_ratio(r.omega_mean_chi2_dof)};
   f.omega_amp = fit_value(r.omega.C, r.omega.C_err, r.omega);
   f.omega_slope = fit_value(r.omega.beta, r.omega.beta_err, r.omega);
+  f.gamma_ok = r.gamma_ok;
+  f.gamma_why = r.gamma_why;
+  f.gamma_amp = fit_value(r.damping.C, r.damping.C_err, r.damping);
+  f.gamma_slope = fit_value(r.damping.beta, r.damping.beta_err, r.damping);
   f.chi2_dof_half = r.half.chi2_dof;  // NaN when dof = 0
   f.chi2_dof = r.free.chi2_dof;
   f.omega_slope_chi2_dof = r.omega.chi2_dof;

@@ -346,8 +346,11 @@ TEST_F(LfoStage, FamilyFitRecoversKnownExponents) {
   const io::H5Reader h5(fit_h5.string());
   EXPECT_EQ(h5.doubles("table/d"), (std::vector<double>{2, 1, 0.5}));
   const auto table = io::read_csv((dir_ / "family" / "fit" / "table.csv").string());
-  ASSERT_EQ(table.columns.size(), 7u);
+  ASSERT_EQ(table.columns.size(), 9u);
   EXPECT_EQ(table.columns[1], h5.doubles("table/a_0"));
+  EXPECT_EQ(table.columns[7], h5.doubles("table/gamma"));
+  EXPECT_EQ(h5.attr_int("/", "gamma_ok"), 1);
+  EXPECT_TRUE(std::isfinite(h5.attr_double("/", "gamma_slope")));
   EXPECT_TRUE(fs::exists(dir_ / "family" / "fit" / "fits.csv"));
 }
 

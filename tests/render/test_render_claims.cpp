@@ -221,19 +221,32 @@ TEST(RenderClaims, BetaOverSmallDiameters) {
 
 namespace {
 
-TEST(RenderClaims, OmegaSlopeAndUnresolvedPeaks) {
-  auto f = family("dissipative", {2, 1, 0.5}, [](double) { return 0.5; });
-  f.fit.omega_slope = {0.15, 0.1};
-  EXPECT_EQ(render::claim_omega(f, kCriteriaV1).verdict, Verdict::supported);  // 1.5 sigma
-  f.fit.omega_slope = {0.25, 0.1};
-  EXPECT_EQ(render::claim_omega(f, kCriteriaV1).verdict, Verdict::not_supported);  // 2.5 sigma
-  f.fit.omega_slope = {0.0, 0.1};
-  for (auto& s : f.sds) s.lfo_seeds = s.peaks_resolved = 3;
-  EXPECT_EQ(render::claim_omega(f, kCriteriaV1).verdict, Verdict::supported);
-  f.sds[1].peaks_resolved = 2;  // one run of d = 1 without a resolved peak
-  const auto c = render::claim_omega(f, kCriteriaV1);
+TEST(RenderClaims, OmegaSlopeOfTheOscillatorAndOfTheWelchPeak) {
+  auto f = family("dissipative", {2, 1, 0.5, 0.25, 0.125, 0.0625}, [](double) { return 0.5; });
+  for (auto& sd : f.sds) sd.lfo_seeds = sd.peaks_resolved = sd.fits_converged = 3;
+  // Version 2: the fit stage's slope of the oscillator's omega_0, nu = 6 - 2 = 4: t95 = 2.78.
+  f.fit.omega_slope = {0.15, 0.1, 4, 1};
+  EXPECT_EQ(render::claim_omega(f, kCriteriaV2).verdict, Verdict::supported);  // 1.5 sigma
+  f.fit.omega_slope = {0.30, 0.1, 4, 1};
+  EXPECT_EQ(render::claim_omega(f, kCriteriaV2).verdict, Verdict::not_supported);  // 3 sigma
+  f.fit.omega_slope = {0.25, 0.1, 4, 1};  // 2.5 sigma: beyond 2, within 2.78
+  EXPECT_EQ(render::claim_omega(f, kCriteriaV2).verdict, Verdict::supported);
+  f.sds[1].fits_converged = 2;  // one run of d = 1 whose oscillator fit did not converge
+  auto c = render::claim_omega(f, kCriteriaV2);
   EXPECT_EQ(c.verdict, Verdict::inconclusive);
   EXPECT_NE(c.measured.find("d = 1 (2/3)"), std::string::npos) << c.measured;
+  // Version 1: the Welch peaks' own slope, 2 standard errors. omega_peak = d^0.2 (1 % errors):
+  // slope 0.2, not constant; constant peaks: supported; an unresolved peak: inconclusive.
+  for (auto& sd : f.sds) sd.omega_peak = {std::pow(sd.d, 0.2), 0.01 * std::pow(sd.d, 0.2), 2, 1};
+  c = render::claim_omega(f, kCriteriaV1);
+  EXPECT_EQ(c.verdict, Verdict::not_supported) << c.measured;
+  EXPECT_NEAR(c.value, 0.2, 1e-9);
+  for (auto& sd : f.sds) sd.omega_peak = {1.1, 0.01, 2, 1};
+  EXPECT_EQ(render::claim_omega(f, kCriteriaV1).verdict, Verdict::supported);
+  f.sds[2].peaks_resolved = 2;
+  c = render::claim_omega(f, kCriteriaV1);
+  EXPECT_EQ(c.verdict, Verdict::inconclusive);
+  EXPECT_NE(c.measured.find("d = 0.5 (2/3)"), std::string::npos) << c.measured;
 }
 
 TEST(RenderClaims, SteadyWhenTheDriftIsSmallOrWithinItsErrors) {

@@ -153,7 +153,7 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
   // has two such diameters (the quasi-elastic 0.5 and 0.05; the dissipative family has one), and
   // passes through the constructed a_0 = A d there
   const auto f4 = io::read_csv((figs / "fig4.csv").string());
-  ASSERT_EQ(f4.header.size(), 12u);
+  ASSERT_EQ(f4.header.size(), 15u);
   EXPECT_EQ(f4.header[11], "in_small_d_fit [1]");
   for (std::size_t i = 0; i < f4.columns[0].size(); ++i) {
     const bool quasi_elastic = f4.columns[0][i] == 1;

@@ -108,7 +108,15 @@ void fit_run(RunLfo& r, std::span<const double> x, const LfoOptions& opt) {
   const Peak pilot = band_peak(r.file, r.spectrum, opt.omega_lo, r.omega_hi);
   r.start = start_from_peak(r.spectrum, pilot);
   OscillatorOptions o;
-  o.omega_max = std::min(r.omega_hi, leakage_band_top(r.start.omega_0, r.start.gamma, r.t_window));
+  // Below the window's end-leak limit, but wide enough for the 16 bins the fit needs: a short
+  // window (100 time units) leaks into a band that narrow, and its fit says so in chi2/dof.
+  const double leak_top = leakage_band_top(r.start.omega_0, r.start.gamma, r.t_window);
+  const double sixteen_bins = 16.5 * 2 * pi / (r.t_window + r.dt);
+  o.omega_max = std::min(r.omega_hi, std::max(leak_top, sixteen_bins));
+  if (leak_top < sixteen_bins)
+    r.notes.push_back("warning: " + r.file + ": the oscillator fit's band reaches omega = " +
+                      num(o.omega_max) + ", beyond the window's end-leak limit " + num(leak_top) +
+                      ", to hold 16 Fourier bins");
   try {
     r.fit = fit_oscillator(x, r.dt, r.start, o);
   } catch (const std::invalid_argument& e) {
@@ -470,6 +478,8 @@ core::FitRecord fit_family(const std::vector<core::LfoRecord>& sds_in,
     o.omega_0_err.push_back(s.omega_0.err);
     o.Q.push_back(s.Q.value);
     o.Q_err.push_back(s.Q.err);
+    o.gamma.push_back(s.gamma.value);
+    o.gamma_err.push_back(s.gamma.err);
     o.N.push_back(static_cast<double>(s.N));
     o.n_seeds.push_back(static_cast<double>(s.n_seeds));
     o.inputs.push_back(files_in[i]);
@@ -487,6 +497,13 @@ core::FitRecord fit_family(const std::vector<core::LfoRecord>& sds_in,
   o.omega_mean = {wm.value, wm.err};
   o.omega_mean_chi2_dof = wm.chi2_dof;
   o.omega = line(fit_power_law(o.d, o.omega_0, o.omega_0_err));
+  try {  // the damping: does the mode's width scale with d, or stay macroscopic?
+    o.damping = line(fit_power_law(o.d, o.gamma, o.gamma_err));
+    o.gamma_ok = true;
+  } catch (const std::invalid_argument& e) {
+    o.gamma_why = e.what();
+    notes.push_back("warning: no fit of gamma against d: " + o.gamma_why);
+  }
   small_d_fit(o);
   return o;
 }

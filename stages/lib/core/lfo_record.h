@@ -65,13 +65,18 @@ struct FitRecord {
   std::string family, code_version;
   std::vector<std::string> inputs;  // the LFO.h5 files, sorted by decreasing d
   // table/* [D], sorted by decreasing d
-  std::vector<double> d, N, n_seeds, a_0, a_0_err, omega_0, omega_0_err, Q, Q_err;
+  std::vector<double> d, N, n_seeds, a_0, a_0_err, omega_0, omega_0_err, Q, Q_err, gamma, gamma_err;
   std::int64_t peaks_unresolved = 0;
   FitLine half;         // a_0 = C d^(1/2)
   FitLine free;         // a_0 = C d^beta over every d
   ValueErr omega_mean;  // weighted mean of omega_0
   double omega_mean_chi2_dof = 0;
   FitLine omega;  // omega_0 = C_omega d^omega_slope
+  // gamma = C_gamma d^gamma_slope, the oscillator's damping rate (gamma_ok false, gamma_why
+  // saying why, when some S_d has no positive gamma with a positive error)
+  FitLine damping;
+  bool gamma_ok = false;
+  std::string gamma_why;
   // a_0 = C d^beta over the diameters d <= small_d_max (needs two); small_d_why says why not.
   double small_d_max = 0;
   bool small_d_ok = false;

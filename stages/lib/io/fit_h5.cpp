@@ -26,7 +26,9 @@ const std::pair<const char*, std::vector<double> core::FitRecord::*> kTable[] = 
     {"omega_0", &core::FitRecord::omega_0},
     {"omega_0_err", &core::FitRecord::omega_0_err},
     {"Q", &core::FitRecord::Q},
-    {"Q_err", &core::FitRecord::Q_err}};
+    {"Q_err", &core::FitRecord::Q_err},
+    {"gamma", &core::FitRecord::gamma},
+    {"gamma_err", &core::FitRecord::gamma_err}};
 
 void write_fit_csvs(const fs::path& dir, const core::FitRecord& r) {
   const std::vector<std::string> comment = {
@@ -34,13 +36,16 @@ void write_fit_csvs(const fs::path& dir, const core::FitRecord& r) {
       "; weighted least squares in log space, errors from the seeds"};
   write_csv((dir / "table.csv").string(),
             {"d [d_1]", "a_0 [d_1]", "a_0_err [d_1]", "omega_0 [sqrt(g/d_1)]",
-             "omega_0_err [sqrt(g/d_1)]", "Q [1]", "Q_err [1]"},
-            {r.d, r.a_0, r.a_0_err, r.omega_0, r.omega_0_err, r.Q, r.Q_err}, comment);
+             "omega_0_err [sqrt(g/d_1)]", "Q [1]", "Q_err [1]", "gamma [sqrt(g/d_1)]",
+             "gamma_err [sqrt(g/d_1)]"},
+            {r.d, r.a_0, r.a_0_err, r.omega_0, r.omega_0_err, r.Q, r.Q_err, r.gamma, r.gamma_err},
+            comment);
   write_csv((dir / "fits.csv").string(),
             {"C_half [d_1^(1/2)]", "C_half_err [d_1^(1/2)]", "chi2_dof_half [1]", "C [d_1]",
              "C_err [d_1]", "beta [1]", "beta_err [1]", "chi2_dof [1]", "omega_mean [sqrt(g/d_1)]",
              "omega_mean_err [sqrt(g/d_1)]", "omega_amp [sqrt(g/d_1)]",
-             "omega_amp_err [sqrt(g/d_1)]", "omega_slope [1]", "omega_slope_err [1]"},
+             "omega_amp_err [sqrt(g/d_1)]", "omega_slope [1]", "omega_slope_err [1]",
+             "gamma_slope [1]", "gamma_slope_err [1]", "gamma_slope_chi2_dof [1]"},
             {{r.half.C},
              {r.half.C_err},
              {r.half.chi2_dof},
@@ -54,7 +59,10 @@ void write_fit_csvs(const fs::path& dir, const core::FitRecord& r) {
              {r.omega.C},
              {r.omega.C_err},
              {r.omega.beta},
-             {r.omega.beta_err}},
+             {r.omega.beta_err},
+             {r.damping.beta},
+             {r.damping.beta_err},
+             {r.damping.chi2_dof}},
             comment);
 }
 
@@ -65,7 +73,8 @@ struct LineNames {
 };
 const LineNames kHalf{"C_half", "", "chi2_dof_half", "dof_half"};
 const LineNames kFree{"C", "beta", "chi2_dof", "dof"};
-const LineNames kOmega{"omega_amp", "omega_slope", "omega_slope_chi2_dof", ""};
+const LineNames kOmega{"omega_amp", "omega_slope", "omega_slope_chi2_dof", "omega_slope_dof"};
+const LineNames kGamma{"gamma_amp", "gamma_slope", "gamma_slope_chi2_dof", "gamma_slope_dof"};
 const LineNames kSmallD{"small_d_C", "small_d_beta", "small_d_chi2_dof", "small_d_dof"};
 
 void write_line(H5Writer& h5, const LineNames& n, const core::FitLine& l) {
@@ -92,6 +101,9 @@ void write_fit_attrs(H5Writer& h5, const core::FitRecord& r) {
   h5.attr("/", "omega_mean_err", r.omega_mean.err);
   h5.attr("/", "omega_mean_chi2_dof", r.omega_mean_chi2_dof);
   write_line(h5, kOmega, r.omega);
+  h5.attr("/", "gamma_ok", static_cast<std::int64_t>(r.gamma_ok));
+  h5.attr("/", "gamma_why", r.gamma_why);
+  write_line(h5, kGamma, r.damping);
   h5.attr("/", "small_d_max", r.small_d_max);
   h5.attr("/", "small_d_ok", static_cast<std::int64_t>(r.small_d_ok));
   h5.attr("/", "small_d_why", r.small_d_why);
@@ -172,6 +184,9 @@ core::FitRecord read_fit_h5(const std::string& path) {
   r.omega_mean = {fit_attr(h, "omega_mean"), fit_err(h, "omega_mean_err")};
   r.omega_mean_chi2_dof = fit_attr(h, "omega_mean_chi2_dof", true);
   r.omega = read_line(h, kOmega);
+  r.gamma_ok = h.attr_int("/", "gamma_ok") != 0;
+  r.gamma_why = h.attr_string("/", "gamma_why");
+  r.damping = read_line(h, kGamma);
   r.small_d_max = fit_attr(h, "small_d_max");
   r.small_d_ok = h.attr_int("/", "small_d_ok") != 0;
   r.small_d_why = h.attr_string("/", "small_d_why");

@@ -1,5 +1,5 @@
 # Beyond the paper: the seed-averaged power spectral density of z_cm per d (one panel per
-# family) and the quality factor Q = omega_0 / FWHM of the LFO peak against d.
+# family) and the quality factor Q = omega_0 / gamma of the oscillator model against d.
 # gnuplot -e 'csv1="fig5_spectra.csv"; csv2="fig5_q.csv"; nfam=2; fam1=...; ds1=...;
 #             out_png=...; out_svg=...' fig5.gp
 # fig5_spectra.csv: family, d, omega, psd, psd_err; fig5_q.csv: family, d, Q, Q_err, omega_0, ...
@@ -46,7 +46,7 @@ do for [fmt in "png svg"] {
   set yrange [0:*]
   set offsets graph 0.05, graph 0.05, graph 0.1, 0
   set xlabel "d [d_1]"
-  set ylabel "Q = {/Symbol w}_0 / FWHM"
+  set ylabel "Q = {/Symbol w}_0 / {/Symbol g} (oscillator model)"
   set title "peak quality (error bars: one standard error)"
   set key below horizontal
   plot for [k = 1:nfam] csv2 using ($1 == k - 1 ? $2 : NaN):3:4 with yerrorlines lw 2 \
