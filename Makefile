@@ -31,7 +31,7 @@ LAUNCH ?= local
 # Debian packages: installed with apt-get when run as root, otherwise the exact command is shown.
 DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libboost-dev libhdf5-dev libfftw3-dev nlohmann-json3-dev \
                 libgtest-dev libcli11-dev gnuplot-nox python3 python3-mdanalysis python3-h5py \
-                python3-jsonschema hdf5-tools gawk
+                python3-jsonschema python3-scipy hdf5-tools gawk
 DEPS_STAMP := $(BUILD)/.deps-ok
 
 $(DEPS_STAMP):

@@ -6,3 +6,8 @@ add_test_suite(test_fields_roundoff test_fields_roundoff.cpp)
 add_test_suite(test_lfo_spectrum test_spectrum.cpp)
 add_test_suite(test_lfo_fit test_powerlaw_fit.cpp)
 add_test_suite(test_oscillator test_oscillator.cpp)
+# tools/analysis/order_profile.py (bond-orientational order per slab, report/ANOMALIES.md):
+# q6 of FCC, HCP and an ideal gas, the slab volumes, its command line and bad input.
+add_test(NAME analysis_order_profile
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/order_profile_check.py)
+set_tests_properties(analysis_order_profile PROPERTIES TIMEOUT 120)
