@@ -114,9 +114,9 @@ void fit_run(RunLfo& r, std::span<const double> x, const LfoOptions& opt) {
   const double sixteen_bins = 16.5 * 2 * pi / (r.t_window + r.dt);
   o.omega_max = std::min(r.omega_hi, std::max(leak_top, sixteen_bins));
   if (leak_top < sixteen_bins)
-    r.notes.push_back("warning: " + r.file + ": the oscillator fit's band reaches omega = " +
-                      num(o.omega_max) + ", beyond the window's end-leak limit " + num(leak_top) +
-                      ", to hold 16 Fourier bins");
+    r.notes.push_back(
+        "warning: " + r.file + ": the oscillator fit's band reaches omega = " + num(o.omega_max) +
+        ", beyond the window's end-leak limit " + num(leak_top) + ", to hold 16 Fourier bins");
   try {
     r.fit = fit_oscillator(x, r.dt, r.start, o);
   } catch (const std::invalid_argument& e) {

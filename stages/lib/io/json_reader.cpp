@@ -110,31 +110,28 @@ std::string JsonObject::string(const std::string& key,
 }
 
 std::vector<double> JsonObject::numbers(const std::string& key, Range range) const {
-  const auto& v = get(key);
-  if (!v.is_array() || v.empty()) fail(key, "must be a non-empty array of numbers");
-  std::vector<double> out;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const std::string item = key + "[" + std::to_string(i) + "]";
-    if (!v[i].is_number()) fail(item, "must be a number, got " + v[i].dump());
-    const double x = v[i].get<double>();
-    if (!range.contains(x))
-      fail(item, "value " + core::number_text(x) + " is outside the allowed range " + range.str());
-    out.push_back(x);
-  }
-  return out;
+  return number_list(key, range, false);
 }
 
 std::vector<double> JsonObject::numbers_or_fractions(const std::string& key, Range range) const {
+  return number_list(key, range, true);
+}
+
+std::vector<double> JsonObject::number_list(const std::string& key, Range range,
+                                            bool fractions) const {
   const auto& v = get(key);
-  if (!v.is_array() || v.empty()) fail(key, "must be a non-empty array of numbers or fractions");
+  const std::string what =
+      fractions ? "a number or a fraction \"p/q\" of positive integers" : "a number";
+  if (!v.is_array() || v.empty())
+    fail(key, std::string("must be a non-empty array of ") +
+                  (fractions ? "numbers or fractions" : "numbers"));
   std::vector<double> out;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const std::string item = key + "[" + std::to_string(i) + "]";
     std::optional<double> x;
     if (v[i].is_number()) x = v[i].get<double>();
-    if (v[i].is_string()) x = parse_fraction(v[i].get<std::string>());
-    if (!x)
-      fail(item, "must be a number or a fraction \"p/q\" of positive integers, got " + v[i].dump());
+    if (fractions && v[i].is_string()) x = parse_fraction(v[i].get<std::string>());
+    if (!x) fail(item, "must be " + what + ", got " + v[i].dump());
     if (!range.contains(*x))
       fail(item, "value " + core::number_text(*x) + " is outside the allowed range " + range.str());
     out.push_back(*x);

@@ -61,6 +61,7 @@ class JsonObject {
 
  private:
   const nlohmann::json& get(const std::string& key) const;
+  std::vector<double> number_list(const std::string& key, Range range, bool fractions) const;
   const nlohmann::json& value_;
   std::string file_;
   std::string path_;
