@@ -206,8 +206,10 @@ local_s=$(($(date +%s) - t))
 say "local run: make ci R=$local_r, $local_s s (nothing reruns when it is up to date)"
 
 # --- 3. The SLURM run, with one job cancelled and one ended by its time limit. ---------------
-cancel_job=sim-ci-quasi_elastic-d1_2-seed1
-limit_job=sim-ci-quasi_elastic-d1_2-seed2
+# The two jobs are chosen after the interrupt (3a): the two longest runs not done by then, which
+# the rerun must therefore submit (make's order across the families is not fixed).
+cancel_job=
+limit_job=
 monitor() {
   local cancel_t0='' limit_t0='' cancel_done=0 limit_done=0 now id name state
   while [ $cancel_done = 0 ] || [ $limit_done = 0 ]; do
@@ -216,14 +218,14 @@ monitor() {
       [ "$state" = RUNNING ] || continue
       if [ "$name" = "$cancel_job" ] && [ $cancel_done = 0 ]; then
         cancel_t0=${cancel_t0:-$now}
-        if [ $((now - cancel_t0)) -ge 3 ]; then
+        if [ $((now - cancel_t0)) -ge 1 ]; then
           scontrol show job "$id" > "$tmp/cancelled-job.txt"
           scancel "$id" && echo "monitor: scancel job $id ($name)"
           cancel_done=1
         fi
       elif [ "$name" = "$limit_job" ] && [ $limit_done = 0 ]; then
         limit_t0=${limit_t0:-$now}
-        if [ $((now - limit_t0)) -ge 3 ]; then
+        if [ $((now - limit_t0)) -ge 1 ]; then
           local p pids_of_job
           pids_of_job=$(scontrol listpids "$id" 2> /dev/null | awk 'NR > 1 && $1 ~ /^[0-9]+$/ {print $1}')
           if [ -n "$pids_of_job" ]; then # else: not started yet, next round
@@ -241,11 +243,12 @@ monitor() {
 }
 count() { grep -E -c "$1" "$2" || true; }
 t=$(date +%s)
-# 3a. Ctrl-C on make (SIGINT to its process group) once the job $interrupt_job (one of the
-# longest, and not the last to start) has run 1 s; rerunning make must resume the interrupted
-# runs. (Waiting for any job to run 3 s raced with the end of make on a loaded machine: the
-# first job seen that old was one of the last, and make finished before the SIGINT.)
-interrupt_job=sim-ci-dissipative-d1_2-seed1
+# 3a. Ctrl-C on make (SIGINT to its process group) once the first of the d = 1/2 seed-1 jobs of
+# either family (among the longest, and not the last to start) has run 1 s; rerunning make must
+# resume the interrupted runs. (Waiting for any job to run 3 s raced with the end of make on a
+# loaded machine: the first job seen that old was one of the last, and make finished before the
+# SIGINT.)
+interrupt_jobs=sim-ci-dissipative-d1_2-seed1,sim-ci-quasi_elastic-d1_2-seed1
 # Job control on (set -m) gives make a process group of its own; env --default-signal=INT undoes
 # the SIGINT-ignored disposition a shell without job control (CI, setsid) hands its background
 # jobs, with which make ran to the end through the Ctrl-C.
@@ -255,9 +258,9 @@ env --default-signal=INT nice -n 19 make -j"$jobs" ci LAUNCH=slurm BUILD="$build
 make_pid=$!
 set +m
 for i in $(seq 2400); do # 20 minutes: it comes after the d = 2 and d = 1 runs of its family
-  [ -n "$(squeue -h -t RUNNING -n "$interrupt_job" -o %M 2> /dev/null | awk -F: '$NF + 0 >= 1 || NF > 1 && $1 + 0 > 0')" ] && break
-  kill -0 "$make_pid" 2> /dev/null || fail "make ended before $interrupt_job ran 1 s ($tmp/interrupt.log)"
-  [ "$i" = 2400 ] && fail "$interrupt_job did not run 1 s within 1200 s ($tmp/interrupt.log)"
+  [ -n "$(squeue -h -t RUNNING -n "$interrupt_jobs" -o %M 2> /dev/null | awk -F: '$NF + 0 >= 1 || NF > 1 && $1 + 0 > 0')" ] && break
+  kill -0 "$make_pid" 2> /dev/null || fail "make ended before one of $interrupt_jobs ran 1 s ($tmp/interrupt.log)"
+  [ "$i" = 2400 ] && fail "none of $interrupt_jobs ran 1 s within 1200 s ($tmp/interrupt.log)"
   sleep 0.5
 done
 kill -INT -- -"$make_pid"
@@ -270,11 +273,30 @@ for i in $(seq 20); do # completing jobs may show for a moment
 done
 ckpts_a=$(find "$slurm_r" -name 'RUN.h5.ckpt' | wc -l)
 done_a=$(find "$slurm_r" -name 'RUN.h5' | wc -l)
+# The cancelled and the time-limited job: the two runs not done with the most particles times
+# simulated time (job names as tools/slurm/srun_simulate.sh gives them).
+read -r cancel_job limit_job < <(/usr/bin/python3 - "$slurm_r" <<'PY'
+import json, os, sys
+root = sys.argv[1]
+todo = []
+for fam in ("dissipative", "quasi_elastic"):
+    for dirpath, _, files in os.walk(os.path.join(root, fam)):
+        if "RUN.json" in files and "RUN.h5" not in files:
+            j = json.load(open(os.path.join(dirpath, "RUN.json")))
+            cost = j["system"]["N"] * (j["run"]["t_eq"] + j["run"]["t_meas"])
+            rel = os.path.relpath(dirpath, root).replace(os.sep, "-")
+            todo.append((cost, "sim-ci-" + rel))
+todo.sort(reverse=True)
+print(" ".join(name for _, name in todo[:2]))
+PY
+)
+[ -n "$limit_job" ] || fail "fewer than two runs left after the interrupt (done: $done_a)"
 [ "$ckpts_a" -ge 1 ] || fail "no checkpoint after the interrupt ($tmp/interrupt.log)"
 [ "$(count 'simulate: .*: stopped by signal 15' "$tmp/interrupt.log")" = "$ckpts_a" ] ||
   fail "interrupt: not every stopped simulate left a checkpoint ($tmp/interrupt.log)"
 say "interrupt: SIGINT to make after $(($(date +%s) - t)) s: $ckpts_a jobs cancelled with" \
-  "checkpoints (SIGTERM), queue empty; runs already done: $done_a"
+  "checkpoints (SIGTERM), queue empty; runs already done: $done_a; in the rerun $cancel_job" \
+  "will be cancelled and $limit_job ended by its time limit"
 
 # 3b. make again, the monitor at work.
 monitor > "$tmp/monitor.log" 2>&1 &
