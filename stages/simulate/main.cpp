@@ -19,6 +19,7 @@
 #include <optional>
 
 #include "analysis/statistics.h"
+#include "core/number_text.h"
 #include "core/simulation.h"
 #include "io/atomic_file.h"
 #include "io/code_version.h"
@@ -102,12 +103,6 @@ class RunLog {
   std::ofstream file_;
 };
 
-std::string number(double x, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-  return buf;
-}
-
 // The simulation of the RUN.json, continued from `resume_from` when that checkpoint exists and
 // is one of this run (a checkpoint of other parameters, or a damaged one, is not ours to
 // continue: the run starts anew).
@@ -124,7 +119,8 @@ std::unique_ptr<core::Simulation> start_simulation(const io::RunFile& run,
   if (resume_from.empty() || !fs::exists(resume_from)) return sim;
   try {
     sim->restore(io::read_bytes(resume_from));
-    log.line("resumed from " + resume_from.string() + " at t = " + number(sim->time(), 6));
+    log.line("resumed from " + resume_from.string() +
+             " at t = " + core::number_text(sim->time(), 6));
   } catch (const std::runtime_error& e) {
     log.line("ignoring " + resume_from.string() + " (" + e.what() + "); starting anew");
     sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate, start);
@@ -212,7 +208,7 @@ int main(int argc, char** argv) {
     hooks.stop_requested = [&] { return g_signal != 0; };
     if (!sim->run(hooks)) {
       log.line("stopped by signal " + std::to_string(g_signal) +
-               " at t = " + number(sim->time(), 6) + "; checkpoint in " + ckpt.string() +
+               " at t = " + core::number_text(sim->time(), 6) + "; checkpoint in " + ckpt.string() +
                ", rerun with --resume");
       return 1;
     }
@@ -222,8 +218,8 @@ int main(int argc, char** argv) {
     rec.code_version = io::code_version();
     io::write_run_h5(out_file, rec);
     fs::remove(ckpt);
-    log.line("wrote " + out_file + " at t = " + number(sim->time(), 6) + " after " +
-                 number(wall, 4) + " s, " +
+    log.line("wrote " + out_file + " at t = " + core::number_text(sim->time(), 6) + " after " +
+                 core::number_text(wall, 4) + " s, " +
                  std::to_string(sim->engine().counts().total() - events0) + " events",
              !quiet);
 
