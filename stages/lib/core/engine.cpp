@@ -45,7 +45,7 @@ Engine::Engine(const EngineConfig& config, const std::vector<Particle>& particle
   grid_.reset_slots(N);
   cand_.slot.resize(static_cast<std::size_t>(27 * grid_.capacity() + 64));
   cand_.code.resize(cand_.slot.size());
-  cand_.pass.resize(cand_.slot.size());
+  cand_.resize_results();
   s_.assign(N, SlotState{});
   // Only what the scene needs: floor contact times with a floor, collision times with the TC
   // model.
@@ -210,9 +210,8 @@ struct Motion {
 };
 
 // The position and velocity of slot a (at now) relative to candidate b (stored tau before now;
-// its image shifted by s), b advanced to now in free fall under g. One body for the scalar
-// second pass and the lanes of the first, so that both compute the same numbers operation
-// for operation.
+// its image shifted by s), b advanced to now in free fall under g; written once for any lane
+// type, so that every lane computes what scalar code would, operation for operation.
 template <bool Gravity, class A, class B, class T>
 inline Motion<T> relative_motion(const A& a, const B& b, T tau, T sx, T sy, T sz, double g) {
   Motion<T> r;
@@ -244,8 +243,7 @@ template <bool Gravity, bool Shifted>
 ENGINE_LANE_CLONES int Engine::Lanes::pass(const Probe& p, const SlotState* __restrict st,
                                            const int* __restrict slot,
                                            const std::uint8_t* __restrict code,
-                                           const Vec3* __restrict shift, int n,
-                                           int* __restrict out) {
+                                           const Vec3* __restrict shift, int n, Passed out) {
   using V = Vec;
   const SlotState& a = p.a;
   int np = 0;
@@ -267,7 +265,10 @@ ENGINE_LANE_CLONES int Engine::Lanes::pass(const Probe& p, const SlotState* __re
     const V v2 = r.vx * r.vx + r.vy * r.vy + r.vz * r.vz;
     const auto ok = (bb < 0) & (c < -2 * bb * p.horizon) & (bb * bb - v2 * c > 0);
     for (int l = 0; l < kLanes; ++l) {
-      out[np] = m + l;
+      out.m[np] = m + l;
+      out.b[np] = bb[l];
+      out.c[np] = c[l];
+      out.v2[np] = v2[l];
       np += static_cast<int>(ok[l] & 1);
     }
   }
@@ -316,7 +317,7 @@ void Engine::take_cell_slow(int c, std::uint8_t code) {
   if (need + kLanes > cand_.slot.size()) {
     cand_.slot.resize(need + kLanes + 27 * static_cast<std::size_t>(cap));
     cand_.code.resize(cand_.slot.size());
-    cand_.pass.resize(cand_.slot.size());
+    cand_.resize_results();
   }
   int m = cand_.n;
   grid_.for_each_member(c, [&](int j) {
@@ -360,9 +361,17 @@ void Engine::gather(int cell, int face_axis, int face_side) {
   };
   cand_.shifted = !grid_.interior(cell);
   if (!cand_.shifted) {
-    if (face_axis < 0)
+    if (face_axis < 0) {
+      // The 9 rows of 3 cells lie far apart in memory at large N: ask for all their counts and
+      // blocks before the first copy waits on one.
+      for (int q = 0; q < 27; q += 3) {
+        const int row = cell + grid_.stencil_offset(q);
+        __builtin_prefetch(counts + row);
+        __builtin_prefetch(blocks + 8 * static_cast<std::ptrdiff_t>(row));
+        __builtin_prefetch(blocks + 8 * static_cast<std::ptrdiff_t>(row) + 16);
+      }
       for (int q = 0; q < 27; ++q) take(cell + grid_.stencil_offset(q), 0, false);
-    else
+    } else
       for (int q = 0; q < 9; ++q) take(cell + grid_.face_offset(face_axis, face_side, q), 0, false);
   } else {
     grid_.for_each_searched_cell(cell, face_axis, face_side, [&](int c, int code) {
@@ -372,20 +381,10 @@ void Engine::gather(int cell, int face_axis, int face_side) {
   cand_.n = n;
 }
 
-// Relative position and velocity of slot k and candidate m (j advanced to now in registers).
-template <bool Gravity>
-inline void Engine::relative(int k, int m, Vec3& dr, Vec3& dv) const {
-  const auto& b = s_[cand_.slot[m]];
-  const Vec3 sh = cand_.shifted ? grid_.image_shift(cand_.code[m]) : Vec3{0, 0, 0};
-  const auto r = relative_motion<Gravity>(s_[k], b, now_ - b.t, sh.x, sh.y, sh.z, cfg_.g);
-  dr = {r.x, r.y, r.z};
-  dv = {r.vx, r.vy, r.vz};
-}
-
-// The first pass of search_candidates: the indices of the candidates that may touch slot k
-// within the horizon go to cand_.pass, with no branch per candidate: approaching (bb < 0),
-// near enough to touch within the horizon, and on a path that meets (the discriminant of
-// pair_contact_time_before); j == k (bb = 0) never passes.
+// The first pass of search_candidates: the candidates that may touch slot k within the
+// horizon go to cand_.pass with their b = dr.dv, c = |dr|^2 - d^2 and v2 = |dv|^2, with no
+// branch per candidate: approaching (b < 0), near enough to touch within the horizon, and on a
+// path that meets (the discriminant of pair_contact_time_of); j == k (b = 0) never passes.
 template <bool Gravity, bool Shifted>
 int Engine::first_pass(int k, double horizon) {
   const int n = cand_.n;
@@ -394,13 +393,14 @@ int Engine::first_pass(int k, double horizon) {
     cand_.code[m] = CellGrid::kNoShift;
   }
   const Lanes::Probe probe{s_[k], now_, cfg_.g, sigma2_, horizon};
-  return Lanes::pass<Gravity, Shifted>(probe, s_.data(), cand_.slot.data(), cand_.code.data(),
-                                       grid_.image_shifts(), n, cand_.pass.data());
+  return Lanes::pass<Gravity, Shifted>(
+      probe, s_.data(), cand_.slot.data(), cand_.code.data(), grid_.image_shifts(), n,
+      {cand_.pass.data(), cand_.b.data(), cand_.c.data(), cand_.v2.data()});
 }
 
 // Keeps the kPairEntries earliest collisions of slot k with the gathered candidates in its
 // sorted list. First pass: the cheap rejection (first_pass). Second pass: the contact times of
-// the rest, against the bound that tightens as the list fills.
+// the rest from the first pass's invariants, against the bound that tightens as the list fills.
 template <bool Gravity, bool Shifted>
 void Engine::search_candidates(int k) {
   work_.pair_tests += cand_.n;
@@ -410,13 +410,10 @@ void Engine::search_candidates(int k) {
   work_.roots += np;
   PairEntry* list = &pairs_[k * kPairEntries];
   for (int q = 0; q < np; ++q) {
-    const int m = cand_.pass[q];
-    Vec3 dr, dv;
-    relative<Gravity>(k, m, dr, dv);
-    const double dt = pair_contact_time_before(dr, dv, sigma2_, bound - now_);
+    const double dt = pair_contact_time_of(cand_.b[q], cand_.c[q], cand_.v2[q], bound - now_);
     if (!(now_ + dt < bound)) continue;
     // Insert in the sorted list; an equal time keeps the earlier entry first.
-    const int j = cand_.slot[m];
+    const int j = cand_.slot[cand_.pass[q]];
     const PairEntry e{now_ + dt, j, s_[j].counter};
     int at = kPairEntries - 1;
     while (at > 0 && e.t < list[at - 1].t) {
@@ -641,11 +638,11 @@ void Engine::predict_all(double t_limit) {
 double Engine::bytes_per_particle() const {
   if (size() == 0) return 0;
   const auto vec = [](const auto& v) { return static_cast<double>(v.capacity() * sizeof(v[0])); };
-  const double total = vec(s_) + vec(t_last_) + vec(id_) + vec(slot_) + vec(t_cell_) +
-                       vec(t_floor_) + vec(axis_) + vec(side_) + vec(pairs_) + vec(truncated_) +
-                       static_cast<double>(grid_.bytes()) +
-                       static_cast<double>(cand_.slot.capacity() * (2 * sizeof(int) + 1)) +
-                       static_cast<double>(queue_.bytes());
+  const double total =
+      vec(s_) + vec(t_last_) + vec(id_) + vec(slot_) + vec(t_cell_) + vec(t_floor_) + vec(axis_) +
+      vec(side_) + vec(pairs_) + vec(truncated_) + static_cast<double>(grid_.bytes()) +
+      static_cast<double>(cand_.slot.capacity() * (2 * sizeof(int) + 1 + 3 * sizeof(double))) +
+      static_cast<double>(queue_.bytes());
   return total / size();
 }
 

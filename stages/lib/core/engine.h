@@ -180,8 +180,6 @@ class Engine {
   void search_candidates(int k);
   template <bool Gravity, bool Shifted>
   int first_pass(int k, double horizon);  // the candidates past the cheap rejection
-  template <bool Gravity>
-  void relative(int k, int m, Vec3& dr, Vec3& dv) const;
   void schedule(int k) { queue_.update(k, next_time(k)); }
   double next_time(int k) const;
   EventKind next_kind(int k) const;
@@ -220,9 +218,14 @@ class Engine {
       SlotState a;  // the searching slot, at `now`
       double now, g, sigma2, horizon;
     };
+    // Where the candidates that pass go: their index and b, c, v2 (first_pass in engine.cpp).
+    struct Passed {
+      int* m;
+      double *b, *c, *v2;
+    };
     template <bool Gravity, bool Shifted>
     static int pass(const Probe& p, const SlotState* st, const int* slot, const std::uint8_t* code,
-                    const Vec3* shift, int n, int* out);
+                    const Vec3* shift, int n, Passed out);
   };
   std::vector<double> t_last_;  // with the TC model only (t_c > 0)
   std::vector<int> id_;         // id_[k]: the particle in slot k
@@ -232,10 +235,18 @@ class Engine {
   std::vector<std::int8_t> axis_, side_;
   std::vector<PairEntry> pairs_;         // kPairEntries per slot, sorted by time
   std::vector<std::uint8_t> truncated_;  // the slot's list has been full (see pair_bound)
-  // Scratch of one search: the candidates' slots and the codes of their image shifts.
+  // Scratch of one search: the candidates' slots and the codes of their image shifts; those
+  // past the first pass with their invariants.
   struct Candidates {
     std::vector<int> slot, pass;
     std::vector<std::uint8_t> code;
+    std::vector<double> b, c, v2;
+    void resize_results() {
+      pass.resize(slot.size());
+      b.resize(slot.size());
+      c.resize(slot.size());
+      v2.resize(slot.size());
+    }
     int n = 0;
     bool shifted = true;  // false: every candidate unshifted, codes not written
   } cand_;

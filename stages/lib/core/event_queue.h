@@ -67,8 +67,16 @@ class EventQueue {
   Node& node(int i) { return heap_[static_cast<std::size_t>(i) + kPad]; }
   const Node& node(int i) const { return heap_[static_cast<std::size_t>(i) + kPad]; }
 
+  // Without short-circuit: the outcome of a comparison of event times is a coin toss to the
+  // branch predictor, so the sifts select with conditional moves instead of jumps.
   static bool less(const Node& a, const Node& b) {
-    return a.t < b.t || (a.t == b.t && a.slot < b.slot);
+    return (a.t < b.t) | ((a.t == b.t) & (a.slot < b.slot));
+  }
+  // The least of the children first..first+3 (all four present), without a branch.
+  int least_of_four(int first) const {
+    const int a = less(node(first + 1), node(first)) ? first + 1 : first;
+    const int b = less(node(first + 3), node(first + 2)) ? first + 3 : first + 2;
+    return less(node(b), node(a)) ? b : a;
   }
   void place(int i, const Node& e) {
     node(i) = e;
@@ -90,9 +98,12 @@ class EventQueue {
       const int first = 4 * i + 1;
       if (first >= n_) break;
       int best = first;
-      const int last = first + 4 < n_ ? first + 4 : n_;
-      for (int c = first + 1; c < last; ++c)
-        if (less(node(c), node(best))) best = c;
+      if (first + 4 <= n_) [[likely]] {
+        best = least_of_four(first);
+      } else {
+        for (int c = first + 1; c < n_; ++c)
+          if (less(node(c), node(best))) best = c;
+      }
       if (!less(node(best), e)) break;
       place(i, node(best));
       i = best;

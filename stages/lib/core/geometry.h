@@ -17,16 +17,20 @@ inline constexpr double kNever = std::numeric_limits<double>::infinity();
 // has no event; the root uses the cancellation-free form. Since sqrt(disc) <= -b, the time is
 // at least c / (-2 b), so c >= -2 b dt_max needs no root (most candidates of a prediction,
 // which only wants the earliest event).
-inline double pair_contact_time_before(const Vec3& dr, const Vec3& dv, double sigma2,
-                                       double dt_max) {
-  const double b = dot(dr, dv);
+// The same from the pair's invariants b = dr.dv, c = |dr|^2 - sigma^2 and v2 = |dv|^2 (the
+// engine's first pass computes them for many candidates at once and hands them on).
+inline double pair_contact_time_of(double b, double c, double v2, double dt_max) {
   if (b >= 0) return kNever;
-  const double c = norm2(dr) - sigma2;
   if (c <= 0) return 0;
   if (c >= -2 * b * dt_max) return kNever;
-  const double disc = b * b - norm2(dv) * c;
+  const double disc = b * b - v2 * c;
   if (disc <= 0) return kNever;
   return c / (-b + std::sqrt(disc));
+}
+
+inline double pair_contact_time_before(const Vec3& dr, const Vec3& dv, double sigma2,
+                                       double dt_max) {
+  return pair_contact_time_of(dot(dr, dv), norm2(dr) - sigma2, norm2(dv), dt_max);
 }
 
 // The contact time without a bound (dt_max = kNever: -2 b dt_max is +inf, never reached).
