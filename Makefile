@@ -32,6 +32,8 @@ LAUNCH ?= local
 DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libboost-dev libhdf5-dev libfftw3-dev nlohmann-json3-dev \
                 libgtest-dev libcli11-dev gnuplot-nox python3 python3-mdanalysis python3-h5py \
                 python3-jsonschema python3-scipy hdf5-tools gawk
+# Looking at runs: make movie (ffmpeg) and the XDMF check (python3-meshio).
+DEB_PACKAGES += ffmpeg python3-meshio
 DEPS_STAMP := $(BUILD)/.deps-ok
 
 $(DEPS_STAMP):
@@ -40,10 +42,10 @@ $(DEPS_STAMP):
 	if [ -n "$$missing" ]; then \
 	  if [ "$$(id -u)" = 0 ]; then \
 	    echo "Installing missing Debian packages:" $$missing; \
-	    apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing || exit 1; \
+	    apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing || exit 1; \
 	  else \
 	    echo "Missing Debian packages. Run:"; \
-	    echo "  sudo apt-get update && sudo apt-get install -y" $$missing; exit 1; \
+	    echo "  sudo apt-get update && sudo apt-get install -y --no-install-recommends" $$missing; exit 1; \
 	  fi; \
 	fi
 	@mkdir -p $(BUILD) && touch $@
@@ -121,7 +123,7 @@ $(BIN)/%: build
 	@test -x $@
 
 # Only pipeline goals read the run manifests (so `make test` never runs the scale stage).
-PIPELINE_GOALS := pipeline scale simulate coarsegrain lfo fit continuum render
+PIPELINE_GOALS := pipeline scale simulate coarsegrain lfo fit continuum render movie movie-needs
 ifneq ($(filter $(PIPELINE_GOALS),$(MAKECMDGOALS)),)
 
 # Runs stage $(1) for target $(2) (command $(3)) with its JSON summary (stdout) written to a
@@ -190,5 +192,24 @@ fit: $(FIT_FILES)
 continuum: $(CONTINUUM_FILES)
 render: $(REPORT_DIR)/REPORT.md
 pipeline: render
+
+# movie: a side view of one run (tools/view/movie.py; docs/HOWTO.md "Look at a run"): seed 1 of
+# S_D of FAMILY (or FAMILY=fig1: the Fig. 1 run of diameter D), its own run with a snapshot every
+# MOVIE_DT over MOVIE_LENGTH time units after the run's t_eq (MOVIE_TEQ changes it) unless the
+# study's run already has snapshots that dense; first the chained start profile it needs.
+# Writes results/<study>/movie/<family>/d<D>/ (RUN.h5, RUN.xdmf, frames/, movie.mp4, movie.gif).
+FAMILY ?= dissipative
+D ?= 1
+MOVIE_DT ?= 0.1
+MOVIE_LENGTH ?= 20
+MOVIE_TEQ ?=
+MOVIE_ARGS = --study $(R) --family $(FAMILY) --d $(D)
+.PHONY: movie movie-needs
+movie: $(BIN)/simulate
+	@need=$$(tools/view/movie.py $(MOVIE_ARGS) --needs) || exit 2; \
+	  if [ -n "$$need" ]; then $(MAKE) --no-print-directory STUDY=$(STUDY) movie-needs MOVIE_NEEDS="$$need" || exit 1; fi
+	tools/view/movie.py $(MOVIE_ARGS) --simulate $(BIN)/simulate --dt $(MOVIE_DT) --length $(MOVIE_LENGTH) \
+	    $(if $(MOVIE_TEQ),--t-eq $(MOVIE_TEQ)) --out $(R)/movie/$(FAMILY)/d$(subst /,_,$(D))
+movie-needs: $(MOVIE_NEEDS)
 
 endif

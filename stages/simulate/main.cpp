@@ -1,6 +1,7 @@
 // simulate: one event-driven run of a scene (docs/PHYSICS.md sections 3, 6 and 8).
 //   simulate --params RUN.json --out RUN.h5 [--resume] [--validate]
-// Writes RUN.h5 (H5MD layout, ARCHITECTURE.md) atomically at the end. While running it keeps a
+// Writes RUN.h5 (H5MD layout, ARCHITECTURE.md) and its XDMF description RUN.xdmf atomically at
+// the end. While running it keeps a
 // checkpoint RUN.h5.ckpt, rewritten every --checkpoint-every seconds of wall time and on
 // SIGTERM/SIGINT (which then end the run with exit 1); --resume continues from it and gives
 // datasets bit-identical to an uninterrupted run. Progress goes to stderr at most once a
@@ -216,6 +217,7 @@ int main(int argc, char** argv) {
     auto& rec = sim->record();
     rec.wall_s = wall;
     rec.code_version = io::code_version();
+    io::write_run_xdmf(out_file, rec);  // first: RUN.h5, the make target, is the last written
     io::write_run_h5(out_file, rec);
     fs::remove(ckpt);
     log.line("wrote " + out_file + " at t = " + core::number_text(sim->time(), 6) + " after " +

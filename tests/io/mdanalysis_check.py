@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Independent reader check of a RUN.h5: MDAnalysis's H5MDReader must read every frame.
 
+It reads through tools/view/mda_run.py's RunReader, H5MDReader with the reduced units of RUN.h5
+left unconverted (MDAnalysis 2.4 refuses unit strings outside its table).
+
 usage: mdanalysis_check.py RUN.h5 expected.json
 
 expected.json: {"n_atoms": N, "boundary": [3 strings],
@@ -13,6 +16,7 @@ Exit 0 if everything matches, 1 on a mismatch, 2 on bad usage, 3 if MDAnalysis o
 missing.
 """
 import json
+import os
 import sys
 import warnings
 
@@ -25,7 +29,9 @@ def main(argv):
         warnings.simplefilter("ignore")
         import h5py
         import numpy as np
-        from MDAnalysis.coordinates.H5MD import H5MDReader
+        sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                        "tools", "view"))
+        from mda_run import RunReader
     except ImportError as error:
         print(f"mdanalysis_check: cannot import MDAnalysis/h5py: {error}", file=sys.stderr)
         return 3
@@ -39,7 +45,7 @@ def main(argv):
                            rtol=1e-6, atol=1e-6)
 
     # Units are our reduced units (d_1, sqrt(d_1/g)), unknown to MDAnalysis: no conversion.
-    reader = H5MDReader(path, convert_units=False)
+    reader = RunReader(path)
     frames = expected["frames"]
     if reader.n_atoms != expected["n_atoms"]:
         failures.append(f"n_atoms {reader.n_atoms}, expected {expected['n_atoms']}")

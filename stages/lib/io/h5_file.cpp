@@ -325,6 +325,40 @@ void H5Writer::write_strings(const std::string& dataset, const std::vector<std::
   write_any(dataset, buffer.data(), type.get(), type.get(), size, data.size(), {});
 }
 
+void H5Writer::write_view(const std::string& dataset, const std::string& source,
+                          std::uint64_t index) {
+  require_open();
+  const std::string name = absolute(dataset);
+  Handle src(H5Dopen2(file_, absolute(source).c_str(), H5P_DEFAULT), H5Dclose);
+  if (!src.ok()) fail("view " + name + ": cannot open its source " + absolute(source));
+  Handle src_space(H5Dget_space(src.get()), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(src_space.get());
+  if (rank < 2) fail("view " + name + ": source " + absolute(source) + " has rank < 2");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(src_space.get(), dims.data(), nullptr);
+  if (index >= dims[0]) fail("view " + name + ": row " + std::to_string(index) + " out of range");
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  start[0] = index;
+  count[0] = 1;
+  const std::vector<hsize_t> row(dims.begin() + 1, dims.end());
+  Handle space(H5Screate_simple(rank - 1, row.data(), nullptr), H5Sclose);
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_obj_track_times(dcpl.get(), 0);
+  // "." is this file, whatever name it has after the rename into place.
+  if (H5Sselect_hyperslab(src_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                          nullptr) < 0 ||
+      H5Pset_virtual(dcpl.get(), space.get(), ".", absolute(source).c_str(), src_space.get()) < 0)
+    fail("cannot map view " + name);
+  const auto parts = split_path(dataset);
+  std::string parent;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) parent += "/" + parts[i];
+  Handle grp(group(parent.empty() ? "/" : parent), H5Gclose);
+  Handle dset(H5Dcreate2(grp.get(), parts.back().c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
+                         dcpl.get(), H5P_DEFAULT),
+              H5Dclose);
+  if (!dset.ok()) fail("cannot create view " + name);
+}
+
 void H5Writer::put_attr(const std::string& object, const std::string& name, std::int64_t file_type,
                         std::int64_t mem_type, const void* data,
                         const std::vector<std::uint64_t>& dims_in) {

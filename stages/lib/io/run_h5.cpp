@@ -2,8 +2,10 @@
 
 #include <array>
 #include <cmath>
+#include <filesystem>
 
 #include "core/number_text.h"
+#include "io/atomic_file.h"
 #include "io/errors.h"
 #include "io/h5_file.h"
 
@@ -20,14 +22,30 @@ struct Named {
   T Record::*member;
 };
 
-// The observables of core::TimeSeries, in file order.
-constexpr std::array<Named<core::TimeSeries, std::vector<double>>, 6> kObservables{{
-    {"z_cm", &core::TimeSeries::z_cm},
-    {"kinetic_energy", &core::TimeSeries::kinetic_energy},
-    {"potential_energy", &core::TimeSeries::potential_energy},
-    {"dissipated_energy", &core::TimeSeries::dissipated_energy},
-    {"floor_work", &core::TimeSeries::floor_work},
-    {"floor_z", &core::TimeSeries::floor_z},
+// H5MD units (its "units" module): the study's reduced units (docs/PHYSICS.md section 1) as the
+// unit symbols d1 (the reference diameter d_1), m1 (its mass m_1) and tau = sqrt(d_1/g), so that
+// g = d1 tau-2, velocities are "d1 tau-1" and energies m_1 g d_1 are "m1 d1+2 tau-2".
+constexpr const char* kUnitSystem =
+    "reduced: d1 = reference diameter d_1, m1 = its mass m_1, tau = sqrt(d_1/g)";
+constexpr const char* kLength = "d1";
+constexpr const char* kTime = "tau";
+constexpr const char* kVelocity = "d1 tau-1";
+constexpr const char* kMass = "m1";
+constexpr const char* kEnergy = "m1 d1+2 tau-2";
+
+// The observables of core::TimeSeries, in file order, with their H5MD unit.
+struct Observable {
+  const char* name;
+  std::vector<double> core::TimeSeries::*member;
+  const char* unit;
+};
+constexpr std::array<Observable, 6> kObservables{{
+    {"z_cm", &core::TimeSeries::z_cm, kLength},
+    {"kinetic_energy", &core::TimeSeries::kinetic_energy, kEnergy},
+    {"potential_energy", &core::TimeSeries::potential_energy, kEnergy},
+    {"dissipated_energy", &core::TimeSeries::dissipated_energy, kEnergy},
+    {"floor_work", &core::TimeSeries::floor_work, kEnergy},
+    {"floor_z", &core::TimeSeries::floor_z, kLength},
 }};
 
 // The [block][slab] profile arrays (volume_v has a third axis of 3).
@@ -118,14 +136,46 @@ void write_trajectory(H5Writer& w, const core::RunRecord& r) {
   const std::string box = std::string(kParticles) + "/box";
   w.attr(box, "dimension", 3);
   w.attr(box, "boundary", box_boundary(r.scene));
-  for (const std::string& element : {box + "/edges", std::string(kParticles) + "/position",
-                                     std::string(kParticles) + "/velocity"}) {
+  const std::array<std::pair<std::string, const char*>, 3> elements{{
+      {box + "/edges", kLength},
+      {std::string(kParticles) + "/position", kLength},
+      {std::string(kParticles) + "/velocity", kVelocity},
+  }};
+  for (const auto& [element, unit] : elements) {
     w.write(element + "/step", step);
     w.write(element + "/time", time);
+    w.attr(element + "/time", "unit", kTime);
   }
   w.write(box + "/edges/value", edges, {T, 3, 3});
   w.write(std::string(kParticles) + "/position/value", position, {T, N, 3});
   w.write(std::string(kParticles) + "/velocity/value", velocity, {T, N, 3});
+  for (const auto& [element, unit] : elements) w.attr(element + "/value", "unit", unit);
+}
+
+// The time-independent particle elements: one species (0) of diameter d and mass d^3, and the
+// particle index as id (also the vertex list of the XDMF description).
+void write_particle_table(H5Writer& w, const core::RunRecord& r) {
+  const auto N = static_cast<std::size_t>(r.N);
+  std::vector<std::int64_t> id(N), species(N, 0);
+  for (std::size_t i = 0; i < N; ++i) id[i] = static_cast<std::int64_t>(i);
+  const std::string p = kParticles;
+  w.write(p + "/diameter", std::vector<double>(N, r.d));
+  w.attr(p + "/diameter", "unit", kLength);
+  w.write(p + "/mass", std::vector<double>(N, r.mass));
+  w.attr(p + "/mass", "unit", kMass);
+  w.write(p + "/species", species);
+  w.write(p + "/id", id);
+}
+
+// Per snapshot, views of its row of position/value and velocity/value (io::H5Writer::write_view),
+// the datasets the XDMF description names.
+std::string view_path(const char* element, std::size_t t) {
+  return std::string("/xdmf/") + element + "/" + std::to_string(t);
+}
+void write_views(H5Writer& w, std::size_t T) {
+  for (const char* element : {"position", "velocity"})
+    for (std::size_t t = 0; t < T; ++t)
+      w.write_view(view_path(element, t), std::string(kParticles) + "/" + element + "/value", t);
 }
 
 void write_observables(H5Writer& w, const core::TimeSeries& s) {
@@ -138,6 +188,8 @@ void write_observables(H5Writer& w, const core::TimeSeries& s) {
     w.write(element + "/step", s.step);
     w.write(element + "/time", s.time);
     w.write(element + "/value", v);
+    w.attr(element + "/time", "unit", kTime);
+    w.attr(element + "/value", "unit", o.unit);
   }
 }
 
@@ -161,6 +213,51 @@ void write_profiles(H5Writer& w, const core::ProfileBlocks& p) {
     if (f.components > 1) shape.push_back(f.components);
     w.write(std::string(kProfiles) + "/" + f.name, v, shape);
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// XDMF
+
+// An HDF DataItem naming dataset `object` of the file `h5` (relative to the XDMF file).
+std::string data_item(const std::string& h5, const std::string& object, const std::string& dims,
+                      const char* type) {
+  return std::string("<DataItem Dimensions=\"") + dims + "\" NumberType=\"" + type +
+         "\" Precision=\"8\" Format=\"HDF\">" + h5 + ":" + object + "</DataItem>";
+}
+
+std::string xdmf_text(const std::string& h5, const core::RunRecord& r) {
+  const std::string n = std::to_string(r.N), vec = n + " 3";
+  const std::string p = kParticles;
+  std::string s =
+      "<?xml version=\"1.0\" ?>\n"
+      "<!-- The snapshots of " +
+      h5 +
+      " (H5MD) as a time series of points, one per particle: "
+      "velocity and diameter per point, lengths in d_1, times in sqrt(d_1/g) (docs/FORMATS.md). "
+      "ParaView: open this file, then Point Gaussian with its scale array diameter. -->\n"
+      "<Xdmf Version=\"3.0\">\n <Domain>\n"
+      "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t t = 0; t < r.snapshots.size(); ++t) {
+    s += "   <Grid Name=\"snapshot " + std::to_string(t) +
+         "\" GridType=\"Uniform\">\n"
+         "    <Time Value=\"" +
+         core::number_text(r.snapshots[t].time, 17) +
+         "\"/>\n"
+         "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" +
+         n + "\" NodesPerElement=\"1\">" + data_item(h5, p + "/id", n, "Int") +
+         "</Topology>\n"
+         "    <Geometry GeometryType=\"XYZ\">" +
+         data_item(h5, view_path("position", t), vec, "Float") +
+         "</Geometry>\n"
+         "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">" +
+         data_item(h5, view_path("velocity", t), vec, "Float") +
+         "</Attribute>\n"
+         "    <Attribute Name=\"diameter\" AttributeType=\"Scalar\" Center=\"Node\">" +
+         data_item(h5, p + "/diameter", n, "Float") +
+         "</Attribute>\n"
+         "   </Grid>\n";
+  }
+  return s + "  </Grid>\n </Domain>\n</Xdmf>\n";
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -363,7 +460,11 @@ void write_run_h5(const std::string& path, const core::RunRecord& record) {
   w.attr("/h5md/author", "name", "granular-leidenfrost");
   w.attr("/h5md/creator", "name", "granular-leidenfrost simulate");
   w.attr("/h5md/creator", "version", record.code_version);
+  w.attr_ints("/h5md/modules/units", "version", {1, 0});
+  w.attr("/h5md/modules/units", "system", kUnitSystem);
   write_trajectory(w, record);
+  write_particle_table(w, record);
+  write_views(w, record.snapshots.size());
   write_observables(w, record.series);
   if (has_profiles(record)) write_profiles(w, record.profiles);
 
@@ -375,6 +476,14 @@ void write_run_h5(const std::string& path, const core::RunRecord& record) {
   for (const auto& a : kRootDoubles) w.attr("/", a.name, record.*(a.member));
   for (const auto& [kind, count] : record.events) w.attr("/", kEventPrefix + kind, count);
   w.commit();
+}
+
+std::string write_run_xdmf(const std::string& h5_path, const core::RunRecord& record) {
+  if (record.snapshots.empty()) return "";
+  const std::string xdmf = std::filesystem::path(h5_path).replace_extension(".xdmf").string();
+  const std::string h5 = std::filesystem::path(h5_path).filename().string();
+  write_text_atomic(xdmf, xdmf_text(h5, record));
+  return xdmf;
 }
 
 core::RunRecord read_run_h5(const std::string& path) {

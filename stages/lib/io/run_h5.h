@@ -13,6 +13,13 @@ namespace io {
 // Writes `record` to `path` atomically (temporary file, then rename). Throws RunError.
 void write_run_h5(const std::string& path, const core::RunRecord& record);
 
+// The XDMF description of the snapshots of the RUN.h5 `h5_path` (written or about to be written
+// from `record`), beside it as `h5_path` with the extension .xdmf, atomically: a temporal
+// collection of one grid per snapshot, a vertex per particle, with attributes velocity and
+// diameter, every value a dataset of the RUN.h5 (nothing copied), so that ParaView opens it as
+// a time series of spheres. Returns the path written ("" for a record without snapshots).
+std::string write_run_xdmf(const std::string& h5_path, const core::RunRecord& record);
+
 // Reads and validates a RUN.h5. Throws InputError naming the file and the dataset or
 // attribute that is missing, of the wrong shape or not finite.
 core::RunRecord read_run_h5(const std::string& path);

@@ -1,0 +1,260 @@
+#!/usr/bin/python3
+"""The views of a run (tools/view/, RUN.xdmf), checked against RUN.h5 as h5py reads it.
+
+usage: view_check.py CHECK SIMULATE SCRATCH
+  CHECK: h5md | xdmf | extxyz | mdanalysis | movie; SIMULATE: the simulate binary;
+  SCRATCH: an empty folder of this check.
+simulate runs tests/simulate/mda_leidenfrost.json (60 particles, 5 snapshots) into SCRATCH, then
+  h5md        the H5MD additions of RUN.h5: units module and unit strings, diameter, mass,
+              species, id per particle, the per-snapshot views equal to their rows
+  xdmf        meshio reads RUN.xdmf beside RUN.h5: every snapshot's points, velocity, diameter
+              and time exactly equal to h5py's
+  extxyz      tools/view/run_extxyz.py writes an extended XYZ that parses back to exactly the
+              positions, velocities, radii, box, pbc, time and step of every snapshot; MDAnalysis's
+              XYZ reader reads the same positions; bad --frames exits 2 without output
+  mdanalysis  the one Universe(...) call of docs/HOWTO.md gives every frame's positions,
+              velocities, box and time (MDAnalysis keeps float32: relative 1e-6)
+  movie       tools/view/movie.py makes frames, movie.mp4 and movie.gif of a dense run (snapshots
+              every 0.1 from t_eq = 0.5 to 1.5: 11 frames), counted by ffprobe
+Exit 0 when the check passes, 1 when it fails, 77 when a Python module it needs is missing.
+"""
+import json
+import os
+import shlex
+import subprocess
+import sys
+import warnings
+
+SOURCE = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+TOOLS = os.path.join(SOURCE, "tools", "view")
+PARAMS = os.path.join(SOURCE, "tests", "simulate", "mda_leidenfrost.json")
+failures = []
+
+
+def expect(ok, message):
+    if not ok:
+        failures.append(message)
+
+
+def simulate(binary, params, folder):
+    h5 = os.path.join(folder, "RUN.h5")
+    done = subprocess.run([binary, "--quiet", "--params", params, "--out", h5],
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"view_check: simulate failed: {done.stderr}")
+    return h5
+
+
+def read_h5(h5):
+    import h5py
+    with h5py.File(h5, "r") as f:
+        p = f["particles/all"]
+        return {"time": p["position/time"][()], "step": p["position/step"][()],
+                "position": p["position/value"][()], "velocity": p["velocity/value"][()],
+                "edges": p["box/edges/value"][()], "diameter": p["diameter"][()],
+                "d": float(f.attrs["d"]), "N": int(f.attrs["N"])}
+
+
+def text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def check_h5md(h5, run):
+    import h5py
+    import numpy as np
+    units = {"particles/all/position/value": "d1", "particles/all/position/time": "tau",
+             "particles/all/velocity/value": "d1 tau-1", "particles/all/velocity/time": "tau",
+             "particles/all/box/edges/value": "d1", "particles/all/diameter": "d1",
+             "particles/all/mass": "m1", "observables/z_cm/value": "d1",
+             "observables/kinetic_energy/value": "m1 d1+2 tau-2", "observables/z_cm/time": "tau"}
+    with h5py.File(h5, "r") as f:
+        expect(list(f["h5md/modules/units"].attrs["version"]) == [1, 0], "units module version")
+        expect("tau = sqrt(d_1/g)" in text(f["h5md/modules/units"].attrs["system"]), "unit system")
+        for name, unit in units.items():
+            got = text(f[name].attrs.get("unit", b"(none)"))
+            expect(got == unit, f"{name}: unit {got!r}, expected {unit!r}")
+        expect("unit" not in f["particles/all/position/step"].attrs, "a step has no unit")
+        n, d = run["N"], run["d"]
+        p = f["particles/all"]
+        expect(np.array_equal(p["diameter"][()], np.full(n, d)), "diameter is not d per particle")
+        expect(np.array_equal(p["mass"][()], np.full(n, d ** 3)), "mass is not d^3 per particle")
+        expect(np.array_equal(p["species"][()], np.zeros(n)), "species is not 0 per particle")
+        expect(np.array_equal(p["id"][()], np.arange(n)), "id is not 0 .. N-1")
+        boundary = [text(b) for b in p["box"].attrs["boundary"]]
+        expect(boundary == ["periodic", "periodic", "none"], f"boundary {boundary}")
+        for t in range(len(run["time"])):
+            for element in ("position", "velocity"):
+                view = f[f"xdmf/{element}/{t}"]
+                expect(view.is_virtual, f"xdmf/{element}/{t} is not a virtual dataset")
+                expect(np.array_equal(view[()], run[element][t]),
+                       f"xdmf/{element}/{t} differs from {element}/value[{t}]")
+
+
+def check_xdmf(h5, run):
+    import numpy as np
+    from meshio.xdmf import TimeSeriesReader
+    xdmf = os.path.splitext(h5)[0] + ".xdmf"
+    expect(os.path.isfile(xdmf), f"{xdmf} not written beside {h5}")
+    frames = len(run["time"])
+    expect(frames == 5 and not np.array_equal(run["position"][0], run["position"][-1]),
+           "the run should have 5 distinct snapshots")
+    with TimeSeriesReader(xdmf) as reader:
+        expect(reader.num_steps == frames, f"{reader.num_steps} steps, expected {frames}")
+        points, cells = reader.read_points_cells()
+        expect(np.array_equal(points, run["position"][0]), "snapshot 0: points differ")
+        expect(len(cells) == 1 and cells[0].type == "vertex" and len(cells[0].data) == run["N"],
+               "the topology is not one vertex per particle")
+        for k in range(reader.num_steps):
+            t, point_data, _ = reader.read_data(k)
+            expect(t == run["time"][k], f"snapshot {k}: time {t}, expected {run['time'][k]}")
+            expect(np.array_equal(point_data["velocity"], run["velocity"][k]),
+                   f"snapshot {k}: velocity differs")
+            expect(np.array_equal(point_data["diameter"], run["diameter"]),
+                   f"snapshot {k}: diameter differs")
+            # meshio's time series keeps the first grid's geometry (a fixed mesh); the geometry of
+            # grid k, which ParaView reads, through the same reader code:
+            reader.mesh_grid = reader.collection[k]
+            points, _ = reader.read_points_cells()
+            expect(np.array_equal(points, run["position"][k]), f"snapshot {k}: points differ")
+
+
+def parse_extxyz(path):
+    frames = []
+    with open(path, encoding="ascii") as handle:
+        lines = handle.read().splitlines()
+    i = 0
+    while i < len(lines):
+        n = int(lines[i])
+        header = dict(item.split("=", 1) for item in shlex.split(lines[i + 1]))
+        rows = [line.split() for line in lines[i + 2:i + 2 + n]]
+        frames.append({"header": header, "species": [r[0] for r in rows],
+                       "values": [[float(x) for x in r[1:]] for r in rows]})
+        i += 2 + n
+    return frames
+
+
+def check_extxyz(h5, run, folder):
+    import numpy as np
+    out = os.path.join(folder, "run.xyz")
+    done = subprocess.run([sys.executable, os.path.join(TOOLS, "run_extxyz.py"), h5, "--out", out],
+                          capture_output=True, text=True)
+    expect(done.returncode == 0, f"run_extxyz failed: {done.stderr}")
+    frames = parse_extxyz(out)
+    expect(len(frames) == len(run["time"]), f"{len(frames)} frames, expected {len(run['time'])}")
+    for t, frame in enumerate(frames):
+        h = frame["header"]
+        expect(h["Properties"] == "species:S:1:pos:R:3:radius:R:1:velo:R:3", "Properties")
+        expect(h["pbc"] == "T T F", f"pbc {h['pbc']!r}")
+        lattice = np.array([float(x) for x in h["Lattice"].split()]).reshape(3, 3)
+        expect(np.array_equal(lattice, run["edges"][t]), f"frame {t}: Lattice differs")
+        expect(float(h["Time"]) == run["time"][t] and int(h["Step"]) == run["step"][t],
+               f"frame {t}: Time or Step differs")
+        v = np.array(frame["values"])
+        expect(set(frame["species"]) == {"X"}, f"frame {t}: species {set(frame['species'])}")
+        expect(np.array_equal(v[:, 0:3], run["position"][t]), f"frame {t}: positions differ")
+        expect(np.array_equal(v[:, 3], run["diameter"] / 2), f"frame {t}: radii differ")
+        expect(np.array_equal(v[:, 4:7], run["velocity"][t]), f"frame {t}: velocities differ")
+    import MDAnalysis as mda
+    u = mda.Universe(out, format="XYZ", topology_format="XYZ")
+    expect(u.trajectory.n_frames == len(run["time"]), "MDAnalysis XYZ: frame count")
+    for ts in u.trajectory:
+        expect(np.allclose(ts.positions, run["position"][ts.frame], rtol=1e-6, atol=1e-6),
+               f"MDAnalysis XYZ frame {ts.frame}: positions differ")
+    bad = os.path.join(folder, "bad.xyz")
+    done = subprocess.run([sys.executable, os.path.join(TOOLS, "run_extxyz.py"), h5, "--out", bad,
+                           "--frames", "7"], capture_output=True, text=True)
+    expect(done.returncode == 2 and "out of range" in done.stderr and not os.path.exists(bad),
+           f"--frames 7 of 5: exit {done.returncode}, {done.stderr!r}")
+
+
+def check_mdanalysis(h5, run):
+    import numpy as np
+    sys.path.insert(0, TOOLS)
+    import MDAnalysis as mda
+    import mda_run
+    u = mda.Universe(h5, format="RUNH5")  # the call of docs/HOWTO.md
+    expect(len(u.atoms) == run["N"], f"{len(u.atoms)} atoms, expected {run['N']}")
+    expect(u.trajectory.n_frames == len(run["time"]), "frame count")
+    expect(np.array_equal(u.atoms.radii, run["diameter"] / 2), "radii are not d/2")
+    expect(np.allclose(u.atoms.masses, run["d"] ** 3, rtol=1e-12), "masses are not d^3")
+    for ts in u.trajectory:
+        k = ts.frame
+        expect(np.allclose(ts.positions, run["position"][k], rtol=1e-6, atol=1e-6),
+               f"frame {k}: positions differ")
+        expect(np.allclose(ts.velocities, run["velocity"][k], rtol=1e-6, atol=1e-6),
+               f"frame {k}: velocities differ")
+        box = np.diag(run["edges"][k])
+        expect(np.allclose(ts.dimensions, [*box, 90, 90, 90], rtol=1e-6), f"frame {k}: box")
+        expect(np.isclose(ts.time, run["time"][k], rtol=1e-6), f"frame {k}: time {ts.time}")
+    u.trajectory[-1]  # the final state, as docs/HOWTO.md shows
+    expect(np.allclose(u.atoms.positions, run["position"][-1], rtol=1e-6, atol=1e-6),
+           "u.trajectory[-1]: positions of the last snapshot")
+
+
+def ffprobe_frames(path):
+    done = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                           "-show_entries", "stream=nb_read_frames,width,height", "-of", "json",
+                           path], capture_output=True, text=True)
+    if done.returncode != 0:
+        return None
+    return json.loads(done.stdout)["streams"][0]
+
+
+def check_movie(binary, folder):
+    with open(PARAMS, encoding="utf-8") as handle:
+        params = json.load(handle)
+    params["run"].update({"t_eq": 0.5, "t_meas": 1, "dt_snap": 0.1, "dt_block": 0.5, "dt_tick": 0.5})
+    dense = os.path.join(folder, "dense.json")
+    with open(dense, "w", encoding="utf-8") as handle:
+        json.dump(params, handle)
+    h5 = simulate(binary, dense, folder)
+    out = os.path.join(folder, "movie")
+    done = subprocess.run([sys.executable, os.path.join(TOOLS, "movie.py"), "--run", h5,
+                           "--out", out, "--fps", "10"], capture_output=True, text=True)
+    expect(done.returncode == 0, f"movie.py failed: {done.stderr}")
+    pngs = sorted(os.listdir(os.path.join(out, "frames")))
+    pngs = [p for p in pngs if p.endswith(".png")]
+    expect(len(pngs) == 11, f"{len(pngs)} PNG frames, expected 11 (t = 0.5 .. 1.5 every 0.1)")
+    for ext in ("mp4", "gif"):
+        info = ffprobe_frames(os.path.join(out, f"movie.{ext}"))
+        expect(info is not None and int(info["nb_read_frames"]) == 11,
+               f"movie.{ext}: ffprobe frames {info}, expected 11")
+    summary = json.loads(done.stdout.splitlines()[-1]) if done.returncode == 0 else {}
+    expect(summary.get("frames") == 11 and abs(summary.get("t_first", 0) - 0.5) < 1e-9,
+           f"summary {summary}")
+
+
+def main(argv):
+    if len(argv) != 4 or argv[1] not in ("h5md", "xdmf", "extxyz", "mdanalysis", "movie"):
+        print(__doc__, file=sys.stderr)
+        return 2
+    check, binary, folder = argv[1:]
+    warnings.simplefilter("ignore")
+    try:
+        import h5py  # noqa: F401
+        import numpy  # noqa: F401
+        if check == "xdmf":
+            import meshio  # noqa: F401
+        if check in ("extxyz", "mdanalysis"):
+            import MDAnalysis  # noqa: F401
+    except ImportError as error:
+        print(f"view_check: {error} (Debian: python3-h5py python3-meshio python3-mdanalysis)")
+        return 77
+    os.makedirs(folder, exist_ok=True)
+    if check == "movie":
+        check_movie(binary, folder)
+    else:
+        h5 = simulate(binary, PARAMS, folder)
+        run = read_h5(h5)
+        {"h5md": lambda: check_h5md(h5, run), "xdmf": lambda: check_xdmf(h5, run),
+         "extxyz": lambda: check_extxyz(h5, run, folder),
+         "mdanalysis": lambda: check_mdanalysis(h5, run)}[check]()
+    for failure in failures:
+        print(f"view_check {check}: {failure}", file=sys.stderr)
+    if not failures:
+        print(f"view_check {check}: ok")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
