@@ -6,7 +6,8 @@ usage: view_check.py CHECK SIMULATE SCRATCH
   SCRATCH: an empty folder of this check.
 simulate runs tests/simulate/mda_leidenfrost.json (60 particles, 5 snapshots) into SCRATCH, then
   h5md        the H5MD additions of RUN.h5: units module and unit strings, diameter, mass,
-              species, id per particle, the per-snapshot views equal to their rows
+              species, id per particle; RUN.xdmf.h5's per-snapshot views equal to their rows
+              of RUN.h5, which holds no global heap
   xdmf        meshio reads RUN.xdmf beside RUN.h5: every snapshot's points, velocity, diameter
               and time exactly equal to h5py's
   extxyz      tools/view/run_extxyz.py writes an extended XYZ that parses back to exactly the
@@ -82,12 +83,17 @@ def check_h5md(h5, run):
         expect(np.array_equal(p["id"][()], np.arange(n)), "id is not 0 .. N-1")
         boundary = [text(b) for b in p["box"].attrs["boundary"]]
         expect(boundary == ["periodic", "periodic", "none"], f"boundary {boundary}")
+    views = os.path.splitext(h5)[0] + ".xdmf.h5"
+    with h5py.File(views, "r") as f:
         for t in range(len(run["time"])):
             for element in ("position", "velocity"):
-                view = f[f"xdmf/{element}/{t}"]
-                expect(view.is_virtual, f"xdmf/{element}/{t} is not a virtual dataset")
+                view = f[f"{element}/{t}"]
+                expect(view.is_virtual, f"{views}: {element}/{t} is not a virtual dataset")
                 expect(np.array_equal(view[()], run[element][t]),
-                       f"xdmf/{element}/{t} differs from {element}/value[{t}]")
+                       f"{views}: {element}/{t} differs from {element}/value[{t}] of RUN.h5")
+    # RUN.h5 keeps no global heap (the views' mappings live in one): docs/RELIABILITY.md
+    with open(h5, "rb") as handle:
+        expect(b"GCOL" not in handle.read(), f"{h5} holds a global heap collection")
 
 
 def check_xdmf(h5, run):

@@ -325,29 +325,27 @@ void H5Writer::write_strings(const std::string& dataset, const std::vector<std::
   write_any(dataset, buffer.data(), type.get(), type.get(), size, data.size(), {});
 }
 
-void H5Writer::write_view(const std::string& dataset, const std::string& source,
+void H5Writer::write_view(const std::string& dataset, const std::string& source_file,
+                          const std::string& source, const std::vector<std::uint64_t>& source_shape,
                           std::uint64_t index) {
   require_open();
   const std::string name = absolute(dataset);
-  Handle src(H5Dopen2(file_, absolute(source).c_str(), H5P_DEFAULT), H5Dclose);
-  if (!src.ok()) fail("view " + name + ": cannot open its source " + absolute(source));
-  Handle src_space(H5Dget_space(src.get()), H5Sclose);
-  const int rank = H5Sget_simple_extent_ndims(src_space.get());
-  if (rank < 2) fail("view " + name + ": source " + absolute(source) + " has rank < 2");
-  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
-  H5Sget_simple_extent_dims(src_space.get(), dims.data(), nullptr);
-  if (index >= dims[0]) fail("view " + name + ": row " + std::to_string(index) + " out of range");
+  if (source_shape.size() < 2 || index >= source_shape[0])
+    fail("view " + name + ": row " + std::to_string(index) + " of a source of shape " +
+         shape_text(source_shape));
+  const std::vector<hsize_t> dims(source_shape.begin(), source_shape.end());
   std::vector<hsize_t> start(dims.size(), 0), count = dims;
   start[0] = index;
   count[0] = 1;
   const std::vector<hsize_t> row(dims.begin() + 1, dims.end());
-  Handle space(H5Screate_simple(rank - 1, row.data(), nullptr), H5Sclose);
+  Handle src_space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle space(H5Screate_simple(static_cast<int>(row.size()), row.data(), nullptr), H5Sclose);
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   H5Pset_obj_track_times(dcpl.get(), 0);
-  // "." is this file, whatever name it has after the rename into place.
   if (H5Sselect_hyperslab(src_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
                           nullptr) < 0 ||
-      H5Pset_virtual(dcpl.get(), space.get(), ".", absolute(source).c_str(), src_space.get()) < 0)
+      H5Pset_virtual(dcpl.get(), space.get(), source_file.c_str(), absolute(source).c_str(),
+                     src_space.get()) < 0)
     fail("cannot map view " + name);
   const auto parts = split_path(dataset);
   std::string parent;

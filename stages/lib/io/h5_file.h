@@ -41,11 +41,15 @@ class H5Writer {
              const std::vector<std::uint64_t>& shape = {});
   // 1-D dataset of fixed-length UTF-8 strings (null-padded to the longest).
   void write_strings(const std::string& dataset, const std::vector<std::string>& data);
-  // A virtual dataset (HDF5 1.10 VDS) that shows row `index` of the first axis of `source`, an
-  // existing double dataset of this file: shape = source's shape without its first axis, no
-  // data copied. For readers that address whole datasets only (XDMF without hyperslabs). The
-  // mapping lives in HDF5's global heap, which has no checksum: no pipeline reader reads views.
-  void write_view(const std::string& dataset, const std::string& source, std::uint64_t index);
+  // A virtual dataset (HDF5 1.10 VDS) that shows row `index` of the first axis of the double
+  // dataset `source`, of shape `source_shape`, in the file `source_file` (a name relative to
+  // this file's folder, opened only when the view is read): shape = source_shape without its
+  // first axis, no data copied. For readers that address whole datasets only (XDMF without
+  // hyperslabs). The mapping lives in HDF5's global heap, which has no checksum
+  // (docs/RELIABILITY.md): only the view files of RUN.xdmf hold views.
+  void write_view(const std::string& dataset, const std::string& source_file,
+                  const std::string& source, const std::vector<std::uint64_t>& source_shape,
+                  std::uint64_t index);
 
   // Attributes on `object` ("/" = root). A missing group is created; an existing attribute of
   // the same name is replaced. Strings are fixed-length UTF-8 scalars; vectors are 1-D.

@@ -167,15 +167,19 @@ void write_particle_table(H5Writer& w, const core::RunRecord& r) {
   w.write(p + "/id", id);
 }
 
-// Per snapshot, views of its row of position/value and velocity/value (io::H5Writer::write_view),
-// the datasets the XDMF description names.
+// The views of RUN.xdmf's view file: per snapshot t, /position/<t> and /velocity/<t>, its row of
+// position/value and velocity/value in the RUN.h5 named `h5` (io::H5Writer::write_view).
 std::string view_path(const char* element, std::size_t t) {
-  return std::string("/xdmf/") + element + "/" + std::to_string(t);
+  return std::string("/") + element + "/" + std::to_string(t);
 }
-void write_views(H5Writer& w, std::size_t T) {
+void write_views(const std::string& path, const std::string& h5, const core::RunRecord& r) {
+  H5Writer w(path);
+  const std::vector<std::uint64_t> shape{r.snapshots.size(), static_cast<std::uint64_t>(r.N), 3};
   for (const char* element : {"position", "velocity"})
-    for (std::size_t t = 0; t < T; ++t)
-      w.write_view(view_path(element, t), std::string(kParticles) + "/" + element + "/value", t);
+    for (std::size_t t = 0; t < r.snapshots.size(); ++t)
+      w.write_view(view_path(element, t), h5, std::string(kParticles) + "/" + element + "/value",
+                   shape, t);
+  w.commit();
 }
 
 void write_observables(H5Writer& w, const core::TimeSeries& s) {
@@ -218,45 +222,56 @@ void write_profiles(H5Writer& w, const core::ProfileBlocks& p) {
 // ---------------------------------------------------------------------------------------------
 // XDMF
 
+// `text` with the XML special characters escaped (a file name in an attribute or element).
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text)
+    out += c == '&' ? "&amp;" : c == '<' ? "&lt;" : c == '"' ? "&quot;" : std::string(1, c);
+  return out;
+}
+
+// One element <tag attributes>inner</tag> on a line of its own.
+std::string xml(const std::string& tag, const std::string& attributes, const std::string& inner) {
+  return "    <" + tag + " " + attributes + ">" + inner + "</" + tag + ">\n";
+}
+
 // An HDF DataItem naming dataset `object` of the file `h5` (relative to the XDMF file).
 std::string data_item(const std::string& h5, const std::string& object, const std::string& dims,
                       const char* type) {
-  return std::string("<DataItem Dimensions=\"") + dims + "\" NumberType=\"" + type +
-         "\" Precision=\"8\" Format=\"HDF\">" + h5 + ":" + object + "</DataItem>";
+  return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"" + type +
+         "\" Precision=\"8\" Format=\"HDF\">" + xml_escaped(h5) + ":" + object + "</DataItem>";
 }
 
-std::string xdmf_text(const std::string& h5, const core::RunRecord& r) {
-  const std::string n = std::to_string(r.N), vec = n + " 3";
-  const std::string p = kParticles;
-  std::string s =
-      "<?xml version=\"1.0\" ?>\n"
-      "<!-- The snapshots of " +
-      h5 +
-      " (H5MD) as a time series of points, one per particle: "
-      "velocity and diameter per point, lengths in d_1, times in sqrt(d_1/g) (docs/FORMATS.md). "
-      "ParaView: open this file, then Point Gaussian with its scale array diameter. -->\n"
-      "<Xdmf Version=\"3.0\">\n <Domain>\n"
-      "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (std::size_t t = 0; t < r.snapshots.size(); ++t) {
-    s += "   <Grid Name=\"snapshot " + std::to_string(t) +
-         "\" GridType=\"Uniform\">\n"
-         "    <Time Value=\"" +
-         core::number_text(r.snapshots[t].time, 17) +
-         "\"/>\n"
-         "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" +
-         n + "\" NodesPerElement=\"1\">" + data_item(h5, p + "/id", n, "Int") +
-         "</Topology>\n"
-         "    <Geometry GeometryType=\"XYZ\">" +
-         data_item(h5, view_path("position", t), vec, "Float") +
-         "</Geometry>\n"
-         "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">" +
-         data_item(h5, view_path("velocity", t), vec, "Float") +
-         "</Attribute>\n"
-         "    <Attribute Name=\"diameter\" AttributeType=\"Scalar\" Center=\"Node\">" +
-         data_item(h5, p + "/diameter", n, "Float") +
-         "</Attribute>\n"
+// The grid of snapshot t: its time, a vertex per particle, positions, velocity and diameter.
+std::string xdmf_grid(const std::string& h5, const std::string& views, const core::RunRecord& r,
+                      std::size_t t) {
+  const std::string n = std::to_string(r.N), vec = n + " 3", p = kParticles;
+  const auto attribute = [](const char* name, const char* kind, const std::string& item) {
+    return xml("Attribute",
+               std::string("Name=\"") + name + "\" AttributeType=\"" + kind + "\" Center=\"Node\"",
+               item);
+  };
+  const std::string topology =
+      "TopologyType=\"Polyvertex\" NumberOfElements=\"" + n + "\" NodesPerElement=\"1\"";
+  return "   <Grid Name=\"snapshot " + std::to_string(t) + "\" GridType=\"Uniform\">\n" +
+         "    <Time Value=\"" + core::number_text(r.snapshots[t].time, 17) + "\"/>\n" +
+         xml("Topology", topology, data_item(h5, p + "/id", n, "Int")) +
+         xml("Geometry", "GeometryType=\"XYZ\"",
+             data_item(views, view_path("position", t), vec, "Float")) +
+         attribute("velocity", "Vector", data_item(views, view_path("velocity", t), vec, "Float")) +
+         attribute("diameter", "Scalar", data_item(h5, p + "/diameter", n, "Float")) +
          "   </Grid>\n";
-  }
+}
+
+std::string xdmf_text(const std::string& h5, const std::string& views, const core::RunRecord& r) {
+  std::string s = "<?xml version=\"1.0\" ?>\n<!-- The snapshots of " + xml_escaped(h5) +
+                  " (H5MD) as a time series of points, one per particle, with velocity and "
+                  "diameter; lengths in d_1, times in sqrt(d_1/g) (docs/FORMATS.md). ParaView: "
+                  "Point Gaussian with the scale array diameter. -->\n"
+                  "<Xdmf Version=\"3.0\">\n <Domain>\n"
+                  "  <Grid Name=\"particles\" GridType=\"Collection\" "
+                  "CollectionType=\"Temporal\">\n";
+  for (std::size_t t = 0; t < r.snapshots.size(); ++t) s += xdmf_grid(h5, views, r, t);
   return s + "  </Grid>\n </Domain>\n</Xdmf>\n";
 }
 
@@ -464,7 +479,6 @@ void write_run_h5(const std::string& path, const core::RunRecord& record) {
   w.attr("/h5md/modules/units", "system", kUnitSystem);
   write_trajectory(w, record);
   write_particle_table(w, record);
-  write_views(w, record.snapshots.size());
   write_observables(w, record.series);
   if (has_profiles(record)) write_profiles(w, record.profiles);
 
@@ -482,7 +496,9 @@ std::string write_run_xdmf(const std::string& h5_path, const core::RunRecord& re
   if (record.snapshots.empty()) return "";
   const std::string xdmf = std::filesystem::path(h5_path).replace_extension(".xdmf").string();
   const std::string h5 = std::filesystem::path(h5_path).filename().string();
-  write_text_atomic(xdmf, xdmf_text(h5, record));
+  const std::string views = std::filesystem::path(xdmf).filename().string() + ".h5";
+  write_views(xdmf + ".h5", h5, record);
+  write_text_atomic(xdmf, xdmf_text(h5, views, record));
   return xdmf;
 }
 

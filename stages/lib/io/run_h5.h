@@ -14,10 +14,12 @@ namespace io {
 void write_run_h5(const std::string& path, const core::RunRecord& record);
 
 // The XDMF description of the snapshots of the RUN.h5 `h5_path` (written or about to be written
-// from `record`), beside it as `h5_path` with the extension .xdmf, atomically: a temporal
-// collection of one grid per snapshot, a vertex per particle, with attributes velocity and
-// diameter, every value a dataset of the RUN.h5 (nothing copied), so that ParaView opens it as
-// a time series of spheres. Returns the path written ("" for a record without snapshots).
+// from `record`), beside it as `h5_path` with the extension .xdmf, and its view file (.xdmf.h5:
+// per snapshot a view of its row of the RUN.h5's positions and velocities, nothing copied),
+// each atomically: a temporal collection of one grid per snapshot, a vertex per particle, with
+// attributes velocity and diameter, so that ParaView (and meshio) open it as a time series of
+// spheres. The views stay out of RUN.h5, which so keeps no global heap (docs/RELIABILITY.md).
+// Returns the XDMF path written ("" for a record without snapshots).
 std::string write_run_xdmf(const std::string& h5_path, const core::RunRecord& record);
 
 // Reads and validates a RUN.h5. Throws InputError naming the file and the dataset or
