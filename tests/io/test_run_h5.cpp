@@ -210,6 +210,60 @@ TEST(RunH5, H5mdLayout) {
   EXPECT_FALSE(b.exists("/profiles"));
 }
 
+// The H5MD units module and unit strings, and the time-independent particle elements.
+TEST(RunH5, H5mdUnitsAndParticleTable) {
+  const ScratchDir dir("run_h5");
+  const auto path = (dir / "RUN.h5").string();
+  auto rec = synthetic_record("leidenfrost", 5, 4, 13, 3, 7);
+  rec.d = 0.5;
+  rec.mass = 0.125;
+  io::write_run_h5(path, rec);
+  io::H5Reader r(path);
+  EXPECT_EQ(r.attr_ints("/h5md/modules/units", "version"), (std::vector<std::int64_t>{1, 0}));
+  const std::vector<std::pair<std::string, std::string>> units{
+      {"/particles/all/position/value", "d1"},
+      {"/particles/all/position/time", "tau"},
+      {"/particles/all/velocity/value", "d1 tau-1"},
+      {"/particles/all/box/edges/value", "d1"},
+      {"/particles/all/diameter", "d1"},
+      {"/particles/all/mass", "m1"},
+      {"/observables/floor_work/value", "m1 d1+2 tau-2"},
+      {"/observables/z_cm/time", "tau"}};
+  for (const auto& [object, unit] : units) EXPECT_EQ(r.attr_string(object, "unit"), unit) << object;
+  EXPECT_FALSE(r.has_attr("/particles/all/position/step", "unit"));
+  EXPECT_EQ(r.doubles("/particles/all/diameter"), std::vector<double>(5, 0.5));
+  EXPECT_EQ(r.doubles("/particles/all/mass"), std::vector<double>(5, 0.125));
+  EXPECT_EQ(r.int64s("/particles/all/species"), std::vector<std::int64_t>(5, 0));
+  EXPECT_EQ(r.int64s("/particles/all/id"), (std::vector<std::int64_t>{0, 1, 2, 3, 4}));
+}
+
+// RUN.xdmf and its view file beside RUN.h5: one grid per snapshot naming the views, whose
+// values are the snapshots' rows; nothing for a record without snapshots.
+TEST(RunXdmf, GridsAndViewsBesideRunH5) {
+  const ScratchDir dir("run_h5");
+  const auto path = (dir / "RUN.h5").string();
+  const auto rec = synthetic_record("leidenfrost", 5, 4, 13, 3, 7);
+  EXPECT_EQ(io::write_run_xdmf(path, rec), (dir / "RUN.xdmf").string());
+  io::write_run_h5(path, rec);
+  const std::string xdmf = slurp(dir / "RUN.xdmf");
+  std::size_t grids = 0;
+  for (auto at = xdmf.find("GridType=\"Uniform\""); at != std::string::npos;
+       at = xdmf.find("GridType=\"Uniform\"", at + 1))
+    ++grids;
+  EXPECT_EQ(grids, 4u);
+  EXPECT_NE(xdmf.find(">RUN.xdmf.h5:/position/3</DataItem>"), std::string::npos);
+  EXPECT_NE(xdmf.find(">RUN.h5:/particles/all/diameter</DataItem>"), std::string::npos);
+  io::H5Reader views((dir / "RUN.xdmf.h5").string());
+  for (std::size_t t = 0; t < 4; ++t) {
+    EXPECT_EQ(views.doubles("/position/" + std::to_string(t)), rec.snapshots[t].position);
+    EXPECT_EQ(views.doubles("/velocity/" + std::to_string(t)), rec.snapshots[t].velocity);
+  }
+  const auto empty = synthetic_record("leidenfrost", 3, 0, 0, 0, 4);
+  EXPECT_EQ(io::write_run_xdmf((dir / "empty.h5").string(), empty), "");
+  EXPECT_FALSE(fs::exists(dir / "empty.xdmf"));
+  EXPECT_FALSE(fs::exists(dir / "empty.xdmf.h5"));
+}
+
 TEST(RunH5, WritingTwiceGivesIdenticalBytes) {
   const ScratchDir dir("run_h5");
   const auto rec = synthetic_record("leidenfrost", 3000, 3, 40, 5, 9);  // position is chunked

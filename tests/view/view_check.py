@@ -16,7 +16,9 @@ simulate runs tests/simulate/mda_leidenfrost.json (60 particles, 5 snapshots) in
   mdanalysis  the one Universe(...) call of docs/HOWTO.md gives every frame's positions,
               velocities, box and time (MDAnalysis keeps float32: relative 1e-6)
   movie       tools/view/movie.py makes frames, movie.mp4 and movie.gif of a dense run (snapshots
-              every 0.1 from t_eq = 0.5 to 1.5: 11 frames), counted by ffprobe
+              every 0.1 from t_eq = 0.5 to 1.5: 11 frames), counted by ffprobe; with --study
+              it finds S_d in a manifest, makes a dense run of its own from the study's sparse
+              one (11 frames), reuses it on a second call, and refuses a d not in the study
 Exit 0 when the check passes, 1 when it fails, 77 when a Python module it needs is missing.
 """
 import json
@@ -228,6 +230,39 @@ def check_movie(binary, folder):
     summary = json.loads(done.stdout.splitlines()[-1]) if done.returncode == 0 else {}
     expect(summary.get("frames") == 11 and abs(summary.get("t_first", 0) - 0.5) < 1e-9,
            f"summary {summary}")
+    check_movie_of_study(binary, folder, params)
+
+
+def check_movie_of_study(binary, folder, params):
+    """--study: S_d found in the manifest, a dense run of its own made once and then reused."""
+    study = os.path.join(folder, "study")
+    run_dir = os.path.join(study, "dissipative", "d1", "seed1")
+    os.makedirs(run_dir, exist_ok=True)
+    sparse = dict(params, run=dict(params["run"], dt_snap=2, t_meas=8))  # the study's own run
+    with open(os.path.join(run_dir, "RUN.json"), "w", encoding="utf-8") as handle:
+        json.dump(sparse, handle)
+    manifest = {"study": "test", "family": "dissipative", "fig1": [],
+                "runs": [{"d": 1, "tag": "d1", "seed": 1, "N": 60, "dir": "dissipative/d1/seed1"}]}
+    with open(os.path.join(study, "dissipative", "manifest.json"), "w", encoding="utf-8") as handle:
+        json.dump(manifest, handle)
+    out = os.path.join(folder, "movie_of_study")
+
+    def movie(d):
+        return subprocess.run([sys.executable, os.path.join(TOOLS, "movie.py"), "--study", study,
+                               "--family", "dissipative", "--d", d, "--simulate", binary,
+                               "--out", out, "--length", "1", "--dt", "0.1", "--t-eq", "0.5"],
+                              capture_output=True, text=True)
+    done = movie("1")
+    expect(done.returncode == 0, f"movie.py --study failed: {done.stderr}")
+    h5 = os.path.join(out, "RUN.h5")
+    made = os.stat(h5).st_mtime_ns if os.path.exists(h5) else None
+    info = ffprobe_frames(os.path.join(out, "movie.mp4"))
+    expect(info is not None and int(info["nb_read_frames"]) == 11, f"--study movie: {info}")
+    again = movie("1/1")
+    expect(again.returncode == 0 and os.stat(h5).st_mtime_ns == made,
+           "a second movie of the same run simulated again")
+    bad = movie("3")
+    expect(bad.returncode == 2 and "allowed: 1" in bad.stderr, f"--d 3: {bad.stderr!r}")
 
 
 def main(argv):
