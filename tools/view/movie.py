@@ -31,6 +31,9 @@ import subprocess
 import sys
 
 
+MAX_GB = 8
+
+
 class BadInput(Exception):
     pass
 
@@ -103,6 +106,14 @@ def movie_run(args, run_json_path):
     run["run"]["dt_snap"] = args.dt
     run["run"]["dt_block"] = min(run["run"]["dt_block"], args.length)
     run.setdefault("provenance", {})["movie_of"] = run_json_path
+    # simulate keeps every snapshot in memory, and about twice more while writing RUN.h5 and
+    # its checkpoints: refuse what would not fit a workstation.
+    snapshots = (run["run"]["t_eq"] + args.length) / args.dt
+    gigabytes = 3 * 48 * run["system"]["N"] * snapshots / 1e9
+    if gigabytes > MAX_GB:
+        raise BadInput(f"{snapshots:.0f} snapshots of {run['system']['N']} particles need about "
+                       f"{gigabytes:.1f} GB (limit {MAX_GB}): shorten --t-eq or --length, or "
+                       "raise --dt")
     text = json.dumps(run, indent=2) + "\n"
     params, h5 = os.path.join(args.out, "RUN.json"), os.path.join(args.out, "RUN.h5")
     if os.path.isfile(h5) and os.path.isfile(params) and open(params, encoding="utf-8").read() == text:
