@@ -153,6 +153,14 @@ def floor_height(run, t):
     return floor["A"] * math.sin(floor["omega"] * t + floor.get("phase", 0.0))
 
 
+def log_tics(lo, hi):
+    """1, 2 and 5 times the powers of ten in [lo, hi]."""
+    tics = []
+    for k in range(math.floor(math.log10(lo)), math.ceil(math.log10(hi)) + 1):
+        tics += [m * 10.0 ** k for m in (1, 2, 5) if lo <= m * 10.0 ** k <= hi]
+    return tics
+
+
 def write_frames(frames, depth, folder):
     """The data and the gnuplot script of every frame; returns the script's path."""
     import numpy as np
@@ -163,7 +171,7 @@ def write_frames(frames, depth, folder):
     ztop = float(np.percentile(z, 99.9)) + d
     zbot = -frames["run"]["system"]["floor"]["A"] - 0.6 * d
     H = 960
-    top, bottom, left, cbspace = 60, 60, 70, 130
+    top, bottom, left, cbspace = 60, 60, 70, 150
     ph = H - top - bottom
     W = 2 * round((left + ph * (L + 0.2 * d) / (ztop - zbot) + cbspace) / 2)
     data = os.path.join(folder, "frames.dat")
@@ -179,7 +187,8 @@ def write_frames(frames, depth, folder):
     lines = [f'set terminal pngcairo size {W},{H} font "Sans,12" enhanced',
              'set palette defined (0 "#000040", 0.25 "#2050C0", 0.5 "#20A0A0", 0.75 "#F0C020", 1 "#D02000")',
              f"set logscale cb; set cbrange [{vmax / 50:.6g}:{vmax:.6g}]",
-             'set cblabel "|v| [(g d_1)^{1/2}]"; set format cb "%g"',
+             f"set cbtics ({', '.join(f'{v:g}' for v in log_tics(vmax / 50, vmax))})",
+             'set cblabel "|v| [(g d_1)^{1/2}]" offset 1; set format cb "%g"',
              f"set xrange [{-0.1 * d:.6g}:{L + 0.1 * d:.6g}]; set yrange [{zbot:.6g}:{ztop:.6g}]",
              "set size ratio -1",
              f"set lmargin at screen {left / W:.6f}; set rmargin at screen {(W - cbspace) / W:.6f}",
