@@ -5,7 +5,7 @@ usage:
   movie.py --run RUN.h5 --out DIR [--from T] [--fps 25] [--depth 3]
       frames of every snapshot of RUN.h5 at t >= T (default: its t_eq)
   movie.py --study results/<study> --family F --d D --simulate build/bin/simulate --out DIR
-           [--length 20] [--dt 0.05] [--t-eq T] [--needs]
+           [--length 20] [--dt 0.1] [--t-eq T] [--needs]
       the run of S_d (seed 1) of family F (or the Fig. 1 run of diameter d, --family fig1):
       its RUN.h5 when its snapshots are dense enough (spacing <= dt), otherwise a run of its own,
       the same RUN.json with dt_snap = dt, t_meas = length and t_eq (default the run's own),
@@ -246,7 +246,7 @@ def main(argv):
     parser.add_argument("--simulate", help="the simulate binary (for a run of its own)")
     parser.add_argument("--out", help="output folder")
     parser.add_argument("--length", type=float, default=20, help="movie run: t_meas (default 20)")
-    parser.add_argument("--dt", type=float, default=0.05, help="time between frames (default 0.05)")
+    parser.add_argument("--dt", type=float, default=0.1, help="time between frames (default 0.1)")
     parser.add_argument("--t-eq", type=float, help="movie run: t_eq (default: the run's)")
     parser.add_argument("--from", dest="t_from", type=float, help="first frame time (default t_eq)")
     parser.add_argument("--fps", type=int, default=25, help="frames per second (default 25)")
