@@ -325,6 +325,38 @@ void H5Writer::write_strings(const std::string& dataset, const std::vector<std::
   write_any(dataset, buffer.data(), type.get(), type.get(), size, data.size(), {});
 }
 
+void H5Writer::write_view(const std::string& dataset, const std::string& source_file,
+                          const std::string& source, const std::vector<std::uint64_t>& source_shape,
+                          std::uint64_t index) {
+  require_open();
+  const std::string name = absolute(dataset);
+  if (source_shape.size() < 2 || index >= source_shape[0])
+    fail("view " + name + ": row " + std::to_string(index) + " of a source of shape " +
+         shape_text(source_shape));
+  const std::vector<hsize_t> dims(source_shape.begin(), source_shape.end());
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  start[0] = index;
+  count[0] = 1;
+  const std::vector<hsize_t> row(dims.begin() + 1, dims.end());
+  Handle src_space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle space(H5Screate_simple(static_cast<int>(row.size()), row.data(), nullptr), H5Sclose);
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_obj_track_times(dcpl.get(), 0);
+  if (H5Sselect_hyperslab(src_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                          nullptr) < 0 ||
+      H5Pset_virtual(dcpl.get(), space.get(), source_file.c_str(), absolute(source).c_str(),
+                     src_space.get()) < 0)
+    fail("cannot map view " + name);
+  const auto parts = split_path(dataset);
+  std::string parent;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) parent += "/" + parts[i];
+  Handle grp(group(parent.empty() ? "/" : parent), H5Gclose);
+  Handle dset(H5Dcreate2(grp.get(), parts.back().c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
+                         dcpl.get(), H5P_DEFAULT),
+              H5Dclose);
+  if (!dset.ok()) fail("cannot create view " + name);
+}
+
 void H5Writer::put_attr(const std::string& object, const std::string& name, std::int64_t file_type,
                         std::int64_t mem_type, const void* data,
                         const std::vector<std::uint64_t>& dims_in) {
