@@ -3,10 +3,11 @@
 //   fit --out DIR/FIT.h5 LFO.h5 [LFO.h5 ...]
 //
 // The LFO.h5 files of one family's diameters: a_0 = C d^(1/2); a_0 = C d^beta over every d and
-// over d <= 1 (the paper's "d small enough"); omega_0 as a weighted mean and as
-// C_omega d^omega_slope. Weighted least squares in log space with the errors of the seeds
-// (analysis/powerlaw_fit.h). Writes FIT.h5 and, beside it, fit/table.csv and fit/fits.csv
-// (docs/FORMATS.md).
+// over d <= 1/2 (the paper's "d small enough"); omega_0 as a weighted mean and as
+// C_omega d^omega_slope. A family of one diameter gets its table and mean omega_0 only, the
+// fits NaN and marked (power_laws_ok = 0), so that its figures can still be drawn. Weighted least
+// squares in log space with the errors of the seeds (analysis/powerlaw_fit.h). Writes FIT.h5 and,
+// beside it, fit/table.csv and fit/fits.csv (docs/FORMATS.md).
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -23,6 +24,7 @@ namespace {
 nlohmann::json summary(const core::FitRecord& fit, const std::string& out) {
   return nlohmann::json{{"family", fit.family},
                         {"n_diameters", fit.d.size()},
+                        {"power_laws_ok", fit.power_laws_ok},
                         {"C_half", fit.half.C},
                         {"C_half_err", fit.half.C_err},
                         {"chi2_dof_half", fit.half.chi2_dof},
@@ -52,11 +54,14 @@ int run(const std::vector<std::string>& inputs, const std::string& out) {
   }
   for (const auto& n : notes) std::cerr << "fit: " << n << "\n";
   const auto num = [](double x) { return core::number_text(x, 6); };
-  std::cerr << "fit: over " << fit.d.size() << " diameters: a_0 = (" << num(fit.half.C) << " +- "
-            << num(fit.half.C_err) << ") d^1/2 (chi2/dof " << num(fit.half.chi2_dof)
-            << "); beta = " << num(fit.free.beta) << " +- " << num(fit.free.beta_err)
-            << " (chi2/dof " << num(fit.free.chi2_dof) << "); omega_0 slope " << num(fit.omega.beta)
-            << " +- " << num(fit.omega.beta_err) << "\n";
+  if (!fit.power_laws_ok)
+    std::cerr << "fit: no power-law fits: " << fit.power_laws_why << "\n";
+  else
+    std::cerr << "fit: over " << fit.d.size() << " diameters: a_0 = (" << num(fit.half.C) << " +- "
+              << num(fit.half.C_err) << ") d^1/2 (chi2/dof " << num(fit.half.chi2_dof)
+              << "); beta = " << num(fit.free.beta) << " +- " << num(fit.free.beta_err)
+              << " (chi2/dof " << num(fit.free.chi2_dof) << "); omega_0 slope "
+              << num(fit.omega.beta) << " +- " << num(fit.omega.beta_err) << "\n";
   io::write_fit_h5(out, fit);
   std::cout << summary(fit, out).dump() << "\n";
   return 0;

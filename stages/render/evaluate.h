@@ -3,6 +3,7 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -559,6 +560,28 @@ inline const Family* find_family(const Study& s, const std::string& name) {
   return nullptr;
 }
 
+// A claim that compares diameters cannot be judged in a family of one S_d (nor a claim across
+// the two families when one of them has one): inconclusive, saying why. The claims on each S_d
+// alone, the energy closure and steadiness, stand; so does the reason of a claim across
+// families in a study without both.
+inline void one_diameter_inconclusive(std::vector<Claim>& claims, const Study& s) {
+  const bool both = find_family(s, "dissipative") && find_family(s, "quasi_elastic");
+  for (auto& c : claims) {
+    if (c.id == "energy_closure" || c.id == "steady_state" || (c.family.empty() && !both))
+      continue;
+    std::string why;
+    for (const auto& f : s.families)
+      if (f.sds.size() < 2 && (c.family.empty() || c.family == f.name))
+        why += (why.empty() ? "" : "; ") + family_label(f.name) + " has " +
+               std::to_string(f.sds.size()) + " diameter" +
+               (f.sds.empty() ? "s" : " (d = " + fmt(f.sds.front().d) + ")");
+    if (why.empty()) continue;
+    c.measured = "needs at least two diameters: " + why;
+    c.value = std::numeric_limits<double>::quiet_NaN();
+    c.verdict = Verdict::inconclusive;
+  }
+}
+
 // Every claim under one version of the criteria, in the order of the report. Families other
 // than the two of the paper get the per-family claims with the quasi-elastic band for I_d/d
 // only when named quasi_elastic.
@@ -583,6 +606,7 @@ inline std::vector<Claim> evaluate_claims(const Study& s, const Criteria& crit) 
   for (const auto& f : s.families)  // only where the study ran the continuum stage
     if (std::any_of(f.sds.begin(), f.sds.end(), [](const Sd& x) { return !x.continuum.empty(); }))
       out.push_back(claim_approaches_continuum(f, crit));
+  one_diameter_inconclusive(out, s);
   return out;
 }
 

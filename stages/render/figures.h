@@ -162,6 +162,8 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
     // The free fit over the small d that the a_0 ~ d^(1/2) claim tests (the other fit lines
     // span every d); drawn only over its own diameters (last column).
     const auto& small = small_d_fit(fam);
+    // A family of one diameter has no laws against d: those columns 0, as gamma_fit.
+    const bool laws = fit.power_laws_ok;
     for (const auto& sd : fam.sds) {
       const bool in_small = small.ok && sd.d <= small.max * (1 + 1e-12);
       const double row[15] = {
@@ -169,12 +171,12 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
           sd.d,
           sd.a_0.v,
           sd.a_0.err,
-          fam.fit.C_half.v * std::sqrt(sd.d),
-          fam.fit.C.v * std::pow(sd.d, fam.fit.beta.v),
+          laws ? fam.fit.C_half.v * std::sqrt(sd.d) : 0.0,
+          laws ? fam.fit.C.v * std::pow(sd.d, fam.fit.beta.v) : 0.0,
           sd.omega_0.v,
           sd.omega_0.err,
           fam.fit.omega_mean.v,
-          fam.fit.omega_amp.v * std::pow(sd.d, fam.fit.omega_slope.v),
+          laws ? fam.fit.omega_amp.v * std::pow(sd.d, fam.fit.omega_slope.v) : 0.0,
           small.ok ? small.C * std::pow(sd.d, small.beta.v) : 0.0,
           in_small ? 1.0 : 0.0,
           sd.gamma.v,
@@ -194,7 +196,8 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
                            "Fig. 4: LFO amplitude, frequency and damping per S_d (lfo: "
                            "omega_0 and gamma of the oscillator model), fits (fit): "
                            "a_0 = C_half d^(1/2), a_0 = C d^beta, omega_0 = C_w d^slope, "
-                           "gamma = C_g d^slope_g (gamma_fit 0 when not fitted); "
+                           "gamma = C_g d^slope_g (a fit's column 0 when not fitted, e.g. "
+                           "in a family of one diameter); "
                            "a_0_fit_small_d: a_0 = C_s d^beta_s over the S_d with "
                            "in_small_d_fit = 1 (d <= " +
                                (s.families.empty() ? std::string("?")

@@ -16,6 +16,8 @@
 // DIR and moved into place only when all of them exist, so bad input (exit 2, the message
 // names the file) or a gnuplot failure (exit 1) leaves DIR untouched.
 #include <unistd.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -47,7 +49,10 @@ std::vector<render::Figure> draw_figures(const render::Study& s, const fs::path&
   figs.push_back(render::fig3_csv(s, dir));
   figs.push_back(render::fig4_csv(s, dir));
   figs.push_back(render::fig5_csv(s, dir));
-  figs.push_back(render::fig6_csv(s, dir));
+  // Fig. 6 compares each family's S_d with its smallest: nothing to draw with one d each.
+  if (std::any_of(s.families.begin(), s.families.end(),
+                  [](const render::Family& f) { return f.sds.size() >= 2; }))
+    figs.push_back(render::fig6_csv(s, dir));
   for (const auto& f : figs) {
     std::cerr << "render: drawing " << f.name << "\n";
     render::run_gnuplot(f, scripts, dir);

@@ -176,10 +176,13 @@ inline std::string section_fig4(const Study& s, const Figure& f, const std::vect
                              : "n/a (" + fam.fit.gamma_why + ")",
             fam.fit.gamma_ok ? chi2(fam.fit.gamma_slope) : "n/a"});
   }
-  return o +
-         "Fits (weighted least squares in log space; every error includes the fit's Birge ratio "
-         "max(1, sqrt(chi2/dof)); chi2/dof n/a when no degree of freedom is left):\n\n" +
-         ft.str();
+  o += "Fits (weighted least squares in log space; every error includes the fit's Birge ratio "
+       "max(1, sqrt(chi2/dof)); chi2/dof n/a when no degree of freedom is left):\n\n" +
+       ft.str();
+  for (const auto& fam : s.families)
+    if (!fam.fit.power_laws_ok)
+      o += family_label(fam.name) + ": no fits against d (" + fam.fit.power_laws_why + ").\n\n";
+  return o;
 }
 
 inline std::string section_fig5(const Study& s, const Figure& f, const std::vector<Claim>& claims) {
@@ -392,7 +395,11 @@ inline std::string report_markdown(const Study& s, const std::vector<Figure>& fi
   o += section_fig3(s, *find("fig3"), claims);
   o += section_fig4(s, *find("fig4"), claims);
   o += section_fig5(s, *find("fig5"), claims);
-  o += section_fig6(s, *find("fig6"), claims);
+  if (const Figure* f6 = find("fig6"))
+    o += section_fig6(s, *f6, claims);
+  else
+    o += "## Fig. 6 (beyond the paper): convergence of the profiles\n\nNot drawn: every family "
+         "has one diameter, and the convergence compares a family's diameters.\n\n";
   o += section_continuum(s, claims);
   o += section_claims(claims);
   o += section_provenance(s);

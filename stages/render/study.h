@@ -87,6 +87,9 @@ struct SmallDFit {
 };
 
 struct Fit {  // FIT.h5 of a family
+  // false for a family of one diameter: the fits below are NaN, power_laws_why says so
+  bool power_laws_ok = true;
+  std::string power_laws_why;
   Value C_half, C, beta, omega_mean, omega_amp, omega_slope;
   Value gamma_amp, gamma_slope;  // gamma = C d^slope (when gamma_ok)
   bool gamma_ok = false;
@@ -237,6 +240,8 @@ inline Value fit_value(double v, double err, const core::FitLine& l) {
 inline Fit fit_of(const core::FitRecord& r) {
   Fit f;
   f.n_diameters = static_cast<std::int64_t>(r.d.size());
+  f.power_laws_ok = r.power_laws_ok;
+  f.power_laws_why = r.power_laws_why;
   f.C_half = fit_value(r.half.C, r.half.C_err, r.half);
   f.C = fit_value(r.free.C, r.free.C_err, r.free);
   f.beta = fit_value(r.free.beta, r.free.beta_err, r.free);

@@ -19,6 +19,7 @@
 #include "files.h"
 #include "io/csv.h"
 #include "io/h5_file.h"
+#include "io/lfo_h5.h"
 #include "io/params.h"
 #include "io/run_h5.h"
 #include "leidenfrost_record.h"
@@ -413,20 +414,42 @@ TEST_F(LfoStage, RejectsMissingFiles) {
              missing, dir_ / "o" / "FIT.h5");
 }
 
-TEST_F(LfoStage, FitRejectsFewerThanTwoDiameters) {
-  std::string err;
+TEST_F(LfoStage, FitOfOneDiameter) {
+  std::string out, err;
   const auto f1 = write_run("s1.h5", syn(1, 1));
   const auto f2 = write_run("s2.h5", syn(1, 2));
   const auto lfo1 = dir_ / "d1" / "LFO.h5";
   ASSERT_EQ(lfo("--out " + lfo1.string() + " " + f1 + " " + f2, nullptr, &err), 0) << err;
   const auto target = dir_ / "fam" / "FIT.h5";
-  expect_bad("fit", "--out " + target.string() + " " + lfo1.string(), "at least two", lfo1.string(),
-             target);
-  // The same diameter twice is still one diameter.
+  ASSERT_EQ(fit("--out " + target.string() + " " + lfo1.string(), &out, &err), 0) << err;
+  EXPECT_NE(err.find("no power-law fits"), std::string::npos) << err;
+  EXPECT_EQ(last_json(out)["power_laws_ok"], false);
+  // The table holds the S_d's own values, the mean omega_0 is its omega_0, every law is NaN.
+  const auto sd = io::read_lfo_h5(lfo1.string());
+  const auto r = io::read_fit_h5(target.string());
+  EXPECT_FALSE(r.power_laws_ok);
+  EXPECT_NE(r.power_laws_why.find("at least two"), std::string::npos) << r.power_laws_why;
+  EXPECT_EQ(r.d, (std::vector<double>{1}));
+  EXPECT_EQ(r.a_0, (std::vector<double>{sd.a_0.value}));
+  EXPECT_EQ(r.a_0_err, (std::vector<double>{sd.a_0.err}));
+  EXPECT_EQ(r.omega_0, (std::vector<double>{sd.omega_0.value}));
+  EXPECT_EQ(r.gamma, (std::vector<double>{sd.gamma.value}));
+  EXPECT_EQ(r.omega_mean.value, sd.omega_0.value);
+  EXPECT_EQ(r.omega_mean.err, sd.omega_0.err);
+  for (double v :
+       {r.half.C, r.free.beta, r.free.beta_err, r.omega.beta, r.damping.beta, r.small_d.beta})
+    EXPECT_TRUE(std::isnan(v));
+  EXPECT_FALSE(r.gamma_ok);
+  EXPECT_FALSE(r.small_d_ok);
+  EXPECT_TRUE(fs::exists(dir_ / "fam" / "fit" / "fits.csv"));
+  const auto table = io::read_csv((dir_ / "fam" / "fit" / "table.csv").string());
+  EXPECT_EQ(table.columns[1], r.a_0);
+  // The same diameter twice is still refused.
   const auto copy = dir_ / "copy_LFO.h5";
   fs::copy_file(lfo1, copy);
-  expect_bad("fit", "--out " + target.string() + " " + lfo1.string() + " " + copy.string(),
-             "repeats", copy.string(), target);
+  const auto other = dir_ / "fam2" / "FIT.h5";
+  expect_bad("fit", "--out " + other.string() + " " + lfo1.string() + " " + copy.string(),
+             "repeats", copy.string(), other);
 }
 
 TEST_F(LfoStage, RejectsBadOptions) {

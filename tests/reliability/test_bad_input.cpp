@@ -468,8 +468,6 @@ std::vector<Case> cases() {
   // ---- fit: the LFO.h5 files of one family
   add("fit_other_family", "fit", kFit + kLfoD2 + " " + kLfoQeD1, 2,
       {kLfoQeD1, "family \"quasi_elastic\" differs from " + kLfoD2, "give one family"}, nullptr);
-  add("fit_one_diameter", "fit", kFit + kLfoD2, 2, {kLfoD2, "a fit against d needs at least two"},
-      nullptr);
   add("fit_same_diameter_twice", "fit", kFit + kLfoD2 + " @C/LFO.h5", 2,
       {"@C/LFO.h5", "d = 2 repeats " + kLfoD2}, h5_copy(kLfoD2, "LFO.h5", nullptr));
   add("fit_run_file_as_input", "fit", kFit + kLfoD2 + " " + kD1s1, 2, {kD1s1, "n_seeds"}, nullptr);

@@ -249,6 +249,52 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
       << "timing: 7 S_d x (1.5 + 3) s";
 }
 
+// A family of one diameter: the profiles, totals, LFO points and spectrum are drawn (no Fig. 6,
+// which compares diameters); the claims on the S_d alone are judged, every claim comparing
+// diameters is inconclusive and says why.
+TEST_F(RenderStage, OneDiameterFamilyGivesFiguresAndInconclusiveComparisons) {
+  FamilySpec f = dissipative();
+  f.diameters = {1};
+  f.fig1 = {};
+  build({f});
+  std::string out, err;
+  ASSERT_EQ(render("--study " + (dir / "study").string() + " --out " + (dir / "report").string(),
+                   &out, &err),
+            0)
+      << err;
+  const auto j = nlohmann::json::parse(out);
+  const fs::path figs = dir / "report" / "figures";
+  for (const char* name : {"fig2", "fig3", "fig4", "fig5"})
+    for (const char* ext : {".png", ".svg"})
+      EXPECT_GT(fs::file_size(figs / (std::string(name) + ext)), 0u) << name << ext;
+  EXPECT_FALSE(fs::exists(figs / "fig6.png"));
+  // Fig. 4's fit columns are 0 (not fitted), its points the LFO's.
+  const auto t4 = io::read_csv((figs / "fig4.csv").string());
+  ASSERT_EQ(t4.columns[0].size(), 1u);
+  EXPECT_EQ(t4.columns[1][0], 1.0);
+  EXPECT_GT(t4.columns[2][0], 0.0);
+  EXPECT_EQ(t4.columns[4][0], 0.0);
+  EXPECT_EQ(t4.columns[5][0], 0.0);
+  const auto v = verdicts(j, "verdict");
+  EXPECT_EQ(v.at("energy_closure/dissipative"), "supported");  // 1 % closure
+  EXPECT_EQ(v.at("steady_state/dissipative"), "supported");
+  int comparing = 0;
+  for (const auto& c : j["claims"]) {
+    const std::string id = c["id"];
+    if (id == "energy_closure" || id == "steady_state") continue;
+    ++comparing;
+    EXPECT_EQ(c["verdict"], "inconclusive") << id;
+    EXPECT_EQ(c["verdict_v1"], "inconclusive") << id;
+  }
+  EXPECT_GE(comparing, 6);
+  const std::string report = slurp(dir / "report" / "REPORT.md");
+  EXPECT_NE(report.find("needs at least two diameters: dissipative has 1 diameter (d = 1)"),
+            std::string::npos);
+  EXPECT_NE(report.find("no fits against d"), std::string::npos);
+  EXPECT_NE(report.find("Fig. 6 (beyond the paper): convergence of the profiles\n\nNot drawn"),
+            std::string::npos);
+}
+
 TEST_F(RenderStage, MissingStudyFolder) {
   expect_bad("--study " + (dir / "nowhere").string(), (dir / "nowhere").string());
 }

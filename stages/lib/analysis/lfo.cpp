@@ -419,9 +419,7 @@ void check_fit_inputs(const std::vector<core::LfoRecord>& sds,
             sds[k].family + "\"); give one family");
     }
   }
-  if (sds.size() < 2)
-    bad((files.empty() ? std::string("fit") : files.front()) + ": " + std::to_string(sds.size()) +
-        " diameter(s); a fit against d needs at least two");
+  if (sds.empty()) bad("fit: no LFO.h5 given");
 }
 
 core::FitLine line(const PowerLawFit& f) {
@@ -457,6 +455,21 @@ void small_d_fit(core::FitRecord& o) {
   }
 }
 
+// A family of one diameter: its table and the mean of omega_0 (its only value), no law
+// against d; every fitted number NaN and the reason in power_laws_why, gamma_why, small_d_why.
+void no_power_laws(core::FitRecord& o) {
+  const double nan = std::nan("");
+  const core::FitLine none{nan, nan, nan, nan, nan, nan, 0};
+  o.half = o.free = o.omega = o.damping = o.small_d = none;
+  o.omega_mean = {o.omega_0.front(), o.omega_0_err.front()};
+  o.omega_mean_chi2_dof = nan;
+  o.power_laws_ok = false;
+  o.power_laws_why =
+      "1 diameter (d = " + num(o.d.front()) + "): a power law against d needs at least two";
+  o.gamma_why = o.small_d_why = o.power_laws_why;
+  o.small_d_max = kSmallD;
+}
+
 }  // namespace
 
 core::FitRecord fit_family(const std::vector<core::LfoRecord>& sds_in,
@@ -490,6 +503,10 @@ core::FitRecord fit_family(const std::vector<core::LfoRecord>& sds_in,
                       std::to_string(s.n_seeds) +
                       " seeds have no resolved spectral peak (omega_0 is the highest band bin)");
     }
+  }
+  if (o.d.size() < 2) {
+    no_power_laws(o);
+    return o;
   }
   o.half = line(fit_power_law_fixed(o.d, o.a_0, o.a_0_err, 0.5));
   o.free = line(fit_power_law(o.d, o.a_0, o.a_0_err));

@@ -73,8 +73,9 @@ core::LfoRecord reduce_lfo(std::vector<RunLfo> runs, const LfoOptions& opt,
                            std::vector<std::string>& notes);
 
 // The family fits over the LFO records of one family's diameters (files: where each was read,
-// for messages). Needs two or more diameters, one family, no diameter twice, and a_0_err,
-// omega_0_err > 0. The table is sorted by decreasing d; notes receives warnings.
+// for messages). Needs one family, no diameter twice, and a_0_err, omega_0_err > 0; with one
+// diameter it writes the table and omega_mean only (power_laws_ok false: a law against d needs
+// two). The table is sorted by decreasing d; notes receives warnings.
 core::FitRecord fit_family(const std::vector<core::LfoRecord>& sds,
                            const std::vector<std::string>& files, std::vector<std::string>& notes);
 

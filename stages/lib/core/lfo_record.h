@@ -67,6 +67,10 @@ struct FitRecord {
   // table/* [D], sorted by decreasing d
   std::vector<double> d, N, n_seeds, a_0, a_0_err, omega_0, omega_0_err, Q, Q_err, gamma, gamma_err;
   std::int64_t peaks_unresolved = 0;
+  // false for a family of one diameter: no law against d, every FitLine below NaN and
+  // power_laws_why saying so (the table and omega_mean still hold its values)
+  bool power_laws_ok = true;
+  std::string power_laws_why;
   FitLine half;         // a_0 = C d^(1/2)
   FitLine free;         // a_0 = C d^beta over every d
   ValueErr omega_mean;  // weighted mean of omega_0

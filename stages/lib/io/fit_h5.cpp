@@ -94,6 +94,8 @@ void write_fit_attrs(H5Writer& h5, const core::FitRecord& r) {
   h5.attr("/", "peaks_unresolved", r.peaks_unresolved);
   h5.attr("/", "inputs", r.inputs);
   h5.attr("/", "code_version", code_version());
+  h5.attr("/", "power_laws_ok", static_cast<std::int64_t>(r.power_laws_ok));
+  h5.attr("/", "power_laws_why", r.power_laws_why);
   write_line(h5, kHalf, r.half);
   write_line(h5, kFree, r.free);
   h5.attr("/", "cov_lnC_beta", r.free.cov_lnC_beta);
@@ -131,13 +133,18 @@ double fit_err(const H5Reader& h, const std::string& name) {
   return v;
 }
 
-core::FitLine read_line(const H5Reader& h, const LineNames& n) {
+// A fit line; every value may be NaN when the family has no power laws (one diameter).
+core::FitLine read_line(const H5Reader& h, const LineNames& n, bool nan_ok) {
   core::FitLine l;
-  l.C = fit_attr(h, n.C);
-  l.C_err = fit_err(h, n.C + "_err");
+  const auto err = [&](const std::string& name) {
+    const double v = fit_attr(h, name, nan_ok);
+    return std::isnan(v) ? v : fit_err(h, name);
+  };
+  l.C = fit_attr(h, n.C, nan_ok);
+  l.C_err = err(n.C + "_err");
   if (!n.beta.empty()) {
-    l.beta = fit_attr(h, n.beta);
-    l.beta_err = fit_err(h, n.beta + "_err");
+    l.beta = fit_attr(h, n.beta, nan_ok);
+    l.beta_err = err(n.beta + "_err");
   }
   l.chi2_dof = fit_attr(h, n.chi2, true);
   if (!n.dof.empty()) l.dof = h.attr_int("/", n.dof);
@@ -173,24 +180,31 @@ core::FitRecord read_fit_h5(const std::string& path) {
   core::FitRecord r;
   r.family = h.attr_string("/", "family");
   const auto n = h.attr_int("/", "n_diameters");
-  if (n < 2)
-    throw InputError(path + ": attribute n_diameters = " + std::to_string(n) + ": need >= 2");
+  if (n < 1)
+    throw InputError(path + ": attribute n_diameters = " + std::to_string(n) + ": need >= 1");
+  r.power_laws_ok = h.attr_int("/", "power_laws_ok") != 0;
+  if (r.power_laws_ok != (n >= 2))
+    throw InputError(path + ": attribute power_laws_ok = " + std::to_string(r.power_laws_ok) +
+                     " with n_diameters = " + std::to_string(n) +
+                     ": the power laws need, and are fitted with, two or more diameters");
+  r.power_laws_why = h.attr_string("/", "power_laws_why");
+  const bool none = !r.power_laws_ok;
   r.code_version = h.attr_string("/", "code_version");
   r.inputs = h.attr_strings("/", "inputs");
   r.peaks_unresolved = h.attr_int("/", "peaks_unresolved");
-  r.half = read_line(h, kHalf);
-  r.free = read_line(h, kFree);
-  r.free.cov_lnC_beta = fit_attr(h, "cov_lnC_beta");
+  r.half = read_line(h, kHalf, none);
+  r.free = read_line(h, kFree, none);
+  r.free.cov_lnC_beta = fit_attr(h, "cov_lnC_beta", none);
   r.omega_mean = {fit_attr(h, "omega_mean"), fit_err(h, "omega_mean_err")};
   r.omega_mean_chi2_dof = fit_attr(h, "omega_mean_chi2_dof", true);
-  r.omega = read_line(h, kOmega);
+  r.omega = read_line(h, kOmega, none);
   r.gamma_ok = h.attr_int("/", "gamma_ok") != 0;
   r.gamma_why = h.attr_string("/", "gamma_why");
-  r.damping = read_line(h, kGamma);
+  r.damping = read_line(h, kGamma, none || !r.gamma_ok);
   r.small_d_max = fit_attr(h, "small_d_max");
   r.small_d_ok = h.attr_int("/", "small_d_ok") != 0;
   r.small_d_why = h.attr_string("/", "small_d_why");
-  r.small_d = read_line(h, kSmallD);
+  r.small_d = read_line(h, kSmallD, none || !r.small_d_ok);
   const auto D = static_cast<std::size_t>(n);
   for (const auto& [name, column] : kTable) r.*column = table(h, name, D);
   const auto in_small = h.int64s("table/in_small_d");

@@ -19,7 +19,8 @@ core::LfoRecord read_lfo_h5(const std::string& path);
 // Writes DIR/fit/table.csv and DIR/fit/fits.csv, then `path` = DIR/FIT.h5.
 void write_fit_h5(const std::string& path, const core::FitRecord& record);
 
-// Reads and validates a FIT.h5 (every fit value finite, standard errors >= 0).
+// Reads and validates a FIT.h5 (every fit value finite, standard errors >= 0; the fits of a
+// family of one diameter, power_laws_ok = 0, are NaN).
 core::FitRecord read_fit_h5(const std::string& path);
 
 }  // namespace io

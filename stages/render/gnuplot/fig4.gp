@@ -6,7 +6,7 @@
 # gnuplot -e 'csv1="fig4.csv"; nfam=2; fam1=...; out_png=...; out_svg=...' fig4.gp
 # fig4.csv columns: family, d, a_0, a_0_err, a_0_fit_half, a_0_fit_beta, omega_0, omega_0_err,
 #                   omega_0_mean, omega_0_fit_slope, a_0_fit_small_d, in_small_d_fit, gamma,
-#                   gamma_err, gamma_fit (0: no fit)
+#                   gamma_err, gamma_fit (a fit column 0: no fit, e.g. one diameter)
 set datafile separator comma
 set datafile columnheaders
 famcolors = "#1F4E9C #C0392B #2CA02C #9467BD"
@@ -34,9 +34,9 @@ do for [fmt in "png svg"] {
   set format y "%g"
   set ylabel "a_0 = {/Symbol s}(z_{cm}) [d_1]"
   set title "(a) amplitude; gray: C d^{1/2}; C d^{/Symbol b}: dashed all d, dotted small d"
-  plot for [k = 1:nfam] csv1 using ($1 == k - 1 ? $2 : NaN):5 with lines lw 3 lc rgb "#999999" \
-         title (k == 1 ? "C d^{1/2} fits" : ""), \
-       for [k = 1:nfam] csv1 using ($1 == k - 1 ? $2 : NaN):6 with lines lw 1.5 dt 2 \
+  plot for [k = 1:nfam] csv1 using ($1 == k - 1 && $5 > 0 ? $2 : NaN):5 with lines lw 3 \
+         lc rgb "#999999" title (k == 1 ? "C d^{1/2} fits" : ""), \
+       for [k = 1:nfam] csv1 using ($1 == k - 1 && $6 > 0 ? $2 : NaN):6 with lines lw 1.5 dt 2 \
          lc rgb word(famcolors, k) notitle, \
        for [k = 1:nfam] csv1 using ($1 == k - 1 && $12 == 1 ? $2 : NaN):11 with lines lw 2.5 \
          dt 3 lc rgb word(famcolors, k) notitle, \
