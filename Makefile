@@ -31,7 +31,8 @@ LAUNCH ?= local
 # Debian packages: installed with apt-get when run as root, otherwise the exact command is shown.
 DEB_PACKAGES := cmake g++ make pkg-config libeigen3-dev libboost-dev libhdf5-dev libfftw3-dev nlohmann-json3-dev \
                 libgtest-dev libcli11-dev gnuplot-nox python3 python3-mdanalysis python3-h5py \
-                python3-jsonschema python3-scipy hdf5-tools gawk
+                python3-jsonschema python3-scipy hdf5-tools gawk python3-pandas python3-matplotlib \
+                jupyter-nbconvert python3-ipykernel
 DEPS_STAMP := $(BUILD)/.deps-ok
 
 $(DEPS_STAMP):
@@ -58,6 +59,7 @@ help:
 	@echo "make bench [ROUNDS=3] [BASELINE=<rev>] [PEER_EDMD=<EDMD dir with Cell/md, Single/md>]"
 	@echo "             - speed beside a baseline build and the peer EDMD (report/bench.md)"
 	@echo "make build | clean | format | scale | simulate | coarsegrain | lfo | fit | continuum | render"
+	@echo "make notebook STUDY=ci - Figs. 2 and 4 redrawn in Python (python/examples) after the pipeline"
 
 deps: $(DEPS_STAMP)
 
@@ -121,7 +123,7 @@ $(BIN)/%: build
 	@test -x $@
 
 # Only pipeline goals read the run manifests (so `make test` never runs the scale stage).
-PIPELINE_GOALS := pipeline scale simulate coarsegrain lfo fit continuum render
+PIPELINE_GOALS := pipeline scale simulate coarsegrain lfo fit continuum render notebook
 ifneq ($(filter $(PIPELINE_GOALS),$(MAKECMDGOALS)),)
 
 # Runs stage $(1) for target $(2) (command $(3)) with its JSON summary (stdout) written to a
@@ -181,7 +183,20 @@ $(REPORT_DIR)/REPORT.md: $(FIELDS_FILES) $(LFO_FILES) $(FIT_FILES) $(CONTINUUM_F
                          $(wildcard stages/render/gnuplot/*.gp)
 	$(call timed,render,$@,$(BIN)/render --study $(R) --out $(REPORT_DIR) --params params/study/$(STUDY).json,$(R)/render.json)
 
-.PHONY: scale simulate coarsegrain lfo fit continuum render
+# notebook: python/examples/paper_figures.ipynb, Figs. 2 and 4 redrawn from the study's files by
+# the Python loaders (python/leidenfrost_results), executed after the pipeline into
+# $(R)/notebook/ (the executed notebook, fig2.png, fig4.png); it checks its numbers against the
+# report's figure data. Written under a temporary name, renamed when it ran through.
+NOTEBOOK := python/examples/paper_figures.ipynb
+JUPYTER ?= jupyter
+$(R)/notebook/paper_figures.ipynb: $(REPORT_DIR)/REPORT.md $(NOTEBOOK) $(wildcard python/leidenfrost_results/*.py)
+	@mkdir -p $(@D)
+	STUDY_DIR=$(abspath $(R)) REPORT_DIR=$(abspath $(REPORT_DIR)) OUT_DIR=$(abspath $(@D)) \
+	  PYDEVD_DISABLE_FILE_VALIDATION=1 $(JUPYTER) nbconvert --to notebook --execute \
+	  --ExecutePreprocessor.timeout=600 --output-dir $(@D) --output .partial.ipynb $(NOTEBOOK)
+	mv -f $(@D)/.partial.ipynb $@
+
+.PHONY: scale simulate coarsegrain lfo fit continuum render notebook
 scale: $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)
 simulate: $(RUN_FILES) $(FIG1_FILES)
 coarsegrain: $(FIELDS_FILES)
@@ -190,5 +205,6 @@ fit: $(FIT_FILES)
 continuum: $(CONTINUUM_FILES)
 render: $(REPORT_DIR)/REPORT.md
 pipeline: render
+notebook: $(R)/notebook/paper_figures.ipynb
 
 endif

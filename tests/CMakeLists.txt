@@ -23,7 +23,7 @@ function(add_test_suite name)
 endfunction()
 
 # The libraries (tests/<library>/) and the stage programs (tests/<stage>/), then the
-# cross-cutting reliability suites.
+# cross-cutting reliability suites and the Python package (python/).
 add_subdirectory(core)
 add_subdirectory(analysis)
 add_subdirectory(hydro)
@@ -35,3 +35,4 @@ add_subdirectory(lfo)
 add_subdirectory(continuum)
 add_subdirectory(render)
 add_subdirectory(reliability)
+add_subdirectory(python)
