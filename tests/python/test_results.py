@@ -26,7 +26,10 @@ for module in ("pandas", "matplotlib"):  # the package's and the notebook's
         print(f"test_results: {module} is not installed (python3-{module})", file=sys.stderr)
         sys.exit(77)
 
-SRC = BIN = None
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+from pipeline_tree import PipelineTree, test_main  # noqa: E402
+
+SRC = BIN = None  # set by test_main from the command line
 TINY = {
     "name": "tiny",
     "start": "chained",
@@ -41,9 +44,7 @@ TINY = {
 def setUpModule():
     global tree, lr, study_dir
     sys.path.insert(0, str(SRC / "python"))
-    sys.path.insert(0, str(SRC / "tests" / "support"))
     import leidenfrost_results
-    from pipeline_tree import PipelineTree
     lr = leidenfrost_results
     tree = PipelineTree(SRC, BIN, extra=("python",))
     tree.add_study("tiny", TINY)
@@ -316,8 +317,4 @@ class Notebook(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 3:
-        print(__doc__, file=sys.stderr)
-        sys.exit(2)
-    SRC, BIN = Path(sys.argv[1]).resolve(), Path(sys.argv[2]).resolve()
-    unittest.main(argv=sys.argv[:1] + sys.argv[3:], verbosity=2)
+    test_main(sys.modules[__name__])

@@ -20,14 +20,15 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-SRC = BIN = None
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+from pipeline_tree import PipelineTree, test_main  # noqa: E402
+
+SRC = BIN = None  # set by test_main from the command line
 PER_SD = {"energy_closure", "steady_state"}  # the claims on one S_d alone
 
 
 def setUpModule():
     global tree, R, report
-    sys.path.insert(0, str(SRC / "tests" / "support"))
-    from pipeline_tree import PipelineTree
     tree = PipelineTree(SRC, BIN)
     study = tree.copy_study("params/study/single_d.json")
     tree.make(study, "pipeline")
@@ -104,8 +105,4 @@ class SingleDiameter(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 3:
-        print(__doc__, file=sys.stderr)
-        sys.exit(2)
-    SRC, BIN = Path(sys.argv[1]).resolve(), Path(sys.argv[2]).resolve()
-    unittest.main(argv=sys.argv[:1] + sys.argv[3:], verbosity=2)
+    test_main(sys.modules[__name__])

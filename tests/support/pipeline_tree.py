@@ -7,12 +7,17 @@ tests/reliability/make_concurrent.sh builds its tree.
     tree.add_study("tiny", {...})                     # or tree.copy_study("params/study/x.json")
     tree.make("tiny", "pipeline")                     # raises with make's output on failure
     tree.results("tiny")                              # <tree>/results/tiny
+
+test_main(module) runs a test script's unittest cases with SOURCE_DIR and BIN_DIR from its
+command line.
 """
 import json
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
+import unittest
 from pathlib import Path
 
 STAGES = ("scale", "simulate", "coarsegrain", "lfo", "fit", "continuum", "render")
@@ -61,3 +66,13 @@ class PipelineTree:
 
     def close(self):
         self._tmp.cleanup()
+
+
+def test_main(module):
+    """The command line of a test script that uses a tree: SOURCE_DIR BIN_DIR [unittest
+    arguments]; sets module.SRC and module.BIN (resolved paths), then runs its tests."""
+    if len(sys.argv) < 3:
+        print(module.__doc__, file=sys.stderr)
+        sys.exit(2)
+    module.SRC, module.BIN = Path(sys.argv[1]).resolve(), Path(sys.argv[2]).resolve()
+    unittest.main(module=module, argv=sys.argv[:1] + sys.argv[3:], verbosity=2)
