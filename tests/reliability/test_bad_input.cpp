@@ -503,6 +503,12 @@ std::vector<Case> cases() {
   add("render_fit_not_hdf5", "render", kRender, 2,
       {"@C/study/dissipative/FIT.h5", "not an HDF5 file"},
       study_copy([](const fs::path& s) { write_file(s / "dissipative/FIT.h5", "not HDF5\n"); }));
+  add("render_fit_without_power_laws_over_two_diameters", "render", kRender, 2,
+      {"@C/study/dissipative/FIT.h5", "power_laws_ok = 0 with n_diameters = 2"},
+      study_copy([](const fs::path& s) {
+        H5Edit e(s / "dissipative/FIT.h5");
+        e.set_attr("/", "power_laws_ok", 0.0);
+      }));
   add("render_manifest_malformed", "render", kRender, 2,
       {"@C/study/dissipative/manifest.json", "not valid JSON"}, study_copy([](const fs::path& s) {
         write_file(s / "dissipative/manifest.json", "{\"runs\": [");
