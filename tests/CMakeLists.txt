@@ -23,7 +23,7 @@ function(add_test_suite name)
 endfunction()
 
 # The libraries (tests/<library>/) and the stage programs (tests/<stage>/), then the
-# cross-cutting reliability suites.
+# cross-cutting reliability suites and the Python package (python/).
 add_subdirectory(core)
 add_subdirectory(analysis)
 add_subdirectory(hydro)
@@ -36,3 +36,4 @@ add_subdirectory(continuum)
 add_subdirectory(render)
 add_subdirectory(view)
 add_subdirectory(reliability)
+add_subdirectory(python)

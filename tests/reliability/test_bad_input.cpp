@@ -468,8 +468,6 @@ std::vector<Case> cases() {
   // ---- fit: the LFO.h5 files of one family
   add("fit_other_family", "fit", kFit + kLfoD2 + " " + kLfoQeD1, 2,
       {kLfoQeD1, "family \"quasi_elastic\" differs from " + kLfoD2, "give one family"}, nullptr);
-  add("fit_one_diameter", "fit", kFit + kLfoD2, 2, {kLfoD2, "a fit against d needs at least two"},
-      nullptr);
   add("fit_same_diameter_twice", "fit", kFit + kLfoD2 + " @C/LFO.h5", 2,
       {"@C/LFO.h5", "d = 2 repeats " + kLfoD2}, h5_copy(kLfoD2, "LFO.h5", nullptr));
   add("fit_run_file_as_input", "fit", kFit + kLfoD2 + " " + kD1s1, 2, {kD1s1, "n_seeds"}, nullptr);
@@ -505,6 +503,12 @@ std::vector<Case> cases() {
   add("render_fit_not_hdf5", "render", kRender, 2,
       {"@C/study/dissipative/FIT.h5", "not an HDF5 file"},
       study_copy([](const fs::path& s) { write_file(s / "dissipative/FIT.h5", "not HDF5\n"); }));
+  add("render_fit_without_power_laws_over_two_diameters", "render", kRender, 2,
+      {"@C/study/dissipative/FIT.h5", "power_laws_ok = 0 with n_diameters = 2"},
+      study_copy([](const fs::path& s) {
+        H5Edit e(s / "dissipative/FIT.h5");
+        e.set_attr("/", "power_laws_ok", 0.0);
+      }));
   add("render_manifest_malformed", "render", kRender, 2,
       {"@C/study/dissipative/manifest.json", "not valid JSON"}, study_copy([](const fs::path& s) {
         write_file(s / "dissipative/manifest.json", "{\"runs\": [");
