@@ -40,10 +40,10 @@ $(DEPS_STAMP):
 	if [ -n "$$missing" ]; then \
 	  if [ "$$(id -u)" = 0 ]; then \
 	    echo "Installing missing Debian packages:" $$missing; \
-	    apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing || exit 1; \
+	    apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing || exit 1; \
 	  else \
 	    echo "Missing Debian packages. Run:"; \
-	    echo "  sudo apt-get update && sudo apt-get install -y" $$missing; exit 1; \
+	    echo "  sudo apt-get update && sudo apt-get install -y --no-install-recommends" $$missing; exit 1; \
 	  fi; \
 	fi
 	@mkdir -p $(BUILD) && touch $@
@@ -99,7 +99,7 @@ bench: build
 soak: build
 	tests/reliability/soak.sh $(BIN) results/soak report/soak.json
 fuzz: build
-	@command -v clang++ > /dev/null || { echo "make fuzz needs clang++: apt-get install -y clang"; exit 1; }
+	@command -v clang++ > /dev/null || { echo "make fuzz needs clang++: apt-get install -y --no-install-recommends clang"; exit 1; }
 	tests/reliability/fuzz/run_fuzz.sh $(BUILD)/fuzz 180 $(BIN)
 
 # ---------------------------------------------------------------------------------------------

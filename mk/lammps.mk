@@ -3,7 +3,7 @@
 # t_meas 100) in our simulate and in LAMMPS (linear spring-dashpot, fix wall/gran wiggle), the
 # LAMMPS runs written as RUN.h5 and analysed by our own coarsegrain and lfo; S_1 again with the
 # contact time halved. One job at a time; about 15-20 minutes on an idle 2-core machine.
-# Needs Debian's lammps package (apt-get install -y lammps); not part of CI.
+# Needs Debian's lammps package (apt-get install -y --no-install-recommends lammps); not part of CI.
 LMP ?= $(firstword $(shell command -v lmp lmp_serial 2>/dev/null))
 LAMMPS_OUT ?= results/lammps
 LAMMPS_SDS ?= d1 d1_2
@@ -12,10 +12,10 @@ LAMMPS_SDS ?= d1 d1_2
 lammps-check:
 	@if [ -z "$(LMP)" ] || ! command -v "$(LMP)" > /dev/null 2>&1; then \
 	  echo "make lammps: LAMMPS is not installed (no lmp or lmp_serial on PATH)."; \
-	  echo "  Install it with: apt-get install -y lammps   (or pass LMP=/path/to/lmp)"; exit 1; fi
+	  echo "  Install it with: apt-get install -y --no-install-recommends lammps   (or pass LMP=/path/to/lmp)"; exit 1; fi
 	@/usr/bin/python3 -c 'import numpy, h5py' 2> /dev/null || { \
-	  echo "make lammps: needs /usr/bin/python3 with numpy and h5py (apt-get install -y python3-h5py)"; exit 1; }
-	@command -v gnuplot > /dev/null || { echo "make lammps: needs gnuplot (apt-get install -y gnuplot-nox)"; exit 1; }
+	  echo "make lammps: needs /usr/bin/python3 with numpy and h5py (apt-get install -y --no-install-recommends python3-h5py)"; exit 1; }
+	@command -v gnuplot > /dev/null || { echo "make lammps: needs gnuplot (apt-get install -y --no-install-recommends gnuplot-nox)"; exit 1; }
 
 lammps: lammps-check $(BIN)/scale $(BIN)/simulate $(BIN)/coarsegrain $(BIN)/lfo
 	/usr/bin/python3 tools/lammps/pipeline.py --bin $(BIN) --lmp $(LMP) --out $(LAMMPS_OUT) --report report --sds "$(LAMMPS_SDS)"

@@ -71,7 +71,7 @@ done
 if [ -n "$missing" ]; then
   say "installing slurm-wlm slurm-client munge"
   export DEBIAN_FRONTEND=noninteractive
-  apt-get update > /dev/null && apt-get install -y slurm-wlm slurm-client munge > /dev/null
+  apt-get update > /dev/null && apt-get install -y --no-install-recommends slurm-wlm slurm-client munge > /dev/null
 fi
 /usr/bin/python3 -c 'import h5py' 2> /dev/null || fail "/usr/bin/python3 lacks h5py (python3-h5py)"
 
