@@ -1,11 +1,15 @@
 // simulate: one event-driven run of a scene (docs/PHYSICS.md sections 3, 6 and 8).
-//   simulate --params RUN.json --out RUN.h5 [--resume] [--validate]
-// Writes RUN.h5 (H5MD layout, ARCHITECTURE.md) atomically at the end. While running it keeps a
-// checkpoint RUN.h5.ckpt, rewritten every --checkpoint-every seconds of wall time and on
-// SIGTERM/SIGINT (which then end the run with exit 1); --resume continues from it and gives
-// datasets bit-identical to an uninterrupted run. Progress goes to stderr at most once a
-// second, each line naming the run, and with every start, resume and stop to RUN.h5.log beside
-// the output; the last stdout line is the JSON summary.
+//   simulate --params RUN.json --out RUN.h5 [--resume] [--extend] [--t-meas T] [--validate]
+// Writes RUN.h5 (H5MD layout, ARCHITECTURE.md) atomically at the end, and beside it the final
+// state RUN.h5.final (the engine's state at t_end; with RUN.h5, all a longer run needs). While
+// running it keeps a checkpoint RUN.h5.ckpt, rewritten every --checkpoint-every seconds of wall
+// time and on SIGTERM/SIGINT (which then end the run with exit 1); --resume continues from it and
+// gives datasets bit-identical to an uninterrupted run. --extend continues the finished RUN.h5 from
+// its final state to the longer run.t_meas of the RUN.json (or --t-meas), bit-identical to a run of
+// that window from the start; a RUN.json with `start_from` starts from the final state of another
+// RUN.h5 (docs/HOWTO.md). Progress goes to stderr at most once a second, each line naming the run,
+// and with every start, resume and stop to RUN.h5.log beside the output; the last stdout line is
+// the JSON summary.
 #include <signal.h>
 #include <atomic>
 #include <cerrno>
@@ -15,10 +19,13 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "analysis/statistics.h"
+#include "continuation.h"
 #include "core/number_text.h"
 #include "core/simulation.h"
 #include "io/atomic_file.h"
@@ -61,11 +68,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::string read_text(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 // Pressure and collision rate of the box scene from its per-tick sums, with block-averaged errors.
 void add_box_summary(const core::Simulation& sim, nlohmann::json& out) {
   const auto& b = sim.box_ticks();
@@ -103,19 +105,14 @@ class RunLog {
   std::ofstream file_;
 };
 
-// The simulation of the RUN.json, continued from `resume_from` when that checkpoint exists and
-// is one of this run (a checkpoint of other parameters, or a damaged one, is not ours to
-// continue: the run starts anew).
-std::unique_ptr<core::Simulation> start_simulation(const io::RunFile& run,
-                                                   const std::string& params_file, bool validate,
-                                                   const core::StartProfile* start,
+using MakeSimulation = std::function<std::unique_ptr<core::Simulation>()>;
+
+// The simulation `make` builds, continued from `resume_from` when that checkpoint exists and is
+// one of this run (a checkpoint of other parameters, or a damaged one, is not ours to continue:
+// the run starts anew).
+std::unique_ptr<core::Simulation> start_simulation(const MakeSimulation& make,
                                                    const fs::path& resume_from, RunLog& log) {
-  std::unique_ptr<core::Simulation> sim;
-  try {
-    sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate, start);
-  } catch (const std::invalid_argument& e) {
-    throw io::InputError(params_file + ": " + e.what());
-  }
+  auto sim = make();
   if (resume_from.empty() || !fs::exists(resume_from)) return sim;
   try {
     sim->restore(io::read_bytes(resume_from));
@@ -123,9 +120,61 @@ std::unique_ptr<core::Simulation> start_simulation(const io::RunFile& run,
              " at t = " + core::number_text(sim->time(), 6));
   } catch (const std::runtime_error& e) {
     log.line("ignoring " + resume_from.string() + " (" + e.what() + "); starting anew");
-    sim = std::make_unique<core::Simulation>(run.params, read_text(params_file), validate, start);
+    sim = make();
   }
   return sim;
+}
+
+// How the initial state is made: from the final state of the RUN.json's start_from, from its
+// start profile, or the scene's lattice. A schedule or state the Simulation refuses is bad
+// input of the RUN.json. With `lattice_only` (an extension: its state comes from RUN.h5.final)
+// no start file is read.
+MakeSimulation simulation_maker(const simulate::RunInput& in, const std::string& params_file,
+                                bool validate, bool lattice_only, nlohmann::json& summary,
+                                core::RunOrigin& origin) {
+  std::shared_ptr<std::vector<core::Particle>> particles;
+  std::shared_ptr<core::StartProfile> profile;
+  if (!lattice_only && !in.run.start_from.empty()) {
+    const auto s = io::read_start_run(in.run, params_file);
+    particles = std::make_shared<std::vector<core::Particle>>(core::initial_state_from(
+        in.run.params, s.record.snapshots.back(), s.source.params, s.record.t_end));
+    origin.start_from = s.file;
+    origin.start_from_run_json = s.record.run_json;
+    origin.start_from_code_version = s.record.code_version;
+    origin.start_from_t_end = s.record.t_end;
+    summary["start_from"] = s.file;
+  }
+  if (!lattice_only && !in.run.start_profile.empty()) {
+    const auto file = io::start_profile_path(in.run, params_file);
+    profile = std::make_shared<core::StartProfile>(io::read_start_profile(file, params_file));
+    summary["start_profile"] = file;
+  }
+  return [=, &in] {
+    try {
+      if (particles)
+        return std::make_unique<core::Simulation>(in.run.params, in.text, *particles, validate);
+      return std::make_unique<core::Simulation>(in.run.params, in.text, validate, profile.get());
+    } catch (const std::invalid_argument& e) {
+      throw io::InputError(params_file + ": " + e.what());
+    }
+  };
+}
+
+// Continues the finished run `done` (read_done_run) in `sim`, a fresh simulation of the longer
+// window; InputError naming the file at fault when it cannot be continued exactly.
+void extend_simulation(core::Simulation& sim, const simulate::DoneRun& done,
+                       const std::string& out_file, RunLog& log) {
+  try {
+    sim.extend(done.final_state, done.record, done.run.params);
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(out_file + ": " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw io::InputError(simulate::final_state_path(out_file) + ": " + e.what() +
+                         ": not the final state of " + out_file);
+  }
+  log.line("continuing from its final state " + simulate::final_state_path(out_file) +
+           " at t = " + core::number_text(sim.time(), 6) + " (t_meas " +
+           core::number_text(done.run.params.run.t_meas, 6) + " done)");
 }
 
 // The stdout summary of a finished run: event counts, speed and the energy balance.
@@ -154,38 +203,46 @@ nlohmann::json run_summary(core::Simulation& sim, const std::string& out_file, d
 int main(int argc, char** argv) {
   CLI::App app{"simulate: event-driven hard-sphere run of one RUN.json"};
   std::string params_file, out_file;
-  bool resume = false, validate = false, quiet = false;
-  double checkpoint_every = 120;
+  bool resume = false, extend = false, validate = false, quiet = false;
+  double checkpoint_every = 120, t_meas = 0;
   app.add_option("--params", params_file, "RUN.json written by scale (or by hand)")->required();
   app.add_option("--out", out_file, "output RUN.h5")->required();
   app.add_flag("--resume", resume, "continue from OUT.ckpt when it exists");
+  app.add_flag("--extend", extend,
+               "continue the finished OUT (from OUT.final) to the longer run.t_meas of --params");
+  app.add_option("--t-meas", t_meas, "use this run.t_meas instead of the RUN.json's")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--validate", validate, "check overlaps and the floor at every event (slow)");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   app.add_option("--checkpoint-every", checkpoint_every, "seconds of wall time between checkpoints")
       ->check(CLI::PositiveNumber);
   return io::parse_and_run("simulate", app, argc, argv, [&] {
-    const auto run = io::read_run_file(params_file);
+    const auto input = simulate::read_run_input(params_file, t_meas);
+    const auto& run = input.run;
     io::require_writable_parent(out_file);
-    const fs::path ckpt = out_file + ".ckpt";
-    remove_dead_temporaries(out_file);
-    remove_dead_temporaries(ckpt);
-    std::optional<core::StartProfile> start;
-    std::string start_file;
-    if (!run.start_profile.empty()) {
-      start_file = io::start_profile_path(run, params_file);
-      start = io::read_start_profile(start_file, params_file);
-    }
+    const fs::path ckpt = out_file + ".ckpt", final_file = simulate::final_state_path(out_file);
+    std::optional<simulate::DoneRun> done;
+    if (extend) done = simulate::read_done_run(input, params_file, out_file);
+    for (const auto& f : {fs::path(out_file), ckpt, final_file}) remove_dead_temporaries(f);
+    nlohmann::json summary = {{"start_profile", ""}};
+    core::RunOrigin origin = done ? done->record.origin : core::RunOrigin{};
+    const auto make = simulation_maker(input, params_file, validate, extend, summary, origin);
     RunLog log(out_file);
     log.line("started from " + params_file + " (code " + io::code_version() + ")", !quiet);
-    auto sim = start_simulation(run, params_file, validate, start ? &*start : nullptr,
-                                resume ? ckpt : fs::path(), log);
+    auto sim = start_simulation(make, resume ? ckpt : fs::path(), log);
+    if (done && sim->time() == 0) extend_simulation(*sim, *done, out_file, log);
+    if (done) {
+      origin.extended_from_t_meas = done->run.params.run.t_meas;
+      origin.extended_from_code_version = done->record.code_version;
+      summary["extended_from_t_meas"] = origin.extended_from_t_meas;
+    }
     std::signal(SIGTERM, on_signal);
     std::signal(SIGINT, on_signal);
 
     const auto t0 = Clock::now();
     auto last_ckpt = t0, last_progress = t0;
     const std::int64_t events0 = sim->engine().counts().total();
-    const double t_start = sim->time();  // > 0 after --resume
+    const double t_start = sim->time();  // > 0 after --resume or --extend
     core::Simulation::Hooks hooks;
     hooks.progress = [&](const core::Progress& p) {
       if (quiet || seconds_since(last_progress) < 1) return;
@@ -209,13 +266,17 @@ int main(int argc, char** argv) {
     if (!sim->run(hooks)) {
       log.line("stopped by signal " + std::to_string(g_signal) +
                " at t = " + core::number_text(sim->time(), 6) + "; checkpoint in " + ckpt.string() +
-               ", rerun with --resume");
+               ", rerun with --resume" + (extend ? " --extend" : ""));
       return 1;
     }
     const double wall = seconds_since(t0);
     auto& rec = sim->record();
     rec.wall_s = wall;
     rec.code_version = io::code_version();
+    rec.origin = origin;
+    // The final state first: a RUN.h5 without it could not be continued, while a final state
+    // without its RUN.h5 (a crash between the two) is refused by --extend as another run's.
+    io::write_bytes_atomic(final_file, sim->final_state());
     io::write_run_h5(out_file, rec);
     fs::remove(ckpt);
     log.line("wrote " + out_file + " at t = " + core::number_text(sim->time(), 6) + " after " +
@@ -223,8 +284,7 @@ int main(int argc, char** argv) {
                  std::to_string(sim->engine().counts().total() - events0) + " events",
              !quiet);
 
-    auto summary = run_summary(*sim, out_file, wall, events0);
-    summary["start_profile"] = start_file;
+    summary.update(run_summary(*sim, out_file, wall, events0));
     if (run.params.scene == core::Scene::box) add_box_summary(*sim, summary);
     std::cout << summary.dump() << "\n";
     return 0;

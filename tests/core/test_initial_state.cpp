@@ -154,3 +154,39 @@ TEST(ProfileStart, UnusableProfilesAreRejected) {
 }
 
 }  // namespace
+
+// The start from another run's final state (start_from): positions and velocities as they were,
+// every height above the floor kept when the new run's floor starts elsewhere.
+namespace {
+
+TEST(StartFromState, KeepsTheStateAndTheHeightsAboveTheFloor) {
+  core::RunParams source;
+  source.system.N = 2;
+  source.system.d = 1;
+  source.system.l = 5;
+  source.system.floor = {0.1, 30, 0.25};
+  core::Snapshot final_state{10, 0, {1, 2, 0.6, 3, 4, 2.5}, {0.5, -0.5, 1, 0, 0, -2}};
+  const double t_end = 10;
+  auto branch = source;
+  branch.system.floor.phase = 1.0;  // the floor starts higher or lower than it ended
+  branch.system.floor.A = 0.2;
+  const auto p = core::initial_state_from(branch, final_state, source, t_end);
+  ASSERT_EQ(p.size(), 2U);
+  const double old_floor = 0.1 * std::sin(30 * t_end + 0.25), new_floor = 0.2 * std::sin(1.0);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(p[i].r.x, final_state.position[3 * i]);
+    EXPECT_EQ(p[i].r.y, final_state.position[3 * i + 1]);
+    EXPECT_NEAR(p[i].r.z - new_floor, final_state.position[3 * i + 2] - old_floor, 1e-13);
+    EXPECT_EQ(p[i].v.x, final_state.velocity[3 * i]);
+    EXPECT_EQ(p[i].v.y, final_state.velocity[3 * i + 1]);
+    EXPECT_EQ(p[i].v.z, final_state.velocity[3 * i + 2]);
+  }
+  EXPECT_GT(std::abs(new_floor - old_floor), 0.05);  // the case tests a real shift
+
+  // The same floor where it was: no shift at all. Another N: refused.
+  EXPECT_EQ(core::initial_state_from(source, final_state, source, 0)[1].r.z, 2.5);
+  branch.system.N = 3;
+  EXPECT_THROW(core::initial_state_from(branch, final_state, source, t_end), std::invalid_argument);
+}
+
+}  // namespace

@@ -5,8 +5,9 @@ usage: schema_check.py SOURCE_DIR SCALE_BINARY
 
 Checks that each schema is a valid draft 2020-12 schema; that every params/reference/*.json,
 params/study/*.json and params/bench/*.json (RUN.json files and studies) validates; that every RUN.json the
-scale stage writes for the ci and paper studies validates; and that altered copies with a value
-out of range, a misspelt key or a missing key are refused. Exit 0 on success, 1 on a failure,
+scale stage writes for the ci and paper studies validates, and one that starts from another run
+(start_from); and that altered copies with a value out of range, a misspelt key, a missing key,
+an empty start_from or start_from beside start are refused. Exit 0 on success, 1 on a failure,
 77 when python3-jsonschema is missing (ctest: skipped).
 """
 import copy
@@ -80,13 +81,21 @@ def main(src, scale):
                 ("run", run, lambda d: d["system"].update(N=0)),
                 ("run", run, lambda d: d["run"].update(dt_ts=0)),
                 ("run", run, lambda d: d.update(scene="slab")),
-                ("run", run, lambda d: d["system"].pop("floor"))):
+                ("run", run, lambda d: d["system"].pop("floor")),
+                ("run", run, lambda d: d.update(start_from="")),
+                ("run", run, lambda d: d.update(start={"profile": "F.h5"}, start_from="R.h5"))):
             d = copy.deepcopy(doc)
             change(d)
             if not errors(v[kind], d):
                 bad.append(kind)
         if bad:
             fail.append(f"altered files accepted: {bad}")
+        # A run started from another run's final state is allowed.
+        d = copy.deepcopy(run)
+        d.pop("start", None)
+        d["start_from"] = "../base/RUN.h5"
+        if errors(v["run"], d):
+            fail.append(f"a start_from run refused: {errors(v['run'], d)}")
         # A diameter given as a fraction is allowed.
         d = copy.deepcopy(study)
         next(iter(d["families"].values()))["diameters"].append("1/3")

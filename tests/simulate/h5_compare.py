@@ -5,13 +5,17 @@ usage: h5_compare.py A.h5 B.h5
 
 Every dataset under /observables, /particles and /profiles must exist in both files with the
 same dtype, shape and bytes; the root attributes must be equal too, except wall_s and
-code_version (wall time and build differ between runs). Each of the three groups must exist.
+code_version (wall time and build differ between runs) and the record of an extension,
+extended_from_t_meas and extended_from_code_version (simulate --extend: the datasets of a
+continued run equal those of the longer run from the start). /observables and /particles must
+exist; /profiles (the leidenfrost scene's) in both files or in neither.
 Exit 0 if identical, 1 on a difference, 2 on bad usage, 3 if h5py is missing.
 """
 import sys
 
 GROUPS = ("observables", "particles", "profiles")
-VOLATILE_ATTRS = {"wall_s", "code_version"}
+VOLATILE_ATTRS = {"wall_s", "code_version",
+                  "extended_from_t_meas", "extended_from_code_version"}
 
 
 def datasets(f, h5py):
@@ -39,7 +43,7 @@ def main(argv):
     failures = []
     with h5py.File(argv[1], "r") as fa, h5py.File(argv[2], "r") as fb:
         for group in GROUPS:
-            if group not in fa or group not in fb:
+            if (group in fa) != (group in fb) or (group != "profiles" and group not in fa):
                 failures.append(f"group /{group} missing")
         da, db = datasets(fa, h5py), datasets(fb, h5py)
         if set(da) != set(db):

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "core/floor.h"
 #include "core/rng.h"
 
 namespace core {
@@ -216,7 +217,34 @@ std::vector<Particle> leidenfrost_from_profile(const RunParams& prm, const Start
   return p;
 }
 
+// Where spheres touch the floor of `p` at time t (0 without a floor: the box scene).
+double floor_surface(const RunParams& p, double t) {
+  if (p.scene == Scene::box) return 0;
+  const auto& f = p.system.floor;
+  Floor floor(f.A, f.omega, f.phase, p.system.d / 2, p.system.g, f.flat);
+  floor.set_epoch(t);
+  return floor.surface(0);
+}
+
 }  // namespace
+
+std::vector<Particle> initial_state_from(const RunParams& params, const Snapshot& state,
+                                         const RunParams& source, double t_source) {
+  const auto n = static_cast<std::size_t>(params.system.N);
+  if (state.position.size() != 3 * n || state.velocity.size() != 3 * n)
+    throw std::invalid_argument("the state to start from holds " +
+                                std::to_string(state.position.size() / 3) +
+                                " particles, not N = " + std::to_string(n));
+  const double dz = floor_surface(params, 0) - floor_surface(source, t_source);
+  std::vector<Particle> p(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* r = &state.position[3 * i];
+    const double* v = &state.velocity[3 * i];
+    p[i].r = {r[0], r[1], r[2] + dz};
+    p[i].v = {v[0], v[1], v[2]};
+  }
+  return p;
+}
 
 double min_pair_distance(const std::vector<Particle>& p, double l) {
   double best2 = 1e300;

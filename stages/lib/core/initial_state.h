@@ -5,6 +5,7 @@
 
 #include "core/engine.h"
 #include "core/run_params.h"
+#include "core/run_record.h"
 
 namespace core {
 
@@ -30,6 +31,15 @@ inline constexpr double kMaxSlabPhi = 0.90689968211710892;
 // growing like 1/d) a lattice start would have to wait out. Throws std::invalid_argument when
 // the profile is unusable.
 std::vector<Particle> initial_state(const RunParams& params, const StartProfile* start = nullptr);
+
+// The final state of another run of the same scene, N, d and box (simulate's start_from): the
+// positions and velocities of `state`, its last snapshot, taken at time t_source of a run with
+// parameters `source`. Heights above the floor are kept: z is shifted by the floor's surface at
+// t = 0 of `params` minus the source floor's surface at t_source, so that a changed drive or
+// phase puts no particle below the floor. Throws std::invalid_argument when the snapshot does not
+// hold params.system.N particles.
+std::vector<Particle> initial_state_from(const RunParams& params, const Snapshot& state,
+                                         const RunParams& source, double t_source);
 
 // The smallest distance between two particle centres (periodic in x, y with side l; O(N^2)).
 double min_pair_distance(const std::vector<Particle>& p, double l);

@@ -55,6 +55,17 @@ struct ProfileBlocks {
   int n_blocks() const { return static_cast<int>(block_t0.size()); }
 };
 
+// Where a run came from besides its RUN.json (RUN.h5 root attributes, written when set): the
+// run whose final state it started from (RUN.json start_from), and the window it was continued
+// from (simulate --extend).
+struct RunOrigin {
+  std::string start_from;  // that RUN.h5, as the RUN.json names it (resolved)
+  std::string start_from_run_json, start_from_code_version;
+  double start_from_t_end = 0;
+  double extended_from_t_meas = 0;  // > 0 when continued from that window
+  std::string extended_from_code_version;
+};
+
 struct RunRecord {
   std::string run_json;  // the full RUN.json the run was started from
   std::uint64_t seed = 0;
@@ -75,6 +86,7 @@ struct RunRecord {
     for (const auto& [kind, count] : events) n += count;
     return n;
   }
+  RunOrigin origin;
   TimeSeries series;
   std::vector<Snapshot> snapshots;  // every dt_snap, and the final state last
   ProfileBlocks profiles;           // empty outside the leidenfrost scene

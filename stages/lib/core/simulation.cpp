@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/initial_state.h"
+#include "core/number_text.h"
 #include "core/serialize.h"
 
 namespace core {
@@ -12,6 +13,7 @@ namespace core {
 namespace {
 
 constexpr std::uint64_t kCheckpointMagic = 0x32304B43504C4752ULL;  // "RGLPCK02"
+constexpr std::uint64_t kFinalMagic = 0x31305346504C4752ULL;       // "RGLPFS01"
 
 // n such that x = n * unit within 1e-9 relative; throws otherwise.
 long ticks_in(double x, double unit, const char* what) {
@@ -62,6 +64,10 @@ double wrap(double x, double L) {
 
 Simulation::Simulation(const RunParams& params, std::string run_json, bool validate,
                        const StartProfile* start)
+    : Simulation(params, std::move(run_json), initial_state(params, start), validate) {}
+
+Simulation::Simulation(const RunParams& params, std::string run_json, std::vector<Particle> initial,
+                       bool validate)
     : prm_(params), validate_(validate) {
   const auto& r = prm_.run;
   dt_tick_ = r.dt_tick;
@@ -71,7 +77,10 @@ Simulation::Simulation(const RunParams& params, std::string run_json, bool valid
   n_ts_ = static_cast<long>(std::floor((r.t_eq + r.t_meas) / r.dt_ts + 1e-9)) + 1;
   n_prof_ = prm_.scene == Scene::leidenfrost ? std::lround(r.t_meas / r.dt_prof) : 0;
 
-  engine_ = std::make_unique<Engine>(engine_config(prm_), initial_state(prm_, start));
+  if (initial.size() != static_cast<std::size_t>(prm_.system.N))
+    throw std::invalid_argument("the initial state holds " + std::to_string(initial.size()) +
+                                " particles, not system.N = " + std::to_string(prm_.system.N));
+  engine_ = std::make_unique<Engine>(engine_config(prm_), initial);
   engine_->set_validation(validate_);
   if (prm_.scene == Scene::leidenfrost)
     sampler_ = std::make_unique<ProfileSampler>(prm_.system.d, engine_->config().mass, r.dz,
@@ -160,16 +169,17 @@ void Simulation::take_snapshot(double t) {
 bool Simulation::run(const Hooks& hooks) {
   const auto& r = prm_.run;
   const double inf = std::numeric_limits<double>::infinity();
-  const double t_end = r.t_eq + r.t_meas;
   while (!finished_) {
     const double epoch = static_cast<double>(tick_) * dt_tick_;
     const double t_tick = static_cast<double>(tick_ + 1) * dt_tick_;
     const double t_ts = k_ts_ < n_ts_ ? static_cast<double>(k_ts_) * r.dt_ts : inf;
     const double t_prof =
         k_prof_ < n_prof_ ? r.t_eq + (static_cast<double>(k_prof_) + 0.5) * r.dt_prof : inf;
-    const double t_snap = r.dt_snap > 0 && static_cast<double>(k_snap_) * r.dt_snap < t_end - 1e-9
-                              ? static_cast<double>(k_snap_) * r.dt_snap
-                              : inf;
+    // A snapshot due at the tick itself is taken by tick(), as the final state is: a run that
+    // ends at this tick and one that goes on then record the same state.
+    const double k_snap_time = static_cast<double>(k_snap_) * r.dt_snap;
+    const double t_snap =
+        r.dt_snap > 0 && k_snap_time < t_tick - 1e-9 * dt_tick_ ? k_snap_time : inf;
     const double t_sample = std::min({t_ts, t_prof, t_snap});
     // Samples due at the tick (within round-off of k * dt) are taken before it.
     if (t_sample <= t_tick + 1e-9 * r.dt_ts) {
@@ -215,15 +225,16 @@ void Simulation::tick(const Hooks& hooks, bool& stop) {
     block_closed = true;
   }
   if (tick_ == eq_ticks_) attach_measurement();
+  const bool snapshot_due = snapshot_at(k_snap_, t);
+  if (snapshot_due || tick_ == end_ticks_) take_snapshot(t);
+  if (snapshot_due) ++k_snap_;
   if (tick_ == end_ticks_) {
-    take_snapshot(t);
     fill_record_attributes();
+    new_epoch(t);  // the state a longer run has after this tick: its final checkpoint
     finished_ = true;
     return;
   }
-  engine_->synchronise(dt_tick_);
-  engine_->rebase(dt_tick_, t);
-  engine_->predict_all(dt_tick_);
+  new_epoch(t);
   if (validate_) {
     const auto err = engine_->validate_all(0);
     if (!err.empty()) throw std::logic_error("validation at t = " + std::to_string(t) + ": " + err);
@@ -234,6 +245,17 @@ void Simulation::tick(const Hooks& hooks, bool& stop) {
     hooks.write_checkpoint(checkpoint());
     if (hooks.stop_requested && hooks.stop_requested()) stop = true;
   }
+}
+
+void Simulation::new_epoch(double t) {
+  engine_->synchronise(dt_tick_);
+  engine_->rebase(dt_tick_, t);
+  engine_->predict_all(dt_tick_);
+}
+
+bool Simulation::snapshot_at(long k, double t) const {
+  const double dt = prm_.run.dt_snap;
+  return dt > 0 && std::abs(static_cast<double>(k) * dt - t) <= 1e-9 * dt_tick_;
 }
 
 double Simulation::energy_balance_error() const {
@@ -253,14 +275,19 @@ void Simulation::fill_record_attributes() {
 }
 
 // A checkpoint is taken right after a tick: the particles at local time 0 (events are
-// predicted anew from them), the engine's sums and counts, the schedule and the record so
-// far. This is the one list of its fields, in order, for both writing and reading.
+// predicted anew from them), the engine's sums and counts, the schedule (state_fields) and the
+// record so far (record_fields). These are the one list of its fields, in order, for both
+// writing and reading. A final state holds the state fields only: its record is the RUN.h5.
 template <class Archive>
-void Simulation::checkpoint_fields(Archive& ar, std::vector<Particle>& particles,
-                                   Engine::Accumulators& acc) {
+void Simulation::state_fields(Archive& ar, std::vector<Particle>& particles,
+                              Engine::Accumulators& acc) {
   ar(tick_, k_ts_, k_prof_, k_snap_, block_start_tick_, e0_, box_virial0_, box_pairs0_);
   ar(box_.duration, box_.virial, box_.pairs, box_.kinetic);
   ar(particles, acc);
+}
+
+template <class Archive>
+void Simulation::record_fields(Archive& ar) {
   auto& s = record_.series;
   ar(s.time, s.z_cm, s.kinetic_energy, s.potential_energy, s.dissipated_energy, s.floor_work,
      s.floor_z, s.step);
@@ -273,33 +300,78 @@ void Simulation::checkpoint_fields(Archive& ar, std::vector<Particle>& particles
      p.volume_v2, p.centre_mass, p.kinetic_flux, p.collision_flux, p.samples_above_top);
 }
 
-std::vector<char> Simulation::checkpoint() const {
+std::vector<char> Simulation::write_state(std::uint64_t magic, bool with_record) const {
   ByteWriter w;
-  w.put(kCheckpointMagic);
+  w.put(magic);
   w.put(record_.run_json);
   auto particles = engine_->particles();
   auto acc = engine_->accumulators();
-  // Writing reads the fields only; the template takes them as non-const to serve both ways.
-  const_cast<Simulation*>(this)->checkpoint_fields(w, particles, acc);
+  // Writing reads the fields only; the templates take them as non-const to serve both ways.
+  auto* self = const_cast<Simulation*>(this);
+  self->state_fields(w, particles, acc);
+  if (with_record) self->record_fields(w);
   return std::move(w.bytes());
 }
 
+std::vector<char> Simulation::checkpoint() const {
+  return write_state(kCheckpointMagic, true);
+}
+
+std::vector<char> Simulation::final_state() const {
+  if (!finished_) throw std::logic_error("final_state() before the run has finished");
+  return write_state(kFinalMagic, false);
+}
+
 void Simulation::restore(const std::vector<char>& bytes) {
+  read_state(bytes, kCheckpointMagic, record_.run_json);
+}
+
+void Simulation::extend(const std::vector<char>& final_state, const RunRecord& done_record,
+                        const RunParams& done) {
+  const long done_end = ticks_in(done.run.t_eq, dt_tick_, "run.t_eq") +
+                        ticks_in(done.run.t_meas, dt_tick_, "run.t_meas");
+  if (done_end >= end_ticks_ || done.run.t_eq != prm_.run.t_eq)
+    throw std::invalid_argument("the done run is not a shorter window of this one");
+  // A partial last block was closed at the end: the longer run sums that block to its full length.
+  if (sampler_ && (done_end - eq_ticks_) % block_ticks_ != 0)
+    throw std::invalid_argument(
+        "its run.t_meas = " + number_text(done.run.t_meas, 12) +
+        " is not a multiple of run.dt_block = " + number_text(prm_.run.dt_block, 12) +
+        ": its last profile block is partial and cannot be continued");
+  read_state(final_state, kFinalMagic, done_record.run_json);
+  record_.series = done_record.series;
+  record_.snapshots = done_record.snapshots;
+  record_.profiles = done_record.profiles;
+  // The state and the record must be of the same end: the schedule's counts and the events.
+  const auto& last = record_.snapshots;
+  if (tick_ != done_end || static_cast<long>(record_.series.time.size()) != k_ts_ || last.empty() ||
+      last.back().step != engine_->counts().total())
+    throw std::runtime_error("not the final state of the run that ended at t = " +
+                             number_text(done_record.t_end, 12));
+  // The final state is a snapshot of the longer run only where one of its snapshots is due.
+  if (!snapshot_at(k_snap_ - 1, time())) record_.snapshots.pop_back();
+}
+
+// The state written by write_state(magic, ...) of the run whose RUN.json is `run_json`, into
+// this simulation: the particles right after a tick, at local time 0, events predicted anew.
+void Simulation::read_state(const std::vector<char>& bytes, std::uint64_t magic,
+                            const std::string& run_json) {
+  const char* what = magic == kFinalMagic ? "final state" : "checkpoint";
   ByteReader rd(bytes);
-  std::uint64_t magic = 0;
-  rd.get(magic);
-  if (magic != kCheckpointMagic) throw std::runtime_error("not a checkpoint of this program");
+  std::uint64_t got = 0;
+  rd.get(got);
+  if (got != magic) throw std::runtime_error(std::string("not a ") + what + " of this program");
   std::string json;
   rd.get(json);
-  if (json != record_.run_json) throw std::runtime_error("checkpoint of a different RUN.json");
+  if (json != run_json) throw std::runtime_error(std::string(what) + " of a different RUN.json");
   std::vector<Particle> particles;
   Engine::Accumulators acc;
-  checkpoint_fields(rd, particles, acc);
+  state_fields(rd, particles, acc);
+  if (magic == kCheckpointMagic) record_fields(rd);
   if (particles.size() != static_cast<std::size_t>(prm_.system.N))
-    throw std::runtime_error("checkpoint holds the wrong number of particles");
-  if (!rd.done()) throw std::runtime_error("checkpoint has trailing data");
+    throw std::runtime_error(std::string(what) + " holds the wrong number of particles");
+  if (!rd.done()) throw std::runtime_error(std::string(what) + " has trailing data");
 
-  // The state right after a tick: particles at local time 0, events predicted anew.
   engine_ = std::make_unique<Engine>(engine_config(prm_), particles);
   engine_->set_validation(validate_);
   engine_->set_accumulators(acc);

@@ -4,7 +4,9 @@
 // samples every dt_prof in the measurement window, snapshots every dt_snap, and ticks every
 // dt_tick. At a tick all particles are synchronised, local times re-based and every event
 // predicted anew; blocks close and checkpoints are taken only at ticks, so a run restored from
-// a checkpoint repeats the arithmetic of an uninterrupted run bit for bit.
+// a checkpoint repeats the arithmetic of an uninterrupted run bit for bit. The end is a tick
+// like the others: the state after it (final_state()) is where a run with a longer window would
+// be at that tick, so extend() continues from it bit for bit.
 #pragma once
 #include <functional>
 #include <memory>
@@ -35,6 +37,9 @@ class Simulation {
   // the initial state follows that profile (initial_state.h) instead of the lattice column.
   Simulation(const RunParams& params, std::string run_json, bool validate = false,
              const StartProfile* start = nullptr);
+  // Starts from the given particles (initial_state_from: the final state of another run).
+  Simulation(const RunParams& params, std::string run_json, std::vector<Particle> initial,
+             bool validate = false);
 
   struct Hooks {
     std::function<void(const Progress&)> progress;  // called at every tick
@@ -51,6 +56,16 @@ class Simulation {
   // Restores a checkpoint of a run with the same RUN.json; throws std::runtime_error if the
   // buffer is from another run or damaged.
   void restore(const std::vector<char>& bytes);
+  // After run() has returned true: the state after the last tick without the record (that is
+  // the RUN.h5), all a longer run needs besides the record to go on from there.
+  std::vector<char> final_state() const;
+  // Continues a finished run: `final_state` is the final_state() of the run `done_record` (read
+  // back from its RUN.h5; parameters `done`), and this run's parameters differ from it only in a
+  // longer run.t_meas. Afterwards run() gives what this run gives from the start, bit for bit.
+  // Throws std::invalid_argument when the done window cannot be continued exactly (its last
+  // profile block is partial) and std::runtime_error when the buffer is not that run's state.
+  void extend(const std::vector<char>& final_state, const RunRecord& done_record,
+              const RunParams& done);
 
   const RunRecord& record() const { return record_; }
   RunRecord& record() { return record_; }
@@ -61,6 +76,10 @@ class Simulation {
 
  private:
   void tick(const Hooks& hooks, bool& stop);
+  void new_epoch(double t);                  // synchronise at the tick, re-base, predict anew
+  bool snapshot_at(long k, double t) const;  // snapshot k is due at the tick at time t
+  std::vector<char> write_state(std::uint64_t magic, bool with_record) const;
+  void read_state(const std::vector<char>& bytes, std::uint64_t magic, const std::string& run_json);
   void sample_series(double t);
   void sample_profile(double t);
   void take_snapshot(double t);
@@ -70,7 +89,9 @@ class Simulation {
   void fill_record_attributes();
   void attach_measurement();
   template <class Archive>
-  void checkpoint_fields(Archive& ar, std::vector<Particle>& particles, Engine::Accumulators& acc);
+  void state_fields(Archive& ar, std::vector<Particle>& particles, Engine::Accumulators& acc);
+  template <class Archive>
+  void record_fields(Archive& ar);
 
   RunParams prm_;
   std::unique_ptr<Engine> engine_;

@@ -168,6 +168,13 @@ RunFile parse_run_json(const nlohmann::json& j, const std::string& file) {
     if (p.scene != core::Scene::leidenfrost)
       o.fail("start", "a start profile applies to the leidenfrost scene only");
   }
+  if (o.has("start_from")) {
+    out.start_from = o.string("start_from");
+    if (out.start_from.empty()) o.fail("start_from", "must name a RUN.h5 file");
+    if (o.has("start"))
+      o.fail("start_from",
+             "a run starts from a profile (start) or from another run (start_from), not both");
+  }
   if (o.has("provenance")) out.provenance = o.raw("provenance");
   o.finish();
   validate_run(p, file);
@@ -224,6 +231,7 @@ nlohmann::json to_json(const RunFile& run) {
                       {"run", settings_json(p.run, true)},
                       {"provenance", run.provenance}};
   if (!run.start_profile.empty()) j["start"] = {{"profile", run.start_profile}};
+  if (!run.start_from.empty()) j["start_from"] = run.start_from;
   return j;
 }
 

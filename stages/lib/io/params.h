@@ -54,6 +54,9 @@ struct RunFile {
   // `start.profile`: a FIELDS.h5 (relative to the RUN.json's folder) whose coarse-grained
   // profile the initial state follows; empty = the lattice column.
   std::string start_profile;
+  // `start_from`: a finished RUN.h5 (relative to the RUN.json's folder) of the same scene, N, d
+  // and box whose final state is the initial state; empty = none.
+  std::string start_from;
   nlohmann::json provenance = nlohmann::json::object();
 };
 RunFile read_run_file(const std::string& file);

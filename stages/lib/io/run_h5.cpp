@@ -62,6 +62,19 @@ constexpr std::array<Named<core::RunRecord, double>, 11> kRootDoubles{{
 
 const std::string kEventPrefix = "events_";
 
+// The provenance root attributes (core::RunOrigin): strings written when non-empty, numbers
+// when positive; a file without them is a run started from its RUN.json alone.
+constexpr std::array<Named<core::RunOrigin, std::string>, 4> kOriginStrings{{
+    {"start_from", &core::RunOrigin::start_from},
+    {"start_from_run_json", &core::RunOrigin::start_from_run_json},
+    {"start_from_code_version", &core::RunOrigin::start_from_code_version},
+    {"extended_from_code_version", &core::RunOrigin::extended_from_code_version},
+}};
+constexpr std::array<Named<core::RunOrigin, double>, 2> kOriginDoubles{{
+    {"start_from_t_end", &core::RunOrigin::start_from_t_end},
+    {"extended_from_t_meas", &core::RunOrigin::extended_from_t_meas},
+}};
+
 bool known_scene(const std::string& s) {
   return s == "leidenfrost" || s == "box" || s == "ball";
 }
@@ -222,6 +235,15 @@ void read_attributes(const H5Reader& r, core::RunRecord& rec) {
   }
   rec.N = r.attr_int("/", "N");
   if (rec.N < 0) bad(r, "/ attribute N", std::to_string(rec.N) + " is negative");
+  for (const auto& a : kOriginStrings)
+    if (r.has_attr("/", a.name)) rec.origin.*(a.member) = r.attr_string("/", a.name);
+  for (const auto& a : kOriginDoubles)
+    if (r.has_attr("/", a.name)) {
+      const double v = r.attr_double("/", a.name);
+      if (!(v > 0) || !std::isfinite(v))
+        bad(r, std::string("/ attribute ") + a.name, "value must be a positive finite number");
+      rec.origin.*(a.member) = v;
+    }
   for (const auto& name : r.attr_names("/"))
     if (name.rfind(kEventPrefix, 0) == 0) {
       const auto count = r.attr_int("/", name);
@@ -374,6 +396,10 @@ void write_run_h5(const std::string& path, const core::RunRecord& record) {
   w.attr("/", "N", record.N);
   for (const auto& a : kRootDoubles) w.attr("/", a.name, record.*(a.member));
   for (const auto& [kind, count] : record.events) w.attr("/", kEventPrefix + kind, count);
+  for (const auto& a : kOriginStrings)
+    if (!(record.origin.*(a.member)).empty()) w.attr("/", a.name, record.origin.*(a.member));
+  for (const auto& a : kOriginDoubles)
+    if (record.origin.*(a.member) > 0) w.attr("/", a.name, record.origin.*(a.member));
   w.commit();
 }
 
