@@ -57,7 +57,12 @@ void remove_dead_temporaries(const fs::path& target) {
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const auto name = e.path().filename().string();
     if (name.rfind(prefix, 0) != 0) continue;
-    const auto digits = name.substr(prefix.size());
+    // "<pid>", or "<pid>.tmp<pid>" for the staged final state's own temporary.
+    auto digits = name.substr(prefix.size());
+    if (const auto dot = digits.find(".tmp"); dot != std::string::npos) {
+      if (digits.substr(dot + 4) != digits.substr(0, dot)) continue;
+      digits.resize(dot);
+    }
     if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) continue;
     const auto pid = static_cast<pid_t>(std::stol(digits));
     if (::kill(pid, 0) != 0 && errno == ESRCH) fs::remove(e.path(), ec);
@@ -274,10 +279,19 @@ int main(int argc, char** argv) {
     rec.wall_s = wall;
     rec.code_version = io::code_version();
     rec.origin = origin;
-    // The final state first: a RUN.h5 without it could not be continued, while a final state
-    // without its RUN.h5 (a crash between the two) is refused by --extend as another run's.
-    io::write_bytes_atomic(final_file, sim->final_state());
-    io::write_run_h5(out_file, rec);
+    // The final state is staged, RUN.h5 written, then the final state renamed into place: a
+    // failed write leaves the previous pair (an extension's shorter run) as it was, and a crash
+    // between the renames leaves a final state that --extend refuses as another run's. Two
+    // processes of the same run (two makes at once) each stage their own.
+    const fs::path staged = io::temporary_path(final_file);  // this process's own name
+    io::write_bytes_atomic(staged, sim->final_state());
+    try {
+      io::write_run_h5(out_file, rec);
+    } catch (const io::RunError&) {
+      fs::remove(staged);
+      throw;
+    }
+    io::commit_file(staged, final_file);
     fs::remove(ckpt);
     log.line("wrote " + out_file + " at t = " + core::number_text(sim->time(), 6) + " after " +
                  core::number_text(wall, 4) + " s, " +

@@ -2,10 +2,11 @@
 // --extend: a finished run continued to a longer t_meas gives every dataset and attribute of the
 // run of that window from the start, bit for bit (h5_compare.py; only wall_s, code_version and
 // the extension's own record differ), also when extended twice, from --t-meas, and after an
-// interrupted extension resumed; a mismatched RUN.json or RUN.h5 is refused with exit 2, a
-// message naming the file and the key, and the RUN.h5 left as it was. start_from: a run starts
-// from the final state of another (same particles, the source recorded in its attributes, a
-// lower restitution dissipating more); mismatched or unfinished sources are refused alike.
+// interrupted extension resumed; a full disk during an extension leaves the shorter run as it
+// was; a mismatched RUN.json or RUN.h5 is refused with exit 2, a message naming the file and the
+// key, and the RUN.h5 left as it was. start_from: a run starts from the final state of another
+// (same particles, the source recorded in its attributes, a lower restitution dissipating more);
+// mismatched or unfinished sources are refused alike.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -173,6 +174,33 @@ TEST_F(Continue, InterruptedExtensionLeavesTheRunAndResumes) {
   ASSERT_TRUE(fs::exists(ckpt));
   const auto resumed = simulate(params, out, {"--extend", "--resume"});
   ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(compare(reference, out), 0);
+}
+
+// A full disk while the longer RUN.h5 is written: exit 1, the shorter run and its final state
+// as they were, no temporary; the same command then completes.
+TEST_F(Continue, FullDiskDuringAnExtensionKeepsTheRun) {
+  const auto j = leidenfrost(20);
+  const auto reference = run("reference", with_t_meas(j, 90));
+  const auto out = run("run", with_t_meas(j, 10));
+  const auto final_state = out.string() + ".final";
+  const auto before = test_support::slurp(out), before_final = test_support::slurp(final_state);
+  const auto params = write("run.json", with_t_meas(j, 90));
+  const auto limit = static_cast<long>(fs::file_size(reference) / 2);
+  ASSERT_LT(static_cast<long>(before.size()), limit);
+  const auto o = test_support::launch({{test_support::kBinDir + "/simulate", "--quiet", "--params",
+                                        params.string(), "--out", out.string(), "--extend"},
+                                       dir.path(),
+                                       limit,
+                                       nullptr});
+  EXPECT_EQ(o.code, 1) << o.err;
+  EXPECT_NE(o.err.find("disk full"), std::string::npos) << o.err;
+  EXPECT_EQ(test_support::slurp(out), before);
+  EXPECT_EQ(test_support::slurp(final_state), before_final);
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  const auto again = simulate(params, out, {"--extend"});
+  ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_EQ(compare(reference, out), 0);
 }
 
