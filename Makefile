@@ -103,7 +103,7 @@ bench: build
 soak: build
 	tests/reliability/soak.sh $(BIN) results/soak report/soak.json
 fuzz: build
-	@command -v clang++ > /dev/null || { echo "make fuzz needs clang++: apt-get install -y clang"; exit 1; }
+	@command -v clang++ > /dev/null || { echo "make fuzz needs clang++: apt-get install -y --no-install-recommends clang"; exit 1; }
 	tests/reliability/fuzz/run_fuzz.sh $(BUILD)/fuzz 180 $(BIN)
 
 # ---------------------------------------------------------------------------------------------
