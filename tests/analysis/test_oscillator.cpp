@@ -15,6 +15,7 @@
 
 #include <Eigen/Dense>
 
+#include "analysis/lfo.h"
 #include "analysis/oscillator.h"
 #include "analysis/spectrum.h"
 #include "test_rng.h"
@@ -289,6 +290,82 @@ TEST(Oscillator, RejectsBadInput) {
   EXPECT_NE(message_of(x, 0.05, 100).find("Nyquist"), std::string::npos);
   analysis::OscillatorOptions opt;
   EXPECT_THROW(analysis::fit_oscillator(x, 0.05, {0, 0.3}, opt), std::invalid_argument);
+}
+
+}  // namespace
+
+namespace {
+
+// The study's hard case: a broad peak (Q ~ 1 to 3) over a short window (200 time units at
+// dt = 0.01), beside a slow background of the oscillator's size, through the stage's own
+// per-run analysis (analysis::analyse_run_lfo: a pilot Welch spectrum of 50-unit segments, the
+// band up to omega_d / 2 = 30, the fit's band below the end-leak limit).
+struct HardCase {
+  double omega_0, Q, slow_ratio, nu;
+};
+
+analysis::RunLfo hard_run(const HardCase& h, std::uint64_t seed) {
+  const Truth t{h.omega_0, h.omega_0 / h.Q, 0.04, 0.01, 200};
+  test_support::Rng rng(seed);
+  auto z = oscillator_series(t, rng);
+  const auto slow = ou_series(h.nu, h.slow_ratio * t.s, t.dt, z.size(), rng);
+  std::vector<double> time(z.size());
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    z[i] += 5 + slow[i] + 0.002 * rng.normal();
+    time[i] = static_cast<double>(i) * t.dt;
+  }
+  analysis::LfoOptions opt;
+  opt.segment = 50;
+  return analysis::analyse_run_lfo("synthetic", time, z, 0, 60, opt);
+}
+
+// Before the fit had several starts and a band that follows its own result, 7 of these 60
+// draws ended unconverged (omega_0 on an edge of a band cut at three times a pilot peak in the
+// slow band, or a line narrower than the resolution with gamma on its lower bound, 300
+// iterations), as 5 of the 34 runs of the paper study did. Now every one converges to an
+// interior maximum that holds the truth within 3 of its errors.
+TEST(Oscillator, BroadPeakShortWindowConverges) {
+  const HardCase cases[] = {{1.0, 1.0, 1.0, 0.05}, {1.0, 1.5, 1.0, 0.1},  {0.8, 1.2, 1.5, 0.05},
+                            {1.1, 3.0, 1.0, 0.05}, {0.5, 1.0, 1.0, 0.02}, {1.0, 2.0, 0.7, 0.2}};
+  int converged = 0, total = 0, off_w = 0, off_g = 0, starts = 0;
+  for (const auto& h : cases)
+    for (std::uint64_t s = 1; s <= 10; ++s) {
+      const auto r = hard_run(h, 1000 * s + static_cast<std::uint64_t>(h.Q * 10));
+      ++total;
+      starts = std::max(starts, r.fit.starts);
+      converged += r.fit.converged ? 1 : 0;
+      EXPECT_TRUE(r.fit.converged)
+          << "omega_0 " << h.omega_0 << " Q " << h.Q << " seed " << s << ": " << r.fit.reason;
+      EXPECT_FALSE(r.fit.at_bound);
+      off_w += std::abs(r.fit.omega_0 - h.omega_0) > 3 * r.fit.omega_0_err ? 1 : 0;
+      off_g += std::abs(r.fit.gamma - h.omega_0 / h.Q) > 3 * r.fit.gamma_err ? 1 : 0;
+    }
+  std::printf(
+      "[ measured ] broad peaks, 200-unit windows: %d of %d converged (%d starts each); "
+      "beyond 3 sigma: omega_0 %d, gamma %d\n",
+      converged, total, starts, off_w, off_g);
+  EXPECT_EQ(starts, 6);
+  // 3-sigma misses: 0.2 expected of 60 for Gaussian errors; at most 2 allowed.
+  EXPECT_LE(off_w, 2);
+  EXPECT_LE(off_g, 2);
+}
+
+// White noise leaves the oscillator nothing to fit: the best it finds is a line narrower than
+// the window's resolution on one outlying bin, and the fit says so (at_bound, converged =
+// false) rather than reporting an omega_0.
+TEST(Oscillator, NoOscillationEndsOnABoundAndSaysSo) {
+  test_support::Rng rng(99);
+  std::vector<double> x(20000);
+  for (auto& v : x) v = rng.normal();
+  analysis::OscillatorOptions opt;
+  opt.omega_max = 3;
+  opt.slow = false;
+  const auto r = analysis::fit_oscillator(x, 0.01, {1, 0.5}, opt);
+  std::printf("[ measured ] white noise: omega_0 %.4g gamma %.4g s_osc %.3g: %s\n", r.omega_0,
+              r.gamma, r.s_osc, r.reason.c_str());
+  EXPECT_FALSE(r.converged);
+  EXPECT_TRUE(r.at_bound);
+  EXPECT_NE(r.reason.find("not resolved"), std::string::npos) << r.reason;
 }
 
 }  // namespace

@@ -103,31 +103,59 @@ void find_run_peak(RunLfo& r, const LfoOptions& opt, std::vector<std::string>& n
                     " could not be interpolated; omega_peak is its bin centre");
 }
 
-// The oscillator fit of the window, started from the pilot spectrum's peak.
+// The top of the oscillator fit's band for a resonance (omega_0, gamma): below the window's
+// end-leak limit, but wide enough for the 16 bins the fit needs (a short window of 100 time
+// units leaks into a band that narrow, and its fit says so in chi2/dof), and within omega_hi.
+double fit_band_top(const RunLfo& r, const OscillatorStart& s, bool& leaky) {
+  const double leak_top = leakage_band_top(s.omega_0, s.gamma, r.t_window);
+  const double sixteen_bins = 16.5 * 2 * pi / (r.t_window + r.dt);
+  leaky = leak_top < sixteen_bins;
+  return std::min(r.omega_hi, std::max(leak_top, sixteen_bins));
+}
+
+// The oscillator fit of the window. The band depends on the resonance it is to hold, so the fit
+// is repeated until the band set by its own result is the band it was fitted in (within 10 %):
+// the pilot Welch peak of short segments often sits in the slow band below the oscillation, and
+// a band of three times that frequency cuts the real peak off (the fit then ends on the band's
+// edge). At most kBandPasses fits.
 void fit_run(RunLfo& r, std::span<const double> x, const LfoOptions& opt) {
+  constexpr int kBandPasses = 4;
   const Peak pilot = band_peak(r.file, r.spectrum, opt.omega_lo, r.omega_hi);
   r.start = start_from_peak(r.spectrum, pilot);
+  OscillatorStart s = r.start;
+  bool leaky = false;
   OscillatorOptions o;
-  // Below the window's end-leak limit, but wide enough for the 16 bins the fit needs: a short
-  // window (100 time units) leaks into a band that narrow, and its fit says so in chi2/dof.
-  const double leak_top = leakage_band_top(r.start.omega_0, r.start.gamma, r.t_window);
-  const double sixteen_bins = 16.5 * 2 * pi / (r.t_window + r.dt);
-  o.omega_max = std::min(r.omega_hi, std::max(leak_top, sixteen_bins));
-  if (leak_top < sixteen_bins)
-    r.notes.push_back(
-        "warning: " + r.file + ": the oscillator fit's band reaches omega = " + num(o.omega_max) +
-        ", beyond the window's end-leak limit " + num(leak_top) + ", to hold 16 Fourier bins");
-  try {
-    r.fit = fit_oscillator(x, r.dt, r.start, o);
-  } catch (const std::invalid_argument& e) {
-    bad(r.file + ": observables/z_cm: " + e.what());
+  o.omega_max = fit_band_top(r, s, leaky);
+  for (int pass = 0; pass < kBandPasses; ++pass) {
+    try {
+      r.fit = fit_oscillator(x, r.dt, s, o);
+    } catch (const std::invalid_argument& e) {
+      bad(r.file + ": observables/z_cm: " + e.what());
+    }
+    if (!(r.fit.omega_0 > 0) || !(r.fit.gamma > 0) || !std::isfinite(r.fit.gamma)) break;
+    s = {r.fit.omega_0, r.fit.gamma};
+    bool next_leaky = false;
+    const double top = fit_band_top(r, s, next_leaky);
+    if (std::abs(top / o.omega_max - 1) <= 0.1) break;
+    o.omega_max = top;
+    leaky = next_leaky;
   }
+  if (leaky)
+    r.notes.push_back("warning: " + r.file +
+                      ": the oscillator fit's band reaches omega = " + num(o.omega_max) +
+                      ", beyond the window's end-leak limit, to hold 16 Fourier bins");
   if (!r.fit.converged)
-    r.notes.push_back("warning: " + r.file + ": the oscillator fit did not converge: " +
-                      r.fit.reason + "; its values are kept, flagged converged = 0");
+    r.notes.push_back(
+        "warning: " + r.file + ": the oscillator fit did not converge: " + r.fit.reason +
+        "; its values are kept, flagged converged = 0" + (r.fit.at_bound ? ", at_bound = 1" : "") +
+        ", and left out of the S_d's means");
 }
 
 }  // namespace
+
+std::size_t min_converged_fits(std::size_t seeds) {
+  return std::min<std::size_t>(seeds, 2);
+}
 
 std::string check_lfo_options(const LfoOptions& opt) {
   if (!(opt.segment > 0) || !std::isfinite(opt.segment))
@@ -236,22 +264,29 @@ core::ValueErr over_seeds(const std::vector<RunLfo>& runs, Get get) {
   return {e.value, e.err};
 }
 
-// A fitted value over seeds: the mean, with the larger of the seeds' standard error and the
-// pooled fit error sqrt(sum sigma_i^2) / R (non-finite fit errors, of a singular fit, count as 0),
-// so that seeds agreeing by chance, or a single seed, do not make the value exact.
+// A fitted value over the runs given (the converged ones): the mean, with the larger of the
+// seeds' standard error and the pooled fit error sqrt(sum sigma_i^2) / R (non-finite fit errors,
+// of a singular fit, count as 0), so that seeds agreeing by chance, or a single seed, do not
+// make the value exact. NaN (value and error) for no run.
 template <class Get, class GetErr>
-core::ValueErr fitted_over_seeds(const std::vector<RunLfo>& runs, Get get, GetErr get_err,
+core::ValueErr fitted_over_seeds(const std::vector<const RunLfo*>& runs, Get get, GetErr get_err,
                                  double* pooled_out = nullptr) {
-  core::ValueErr v = over_seeds(runs, get);
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  if (runs.empty()) {
+    if (pooled_out) *pooled_out = nan;
+    return {nan, nan};
+  }
+  std::vector<double> values;
   double pooled = 0;
-  for (const auto& r : runs) {
-    const double e = get_err(r);
+  for (const RunLfo* r : runs) {
+    values.push_back(get(*r));
+    const double e = get_err(*r);
     if (std::isfinite(e)) pooled += e * e;
   }
+  const auto m = mean_over_replicas(values);
   pooled = std::sqrt(pooled) / static_cast<double>(runs.size());
-  v.err = std::max(v.err, pooled);
   if (pooled_out) *pooled_out = pooled;
-  return v;
+  return {m.value, std::max(m.err, pooled)};
 }
 
 // The seed-averaged spectrum (written up to max(omega_hi, 1.25 omega_d)) and its peak.
@@ -283,20 +318,34 @@ void mean_spectrum(const std::vector<RunLfo>& runs, const LfoOptions& opt, core:
   o.psd_err = psd_err;
 }
 
+// The runs whose oscillator fit converged to an interior optimum: only they enter the fitted
+// means. An unconverged fit (an optimum on a bound, a singular information) has no meaningful
+// omega_0 or gamma, and one such value in a mean of three makes it absurd. Fewer than
+// min_converged_fits(R) of them: the fitted means are NaN (the claims that need them are
+// inconclusive).
+std::vector<const RunLfo*> converged_fits(const std::vector<RunLfo>& runs) {
+  std::vector<const RunLfo*> c;
+  for (const auto& r : runs)
+    if (r.fit.converged) c.push_back(&r);
+  if (c.size() < min_converged_fits(runs.size())) c.clear();
+  return c;
+}
+
 void fit_means(const std::vector<RunLfo>& runs, core::LfoRecord& o) {
+  const auto ok = converged_fits(runs);
   o.omega_0 = fitted_over_seeds(
-      runs, [](const RunLfo& r) { return r.fit.omega_0; },
+      ok, [](const RunLfo& r) { return r.fit.omega_0; },
       [](const RunLfo& r) { return r.fit.omega_0_err; }, &o.omega_0_err_floor);
   o.gamma = fitted_over_seeds(
-      runs, [](const RunLfo& r) { return r.fit.gamma; },
+      ok, [](const RunLfo& r) { return r.fit.gamma; },
       [](const RunLfo& r) { return r.fit.gamma_err; });
   o.Q = fitted_over_seeds(
-      runs, [](const RunLfo& r) { return r.fit.Q; }, [](const RunLfo& r) { return r.fit.Q_err; });
+      ok, [](const RunLfo& r) { return r.fit.Q; }, [](const RunLfo& r) { return r.fit.Q_err; });
   o.s_osc = fitted_over_seeds(
-      runs, [](const RunLfo& r) { return r.fit.s_osc; },
+      ok, [](const RunLfo& r) { return r.fit.s_osc; },
       [](const RunLfo& r) { return r.fit.s_osc_err; });
   o.s_slow = fitted_over_seeds(
-      runs, [](const RunLfo& r) { return r.fit.s_slow; },
+      ok, [](const RunLfo& r) { return r.fit.s_slow; },
       [](const RunLfo& r) { return r.fit.s_slow_err; });
   for (const auto& r : runs) {
     o.fits_converged += r.fit.converged ? 1 : 0;
@@ -319,7 +368,8 @@ void seed_means(const std::vector<RunLfo>& runs, core::LfoRecord& o) {
   // A relaxing bed drifts the same way in every seed; noise averages out over seeds.
   o.drift_over_a0 = over_seeds(runs, [](const RunLfo& r) { return r.drift / r.a_0; });
   if (R == 1) o.drift_over_a0.err = std::nan("");
-  o.error_kind = "replicas (fitted values: at least the pooled fit error)";
+  o.error_kind =
+      "replicas (fitted values: over the converged fits, at least their pooled fit error)";
   if (R == 1) {
     o.a_0.err = first.a_0_err_blocked;
     o.error_kind =
@@ -357,6 +407,7 @@ core::LfoRun run_row(const RunLfo& r) {
   w.fit_chi2_dof = f.chi2_dof;
   w.fit_deviance_per_bin = f.deviance_per_bin;
   w.converged = f.converged ? 1 : 0;
+  w.at_bound = f.at_bound ? 1 : 0;
   w.fit_reason = f.reason;
   w.omega_peak = r.peak.omega0;
   w.fwhm = r.peak.fwhm;
@@ -404,8 +455,11 @@ namespace {
 void check_fit_inputs(const std::vector<core::LfoRecord>& sds,
                       const std::vector<std::string>& files) {
   for (std::size_t i = 0; i < sds.size(); ++i) {
+    // omega_0 NaN: no converged oscillator mean (lfo's min_converged_fits); that S_d is left
+    // out of the oscillator's fits.
+    const bool no_oscillator = std::isnan(sds[i].omega_0.value);
     for (const auto& [name, v] : {std::pair<const char*, double>{"a_0_err", sds[i].a_0.err},
-                                  {"omega_0_err", sds[i].omega_0.err}})
+                                  {"omega_0_err", no_oscillator ? 1.0 : sds[i].omega_0.err}})
       if (!(v > 0) || !std::isfinite(v))
         bad(files[i] + ": attribute " + name + " = " + num(v) +
             ": need > 0 (the weighted fit needs a standard error" +
@@ -457,6 +511,44 @@ void small_d_fit(core::FitRecord& o) {
   }
 }
 
+// The columns x, e of the S_d with a converged oscillator mean (omega_0 finite).
+void oscillator_columns(const core::FitRecord& o, const std::vector<double>& x,
+                        const std::vector<double>& e, std::vector<double>& d,
+                        std::vector<double>& xs, std::vector<double>& es) {
+  for (std::size_t i = 0; i < o.d.size(); ++i)
+    if (std::isfinite(o.omega_0[i])) d.push_back(o.d[i]), xs.push_back(x[i]), es.push_back(e[i]);
+}
+
+// omega_0 as a weighted mean and against d, and the damping gamma against d, over the S_d with
+// a converged oscillator mean; omega_ok / gamma_ok false, with the reason, when they cannot be.
+void oscillator_fits(core::FitRecord& o, std::vector<std::string>& notes) {
+  std::vector<double> d, w, we, dg, g, ge;
+  oscillator_columns(o, o.omega_0, o.omega_0_err, d, w, we);
+  oscillator_columns(o, o.gamma, o.gamma_err, dg, g, ge);
+  for (std::size_t i = 0; i < o.d.size(); ++i)
+    if (!std::isfinite(o.omega_0[i]))
+      notes.push_back(
+          "warning: " + o.inputs[i] +
+          ": too few converged oscillator fits; left out of the omega_0 and gamma fits");
+  try {
+    const auto wm = weighted_mean(w, we);
+    o.omega_mean = {wm.value, wm.err};
+    o.omega_mean_chi2_dof = wm.chi2_dof;
+    o.omega = line(fit_power_law(d, w, we));
+    o.omega_ok = true;
+  } catch (const std::invalid_argument& e) {
+    o.omega_why = e.what();
+    notes.push_back("warning: no fit of omega_0 against d: " + o.omega_why);
+  }
+  try {  // the damping: does the mode's width scale with d, or stay macroscopic?
+    o.damping = line(fit_power_law(dg, g, ge));
+    o.gamma_ok = true;
+  } catch (const std::invalid_argument& e) {
+    o.gamma_why = e.what();
+    notes.push_back("warning: no fit of gamma against d: " + o.gamma_why);
+  }
+}
+
 }  // namespace
 
 core::FitRecord fit_family(const std::vector<core::LfoRecord>& sds_in,
@@ -493,17 +585,7 @@ core::FitRecord fit_family(const std::vector<core::LfoRecord>& sds_in,
   }
   o.half = line(fit_power_law_fixed(o.d, o.a_0, o.a_0_err, 0.5));
   o.free = line(fit_power_law(o.d, o.a_0, o.a_0_err));
-  const auto wm = weighted_mean(o.omega_0, o.omega_0_err);
-  o.omega_mean = {wm.value, wm.err};
-  o.omega_mean_chi2_dof = wm.chi2_dof;
-  o.omega = line(fit_power_law(o.d, o.omega_0, o.omega_0_err));
-  try {  // the damping: does the mode's width scale with d, or stay macroscopic?
-    o.damping = line(fit_power_law(o.d, o.gamma, o.gamma_err));
-    o.gamma_ok = true;
-  } catch (const std::invalid_argument& e) {
-    o.gamma_why = e.what();
-    notes.push_back("warning: no fit of gamma against d: " + o.gamma_why);
-  }
+  oscillator_fits(o, notes);
   small_d_fit(o);
   return o;
 }

@@ -11,8 +11,10 @@
 //     least 5 bins, but the shortest window holds at least 4 segments), one segment for all the
 //     seeds of an S_d so that their spectra average;
 // and the drift (mean of the window's last quarter minus its first's). Across seeds: means and
-// standard errors (mean_over_replicas; the errors of the fitted values are at least the pooled
-// fit error sqrt(sum sigma_i^2) / R, so a single seed keeps its fit's error; with a single seed
+// standard errors (mean_over_replicas). The fitted values (omega_0, gamma, Q, s_osc, s_slow) are
+// means over the seeds whose fit converged to an interior optimum only, NaN when fewer than
+// min_converged_fits of them did; their errors are at least the pooled fit error
+// sqrt(sum sigma_i^2) / R, so a single seed keeps its fit's error; with a single seed
 // a_0_err comes from block averaging of (z - mean)^2 and the Welch values' errors are 0) and the
 // mean spectrum. Family fits: a_0 = C d^(1/2), a_0 = C d^beta over all d and over d <= kSmallD,
 // omega_0 as a weighted mean and as C_omega d^omega_slope (powerlaw_fit.h).
@@ -57,6 +59,10 @@ struct RunLfo {
   Peak peak;                       // its peak
   std::vector<std::string> notes;  // warnings and a one-line summary, for the log
 };
+
+// The converged oscillator fits an S_d of `seeds` seeds needs for its fitted means: 2 (a
+// seed-to-seed error needs two), 1 for a single seed.
+std::size_t min_converged_fits(std::size_t seeds);
 
 // "" when the options are usable, else the message naming the option.
 std::string check_lfo_options(const LfoOptions& opt);

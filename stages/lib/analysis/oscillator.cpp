@@ -512,15 +512,69 @@ void goodness(const Problem& p, const Theta& t, OscillatorFit& r) {
   r.chi2_dof = B > r.free_parameters ? chi2 / static_cast<double>(B - r.free_parameters) : nan;
 }
 
-// Why a converged optimum is still not a measurement: omega_0 or gamma on a bound.
+// Why a converged optimum is still not a measurement: omega_0 or gamma on a bound, or the
+// oscillator's variance at its floor (no oscillation left to measure).
 std::string bound_reason(const Theta& t, const Bounds& b, const Problem& p) {
   if (t(0) <= b.lo(0) || t(0) >= b.hi(0))
     return "omega_0 = " + num(std::exp(t(0))) + " at the edge of the fit band";
+  if (t(2) <= b.lo(2)) return "s_osc at its lower bound: no oscillator left in the fit";
   if (t(1) <= b.lo(1))
     return "gamma at its lower bound " + num(std::exp(b.lo(1))) +
            ": the line is narrower than the window's resolution 2 pi / T = " + num(p.d_omega);
   if (t(1) >= b.hi(1)) return "gamma at its upper bound " + num(std::exp(b.hi(1)));
+  // A line narrower than a quarter of a Fourier bin has the window's shape whatever its gamma:
+  // the fit has found one outlying bin, not a resolved resonance.
+  if (std::exp(t(1)) < 0.25 * p.d_omega)
+    return "gamma = " + num(std::exp(t(1))) +
+           ", below a quarter of the window's resolution 2 pi / T = " + num(p.d_omega) +
+           ": the line is not resolved";
   return "";
+}
+
+}  // namespace
+
+namespace {
+
+// The starting points: the caller's (from a Welch peak) and a geometric grid of omega_0 over the
+// band, from 2 bins to 0.7 of its top, each with Q = 2 (the middle of the study's Q of 1 to 20):
+// a broad peak over a short window leaves the likelihood with several maxima (the oscillator
+// taking the slow band, or pressed against an edge of the band), and one start from a Welch
+// peak that sits in the slow band finds the wrong one.
+std::vector<OscillatorStart> starting_points(const Problem& p, const OscillatorStart& s, int grid) {
+  std::vector<OscillatorStart> out{s};
+  const double lo = 2 * p.d_omega, hi = 0.7 * static_cast<double>(p.k.back()) * p.d_omega;
+  for (int i = 0; i < grid && hi > lo; ++i) {
+    const double w = lo * std::pow(hi / lo, grid > 1 ? i / (grid - 1.0) : 0.5);
+    out.push_back({w, 0.5 * w});
+  }
+  return out;
+}
+
+// The best of the starts: the highest likelihood among the interior converged maxima when one
+// of them is within kBoundaryLikelihood of the highest overall, else the highest overall (then
+// on a bound or unconverged, and flagged so). Why not always the highest: over a short window
+// the largest of some 50 exponential periodogram bins is an outlier of about ln 50 ~ 4 times its
+// mean, and a line narrower than the window's resolution (gamma on its lower bound) that fits
+// it alone gains about 1.5 to 3 in log likelihood over the broad resonance. A gain below 3, half
+// the 95 % point 5.99 of chi^2 with the 2 degrees of freedom (omega_0, gamma) in which the two
+// maxima differ, is not evidence for the boundary solution, which is no measurement anyway.
+constexpr double kBoundaryLikelihood = 3.0;
+
+Optimum best_optimum(const Problem& p, const OscillatorStart& start, const OscillatorOptions& opt,
+                     const Bounds& b, int& starts) {
+  Optimum best, best_interior;
+  double best_ll = -std::numeric_limits<double>::infinity(), interior_ll = best_ll;
+  const auto points = starting_points(p, start, opt.grid_starts);
+  starts = static_cast<int>(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    // The caller's start is checked (bad input throws); a grid start is valid by construction.
+    const Optimum o = maximise(p, start_theta(p, points[i], opt, b), b, opt.max_iterations);
+    const double ll = evaluate(p, o.t, false).ll;
+    if (i == 0 || ll > best_ll) best = o, best_ll = ll;
+    if (o.converged && bound_reason(o.t, b, p).empty() && ll > interior_ll)
+      best_interior = o, interior_ll = ll;
+  }
+  return interior_ll >= best_ll - kBoundaryLikelihood ? best_interior : best;
 }
 
 }  // namespace
@@ -529,8 +583,8 @@ OscillatorFit fit_oscillator(std::span<const double> x, double dt, const Oscilla
                              const OscillatorOptions& opt) {
   const Problem p = make_problem(x, dt, opt);
   const Bounds b = make_bounds(p, start, opt);
-  const Optimum o = maximise(p, start_theta(p, start, opt, b), b, opt.max_iterations);
   OscillatorFit r;
+  const Optimum o = best_optimum(p, start, opt, b, r.starts);
   r.iterations = o.iterations;
   r.converged = o.converged;
   r.reason = o.reason;
@@ -550,9 +604,12 @@ OscillatorFit fit_oscillator(std::span<const double> x, double dt, const Oscilla
   }
   r.free_parameters = set.size();
   goodness(p, o.t, r);
-  if (r.converged) {
-    r.reason = bound_reason(o.t, b, p);
-    r.converged = r.reason.empty();
+  // An optimum on a bound is flagged as such, converged or not: its values are not those of
+  // an interior maximum and their errors mean nothing.
+  if (const std::string why = bound_reason(o.t, b, p); !why.empty()) {
+    r.at_bound = true;
+    r.reason = r.converged || r.reason.empty() ? why : r.reason + "; " + why;
+    r.converged = false;
   }
   return r;
 }

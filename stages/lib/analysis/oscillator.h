@@ -32,13 +32,15 @@
 // frequencies k >= 1 does not depend on the mean, so subtracting the sample mean costs nothing.
 //
 // The optimisation is Fisher scoring (Gauss-Newton for the Whittle likelihood) with
-// Levenberg-Marquardt damping and simple bounds. Parameters: ln omega_0, ln gamma, ln s_osc^2,
-// s_slow^2, ln nu, s_floor^2; the slow and floor variances are linear so that they can reach
-// zero (a series without them), where nu is no longer identified and is held fixed. Standard
-// errors are the square roots of the diagonal of the inverse Fisher information at the
-// optimum (asymptotic, for a Gaussian series); tests/analysis/test_oscillator.cpp checks
-// their coverage on exactly simulated oscillators.
-// Bad input throws std::invalid_argument with a message naming the problem. No I/O here.
+// Levenberg-Marquardt damping and simple bounds, from several starting points (the caller's and
+// a grid of omega_0 over the band); the highest likelihood wins. A maximum on a bound (omega_0
+// at an edge of the band, gamma or s_osc at a bound) is flagged at_bound and not converged.
+// Parameters: ln omega_0, ln gamma, ln s_osc^2, s_slow^2, ln nu, s_floor^2; the slow and floor
+// variances are linear so that they can reach zero (a series without them), where nu is no longer
+// identified and is held fixed. Standard errors are the square roots of the diagonal of the inverse
+// Fisher information at the optimum (asymptotic, for a Gaussian series);
+// tests/analysis/test_oscillator.cpp checks their coverage on exactly simulated oscillators. Bad
+// input throws std::invalid_argument with a message naming the problem. No I/O here.
 #pragma once
 #include <cstddef>
 #include <span>
@@ -83,6 +85,7 @@ struct OscillatorOptions {
   bool slow = true;      // fit the slow (Ornstein-Uhlenbeck) term
   bool floor = true;     // fit the white floor
   int max_iterations = 300;
+  int grid_starts = 5;  // starts on a grid of omega_0 over the band beside the caller's
 };
 
 struct OscillatorFit {
@@ -109,8 +112,11 @@ struct OscillatorFit {
   double log_likelihood = 0;
   double omega_fit_lo = 0, omega_fit_hi = 0;  // the band fitted [rad/time]
   std::size_t bins = 0, blocks = 0, free_parameters = 0;
-  int iterations = 0;
-  bool converged = false;
+  int iterations = 0;  // of the start that won
+  int starts = 0;      // starting points tried (the caller's and the grid's)
+  // converged: an interior maximum (the Newton decrement below tolerance, omega_0 inside the
+  // band, gamma and s_osc off their bounds). at_bound: the best maximum lies on a bound.
+  bool converged = false, at_bound = false;
   std::string reason;  // why not converged ("" when converged)
 };
 

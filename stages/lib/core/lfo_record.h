@@ -21,7 +21,8 @@ struct LfoRun {
   double omega_0 = 0, omega_0_err = 0, gamma = 0, gamma_err = 0, Q = 0, Q_err = 0;
   double s_osc = 0, s_osc_err = 0, s_slow = 0, s_slow_err = 0, s_floor = 0, nu = 0;
   double fit_chi2_dof = 0, fit_deviance_per_bin = 0;
-  std::int64_t converged = 0;  // 0/1
+  std::int64_t converged = 0;  // 0/1: an interior maximum (only these enter the S_d's means)
+  std::int64_t at_bound = 0;   // 0/1: the best maximum lies on a bound of the fit
   std::string fit_reason;      // why not converged, "" when converged
   // the Welch peak: omega_peak, its FWHM and Q_peak = omega_peak / fwhm
   double omega_peak = 0, fwhm = 0, Q_peak = 0, psd_peak = 0;
@@ -71,7 +72,12 @@ struct FitRecord {
   FitLine free;         // a_0 = C d^beta over every d
   ValueErr omega_mean;  // weighted mean of omega_0
   double omega_mean_chi2_dof = 0;
-  FitLine omega;  // omega_0 = C_omega d^omega_slope
+  // omega_0 = C_omega d^omega_slope; the weighted mean and this fit are over the S_d with a
+  // converged oscillator mean (omega_0 finite) and omega_ok false, omega_why saying why, when
+  // they cannot be made
+  FitLine omega;
+  bool omega_ok = false;
+  std::string omega_why;
   // gamma = C_gamma d^gamma_slope, the oscillator's damping rate (gamma_ok false, gamma_why
   // saying why, when some S_d has no positive gamma with a positive error)
   FitLine damping;

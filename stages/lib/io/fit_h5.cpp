@@ -101,6 +101,8 @@ void write_fit_attrs(H5Writer& h5, const core::FitRecord& r) {
   h5.attr("/", "omega_mean_err", r.omega_mean.err);
   h5.attr("/", "omega_mean_chi2_dof", r.omega_mean_chi2_dof);
   write_line(h5, kOmega, r.omega);
+  h5.attr("/", "omega_ok", static_cast<std::int64_t>(r.omega_ok));
+  h5.attr("/", "omega_why", r.omega_why);
   h5.attr("/", "gamma_ok", static_cast<std::int64_t>(r.gamma_ok));
   h5.attr("/", "gamma_why", r.gamma_why);
   write_line(h5, kGamma, r.damping);
@@ -184,6 +186,8 @@ core::FitRecord read_fit_h5(const std::string& path) {
   r.omega_mean = {fit_attr(h, "omega_mean"), fit_err(h, "omega_mean_err")};
   r.omega_mean_chi2_dof = fit_attr(h, "omega_mean_chi2_dof", true);
   r.omega = read_line(h, kOmega);
+  r.omega_ok = h.attr_int("/", "omega_ok") != 0;
+  r.omega_why = h.attr_string("/", "omega_why");
   r.gamma_ok = h.attr_int("/", "gamma_ok") != 0;
   r.gamma_why = h.attr_string("/", "gamma_why");
   r.damping = read_line(h, kGamma);

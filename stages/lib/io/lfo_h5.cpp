@@ -1,5 +1,6 @@
 #include "io/lfo_h5.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -116,7 +117,8 @@ const std::pair<const char*, std::int64_t core::LfoRun::*> kRunInts[] = {
     {"seed", &core::LfoRun::seed},
     {"resolved", &core::LfoRun::resolved},
     {"interpolated", &core::LfoRun::interpolated},
-    {"converged", &core::LfoRun::converged}};
+    {"converged", &core::LfoRun::converged},
+    {"at_bound", &core::LfoRun::at_bound}};
 
 void write_lfo_runs(H5Writer& h5, const core::LfoRecord& r) {
   for (const auto& [name, member] : kRunInts) {
@@ -193,6 +195,15 @@ core::ValueErr value_err(const H5Reader& h, const std::string& name, bool positi
   return v;
 }
 
+// An oscillator mean: NaN (value and error) when too few fits converged for one
+// (analysis::min_converged_fits: 2, or 1 of a single seed), else as value_err.
+core::ValueErr fitted_value_err(const H5Reader& h, const std::string& name, bool none,
+                                bool positive = false) {
+  if (none && std::isnan(h.attr_double("/", name)) && std::isnan(h.attr_double("/", name + "_err")))
+    return {std::nan(""), std::nan("")};
+  return value_err(h, name, positive);
+}
+
 void read_lfo_spectrum(const H5Reader& h, core::LfoRecord& r) {
   r.omega = finite_column(h, "spectrum/omega", 0);
   if (r.omega.size() < 2) throw InputError(h.path() + ": spectrum/omega: fewer than 2 bins");
@@ -251,16 +262,17 @@ core::LfoRecord read_lfo_h5(const std::string& path) {
   r.n_seeds = h.attr_int("/", "n_seeds");
   r.peaks_resolved = h.attr_int("/", "peaks_resolved");
   r.family = h.attr_string("/", "family");
+  r.fits_converged = h.attr_int("/", "fits_converged");
+  const bool none = r.fits_converged < std::min<std::int64_t>(2, r.n_seeds);
   r.a_0 = value_err(h, "a_0", true);
-  r.omega_0 = value_err(h, "omega_0", true);
+  r.omega_0 = fitted_value_err(h, "omega_0", none, true);
   r.fwhm = value_err(h, "fwhm");
-  r.Q = value_err(h, "Q");
-  r.gamma = value_err(h, "gamma", true);
-  r.s_osc = value_err(h, "s_osc", true);
-  r.s_slow = value_err(h, "s_slow");
+  r.Q = fitted_value_err(h, "Q", none);
+  r.gamma = fitted_value_err(h, "gamma", none, true);
+  r.s_osc = fitted_value_err(h, "s_osc", none, true);
+  r.s_slow = fitted_value_err(h, "s_slow", none);
   r.omega_peak = value_err(h, "omega_peak", true);
   r.Q_peak = value_err(h, "Q_peak");
-  r.fits_converged = h.attr_int("/", "fits_converged");
   r.segment_choice = h.attr_string("/", "segment_choice");
   r.code_version = h.attr_string("/", "code_version");
   r.error_kind = h.attr_string("/", "error_kind");
