@@ -35,18 +35,29 @@ namespace render {
 
 // One version of the criteria of docs/CLAIMS.md.
 struct Criteria {
-  int version = 2;
+  int version = 3;
   bool student = true;      // tolerance t95(nu); else kSigmasV1 for every error
   bool birge = true;        // fits' errors with their Birge ratio; else the quoted errors alone
   bool trends = true;       // trends by slope and steps over every d; else by the end points
   double small_d = 0.5;     // "for small d": d <= small_d (the a_0 fit)
   double converge_d = 0.5;  // profiles_converge over d <= converge_d (infinite: every d)
   bool oscillator = true;   // omega_0 and Q of the oscillator model; else of the Welch peak
+  // Version 3: a "steady", "constant" or "consistent with" claim needs its t95 interval inside
+  // a stated band (bounded_verdict), not only the absence of a significant deviation; the
+  // oscillator claims use the means over converged fits (inconclusive where an S_d has none)
+  // instead of requiring every fit to converge; the N/l^2 span is inconclusive where the
+  // study's diameters cannot reach it.
+  bool bounded = true;
 };
 inline constexpr double kSigmasV1 = 2.0;
-inline constexpr Criteria kCriteriaV2{};
+inline constexpr Criteria kCriteriaV3{};
+inline constexpr Criteria kCriteriaV2{2, true, true, true, 0.5, 0.5, true, false};
 inline constexpr Criteria kCriteriaV1{
-    1, false, false, false, 1.0, std::numeric_limits<double>::infinity(), false};
+    1, false, false, false, 1.0, std::numeric_limits<double>::infinity(), false, false};
+// Every version, oldest first; the last is the current one, the report shows each claim's
+// verdict under it and under each earlier one.
+inline constexpr Criteria kCriteria[] = {kCriteriaV1, kCriteriaV2, kCriteriaV3};
+inline constexpr int kCurrentVersion = 3;
 
 // The tolerance in standard errors of an error with `dof` degrees of freedom (NaN when version 2
 // has no degree of freedom to go on: every test with it is inconclusive).
@@ -75,6 +86,28 @@ inline constexpr double kClosureMax = 0.05;
 // (For a stationary series one run's drift is ~0.5 a_0 of noise with quarters of 50 time units; the
 // lattice-started small-d runs of the first paper run drifted by 2 to 3 a_0, all seeds alike.)
 inline constexpr double kDriftMax = 0.5;
+
+// Version 3: the upper end of the t95 interval of |drift| / a_0 must lie below kDriftBound.
+// Why 1: a drift D between the window's first and last quarters is a ramp of about 4/3 D over
+// the window, whose variance (4/3 D)^2 / 12 = 0.15 D^2 adds at most 7 % to a_0 for D <= 1 a_0,
+// within the range of a_0's seed-to-seed errors in the paper study (1 to 22 %); the oscillator
+// model puts such a ramp into its slow term anyway, so a drift below 1 a_0 cannot pass for
+// oscillation.
+inline constexpr double kDriftBound = 1.0;
+// Version 3: "roughly constant" omega_0: the t95 interval of its log-log slope inside
+// [-kOmegaSlopeBound, kOmegaSlopeBound]. Over the paper's d = 2 to 1/16 (a factor 32) a slope of
+// 0.1 changes omega_0 by a factor 32^0.1 = 1.41, about +-17 % around its mean: more would not
+// be "roughly constant".
+inline constexpr double kOmegaSlopeBound = 0.1;
+// Version 3: "consistent with a sqrt(N) law": the t95 interval of beta inside 1/2 +-
+// kBetaBound, i.e. the data tell beta = 1/2 from 1/4 and from 3/4 (a weaker and a stronger
+// power of N).
+inline constexpr double kBetaBound = 0.25;
+
+// The bounded test of version 3 for a quantity x expected near 0 (|x| <= bound): supported when
+// the whole t95 interval lies inside, |x| + k err <= bound; otherwise not supported when x
+// differs from 0 significantly (|x| > k err); otherwise inconclusive (the interval is too wide
+// to tell). Inconclusive without a finite error or tolerance (bounded_verdict, below).
 
 inline bool steady(double drift, double err, double k) {
   return std::abs(drift) <= kDriftMax ||
@@ -111,9 +144,14 @@ struct Claim {
   std::string range;                                        // the diameters it is tested over
   std::string measured;                                     // the numbers, as text
   double value = std::numeric_limits<double>::quiet_NaN();  // the tested number (JSON summary)
-  Verdict verdict = Verdict::inconclusive;
-  Verdict verdict_v1 = Verdict::inconclusive;                  // the same numbers under version 1
-  double value_v1 = std::numeric_limits<double>::quiet_NaN();  // the number version 1 tests
+  Verdict verdict = Verdict::inconclusive;  // under the current version (kCurrentVersion)
+  // The same numbers under the earlier versions: earlier[v - 1] is version v's verdict and the
+  // number it tests, for v = 1 .. kCurrentVersion - 1.
+  struct Earlier {
+    Verdict verdict = Verdict::inconclusive;
+    double value = std::numeric_limits<double>::quiet_NaN();
+  };
+  std::vector<Earlier> earlier;
 };
 
 // A claim with its fixed text, not yet measured (verdict inconclusive, value NaN).
@@ -133,6 +171,13 @@ inline Verdict consistent_with(double x, double err, double v, double k) {
   if (!std::isfinite(x) || !std::isfinite(err) || !(err > 0) || !std::isfinite(k))
     return Verdict::inconclusive;
   return std::abs(x - v) <= k * err ? Verdict::supported : Verdict::not_supported;
+}
+
+// The bounded test of version 3 (kDriftBound above).
+inline Verdict bounded_verdict(double x, double err, double k, double bound) {
+  if (!std::isfinite(x) || !std::isfinite(err) || !std::isfinite(k)) return Verdict::inconclusive;
+  if (std::abs(x) + k * err <= bound) return Verdict::supported;
+  return std::abs(x) > k * err ? Verdict::not_supported : Verdict::inconclusive;
 }
 
 // x in [lo, hi] (either bound may be infinite)

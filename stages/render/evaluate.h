@@ -300,8 +300,14 @@ inline Claim claim_beta(const Family& f, const Criteria& crit) {
       "a0_sqrt_d", "a_0 ~ d^(1/2) at small d", f.name,
       "\"a_0 ... is seen to be proportional to d^(1/2)\"; \"for d small enough, the "
       "behaviour of a_0(d) is consistent with a sqrt(N) law\" (Fig. 4a)",
-      "free fit a_0 = C d^beta: |beta - " + fmt(kBetaExpected) + "| <= " + tolerance_text(crit) +
-          (crit.birge ? " (Birge-scaled error, nu = n - 2)" : ""));
+      crit.bounded
+          ? "free fit a_0 = C d^beta (Birge-scaled error, nu = n - 2): the t95 interval beta +- "
+            "t95(nu) beta_err inside " +
+                fmt(kBetaExpected) + " +- " + fmt(kBetaBound) +
+                " (supported); |beta - 1/2| > t95(nu) beta_err (not supported); otherwise, the "
+                "interval too wide, inconclusive"
+          : "free fit a_0 = C d^beta: |beta - " + fmt(kBetaExpected) + "| <= " +
+                tolerance_text(crit) + (crit.birge ? " (Birge-scaled error, nu = n - 2)" : ""));
   c.range = "d <= " + fmt(crit.small_d);
   const auto s = small_d_fit(f, crit.small_d);
   if (!s.ok) {
@@ -315,7 +321,10 @@ inline Claim claim_beta(const Family& f, const Criteria& crit) {
   c.measured += " (" + fmt((s.beta.v - kBetaExpected) / err, 2) + " sigma from 1/2; chi2/dof " +
                 fmt(s.beta.err_scale * s.beta.err_scale, 3) +
                 " or less); all d: beta = " + pm(f.fit.beta.v, err_of(f.fit.beta, crit), 3);
-  c.verdict = consistent_with(s.beta.v, err, kBetaExpected, tolerance(crit, s.beta.dof));
+  const double k = tolerance(crit, s.beta.dof);
+  c.verdict = crit.bounded ? bounded_verdict(s.beta.v - kBetaExpected, err, k, kBetaBound)
+                           : consistent_with(s.beta.v, err, kBetaExpected, k);
+  if (crit.bounded) c.measured += "; t95 interval +- " + fmt(k * err, 3);
   return c;
 }
 
@@ -347,6 +356,24 @@ inline void require_converged_fits(Claim& c, const Family& f) {
   }
 }
 
+// A version-3 claim about the oscillator is inconclusive where an S_d has no mean over
+// converged fits (fewer than two converged: lfo's min_converged_fits); the S_d's counts are in
+// the measured text wherever a fit did not converge.
+inline void require_oscillator_means(Claim& c, const Family& f) {
+  std::string u, none;
+  for (const auto& sd : f.sds) {
+    if (sd.fits_converged < sd.lfo_seeds)
+      u += (u.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
+           std::to_string(sd.fits_converged) + "/" + std::to_string(sd.lfo_seeds) + ")";
+    if (!std::isfinite(sd.omega_0.v)) none += (none.empty() ? "" : ", ") + fmt(sd.d);
+  }
+  if (!u.empty()) c.measured += "; means over the converged fits (converged / seeds): " + u;
+  if (!none.empty()) {
+    c.measured += "; no mean at d = " + none;
+    c.verdict = Verdict::inconclusive;
+  }
+}
+
 // A version-1 claim about the LFO peaks is inconclusive when lfo did not resolve the peak of
 // every run.
 inline void require_resolved_peaks(Claim& c, const Family& f) {
@@ -361,10 +388,16 @@ inline Claim claim_omega(const Family& f, const Criteria& crit) {
       "omega0_constant", "omega_0 independent of d", f.name,
       "\"the characteristic frequency omega_0 ... shows a roughly constant behaviour with "
       "d\" (Fig. 4b)",
-      "log-log slope of omega_0 vs d (fit) within " + tolerance_text(crit) + " of 0" +
-          (crit.oscillator ? ""
-                           : "; inconclusive when lfo did not resolve the LFO peak of "
-                             "every run"));
+      crit.bounded
+          ? "log-log slope of omega_0 (the means over converged oscillator fits) vs d: "
+            "its t95 interval inside +-" +
+                fmt(kOmegaSlopeBound) +
+                " (supported); the slope beyond t95(nu) standard errors from 0 (not "
+                "supported); otherwise, or an S_d without a converged mean, inconclusive"
+          : "log-log slope of omega_0 vs d (fit) within " + tolerance_text(crit) + " of 0" +
+                (crit.oscillator ? ""
+                                 : "; inconclusive when lfo did not resolve the LFO peak "
+                                   "of every run"));
   c.range = all_d(f);
   // Version 2: the oscillator's omega_0 (FIT.h5); version 1: the Welch peak's, fitted here as
   // the fit stage fits omega_0.
@@ -376,20 +409,34 @@ inline Claim claim_omega(const Family& f, const Criteria& crit) {
   if (crit.oscillator)
     c.measured +=
         "; weighted mean omega_0 = " + pm(f.fit.omega_mean.v, err_of(f.fit.omega_mean, crit), 4);
-  c.verdict = consistent_with(slope.v, err_of(slope, crit), 0.0, tolerance(crit, slope.dof));
-  if (crit.oscillator)
+  const double k = tolerance(crit, slope.dof);
+  c.verdict = crit.bounded ? bounded_verdict(slope.v, err_of(slope, crit), k, kOmegaSlopeBound)
+                           : consistent_with(slope.v, err_of(slope, crit), 0.0, k);
+  if (crit.bounded) {
+    c.measured += "; t95 interval +- " + fmt(k * err_of(slope, crit), 3);
+    if (!f.fit.omega_ok) {
+      c.measured += "; no fit: " + f.fit.omega_why;
+      c.verdict = Verdict::inconclusive;
+    }
+    require_oscillator_means(c, f);
+  } else if (crit.oscillator) {
     require_converged_fits(c, f);
-  else
+  } else {
     require_resolved_peaks(c, f);
+  }
   return c;
 }
 
-inline Claim claim_decades(const Family& f) {
-  Claim c =
-      make_claim("N_per_area_four_decades", "N/l^2 spans more than four decades", f.name,
-                 "\"equivalent systems with a difference of more than four orders of magnitude in "
-                 "N/l^2\"",
-                 "log10(max N/l^2 / min N/l^2) over the family's S_d > " + fmt(kDecadesNl2));
+inline Claim claim_decades(const Family& f, const Criteria& crit) {
+  Claim c = make_claim(
+      "N_per_area_four_decades", "N/l^2 spans more than four decades", f.name,
+      "\"equivalent systems with a difference of more than four orders of magnitude in "
+      "N/l^2\"",
+      "log10(max N/l^2 / min N/l^2) over the family's S_d > " + fmt(kDecadesNl2) +
+          (crit.bounded ? " (supported); at most that while the scaling N/l^2 ~ d^-3 over the "
+                          "study's diameters, 3 log10(d_max / d_min), reaches it (not supported); "
+                          "inconclusive when the study's diameters cannot reach it by construction"
+                        : ""));
   c.range = all_d(f);
   double lo = 1e300, hi = 0;
   for (const auto& s : f.sds) {
@@ -400,6 +447,12 @@ inline Claim claim_decades(const Family& f) {
   c.measured =
       fmt(c.value, 3) + " decades (N/l^2 from " + fmt(lo, 4) + " to " + fmt(hi, 4) + " d_1^-2)";
   c.verdict = c.value > kDecadesNl2 ? Verdict::supported : Verdict::not_supported;
+  if (crit.bounded && c.verdict == Verdict::not_supported && !f.sds.empty()) {
+    // The scaling fixes N/l^2 ~ d^-3: a study of a narrower range of d cannot test the claim.
+    const double reach = 3 * std::log10(f.sds.front().d / f.sds.back().d);
+    c.measured += "; the diameters' reach by construction " + fmt(reach, 3) + " decades";
+    if (!(reach > kDecadesNl2 * (1 + 1e-9))) c.verdict = Verdict::inconclusive;
+  }
   return c;
 }
 
@@ -407,22 +460,45 @@ inline Claim claim_steady(const Family& f, const Criteria& crit) {
   Claim c = make_claim(
       "steady_state", "runs are steady (no z_cm drift)", f.name,
       "\"In steady states ...\" (every profile and LFO of the paper is of a steady state)",
-      "for every S_d, the drift (mean z_cm of the window's last quarter minus its first "
-      "quarter's, over seeds, in a_0) is within " +
-          fmt(kDriftMax) + " a_0 of zero or within " + tolerance_text(crit) + " of it");
+      crit.bounded
+          ? "for every S_d, the drift (mean z_cm of the window's last quarter minus its first "
+            "quarter's, over seeds, in a_0): the upper end |drift| + t95(nu) err of its "
+            "interval below " +
+                fmt(kDriftBound) +
+                " a_0 (supported, every S_d); |drift| > t95(nu) err at some S_d (not "
+                "supported); otherwise, the interval too wide, inconclusive"
+          : "for every S_d, the drift (mean z_cm of the window's last quarter minus its first "
+            "quarter's, over seeds, in a_0) is within " +
+                fmt(kDriftMax) + " a_0 of zero or within " + tolerance_text(crit) + " of it");
   c.range = all_d(f);
   const Sd* worst = nullptr;
-  bool all = true;
+  bool all = true, any_drift = false;
+  double top = 0;  // the largest upper end of an interval (version 3)
   for (const auto& s : f.sds) {
     if (std::isnan(s.drift.v)) return c;  // an LFO file without the check: inconclusive
-    all = all && steady(s.drift.v, s.drift.err, tolerance(crit, s.drift.dof));
+    const double k = tolerance(crit, s.drift.dof);
+    if (crit.bounded) {
+      const Verdict v = bounded_verdict(s.drift.v, s.drift.err, k, kDriftBound);
+      all = all && v == Verdict::supported;
+      any_drift = any_drift || v == Verdict::not_supported;
+      top = std::max(top, std::abs(s.drift.v) + k * s.drift.err);
+    } else {
+      all = all && steady(s.drift.v, s.drift.err, k);
+    }
     if (!worst || std::abs(s.drift.v) > std::abs(worst->drift.v)) worst = &s;
   }
   if (!worst) return c;
   c.value = worst->drift.v;
   c.measured =
       "largest drift " + pm(worst->drift.v, worst->drift.err, 3) + " a_0 at d = " + fmt(worst->d);
-  c.verdict = all ? Verdict::supported : Verdict::not_supported;
+  if (crit.bounded) {
+    c.measured += "; largest upper end of an interval " + fmt(top, 3) + " a_0";
+    c.verdict = all         ? Verdict::supported
+                : any_drift ? Verdict::not_supported
+                            : Verdict::inconclusive;
+  } else {
+    c.verdict = all ? Verdict::supported : Verdict::not_supported;
+  }
   return c;
 }
 
@@ -516,7 +592,9 @@ inline Claim claim_peaks_sharpen(const Family& f, const Criteria& crit) {
   const auto p = points(f, crit.oscillator ? &Sd::Q : &Sd::Q_peak);
   if (!p.empty()) c.measured = largest_to_smallest("Q", p.front(), p.back(), 3);
   judge_change(c, p, +1, crit);
-  if (crit.oscillator)
+  if (crit.bounded)
+    require_oscillator_means(c, f);
+  else if (crit.oscillator)
     require_converged_fits(c, f);
   else
     require_resolved_peaks(c, f);
@@ -577,7 +655,7 @@ inline std::vector<Claim> evaluate_claims(const Study& s, const Criteria& crit) 
   for (const auto& f : s.families) out.push_back(claim_beta(f, crit));
   for (const auto& f : s.families) out.push_back(claim_omega(f, crit));
   for (const auto& f : s.families) out.push_back(claim_peaks_sharpen(f, crit));
-  for (const auto& f : s.families) out.push_back(claim_decades(f));
+  for (const auto& f : s.families) out.push_back(claim_decades(f, crit));
   for (const auto& f : s.families) out.push_back(claim_closure(f, crit));
   for (const auto& f : s.families) out.push_back(claim_steady(f, crit));
   for (const auto& f : s.families)  // only where the study ran the continuum stage
@@ -586,13 +664,16 @@ inline std::vector<Claim> evaluate_claims(const Study& s, const Criteria& crit) 
   return out;
 }
 
-// The claims under the current criteria (version 2), each with its version-1 verdict beside.
+// The claims under the current criteria (the last of kCriteria), each with the verdicts of the
+// earlier versions beside (Claim::earlier).
 inline std::vector<Claim> evaluate_claims(const Study& s) {
-  auto now = evaluate_claims(s, kCriteriaV2);
-  const auto before = evaluate_claims(s, kCriteriaV1);
-  for (std::size_t i = 0; i < now.size(); ++i) {
-    now[i].verdict_v1 = before[i].verdict;
-    now[i].value_v1 = before[i].value;
+  constexpr std::size_t n = std::size(kCriteria);
+  static_assert(kCriteria[n - 1].version == kCurrentVersion);
+  auto now = evaluate_claims(s, kCriteria[n - 1]);
+  for (std::size_t v = 0; v + 1 < n; ++v) {
+    const auto before = evaluate_claims(s, kCriteria[v]);
+    for (std::size_t i = 0; i < now.size(); ++i)
+      now[i].earlier.push_back({before[i].verdict, before[i].value});
   }
   return now;
 }

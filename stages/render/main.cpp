@@ -88,10 +88,14 @@ nlohmann::json summary(const fs::path& out, const std::vector<render::Figure>& f
   for (const auto& c : claims) {
     nlohmann::json cj = {{"id", c.id},
                          {"verdict", render::verdict_name(c.verdict)},
-                         {"verdict_v1", render::verdict_name(c.verdict_v1)}};
+                         {"criteria_version", render::kCurrentVersion}};
     if (!c.family.empty()) cj["family"] = c.family;
     if (std::isfinite(c.value)) cj["value"] = c.value;
-    if (std::isfinite(c.value_v1)) cj["value_v1"] = c.value_v1;
+    for (std::size_t v = 0; v < c.earlier.size(); ++v) {  // verdict_v1, value_v1, verdict_v2, ...
+      const std::string tag = "_v" + std::to_string(v + 1);
+      cj["verdict" + tag] = render::verdict_name(c.earlier[v].verdict);
+      if (std::isfinite(c.earlier[v].value)) cj["value" + tag] = c.earlier[v].value;
+    }
     j["claims"].push_back(cj);
     ++n[static_cast<int>(c.verdict)];
   }

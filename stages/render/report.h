@@ -169,9 +169,12 @@ inline std::string section_fig4(const Study& s, const Figure& f, const std::vect
             fmt(fam.fit.chi2_dof, 3),
             sf.ok ? pm(sf.beta.v, sf.beta.err, 3) + " (d <= " + fmt(sf.max) + ")"
                   : "n/a (" + sf.why + ")",
-            sf.ok ? chi2(sf.beta) : "n/a", pm(fam.fit.omega_mean.v, fam.fit.omega_mean.err),
-            chi2(fam.fit.omega_mean), pm(fam.fit.omega_slope.v, fam.fit.omega_slope.err, 3),
-            fmt(fam.fit.omega_slope_chi2_dof, 3),
+            sf.ok ? chi2(sf.beta) : "n/a",
+            fam.fit.omega_ok ? pm(fam.fit.omega_mean.v, fam.fit.omega_mean.err)
+                             : "n/a (" + fam.fit.omega_why + ")",
+            fam.fit.omega_ok ? chi2(fam.fit.omega_mean) : "n/a",
+            fam.fit.omega_ok ? pm(fam.fit.omega_slope.v, fam.fit.omega_slope.err, 3) : "n/a",
+            fam.fit.omega_ok ? fmt(fam.fit.omega_slope_chi2_dof, 3) : "n/a",
             fam.fit.gamma_ok ? pm(fam.fit.gamma_slope.v, fam.fit.gamma_slope.err, 3)
                              : "n/a (" + fam.fit.gamma_why + ")",
             fam.fit.gamma_ok ? chi2(fam.fit.gamma_slope) : "n/a"});
@@ -256,23 +259,41 @@ inline std::string section_continuum(const Study& s, const std::vector<Claim>& c
 
 inline std::string section_claims(const std::vector<Claim>& claims) {
   std::string o = "## The paper's claims\n\n";
-  o += "Each criterion was fixed before the data were seen: docs/CLAIMS.md, version 2 (constants "
-       "in `stages/render/claims.h`). A deviation counts when it exceeds t95(nu) standard "
-       "errors, the 95 % point of Student's t for the nu degrees of freedom of the error (seeds "
-       "- 1, blocks - 1, or a fit's n - p, whose errors include its Birge ratio max(1, "
-       "sqrt(chi2/dof))); trends are tested over every d of their range. A value-consistency "
-       "test is supported when the measurement lies within the tolerance of the value; a range "
-       "test is supported when the measurement lies in the range, not supported when it lies "
-       "outside by more than the tolerance, and inconclusive in between. The last column is the "
-       "verdict of the same numbers under the earlier criteria (version 1: 2 standard errors, "
-       "end points, small d = d <= 1, the Welch peak).\n\n";
-  Table t({"#", "claim (paper)", "family", "statistic and threshold", "range", "measured",
-           "verdict", "version 1"});
+  o += "Each criterion was fixed before the data were seen: docs/CLAIMS.md, version " +
+       std::to_string(kCurrentVersion) +
+       " (constants in `stages/render/claims.h`). A deviation counts when it exceeds t95(nu) "
+       "standard errors, the 95 % point of Student's t for the nu degrees of freedom of the "
+       "error (seeds - 1, blocks - 1, or a fit's n - p, whose errors include its Birge ratio "
+       "max(1, sqrt(chi2/dof))); trends are tested over every d of their range. A claim that "
+       "something is steady, constant or consistent with a value needs its whole t95 interval "
+       "inside a stated band (supported), is not supported when it deviates significantly, and "
+       "is inconclusive when the interval is too wide to tell. A range test is supported when "
+       "the measurement lies in the range, not supported when it lies outside by more than the "
+       "tolerance, and inconclusive in between. The oscillator's values are means over the "
+       "runs whose fit converged to an interior maximum; an S_d with fewer than two has none. "
+       "The last columns are the verdicts of the same numbers under the earlier criteria "
+       "(version 2: as version 3 but a steady, constant or consistent claim passes whenever "
+       "its deviation is not significant, the oscillator claims need every fit to converge, "
+       "and a study whose diameters cannot span four decades of N/l^2 fails that claim; "
+       "version 1: 2 standard errors, end points, small d = d <= 1, the Welch peak).\n\n";
+  std::vector<std::string> head = {"#",     "claim (paper)", "family", "statistic and threshold",
+                                   "range", "measured",      "verdict"};
+  const std::size_t earlier = claims.empty() ? 0 : claims.front().earlier.size();
+  for (std::size_t v = earlier; v-- > 0;) head.push_back("version " + std::to_string(v + 1));
+  Table t(head);
   int i = 0;
-  for (const auto& c : claims)
-    t.row({std::to_string(++i), c.sentence, c.family.empty() ? "both" : family_label(c.family),
-           c.criterion, c.range, c.measured, std::string("**") + verdict_name(c.verdict) + "**",
-           verdict_name(c.verdict_v1)});
+  for (const auto& c : claims) {
+    std::vector<std::string> row = {std::to_string(++i),
+                                    c.sentence,
+                                    c.family.empty() ? "both" : family_label(c.family),
+                                    c.criterion,
+                                    c.range,
+                                    c.measured,
+                                    std::string("**") + verdict_name(c.verdict) + "**"};
+    for (std::size_t v = c.earlier.size(); v-- > 0;)
+      row.push_back(verdict_name(c.earlier[v].verdict));
+    t.row(row);
+  }
   return o + t.str();
 }
 

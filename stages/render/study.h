@@ -91,6 +91,8 @@ struct Fit {  // FIT.h5 of a family
   Value gamma_amp, gamma_slope;  // gamma = C d^slope (when gamma_ok)
   bool gamma_ok = false;
   std::string gamma_why;
+  bool omega_ok = true;  // omega_mean and omega_slope exist (FIT.h5 omega_ok)
+  std::string omega_why;
   SmallDFit small_d;
   double chi2_dof_half = 0, chi2_dof = 0, omega_slope_chi2_dof = 0;
   std::int64_t n_diameters = 0;
@@ -189,12 +191,15 @@ inline void read_lfo(const fs::path& file, Sd& sd) {
   const double seeds_dof = static_cast<double>(r.n_seeds) - 1;
   const double inf = std::numeric_limits<double>::infinity();
   sd.a_0 = value_of(r.a_0, r.n_seeds > 1 ? seeds_dof : inf);
-  sd.omega_0 = value_of(r.omega_0, seeds_dof);
+  // The oscillator's means are over the converged fits only: their seed errors have
+  // fits_converged - 1 degrees of freedom.
+  const double fits_dof = static_cast<double>(r.fits_converged) - 1;
+  sd.omega_0 = value_of(r.omega_0, fits_dof);
   sd.fwhm = value_of(r.fwhm, seeds_dof);
-  sd.Q = value_of(r.Q, seeds_dof);
-  sd.gamma = value_of(r.gamma, seeds_dof);
-  sd.s_osc = value_of(r.s_osc, seeds_dof);
-  sd.s_slow = value_of(r.s_slow, seeds_dof);
+  sd.Q = value_of(r.Q, fits_dof);
+  sd.gamma = value_of(r.gamma, fits_dof);
+  sd.s_osc = value_of(r.s_osc, fits_dof);
+  sd.s_slow = value_of(r.s_slow, fits_dof);
   sd.omega_peak = value_of(r.omega_peak, seeds_dof);
   sd.Q_peak = value_of(r.Q_peak, seeds_dof);
   sd.fits_converged = r.fits_converged;
@@ -245,6 +250,8 @@ inline Fit fit_of(const core::FitRecord& r) {
                   analysis::birge_ratio(r.omega_mean_chi2_dof)};
   f.omega_amp = fit_value(r.omega.C, r.omega.C_err, r.omega);
   f.omega_slope = fit_value(r.omega.beta, r.omega.beta_err, r.omega);
+  f.omega_ok = r.omega_ok;
+  f.omega_why = r.omega_why;
   f.gamma_ok = r.gamma_ok;
   f.gamma_why = r.gamma_why;
   f.gamma_amp = fit_value(r.damping.C, r.damping.C_err, r.damping);

@@ -304,16 +304,19 @@ struct HardCase {
   double omega_0, Q, slow_ratio, nu;
 };
 
-analysis::RunLfo hard_run(const HardCase& h, std::uint64_t seed) {
+std::vector<double> hard_series(const HardCase& h, std::uint64_t seed) {
   const Truth t{h.omega_0, h.omega_0 / h.Q, 0.04, 0.01, 200};
   test_support::Rng rng(seed);
   auto z = oscillator_series(t, rng);
   const auto slow = ou_series(h.nu, h.slow_ratio * t.s, t.dt, z.size(), rng);
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] += 5 + slow[i] + 0.002 * rng.normal();
+  return z;
+}
+
+analysis::RunLfo hard_run(const HardCase& h, std::uint64_t seed) {
+  const auto z = hard_series(h, seed);
   std::vector<double> time(z.size());
-  for (std::size_t i = 0; i < z.size(); ++i) {
-    z[i] += 5 + slow[i] + 0.002 * rng.normal();
-    time[i] = static_cast<double>(i) * t.dt;
-  }
+  for (std::size_t i = 0; i < z.size(); ++i) time[i] = static_cast<double>(i) * 0.01;
   analysis::LfoOptions opt;
   opt.segment = 50;
   return analysis::analyse_run_lfo("synthetic", time, z, 0, 60, opt);
@@ -350,22 +353,55 @@ TEST(Oscillator, BroadPeakShortWindowConverges) {
   EXPECT_LE(off_g, 2);
 }
 
-// White noise leaves the oscillator nothing to fit: the best it finds is a line narrower than
-// the window's resolution on one outlying bin, and the fit says so (at_bound, converged =
-// false) rather than reporting an omega_0.
-TEST(Oscillator, NoOscillationEndsOnABoundAndSaysSo) {
-  test_support::Rng rng(99);
-  std::vector<double> x(20000);
-  for (auto& v : x) v = rng.normal();
+// One of those draws (omega_0 0.8, Q 1.2) fitted as the stage did before, in a band cut at
+// three times the pilot's peak in the slow band (0.754, the peak at 0.8 beyond it): no start
+// finds an interior maximum, and the fit says so (at_bound, converged = false) instead of
+// reporting an omega_0.
+TEST(Oscillator, BandBelowThePeakEndsOnABoundAndSaysSo) {
+  const auto x = hard_series({0.8, 1.2, 1.5, 0.05}, 8012);
   analysis::OscillatorOptions opt;
-  opt.omega_max = 3;
-  opt.slow = false;
-  const auto r = analysis::fit_oscillator(x, 0.01, {1, 0.5}, opt);
-  std::printf("[ measured ] white noise: omega_0 %.4g gamma %.4g s_osc %.3g: %s\n", r.omega_0,
-              r.gamma, r.s_osc, r.reason.c_str());
+  opt.omega_max = 0.754;
+  const auto r = analysis::fit_oscillator(x, 0.01, {0.257, 0.416}, opt);
+  std::printf("[ measured ] band to 0.754 below a peak at 0.8: omega_0 %.4g gamma %.4g: %s\n",
+              r.omega_0, r.gamma, r.reason.c_str());
   EXPECT_FALSE(r.converged);
   EXPECT_TRUE(r.at_bound);
-  EXPECT_NE(r.reason.find("not resolved"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("bound"), std::string::npos) << r.reason;
+}
+
+// The S_d's fitted means are over the converged fits only: an unconverged fit with an absurd
+// omega_0 (as on a band's edge) does not enter them; fewer than two converged: no mean (NaN).
+TEST(Oscillator, SeedMeansUseTheConvergedFitsOnly) {
+  std::vector<analysis::RunLfo> runs;
+  for (std::uint64_t s = 1; s <= 3; ++s) {
+    runs.push_back(hard_run({1.0, 2.0, 0.7, 0.2}, 500 + s));
+    runs.back().seed = s;
+    ASSERT_TRUE(runs.back().fit.converged) << runs.back().fit.reason;
+  }
+  runs[2].fit.converged = false;
+  runs[2].fit.at_bound = true;
+  runs[2].fit.omega_0 = 42;
+  runs[2].fit.Q = 1e5;
+  const analysis::LfoOptions opt;
+  std::vector<std::string> notes;
+  const auto rec = analysis::reduce_lfo(runs, opt, notes);
+  EXPECT_EQ(rec.n_seeds, 3);
+  EXPECT_EQ(rec.fits_converged, 2);
+  EXPECT_DOUBLE_EQ(rec.omega_0.value, 0.5 * (runs[0].fit.omega_0 + runs[1].fit.omega_0));
+  EXPECT_DOUBLE_EQ(rec.Q.value, 0.5 * (runs[0].fit.Q + runs[1].fit.Q));
+  EXPECT_GE(rec.omega_0.err, 0.5 * std::abs(runs[0].fit.omega_0 - runs[1].fit.omega_0) - 1e-15);
+  EXPECT_EQ(rec.runs[2].converged, 0);
+  EXPECT_EQ(rec.runs[2].at_bound, 1);
+  // a_0 is not a fitted value: every seed enters it.
+  EXPECT_NEAR(rec.a_0.value, (runs[0].a_0 + runs[1].a_0 + runs[2].a_0) / 3, 1e-15);
+  runs[1].fit.converged = false;
+  const auto none = analysis::reduce_lfo(runs, opt, notes);
+  EXPECT_EQ(none.fits_converged, 1);
+  EXPECT_TRUE(std::isnan(none.omega_0.value));
+  EXPECT_TRUE(std::isnan(none.omega_0.err));
+  EXPECT_TRUE(std::isnan(none.Q.value));
+  EXPECT_TRUE(std::isnan(none.gamma.value));
+  EXPECT_TRUE(std::isfinite(none.a_0.value));
 }
 
 }  // namespace

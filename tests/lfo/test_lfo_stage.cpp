@@ -348,9 +348,19 @@ TEST_F(LfoStage, FamilyFitRecoversKnownExponents) {
   const auto table = io::read_csv((dir_ / "family" / "fit" / "table.csv").string());
   ASSERT_EQ(table.columns.size(), 9u);
   EXPECT_EQ(table.columns[1], h5.doubles("table/a_0"));
-  EXPECT_EQ(table.columns[7], h5.doubles("table/gamma"));
-  EXPECT_EQ(h5.attr_int("/", "gamma_ok"), 1);
-  EXPECT_TRUE(std::isfinite(h5.attr_double("/", "gamma_slope")));
+  // A pure tone's line is narrower than the window's resolution: its fit keeps omega_0 but has
+  // gamma on its lower bound (at_bound), so gamma has no mean where every seed is such a line
+  // (NaN, in the CSV too) and the family has no gamma fit over fewer than two diameters.
+  const auto gamma = h5.doubles("table/gamma");
+  ASSERT_EQ(table.columns[7].size(), gamma.size());
+  for (std::size_t i = 0; i < gamma.size(); ++i)
+    EXPECT_TRUE(table.columns[7][i] == gamma[i] ||
+                (std::isnan(table.columns[7][i]) && std::isnan(gamma[i])));
+  const bool gamma_ok = h5.attr_int("/", "gamma_ok") == 1;
+  int measured = 0;
+  for (const double g : gamma) measured += std::isfinite(g) ? 1 : 0;
+  EXPECT_EQ(gamma_ok, measured >= 2);
+  EXPECT_EQ(h5.attr_int("/", "omega_ok"), 1);
   EXPECT_TRUE(fs::exists(dir_ / "family" / "fit" / "fits.csv"));
 }
 

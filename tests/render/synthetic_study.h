@@ -90,14 +90,17 @@ inline core::RunRecord record(const FamilySpec& f, double d, std::uint64_t seed,
   const double w = 1.1 * (1 + 0.02 * static_cast<double>(seed)) * std::pow(d, f.omega_slope);
   test_support::Rng rng(1000 + seed);
   const auto n = static_cast<std::size_t>(std::llround(r.t_end / kDt)) + 1;
+  // The tone's phase diffuses so that its line has a width, gamma = 0.1, that the oscillator
+  // fit resolves (a pure tone's gamma is only an upper limit, and it has no Q).
+  double phase = static_cast<double>(seed);
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) * kDt;
+    phase += std::sqrt(0.1 * kDt) * rng.normal();
     auto& s = r.series;
     s.time.push_back(t);
     s.step.push_back(static_cast<std::int64_t>(i) * 10);
     const double ramp = t > kTeq ? f.drift * (t - kTeq) / kTmeas : 0.0;
-    s.z_cm.push_back(
-        5 + amp * (std::sin(w * t + static_cast<double>(seed)) + 0.3 * rng.normal() + ramp));
+    s.z_cm.push_back(5 + amp * (std::sin(w * t + phase) + 0.3 * rng.normal() + ramp));
     s.kinetic_energy.push_back(1);
     s.potential_energy.push_back(1);
     s.dissipated_energy.push_back(I * l * l * t);

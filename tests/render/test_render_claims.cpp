@@ -3,6 +3,7 @@
 // built in memory.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "render/evaluate.h"
@@ -256,6 +257,112 @@ TEST(RenderClaims, SteadyWhenTheDriftIsSmallOrWithinItsErrors) {
   EXPECT_TRUE(render::steady(0.6, 0.4, 2));            // within 2 sigma
   EXPECT_FALSE(render::steady(-2.4, 0.3, 2));          // the lattice start's small-d drift
   EXPECT_FALSE(render::steady(0.8, std::nan(""), 2));  // one seed: no error to hide behind
+}
+
+}  // namespace
+
+namespace {
+
+using render::kCriteriaV3;
+
+TEST(RenderClaims, BoundedVerdictNeedsTheWholeIntervalInsideTheBand) {
+  // supported: |x| + k err <= B; not supported: |x| > k err (and outside); else inconclusive.
+  EXPECT_EQ(render::bounded_verdict(0.3, 0.1, 4.3, 1.0), Verdict::supported);  // 0.73
+  EXPECT_EQ(render::bounded_verdict(-0.3, 0.1, 4.3, 1.0), Verdict::supported);
+  EXPECT_EQ(render::bounded_verdict(1.45, 0.52, 12.71, 1.0), Verdict::inconclusive);  // 8.1 wide
+  EXPECT_EQ(render::bounded_verdict(1.45, 0.05, 12.71, 1.0), Verdict::not_supported);
+  EXPECT_EQ(render::bounded_verdict(0.5, 0.01, 1.96, 0.1), Verdict::not_supported);
+  EXPECT_EQ(render::bounded_verdict(0.05, 0.01, 1.96, 0.1), Verdict::supported);  // significant
+  EXPECT_EQ(render::bounded_verdict(0.0, NAN, 2, 1.0), Verdict::inconclusive);
+  EXPECT_EQ(render::bounded_verdict(0.0, 0.1, NAN, 1.0), Verdict::inconclusive);
+}
+
+// A family whose S_d drift by the given amounts (mean over seeds, error, seeds).
+render::Family drifting(const std::vector<std::array<double, 3>>& drifts) {
+  render::Family f = family("quasi_elastic", {2, 1, 0.5}, [](double) { return 0.5; });
+  for (std::size_t i = 0; i < f.sds.size(); ++i)
+    f.sds[i].drift = {drifts[i][0], drifts[i][1], drifts[i][2] - 1, 1};
+  return f;
+}
+
+TEST(RenderClaims, SteadyStateNeedsEvidenceOfSteadinessInVersion3) {
+  // The paper study's quasi-elastic d = 1/8 (1.45 +- 0.52 a_0 from two seeds): version 2
+  // passes it (within t95(1) = 12.7 errors of 0), version 3 cannot tell (inconclusive).
+  auto f = drifting({{{0.1, 0.05, 3}}, {{0.2, 0.1, 3}}, {{1.45, 0.52, 2}}});
+  EXPECT_EQ(render::claim_steady(f, kCriteriaV2).verdict, Verdict::supported);
+  auto c = render::claim_steady(f, kCriteriaV3);
+  EXPECT_EQ(c.verdict, Verdict::inconclusive) << c.measured;
+  // Every interval inside 1 a_0: supported (0.2 + 4.30 * 0.1 = 0.63).
+  f = drifting({{{0.1, 0.05, 3}}, {{0.2, 0.1, 3}}, {{-0.3, 0.15, 3}}});
+  EXPECT_EQ(render::claim_steady(f, kCriteriaV3).verdict, Verdict::supported);
+  // A significant drift of 2 a_0 (2 > 4.30 * 0.3): not supported by either version.
+  f = drifting({{{0.1, 0.05, 3}}, {{2.0, 0.3, 3}}, {{-0.3, 0.15, 3}}});
+  c = render::claim_steady(f, kCriteriaV3);
+  EXPECT_EQ(c.verdict, Verdict::not_supported) << c.measured;
+  EXPECT_EQ(render::claim_steady(f, kCriteriaV2).verdict, Verdict::not_supported);
+}
+
+TEST(RenderClaims, FourDecadesInconclusiveWhereTheDiametersCannotReachThem) {
+  // d = 2 .. 1/4 (make quick): 3 log10 8 = 2.7 decades by construction.
+  auto f = family("dissipative", {2, 1, 0.5, 0.25}, [](double) { return 0.5; });
+  EXPECT_EQ(render::claim_decades(f, kCriteriaV2).verdict, Verdict::not_supported);
+  auto c = render::claim_decades(f, kCriteriaV3);
+  EXPECT_EQ(c.verdict, Verdict::inconclusive) << c.measured;
+  EXPECT_NEAR(c.value, 3 * std::log10(8.0), 1e-9);
+  // d = 2 .. 1/16: 4.5 decades, supported.
+  f = family("dissipative", {2, 1, 0.5, 0.25, 0.125, 0.0625}, [](double) { return 0.5; });
+  EXPECT_EQ(render::claim_decades(f, kCriteriaV3).verdict, Verdict::supported);
+  // The same diameters but the systems not scaled (N the same at every d): the span falls
+  // short of what the diameters reach: not supported.
+  for (auto& s : f.sds) s.N = 300;
+  c = render::claim_decades(f, kCriteriaV3);
+  EXPECT_EQ(c.verdict, Verdict::not_supported) << c.measured;
+}
+
+TEST(RenderClaims, OmegaConstantAndBetaNeedTheirIntervalInsideTheBand) {
+  auto f = family("dissipative", {2, 1, 0.5, 0.25, 0.125, 0.0625}, [](double) { return 0.5; });
+  for (auto& sd : f.sds) {
+    sd.lfo_seeds = 3;
+    sd.fits_converged = 3;
+    sd.omega_0 = {1, 0.01, 2, 1};
+  }
+  f.fit.omega_ok = true;
+  // nu = 4: t95 = 2.78. 0.01 + 2.78 * 0.02 = 0.066 <= 0.1: supported.
+  f.fit.omega_slope = {0.01, 0.02, 4, 1};
+  EXPECT_EQ(render::claim_omega(f, kCriteriaV3).verdict, Verdict::supported);
+  // 0.0159 +- 0.041 (the paper study's dissipative slope): v2 supported, v3 inconclusive.
+  f.fit.omega_slope = {0.0159, 0.041, 4, 1};
+  EXPECT_EQ(render::claim_omega(f, kCriteriaV2).verdict, Verdict::supported);
+  EXPECT_EQ(render::claim_omega(f, kCriteriaV3).verdict, Verdict::inconclusive);
+  // -0.3 +- 0.02: significant and beyond the band.
+  f.fit.omega_slope = {-0.3, 0.02, 4, 1};
+  EXPECT_EQ(render::claim_omega(f, kCriteriaV3).verdict, Verdict::not_supported);
+  // One S_d with one converged fit of three: no mean there, inconclusive (version 2 is too,
+  // for a different reason: some fit did not converge).
+  f.fit.omega_slope = {0.01, 0.02, 4, 1};
+  f.sds[2].fits_converged = 1;
+  f.sds[2].omega_0 = {NAN, NAN, 0, 1};
+  auto c = render::claim_omega(f, kCriteriaV3);
+  EXPECT_EQ(c.verdict, Verdict::inconclusive) << c.measured;
+  EXPECT_NE(c.measured.find("no mean at d = 0.5"), std::string::npos) << c.measured;
+  // Two of three converged: the mean exists, the claim is judged (the count is reported).
+  f.sds[2].fits_converged = 2;
+  f.sds[2].omega_0 = {1, 0.01, 1, 1};
+  c = render::claim_omega(f, kCriteriaV3);
+  EXPECT_EQ(c.verdict, Verdict::supported) << c.measured;
+  EXPECT_NE(c.measured.find("d = 0.5 (2/3)"), std::string::npos) << c.measured;
+  EXPECT_EQ(render::claim_omega(f, kCriteriaV2).verdict, Verdict::inconclusive);
+
+  // beta: 0.495 +- 0.06 over 4 diameters (nu = 2, t95 = 4.30): the interval +-0.26 is wider
+  // than the band 0.25: inconclusive; version 2: supported.
+  auto g = family("dissipative", {0.5, 0.25, 0.125, 0.0625}, [](double) { return 0.5; });
+  g.fit.small_d = {true, 0.5, 0.1, {0.495, 0.06, 2, 1}, {0.5, 0.25, 0.125, 0.0625}, ""};
+  EXPECT_EQ(render::claim_beta(g, kCriteriaV2).verdict, Verdict::supported);
+  EXPECT_EQ(render::claim_beta(g, kCriteriaV3).verdict, Verdict::inconclusive);
+  g.fit.small_d.beta = {0.52, 0.03, 2, 1};  // 0.02 + 0.13 <= 0.25
+  EXPECT_EQ(render::claim_beta(g, kCriteriaV3).verdict, Verdict::supported);
+  g.fit.small_d.beta = {1.0, 0.03, 2, 1};
+  EXPECT_EQ(render::claim_beta(g, kCriteriaV3).verdict, Verdict::not_supported);
 }
 
 }  // namespace

@@ -207,19 +207,25 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
     EXPECT_EQ(v.at(k), want) << k;
   }
   EXPECT_EQ(v.size(), expected.size() + 2);  // + lfo_peaks_sharpen per family
-  // Version 2 judges every claim too; the count of decades has no error, so both agree.
-  const auto v2 = verdicts(j, "verdict");
+  // Versions 2 and 3 judge every claim too; the count of decades has no error, so versions 1
+  // and 2 agree; version 3 finds the dissipative d = 2 .. 1/2 (3 log10 4 = 1.8 decades by
+  // construction) unable to reach four decades: inconclusive, not failed.
+  const auto v2 = verdicts(j, "verdict_v2"), v3 = verdicts(j, "verdict");
   EXPECT_EQ(v2.size(), v.size());
+  EXPECT_EQ(v3.size(), v.size());
   for (const auto* k :
        {"N_per_area_four_decades/dissipative", "N_per_area_four_decades/quasi_elastic"})
     EXPECT_EQ(v2.at(k), v.at(k)) << k;
+  EXPECT_EQ(v3.at("N_per_area_four_decades/dissipative"), "inconclusive");
+  EXPECT_EQ(v3.at("N_per_area_four_decades/quasi_elastic"), "supported");
   // the measured numbers behind them
   EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "dissipative", "value_v1"), 0.5, 1e-6);
   // (omega_0 varies with d, so the window holds a different fraction of a period: not exact)
-  EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "quasi_elastic", "value_v1"), 1.0, 0.01);
+  EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "quasi_elastic", "value_v1"), 1.0, 0.02);
   // version 2 fits over d <= 1/2: the quasi-elastic 0.5 and 0.05 (beta 1); the dissipative
   // family has one such diameter, no fit
-  EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "quasi_elastic"), 1.0, 0.01);
+  // (within 0.02: the tone's diffusing phase moves each run's a_0 by about 1 %)
+  EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "quasi_elastic"), 1.0, 0.02);
   EXPECT_TRUE(std::isnan(claim_value(j, "a0_sqrt_d", "dissipative")));
   EXPECT_NEAR(claim_value(j, "I_d_over_d_variation", "dissipative"), 4.0 / 22, 1e-9);
   EXPECT_NEAR(claim_value(j, "I_d_over_d_variation", "quasi_elastic"), 12.0 / 46, 1e-9);

@@ -323,24 +323,26 @@ void mean_spectrum(const std::vector<RunLfo>& runs, const LfoOptions& opt, core:
 // omega_0 or gamma, and one such value in a mean of three makes it absurd. Fewer than
 // min_converged_fits(R) of them: the fitted means are NaN (the claims that need them are
 // inconclusive).
-std::vector<const RunLfo*> converged_fits(const std::vector<RunLfo>& runs) {
+// With width: only the fits whose gamma is off its bounds (gamma and Q are measured).
+std::vector<const RunLfo*> converged_fits(const std::vector<RunLfo>& runs, bool width = false) {
   std::vector<const RunLfo*> c;
   for (const auto& r : runs)
-    if (r.fit.converged) c.push_back(&r);
+    if (r.fit.converged && !(width && r.fit.at_bound)) c.push_back(&r);
   if (c.size() < min_converged_fits(runs.size())) c.clear();
   return c;
 }
 
 void fit_means(const std::vector<RunLfo>& runs, core::LfoRecord& o) {
-  const auto ok = converged_fits(runs);
+  const auto ok = converged_fits(runs), resolved = converged_fits(runs, true);
   o.omega_0 = fitted_over_seeds(
       ok, [](const RunLfo& r) { return r.fit.omega_0; },
       [](const RunLfo& r) { return r.fit.omega_0_err; }, &o.omega_0_err_floor);
   o.gamma = fitted_over_seeds(
-      ok, [](const RunLfo& r) { return r.fit.gamma; },
+      resolved, [](const RunLfo& r) { return r.fit.gamma; },
       [](const RunLfo& r) { return r.fit.gamma_err; });
   o.Q = fitted_over_seeds(
-      ok, [](const RunLfo& r) { return r.fit.Q; }, [](const RunLfo& r) { return r.fit.Q_err; });
+      resolved, [](const RunLfo& r) { return r.fit.Q; },
+      [](const RunLfo& r) { return r.fit.Q_err; });
   o.s_osc = fitted_over_seeds(
       ok, [](const RunLfo& r) { return r.fit.s_osc; },
       [](const RunLfo& r) { return r.fit.s_osc_err; });
@@ -511,12 +513,12 @@ void small_d_fit(core::FitRecord& o) {
   }
 }
 
-// The columns x, e of the S_d with a converged oscillator mean (omega_0 finite).
+// The columns x, e of the S_d with a converged oscillator mean of x (x finite).
 void oscillator_columns(const core::FitRecord& o, const std::vector<double>& x,
                         const std::vector<double>& e, std::vector<double>& d,
                         std::vector<double>& xs, std::vector<double>& es) {
   for (std::size_t i = 0; i < o.d.size(); ++i)
-    if (std::isfinite(o.omega_0[i])) d.push_back(o.d[i]), xs.push_back(x[i]), es.push_back(e[i]);
+    if (std::isfinite(x[i])) d.push_back(o.d[i]), xs.push_back(x[i]), es.push_back(e[i]);
 }
 
 // omega_0 as a weighted mean and against d, and the damping gamma against d, over the S_d with

@@ -522,12 +522,6 @@ std::string bound_reason(const Theta& t, const Bounds& b, const Problem& p) {
     return "gamma at its lower bound " + num(std::exp(b.lo(1))) +
            ": the line is narrower than the window's resolution 2 pi / T = " + num(p.d_omega);
   if (t(1) >= b.hi(1)) return "gamma at its upper bound " + num(std::exp(b.hi(1)));
-  // A line narrower than a quarter of a Fourier bin has the window's shape whatever its gamma:
-  // the fit has found one outlying bin, not a resolved resonance.
-  if (std::exp(t(1)) < 0.25 * p.d_omega)
-    return "gamma = " + num(std::exp(t(1))) +
-           ", below a quarter of the window's resolution 2 pi / T = " + num(p.d_omega) +
-           ": the line is not resolved";
   return "";
 }
 
@@ -606,10 +600,15 @@ OscillatorFit fit_oscillator(std::span<const double> x, double dt, const Oscilla
   goodness(p, o.t, r);
   // An optimum on a bound is flagged as such, converged or not: its values are not those of
   // an interior maximum and their errors mean nothing.
+  // One exception: a converged line narrower than the window's resolution (gamma on its lower
+  // bound, omega_0 inside the band) has a measured omega_0 but only an upper limit on gamma; it
+  // stays converged, flagged at_bound, and its gamma and Q are no measurement (lfo leaves them
+  // out of the means).
   if (const std::string why = bound_reason(o.t, b, p); !why.empty()) {
+    const bool narrow_line = r.converged && why.rfind("gamma at its lower bound", 0) == 0;
     r.at_bound = true;
     r.reason = r.converged || r.reason.empty() ? why : r.reason + "; " + why;
-    r.converged = false;
+    r.converged = narrow_line;
   }
   return r;
 }

@@ -114,8 +114,10 @@ struct OscillatorFit {
   std::size_t bins = 0, blocks = 0, free_parameters = 0;
   int iterations = 0;  // of the start that won
   int starts = 0;      // starting points tried (the caller's and the grid's)
-  // converged: an interior maximum (the Newton decrement below tolerance, omega_0 inside the
-  // band, gamma and s_osc off their bounds). at_bound: the best maximum lies on a bound.
+  // converged: a maximum (the Newton decrement below tolerance) with omega_0 inside the band
+  // and s_osc off its floor. at_bound: the best maximum lies on a bound (reason says which);
+  // a converged fit at_bound has gamma on its lower bound, a line narrower than the window's
+  // resolution: omega_0 is measured, gamma and Q are not.
   bool converged = false, at_bound = false;
   std::string reason;  // why not converged ("" when converged)
 };

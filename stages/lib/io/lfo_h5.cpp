@@ -267,8 +267,9 @@ core::LfoRecord read_lfo_h5(const std::string& path) {
   r.a_0 = value_err(h, "a_0", true);
   r.omega_0 = fitted_value_err(h, "omega_0", none, true);
   r.fwhm = value_err(h, "fwhm");
-  r.Q = fitted_value_err(h, "Q", none);
-  r.gamma = fitted_value_err(h, "gamma", none, true);
+  // gamma and Q also NaN where every converged fit is a line narrower than the resolution
+  r.Q = fitted_value_err(h, "Q", true);
+  r.gamma = fitted_value_err(h, "gamma", true, true);
   r.s_osc = fitted_value_err(h, "s_osc", none, true);
   r.s_slow = fitted_value_err(h, "s_slow", none);
   r.omega_peak = value_err(h, "omega_peak", true);
