@@ -15,6 +15,7 @@
 
 #include <Eigen/Dense>
 
+#include "analysis/lfo.h"
 #include "analysis/oscillator.h"
 #include "analysis/spectrum.h"
 #include "test_rng.h"
@@ -289,6 +290,118 @@ TEST(Oscillator, RejectsBadInput) {
   EXPECT_NE(message_of(x, 0.05, 100).find("Nyquist"), std::string::npos);
   analysis::OscillatorOptions opt;
   EXPECT_THROW(analysis::fit_oscillator(x, 0.05, {0, 0.3}, opt), std::invalid_argument);
+}
+
+}  // namespace
+
+namespace {
+
+// The study's hard case: a broad peak (Q ~ 1 to 3) over a short window (200 time units at
+// dt = 0.01), beside a slow background of the oscillator's size, through the stage's own
+// per-run analysis (analysis::analyse_run_lfo: a pilot Welch spectrum of 50-unit segments, the
+// band up to omega_d / 2 = 30, the fit's band below the end-leak limit).
+struct HardCase {
+  double omega_0, Q, slow_ratio, nu;
+};
+
+std::vector<double> hard_series(const HardCase& h, std::uint64_t seed) {
+  const Truth t{h.omega_0, h.omega_0 / h.Q, 0.04, 0.01, 200};
+  test_support::Rng rng(seed);
+  auto z = oscillator_series(t, rng);
+  const auto slow = ou_series(h.nu, h.slow_ratio * t.s, t.dt, z.size(), rng);
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] += 5 + slow[i] + 0.002 * rng.normal();
+  return z;
+}
+
+analysis::RunLfo hard_run(const HardCase& h, std::uint64_t seed) {
+  const auto z = hard_series(h, seed);
+  std::vector<double> time(z.size());
+  for (std::size_t i = 0; i < z.size(); ++i) time[i] = static_cast<double>(i) * 0.01;
+  analysis::LfoOptions opt;
+  opt.segment = 50;
+  return analysis::analyse_run_lfo("synthetic", time, z, 0, 60, opt);
+}
+
+// Before the fit had several starts and a band that follows its own result, 7 of these 60
+// draws ended unconverged (omega_0 on an edge of a band cut at three times a pilot peak in the
+// slow band, or a line narrower than the resolution with gamma on its lower bound, 300
+// iterations), as 5 of the 34 runs of the paper study did. Now every one converges to an
+// interior maximum that holds the truth within 3 of its errors.
+TEST(Oscillator, BroadPeakShortWindowConverges) {
+  const HardCase cases[] = {{1.0, 1.0, 1.0, 0.05}, {1.0, 1.5, 1.0, 0.1},  {0.8, 1.2, 1.5, 0.05},
+                            {1.1, 3.0, 1.0, 0.05}, {0.5, 1.0, 1.0, 0.02}, {1.0, 2.0, 0.7, 0.2}};
+  int converged = 0, total = 0, off_w = 0, off_g = 0, starts = 0;
+  for (const auto& h : cases)
+    for (std::uint64_t s = 1; s <= 10; ++s) {
+      const auto r = hard_run(h, 1000 * s + static_cast<std::uint64_t>(h.Q * 10));
+      ++total;
+      starts = std::max(starts, r.fit.starts);
+      converged += r.fit.converged ? 1 : 0;
+      EXPECT_TRUE(r.fit.converged)
+          << "omega_0 " << h.omega_0 << " Q " << h.Q << " seed " << s << ": " << r.fit.reason;
+      EXPECT_FALSE(r.fit.at_bound);
+      off_w += std::abs(r.fit.omega_0 - h.omega_0) > 3 * r.fit.omega_0_err ? 1 : 0;
+      off_g += std::abs(r.fit.gamma - h.omega_0 / h.Q) > 3 * r.fit.gamma_err ? 1 : 0;
+    }
+  std::printf(
+      "[ measured ] broad peaks, 200-unit windows: %d of %d converged (%d starts each); "
+      "beyond 3 sigma: omega_0 %d, gamma %d\n",
+      converged, total, starts, off_w, off_g);
+  EXPECT_EQ(starts, 6);
+  // 3-sigma misses: 0.2 expected of 60 for Gaussian errors; at most 2 allowed.
+  EXPECT_LE(off_w, 2);
+  EXPECT_LE(off_g, 2);
+}
+
+// One of those draws (omega_0 0.8, Q 1.2) fitted as the stage did before, in a band cut at
+// three times the pilot's peak in the slow band (0.754, the peak at 0.8 beyond it): no start
+// finds an interior maximum, and the fit says so (at_bound, converged = false) instead of
+// reporting an omega_0.
+TEST(Oscillator, BandBelowThePeakEndsOnABoundAndSaysSo) {
+  const auto x = hard_series({0.8, 1.2, 1.5, 0.05}, 8012);
+  analysis::OscillatorOptions opt;
+  opt.omega_max = 0.754;
+  const auto r = analysis::fit_oscillator(x, 0.01, {0.257, 0.416}, opt);
+  std::printf("[ measured ] band to 0.754 below a peak at 0.8: omega_0 %.4g gamma %.4g: %s\n",
+              r.omega_0, r.gamma, r.reason.c_str());
+  EXPECT_FALSE(r.converged);
+  EXPECT_TRUE(r.at_bound);
+  EXPECT_NE(r.reason.find("bound"), std::string::npos) << r.reason;
+}
+
+// The S_d's fitted means are over the converged fits only: an unconverged fit with an absurd
+// omega_0 (as on a band's edge) does not enter them; fewer than two converged: no mean (NaN).
+TEST(Oscillator, SeedMeansUseTheConvergedFitsOnly) {
+  std::vector<analysis::RunLfo> runs;
+  for (std::uint64_t s = 1; s <= 3; ++s) {
+    runs.push_back(hard_run({1.0, 2.0, 0.7, 0.2}, 500 + s));
+    runs.back().seed = s;
+    ASSERT_TRUE(runs.back().fit.converged) << runs.back().fit.reason;
+  }
+  runs[2].fit.converged = false;
+  runs[2].fit.at_bound = true;
+  runs[2].fit.omega_0 = 42;
+  runs[2].fit.Q = 1e5;
+  const analysis::LfoOptions opt;
+  std::vector<std::string> notes;
+  const auto rec = analysis::reduce_lfo(runs, opt, notes);
+  EXPECT_EQ(rec.n_seeds, 3);
+  EXPECT_EQ(rec.fits_converged, 2);
+  EXPECT_DOUBLE_EQ(rec.omega_0.value, 0.5 * (runs[0].fit.omega_0 + runs[1].fit.omega_0));
+  EXPECT_DOUBLE_EQ(rec.Q.value, 0.5 * (runs[0].fit.Q + runs[1].fit.Q));
+  EXPECT_GE(rec.omega_0.err, 0.5 * std::abs(runs[0].fit.omega_0 - runs[1].fit.omega_0) - 1e-15);
+  EXPECT_EQ(rec.runs[2].converged, 0);
+  EXPECT_EQ(rec.runs[2].at_bound, 1);
+  // a_0 is not a fitted value: every seed enters it.
+  EXPECT_NEAR(rec.a_0.value, (runs[0].a_0 + runs[1].a_0 + runs[2].a_0) / 3, 1e-15);
+  runs[1].fit.converged = false;
+  const auto none = analysis::reduce_lfo(runs, opt, notes);
+  EXPECT_EQ(none.fits_converged, 1);
+  EXPECT_TRUE(std::isnan(none.omega_0.value));
+  EXPECT_TRUE(std::isnan(none.omega_0.err));
+  EXPECT_TRUE(std::isnan(none.Q.value));
+  EXPECT_TRUE(std::isnan(none.gamma.value));
+  EXPECT_TRUE(std::isfinite(none.a_0.value));
 }
 
 }  // namespace
