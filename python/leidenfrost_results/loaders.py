@@ -34,7 +34,7 @@ def _frame(kind, group, names=None, index=None):
 def _file_unit(kind, obj, name):
     """The unit a dataset states itself (attribute `unit`, H5MD), else units.py's."""
     if "unit" in obj.attrs:
-        return value(obj.attrs["unit"])
+        return _units.from_h5md(value(obj.attrs["unit"]))
     if obj.dtype.kind in "SO":
         return None
     return _units.unit(kind, name)
@@ -62,9 +62,10 @@ class Run(_Loaded):
     """A simulation (simulate). run: the RUN.json it ran (dict); events: {kind: count};
     observables: time, step and every series sampled every dt_ts; time, step [T], position,
     velocity [T][N][3] and box [T][3][3]: the snapshots (None with snapshots=False);
-    boundary: the box's boundary per axis; profiles: the per-block profile sums as
-    {name: array} and profile_attrs (leidenfrost scene only, else None); h5md: the H5MD
-    header."""
+    boundary: the box's boundary per axis; particles: diameter, mass, species and id [N] as a
+    DataFrame (None for files written before RUN.h5 carried them); profiles: the per-block
+    profile sums as {name: array} and profile_attrs (leidenfrost scene only, else None); h5md:
+    the H5MD header."""
     run: dict = None
     events: dict = None
     observables: pd.DataFrame = None
@@ -74,6 +75,7 @@ class Run(_Loaded):
     velocity: np.ndarray = None
     box: np.ndarray = None
     boundary: list = None
+    particles: pd.DataFrame = None
     profiles: dict = None
     profile_attrs: dict = None
     h5md: dict = None
@@ -117,6 +119,12 @@ def load_run(path, snapshots=True):
             r.velocity = p["velocity/value"][()]
         for name in ("time", "step", "position", "velocity", "box"):
             r.units[name] = _units.unit("RUN", name)
+        table = [n for n in ("diameter", "mass", "species", "id") if n in p]
+        if table:
+            r.particles = pd.DataFrame({n: p[n][()] for n in table})
+            for n in table:
+                r.units[n] = _file_unit("RUN", p[n], n)
+            r.particles.attrs["units"] = {n: r.units[n] for n in table}
         if "profiles" in h5:
             g = h5["profiles"]
             r.profile_attrs = _attrs(g)

@@ -5,7 +5,8 @@ energies in m_1 g d_1; "1" is a pure number (counts, flags, ratios).
 
 unit(kind, name) gives the unit of a dataset or attribute `name` of a file of `kind`; errors
 (<name>_err, _err_seeds, ...) and the CONTINUUM twins over z >= d (<name>_zd) have the unit of
-<name>. A `unit` attribute in the file itself (H5MD) takes precedence where the loaders find one.
+<name>. A `unit` attribute in the file itself (H5MD, RUN.h5) takes precedence where the loaders find
+one, translated into this notation (from_h5md).
 """
 LENGTH, TIME, VELOCITY, RATE = "d_1", "sqrt(d_1/g)", "sqrt(g d_1)", "sqrt(g/d_1)"
 TEMPERATURE, MASS, ENERGY, ONE = "g d_1", "m_1", "m_1 g d_1", "1"
@@ -18,6 +19,7 @@ _RUN = {
     "seed": ONE, "t_eq": TIME, "t_meas": TIME, "t_end": TIME, "wall_s": "s (wall clock)",
     "energy_balance_rel_err": ONE, "events_": ONE, "time": TIME, "step": ONE,
     "position": LENGTH, "velocity": VELOCITY, "box": LENGTH, "dimension": ONE,
+    "diameter": LENGTH, "id": ONE, "species": ONE,
     "z_cm": LENGTH, "kinetic_energy": ENERGY, "potential_energy": ENERGY,
     "dissipated_energy": ENERGY, "floor_work": ENERGY, "floor_z": LENGTH,
     "z_lo": LENGTH, "dz": LENGTH, "n_slabs": ONE, "samples_above_top": ONE,
@@ -50,7 +52,7 @@ _LFO = {
     "omega": RATE, "psd": PSD, "psd_runs": PSD,
     "seed": ONE, "z_mean": LENGTH, "t_window": TIME, "drift": LENGTH, "nu": RATE,
     "s_floor": LENGTH, "fit_chi2_dof": ONE, "fit_deviance_per_bin": ONE, "converged": ONE,
-    "psd_peak": PSD, "resolved": ONE, "interpolated": ONE,
+    "at_bound": ONE, "psd_peak": PSD, "resolved": ONE, "interpolated": ONE,
 }
 _FIT = {
     "d": LENGTH, "N": ONE, "n_seeds": ONE, "a_0": LENGTH, "omega_0": RATE, "Q": ONE,
@@ -59,7 +61,7 @@ _FIT = {
     "C": "d_1^(1 - beta)", "beta": ONE, "cov_lnC_beta": ONE, "chi2_dof": ONE, "dof": ONE,
     "omega_mean": RATE, "omega_mean_chi2_dof": ONE,
     "omega_amp": "sqrt(g/d_1) d_1^(-omega_slope)", "omega_slope": ONE,
-    "omega_slope_chi2_dof": ONE, "omega_slope_dof": ONE, "gamma_ok": ONE,
+    "omega_slope_chi2_dof": ONE, "omega_slope_dof": ONE, "gamma_ok": ONE, "omega_ok": ONE,
     "gamma_amp": "sqrt(g/d_1) d_1^(-gamma_slope)", "gamma_slope": ONE,
     "gamma_slope_chi2_dof": ONE, "gamma_slope_dof": ONE, "small_d_max": LENGTH,
     "small_d_ok": ONE, "small_d_C": "d_1^(1 - small_d_beta)", "small_d_beta": ONE,
@@ -77,6 +79,16 @@ _CONTINUUM = {
     "T_Linf": TEMPERATURE, "T_rel_L2": ONE, "n_compared": ONE,
 }
 TABLES = {"RUN": _RUN, "FIELDS": _FIELDS, "LFO": _LFO, "FIT": _FIT, "CONTINUUM": _CONTINUUM}
+
+# RUN.h5's H5MD unit symbols (its units module: d1, m1, tau = sqrt(d_1/g)) in the notation above.
+_H5MD = {"d1": LENGTH, "tau": TIME, "d1 tau-1": VELOCITY, "m1": MASS, "m1 d1+2 tau-2": ENERGY}
+
+
+def from_h5md(symbol):
+    """A unit string of an H5MD `unit` attribute in this module's notation (unknown ones as
+    they are)."""
+    return _H5MD.get(symbol, symbol)
+
 
 # Suffixes that keep the unit of the name they follow, longest first.
 _SAME_UNIT = ("_err_blocked", "_err_within", "_err_seeds", "_err_blocks", "_err_floor", "_err",

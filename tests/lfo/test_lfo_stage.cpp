@@ -443,7 +443,11 @@ TEST_F(LfoStage, FitOfOneDiameter) {
   EXPECT_EQ(r.a_0, (std::vector<double>{sd.a_0.value}));
   EXPECT_EQ(r.a_0_err, (std::vector<double>{sd.a_0.err}));
   EXPECT_EQ(r.omega_0, (std::vector<double>{sd.omega_0.value}));
-  EXPECT_EQ(r.gamma, (std::vector<double>{sd.gamma.value}));
+  ASSERT_EQ(r.gamma.size(), 1u);  // NaN when no converged fit resolves the line's width
+  EXPECT_EQ(std::isnan(r.gamma[0]), std::isnan(sd.gamma.value));
+  if (!std::isnan(sd.gamma.value)) {
+    EXPECT_EQ(r.gamma[0], sd.gamma.value);
+  }
   EXPECT_EQ(r.omega_mean.value, sd.omega_0.value);
   EXPECT_EQ(r.omega_mean.err, sd.omega_0.err);
   for (double v :

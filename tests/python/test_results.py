@@ -233,6 +233,13 @@ class Loaders(unittest.TestCase):
                           r.units["kinetic_energy"], r.units["time"]),
                          ("d_1", "sqrt(g d_1)", "d_1", "m_1 g d_1", "sqrt(d_1/g)"))
         self.assertEqual(r.observables.attrs["units"]["floor_z"], "d_1")
+        # the particle table: one row per particle, the run's diameter and mass d^3
+        n, d = r.attrs["N"], r.attrs["d"]
+        self.assertEqual(len(r.particles), n)
+        np.testing.assert_array_equal(r.particles["diameter"], np.full(n, d))
+        np.testing.assert_allclose(r.particles["mass"], np.full(n, d**3), rtol=1e-15)
+        np.testing.assert_array_equal(r.particles["id"], np.arange(n))
+        self.assertEqual(r.particles.attrs["units"]["diameter"], "d_1")
         # H5MD's value datasets (their units are those of their groups) and its version
         self.assert_units_complete(p, r, skip={"value", "version"})
         light = lr.load_run(p, snapshots=False)

@@ -283,7 +283,10 @@ TEST_F(RenderStage, OneDiameterFamilyGivesFiguresAndInconclusiveComparisons) {
   EXPECT_EQ(t4.columns[5][0], 0.0);
   const auto v = verdicts(j, "verdict");
   EXPECT_EQ(v.at("energy_closure/dissipative"), "supported");  // 1 % closure
-  EXPECT_EQ(v.at("steady_state/dissipative"), "supported");
+  // Steadiness is judged with one diameter too: the drift is small (supported under version
+  // 2), but two seeds give t95(1) = 12.7, too wide an interval for version 3's evidence.
+  EXPECT_EQ(verdicts(j, "verdict_v2").at("steady_state/dissipative"), "supported");
+  EXPECT_EQ(v.at("steady_state/dissipative"), "inconclusive");
   int comparing = 0;
   for (const auto& c : j["claims"]) {
     const std::string id = c["id"];
