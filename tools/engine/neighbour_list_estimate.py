@@ -13,10 +13,27 @@ The exit times are resolved to the snapshot interval only: make it small against
 free time (dt_snap = 0.005 for the bench boxes). Needs a box run (periodic in x, y, z).
 """
 import argparse
+import sys
 
 import h5py
 import numpy as np
 from scipy.spatial import cKDTree
+
+
+def die(msg):
+    print(f"neighbour_list_estimate: {msg}", file=sys.stderr)
+    sys.exit(2)
+
+
+def half_widths(text):
+    """The --h list: positive numbers below 0.5 (a cube wider than d is no neighbour list)."""
+    try:
+        hs = [float(v) for v in text.split(",")]
+    except ValueError:
+        die(f"--h {text}: not a comma-separated list of numbers")
+    if not hs or any(not 0 < h < 0.5 for h in hs):
+        die(f"--h {text}: every half-width must lie in (0, 0.5) d")
+    return hs
 
 
 def main():
@@ -24,9 +41,17 @@ def main():
     ap.add_argument("run_h5")
     ap.add_argument("--h", default="0.05,0.1,0.15,0.25", help="cube half-widths in d")
     a = ap.parse_args()
-    with h5py.File(a.run_h5, "r") as f:
-        if f.attrs["scene"].decode() != "box":
-            raise SystemExit(f"{a.run_h5}: scene is not 'box'")
+    hs = half_widths(a.h)
+    try:
+        f = h5py.File(a.run_h5, "r")
+    except OSError as e:
+        die(f"{a.run_h5}: not a readable RUN.h5 ({e})")
+    with f:
+        scene = f.attrs.get("scene", b"")
+        if (scene.decode() if isinstance(scene, bytes) else scene) != "box":
+            die(f"{a.run_h5}: attribute scene must be 'box' (a periodic box run)")
+        if "particles/all/position/value" not in f:
+            die(f"{a.run_h5}: no snapshots (particles/all/position): run it with dt_snap > 0")
         pos = f["/particles/all/position/value"]
         times = f["/particles/all/position/time"][:]
         L = f["/particles/all/box/edges/value"][0].diagonal()
@@ -34,7 +59,8 @@ def main():
         rate = float(f.attrs["events_pair"]) / float(f.attrs["t_end"])
         start = int(np.searchsorted(times, float(f.attrs["t_eq"])))
         if len(times) - start < 10:
-            raise SystemExit(f"{a.run_h5}: fewer than 10 snapshots in the measured window")
+            die(f"{a.run_h5}: {len(times) - start} snapshots in the measured window, at least 10 "
+                "needed (run.dt_snap small against run.t_meas)")
         frames = pos[start:] / d
     times = times[start:] - times[start]
     x0 = frames[0]
@@ -43,7 +69,7 @@ def main():
     tree = cKDTree(np.mod(x0, box), boxsize=box)
     print(f"N = {n}, pair collisions per time unit {rate:.4g}, snapshots every "
           f"{times[1]:.3g} over {times[-1]:.3g}")
-    for h in (float(s) for s in a.h.split(",")):
+    for h in hs:
         lists = tree.query_ball_point(np.mod(x0, box), 1 + 2 * np.sqrt(3) * h,
                                       return_length=True) - 1
         disp = np.zeros_like(x0)
