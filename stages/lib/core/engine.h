@@ -60,7 +60,7 @@ struct EngineConfig {
   double z_top = 0;         // top of the cell grid (leidenfrost); cells above are open-ended
   // Radius of the neighbour-list shells in diameters; smaller where the periodic box is too
   // narrow for 3 cells of width d + 2 rho (docs/SPEED.md: how it was chosen).
-  double shell = 0.25;
+  double shell = 1.0 / 3;
 };
 
 // One particle's state as the engine's callers see it (initial states, checkpoints, tests).
