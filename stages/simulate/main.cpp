@@ -191,7 +191,7 @@ nlohmann::json run_summary(core::Simulation& sim, const std::string& out_file, d
           {"events", c.total()},
           {"collisions_pair", c.pair},
           {"collisions_floor", c.floor},
-          {"cube_exits", c.exit},
+          {"cell_crossings", c.cell},
           {"stale_events", c.stale},
           {"wall_s", wall},
           {"events_per_s", static_cast<double>(c.total() - events0) / wall},

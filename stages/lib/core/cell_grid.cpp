@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <string>
 
 #include "core/geometry.h"
 
@@ -21,27 +20,37 @@ int cells_along(double length, double min_width) {
 CellGrid::CellGrid(const GridConfig& c) : z0_(c.z0), periodic_z_(c.periodic_z) {
   for (int axis = 0; axis < 2; ++axis) {
     len_[axis] = component(c.box, axis);
-    n_[axis] = cells_along(len_[axis], c.width);
+    n_[axis] = cells_along(len_[axis], c.d);
     w_[axis] = len_[axis] / n_[axis];
   }
   if (periodic_z_) {
     len_[2] = c.box.z;
-    n_[2] = cells_along(len_[2], c.width);
+    n_[2] = cells_along(len_[2], c.d);
     w_[2] = len_[2] / n_[2];
   } else {
     len_[2] = c.z_top - z0_;
+    const double h = std::max(c.d, c.min_height);
     if (c.max_cells > 0) {
       // The dilute gas high above the bed needs no fine layers: cap their number so that the
       // grid holds about max_cells cells (memory), keeping at least 3 layers.
       const long layers = std::max(3L, c.max_cells / (static_cast<long>(n_[0]) * n_[1]));
-      len_[2] = std::min(len_[2], static_cast<double>(layers) * c.width);
+      len_[2] = std::min(len_[2], static_cast<double>(layers) * h);
     }
-    n_[2] = cells_along(len_[2], c.width);
+    n_[2] = cells_along(len_[2], h);
     w_[2] = len_[2] / n_[2];
   }
   if (n_[0] < 3 || n_[1] < 3 || (periodic_z_ && n_[2] < 3))
-    throw std::invalid_argument("the periodic box must hold at least 3 cells of width " +
-                                std::to_string(c.width) + " along each periodic axis");
+    throw std::invalid_argument("the periodic box must be at least 3 diameters wide");
+  // Pigeonhole: split the cell into m_x m_y m_z boxes whose diagonal is below d; each holds at
+  // most one centre of non-overlapping spheres.
+  const auto parts = [&](double w) {
+    return std::max(1, static_cast<int>(std::ceil(w / (0.55 * c.d))));
+  };
+  const int mx = parts(w_[0]), my = parts(w_[1]);
+  const double hx = w_[0] / mx, hy = w_[1] / my;
+  const double hz_max = std::sqrt(std::max(0.0, 0.95 * c.d * c.d - hx * hx - hy * hy));
+  const int mz = hz_max > 0 ? static_cast<int>(std::floor(w_[2] / hz_max)) + 1 : 1 << 20;
+  cap_ = std::clamp(mx * my * mz, 1, 64);
   count_.assign(static_cast<std::size_t>(cells()), 0);
   if (n_[0] > 32000 || n_[1] > 32000 || n_[2] > 32000)
     throw std::invalid_argument("the cell grid is too large (more than 32000 cells along an axis)");
@@ -55,37 +64,41 @@ CellGrid::CellGrid(const GridConfig& c) : z0_(c.z0), periodic_z_(c.periodic_z) {
                                   static_cast<std::int16_t>(z), static_cast<std::int16_t>(in)};
       }
   int q = 0;
+  int f[3][2] = {};
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) stencil_[q++] = (dz * n_[1] + dy) * n_[0] + dx;
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int off = (dz * n_[1] + dy) * n_[0] + dx;
+        stencil_[q++] = off;
+        const int d[3] = {dx, dy, dz};
+        for (int axis = 0; axis < 3; ++axis)
+          if (d[axis] != 0) face_[axis][d[axis] > 0][f[axis][d[axis] > 0]++] = off;
+      }
   members_.assign(static_cast<std::size_t>(cells()) * cap_, 0);
   build_axis_runs();
-  for (int code = 0; code < 27; ++code) {
+  for (int code = 0; code < 27; ++code)
     shift_[code] = {(code % 3 - 1) * len_[0], (code / 3 % 3 - 1) * len_[1],
                     (code / 9 - 1) * len_[2]};
-    shift4_[code][0] = shift_[code].x;
-    shift4_[code][1] = shift_[code].y;
-    shift4_[code][2] = shift_[code].z;
-  }
 }
 
 void CellGrid::build_axis_runs() {
   const int stride[3] = {1, n_[0], n_[0] * n_[1]};
   for (int axis = 0; axis < 3; ++axis) {
-    runs_[axis].assign(static_cast<std::size_t>(n_[axis]), AxisRun{});
-    for (int k = 0; k < n_[axis]; ++k) {
-      AxisRun& run = runs_[axis][static_cast<std::size_t>(k)];
-      for (int d = -1; d <= 1; ++d) {
-        int x = k + d, sign = 0;
-        if (x < 0 || x >= n_[axis]) {
-          if (!periodic(axis)) continue;
-          sign = x < 0 ? -1 : 1;
-          x -= sign * n_[axis];
+    runs_[axis].assign(3 * static_cast<std::size_t>(n_[axis]), AxisRun{});
+    for (int k = 0; k < n_[axis]; ++k)
+      for (int side = -1; side <= 1; ++side) {
+        AxisRun& run = runs_[axis][3 * static_cast<std::size_t>(k) + (side + 1)];
+        for (int d = side == 0 ? -1 : side; d <= (side == 0 ? 1 : side); ++d) {
+          int x = k + d, sign = 0;
+          if (x < 0 || x >= n_[axis]) {
+            if (!periodic(axis)) continue;
+            sign = x < 0 ? -1 : 1;
+            x -= sign * n_[axis];
+          }
+          run.term[run.n] = x * stride[axis];
+          run.sign[run.n++] = sign;
         }
-        run.term[run.n] = x * stride[axis];
-        run.sign[run.n++] = sign;
       }
-    }
   }
 }
 
@@ -139,6 +152,14 @@ int CellGrid::cell_of(const Vec3& r) const {
   };
   return index(index1(r.x, 0, w_[0], n_[0]), index1(r.y, 0, w_[1], n_[1]),
                index1(r.z, periodic_z_ ? 0 : z0_, w_[2], n_[2]));
+}
+
+int CellGrid::neighbour(int cell, int axis, int side, double& shift) const {
+  auto k = coords(cell);
+  k[axis] += side;
+  shift = 0;
+  if (periodic(axis)) shift = -wrap_shift(k[axis], axis);
+  return index(k[0], k[1], k[2]);
 }
 
 }  // namespace core

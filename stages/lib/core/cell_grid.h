@@ -1,10 +1,10 @@
-// The cell grid of the engine: geometry (cells of at least a given width, periodic in x and y,
-// and in z in the box; in the Leidenfrost column z starts at the floor's lowest point and the
-// top layer is open-ended) and cell membership.
+// The cell grid of the engine: geometry (cells of width >= d, periodic in x and y, and in z in
+// the box; in the Leidenfrost column z starts at the floor's lowest point and the top layer is
+// open-ended) and cell membership.
 //
-// The engine files the centres of its neighbour-list shells here, in cells at least as wide as
-// the reach of two shells (d + 2 rho): two shells whose spheres can touch have their centres in the
-// same or in neighbouring cells, so a new list is found in the 27-cell stencil.
+// Cells are at least one diameter wide, so two spheres can only touch while they sit in the
+// same or in neighbouring cells: a particle's candidates are those of its 27-cell stencil, and
+// after a crossing only the 9 cells of the new leading face are new to it.
 //
 // Membership is kept as a fixed block of slots per cell (see below), so that gathering the
 // candidates of 27 cells is 27 short copies with no branch per candidate.
@@ -23,9 +23,10 @@ namespace core {
 struct GridConfig {
   Vec3 box{1, 1, 1};  // periodic lengths in x, y (and z when periodic_z)
   bool periodic_z = false;
-  double width = 1;     // least cell width along every axis
-  double z0 = 0;        // bottom of the grid (column)
-  double z_top = 0;     // top of the grid (column); the layer below it is open-ended
+  double d = 1;
+  double z0 = 0;          // bottom of the grid (column)
+  double z_top = 0;       // top of the grid (column); the layer below it is open-ended
+  double min_height = 1;  // minimum layer height (column)
   long max_cells = 0;     // column: about this many cells at most (0: no limit); the layers above
                           // then belong to the open-ended top layer
 };
@@ -33,8 +34,7 @@ struct GridConfig {
 class CellGrid {
  public:
   CellGrid() = default;
-  // Throws std::invalid_argument when a periodic axis holds fewer than 3 cells (so that a
-  // cell's 27 neighbours are 27 different images and no image of a cell is reached twice).
+  // Throws std::invalid_argument when a periodic axis holds fewer than 3 cells.
   explicit CellGrid(const GridConfig& c);
 
   int cells() const { return n_[0] * n_[1] * n_[2]; }
@@ -42,6 +42,7 @@ class CellGrid {
   double width(int axis) const { return w_[axis]; }
   double length(int axis) const { return len_[axis]; }
   bool periodic(int axis) const { return axis < 2 || periodic_z_; }
+  bool bottom_layer(int cell) const { return cell < n_[0] * n_[1]; }
 
   int cell_of(const Vec3& r) const;
   std::array<int, 3> coords(int cell) const {
@@ -49,31 +50,51 @@ class CellGrid {
     return {c[0], c[1], c[2]};
   }
   // A cell whose whole stencil lies inside the grid with no periodic wrap: its neighbours are
-  // cell + stencil_offset(q) (q = 0..26, the order of for_each_searched_cell), all unshifted.
+  // cell + stencil_offset(q) (q = 0..26, the order of for_each_searched_cell), all unshifted, and
+  // after a move along axis by side the new face is cell + face_offset(axis, side, q), q < 9.
   bool interior(int cell) const { return coord_[cell][3] != 0; }
   int stencil_offset(int q) const { return stencil_[q]; }
+  int face_offset(int axis, int side, int q) const { return face_[axis][side > 0][q]; }
   int index(int x, int y, int z) const { return (z * n_[1] + y) * n_[0] + x; }
-  // The neighbouring coordinates k-1, k, k+1 of coordinate k along an axis, for a search that
-  // may wrap or leave the grid. Each is given as its term of the cell index (coordinate x
-  // stride) and the sign of its image shift (-1, 0, +1: the position is shifted by sign x
-  // length); coordinates off a non-periodic axis are left out. A searched cell is the sum of
-  // one term per axis.
+  // The neighbouring coordinates of coordinate k along an axis, for a search that may wrap or
+  // leave the grid: all of k-1, k, k+1 (side = 0) or only k+side, the new face after a move
+  // by side. Each is given as its term of the cell index (coordinate x stride) and the sign of
+  // its image shift (-1, 0, +1: the position is shifted by sign x length); coordinates off a
+  // non-periodic axis are left out. A searched cell is the sum of one term per axis.
   struct AxisRun {
     int n = 0;
     int term[3] = {};
     int sign[3] = {};
   };
-  const AxisRun& axis_run(int axis, int k) const { return runs_[axis][k]; }
-  // f(cell, code): the 27-cell stencil of `cell`, z outermost, then y, then x, each from -1
-  // to +1; the column's missing layers are skipped. `code` names the cell's image shift
-  // (image_shift(code): the vector to add to a position in that cell to get its image next to
-  // `cell`). With 3 cells along an axis the same cell appears twice with different images.
+  const AxisRun& axis_run(int axis, int k, int side) const {
+    return runs_[axis][3 * static_cast<std::size_t>(k) + (side + 1)];
+  }
+  // Faces [lo, hi) of cell coordinate k along axis; the column's outer layers are open.
+  double lower_face(int axis, int k) const {
+    if (axis < 2 || periodic_z_) return k * w_[axis];
+    return k == 0 ? -kNever : z0_ + k * w_[2];
+  }
+  double upper_face(int axis, int k) const {
+    if (axis < 2 || periodic_z_) return (k + 1) * w_[axis];
+    return k == n_[2] - 1 ? kNever : z0_ + (k + 1) * w_[2];
+  }
+
+  // The cell next to `cell` along axis by side (+-1), with the shift that its coordinates
+  // take when the move wraps a periodic face (the particle's position changes by shift).
+  int neighbour(int cell, int axis, int side, double& shift) const;
+
+  // f(cell, code): the cells a search visits, z outermost, then y, then x, each from -1 to
+  // +1: the 27-cell stencil of `cell` (side = 0), or the 9 cells of the new face after a move
+  // along `axis` by `side` (+-1); the column's missing layers are skipped. `code` names the
+  // cell's image shift (image_shift(code): the vector to add to a position in that cell to
+  // get its image next to `cell`). With 3 cells along an axis the same cell appears twice
+  // with different images, as it must: both images are within reach.
   template <class F>
-  void for_each_searched_cell(int cell, F&& f) const {
+  void for_each_searched_cell(int cell, int axis, int side, F&& f) const {
     const auto& c = coord_[cell];
-    const auto& X = axis_run(0, c[0]);
-    const auto& Y = axis_run(1, c[1]);
-    const auto& Z = axis_run(2, c[2]);
+    const auto& X = axis_run(0, c[0], axis == 0 ? side : 0);
+    const auto& Y = axis_run(1, c[1], axis == 1 ? side : 0);
+    const auto& Z = axis_run(2, c[2], axis == 2 ? side : 0);
     for (int iz = 0; iz < Z.n; ++iz)
       for (int iy = 0; iy < Y.n; ++iy) {
         const int row = Z.term[iz] + Y.term[iy];
@@ -83,22 +104,17 @@ class CellGrid {
   }
   // The image shift of code kNoShift + sx + 3 sy + 9 sz: (sx Lx, sy Ly, sz Lz).
   static constexpr int kNoShift = 13;
-  // The code of the opposite shift: the image of `cell` seen from the shifted cell.
-  static constexpr std::uint8_t opposite(std::uint8_t code) { return 26 - code; }
   const Vec3& image_shift(int code) const { return shift_[code]; }
   const Vec3* image_shifts() const { return shift_; }
-  // The same, 4 doubles per code (x, y, z, 0), for loads of whole vectors.
-  const double* image_shifts4() const { return shift4_[0]; }
-  // Membership: each cell holds its slots in a fixed-size block of capacity() = 8 (a cell of
-  // width 1.2 d holds 1.5 list centres on average at packing fraction 0.45, 2 in a dense bed
-  // at 0.6); a cell that holds more (a crowded cell, the open top layer) keeps the rest in a
-  // spill list. Removal moves the cell's last slot into the gap.
+  // Membership: each cell holds its slots in a fixed-size block (the most centres a cell of its
+  // size can hold without overlap, so the block never overflows in a valid state); a cell
+  // that holds more (overlapping test states, the open top layer) keeps the rest in a spill
+  // list. Removal moves the cell's last slot into the gap.
   void reset_slots(int slots);
   void clear();
   void insert(int slot, int cell);
   void remove(int slot, int cell);
   int count(int cell) const { return count_[cell]; }
-  static constexpr int kBlock = 8;
   int capacity() const { return cap_; }
   template <class F>
   void for_each_member(int cell, F&& f) const {
@@ -113,18 +129,30 @@ class CellGrid {
 
  private:
   void build_axis_runs();
+  // Wraps a periodic cell coordinate into [0, n) and returns the image shift of that cell.
+  double wrap_shift(int& k, int axis) const {
+    if (k < 0) {
+      k += n_[axis];
+      return -len_[axis];
+    }
+    if (k >= n_[axis]) {
+      k -= n_[axis];
+      return len_[axis];
+    }
+    return 0;
+  }
 
   int n_[3] = {1, 1, 1};
   double w_[3] = {1, 1, 1};
   double len_[3] = {1, 1, 1};
   double z0_ = 0;
   bool periodic_z_ = false;
-  int cap_ = kBlock;
+  int cap_ = 8;
   std::vector<std::array<std::int16_t, 4>> coord_;  // x, y, z of each cell, interior flag
   int stencil_[27] = {};
-  std::vector<AxisRun> runs_[3];  // one per coordinate
+  std::vector<AxisRun> runs_[3];  // 3 per coordinate: side -1, 0 (all three), +1
   Vec3 shift_[27];
-  alignas(32) double shift4_[27][4] = {};
+  int face_[3][2][9] = {};
   std::vector<int> members_;               // cap_ per cell
   std::vector<int> count_;                 // slots in each cell
   std::vector<int> where_;                 // where_[slot]: its index in its cell

@@ -1,11 +1,9 @@
 #include "core/engine.h"
 
 #include <algorithm>
-#include <cstddef>
 #include <cstring>
 #include <iterator>
 #include <stdexcept>
-#include <type_traits>
 
 #include "core/geometry.h"
 #include "core/number_text.h"
@@ -15,43 +13,26 @@ namespace core {
 
 const char* event_kind_name(EventKind kind) {
   // In the order of the enumerators.
-  static constexpr const char* kNames[] = {"none", "pair", "exit", "floor"};
+  static constexpr const char* kNames[] = {"none", "pair", "cell", "floor"};
   static_assert(std::size(kNames) == static_cast<std::size_t>(EventKind::floor) + 1);
   return kNames[static_cast<std::size_t>(kind)];
 }
 
 namespace {
-// The shell radius: the configured shell, narrowed where a periodic axis could not hold 3
-// cells of width d + 2 rho (CellGrid's condition for 27 distinct images).
-double shell_radius(const EngineConfig& c) {
-  double rho = c.shell * c.d;
-  if (!c.pairs) return rho;
-  double L = std::min(c.box.x, c.box.y);
-  if (c.periodic_z) L = std::min(L, c.box.z);
-  rho = std::min(rho, 0.5 * (L / 3 - c.d) * (1 - 1e-9));
-  if (!(rho >= 0.01 * c.d))
-    throw std::invalid_argument("the periodic box must be wider than 3.06 diameters (length " +
-                                number_text(L) + ", diameter " + number_text(c.d) + ")");
-  return rho;
-}
-
-GridConfig grid_config(const EngineConfig& c, int n_particles, double rho) {
+GridConfig grid_config(const EngineConfig& c, int n_particles) {
   GridConfig g;
   g.box = c.box;
   g.periodic_z = c.periodic_z;
-  g.width = c.d + 2 * rho;
-  g.z0 = -c.floor_A;  // the floor's lowest point; the top layer is open-ended
+  g.d = c.d;
+  // The lowest layer starts at the floor's lowest point and is tall enough that only its
+  // particles can reach the floor (a centre touching the floor is at most 2A + d/2 above that
+  // point); the top layer is open-ended.
+  g.z0 = -c.floor_A;
   g.z_top = c.z_top;
+  g.min_height = 2 * c.floor_A + c.d / 2;
   g.max_cells = 2L * n_particles;
   return g;
 }
-
-// The lists' first size in cache lines: 15 partners, about the most a shell of radius d/4 has
-// at packing fraction 0.45; lists widen when needed.
-constexpr int kListLines = 1;
-// With gravity the exit time is a bound: the straight flight may take the sphere to
-// (1 - kGravityShare) rho from the centre, the fall to kGravityShare rho (predict_exit).
-constexpr double kGravityShare = 0.25;
 }  // namespace
 
 Engine::Engine(const EngineConfig& config, const std::vector<Particle>& particles) : cfg_(config) {
@@ -60,28 +41,22 @@ Engine::Engine(const EngineConfig& config, const std::vector<Particle>& particle
   if (cfg_.has_floor)
     floor_ = Floor(cfg_.floor_A, cfg_.floor_omega, cfg_.floor_phase, cfg_.d / 2, cfg_.g,
                    cfg_.flat_floor);
-  rho_ = shell_radius(cfg_);
-  // The lists take partners a little farther than the shells' reach, so that a sphere a
-  // round-off outside its shell at its exit is still covered.
-  rho_test_ = rho_ + 1e-9 * cfg_.d;
-  const double reach = cfg_.d + 2 * rho_test_;
-  reach2_ = reach * reach;
-  if (cfg_.pairs) grid_ = CellGrid(grid_config(cfg_, N, rho_));
+  if (cfg_.pairs) grid_ = CellGrid(grid_config(cfg_, N));
   grid_.reset_slots(N);
-  lists_.reset(cfg_.pairs ? N : 0, kListLines);
-  centre_.assign(N, Centre{});
   cand_.slot.resize(static_cast<std::size_t>(27 * grid_.capacity() + 64));
   cand_.code.resize(cand_.slot.size());
   cand_.resize_results();
   s_.assign(N, SlotState{});
   // Only what the scene needs: floor contact times with a floor, collision times with the TC
   // model.
-  t_exit_.assign(N, kNever);
+  t_cell_.assign(N, kNever);
   if (cfg_.has_floor) t_floor_.assign(N, kNever);
   if (cfg_.t_c > 0) t_last_.assign(N, 0.0);
   id_.resize(N);
   slot_.resize(N);
+  axis_.assign(N, 0);
   truncated_.assign(N, 0);
+  side_.assign(N, 0);
   pairs_.assign(static_cast<std::size_t>(N) * kPairEntries, PairEntry{});
   for (int k = 0; k < N; ++k) {
     const auto& p = particles[k];
@@ -169,7 +144,7 @@ Vec3 Engine::separation(const Vec3& a, const Vec3& b) const {
 
 template <class F>
 void Engine::for_each_neighbour(int k, F&& f) const {
-  grid_.for_each_searched_cell(s_[k].cell, [&](int c, int code) {
+  grid_.for_each_searched_cell(s_[k].cell, -1, 0, [&](int c, int code) {
     grid_.for_each_member(c, [&](int j) {
       if (j != k) f(j, grid_.image_shift(code));
     });
@@ -177,18 +152,18 @@ void Engine::for_each_neighbour(int k, F&& f) const {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The schedule of one particle: the earliest of its exit, floor contact and first pair entry.
+// The schedule of one particle: the earliest of its crossing, floor contact and first pair entry.
 
 double Engine::next_time(int k) const {
-  return std::min({floor_time(k), pairs_[k * kPairEntries].t, t_exit_[k]});
+  return std::min({floor_time(k), pairs_[k * kPairEntries].t, t_cell_[k]});
 }
 
 EventKind Engine::next_kind(int k) const {
   const double tp = pairs_[k * kPairEntries].t;
   const double tf = floor_time(k);
-  if (tf <= tp && tf <= t_exit_[k] && tf < kNever) return EventKind::floor;
-  if (tp <= t_exit_[k] && tp < kNever) return EventKind::pair;
-  if (t_exit_[k] < kNever) return EventKind::exit;
+  if (tf <= tp && tf <= t_cell_[k] && tf < kNever) return EventKind::floor;
+  if (tp <= t_cell_[k] && tp < kNever) return EventKind::pair;
+  if (t_cell_[k] < kNever) return EventKind::cell;
   return EventKind::none;
 }
 
@@ -200,6 +175,9 @@ Event Engine::event(int id) const {
   if (e.kind == EventKind::pair) {
     e.partner = id_[pairs_[k * kPairEntries].partner];
     e.partner_counter = pairs_[k * kPairEntries].counter;
+  } else if (e.kind == EventKind::cell) {
+    e.axis = axis_[k];
+    e.side = side_[k];
   }
   return e;
 }
@@ -261,57 +239,31 @@ inline Motion<T> relative_motion(const A& a, const B& b, T tau, T sx, T sy, T sz
 #define ENGINE_LANE_CLONES
 #endif
 
-namespace {
-using LaneVec = double __attribute__((vector_size(4 * sizeof(double))));
-// Four rows of 4 doubles (one candidate each) to four columns (one quantity each). Loads of
-// whole rows and shuffles cost less than filling lanes one double at a time; the values are
-// moved, not computed, so the lanes hold what scalar loads would.
-inline void transpose4(const LaneVec (&a)[4], LaneVec& c0, LaneVec& c1, LaneVec& c2,
-                       LaneVec& c3) {
-  using M = long long __attribute__((vector_size(4 * sizeof(long long))));
-  const LaneVec t0 = __builtin_shuffle(a[0], a[1], M{0, 4, 2, 6});  // a0[0] a1[0] a0[2] a1[2]
-  const LaneVec t1 = __builtin_shuffle(a[0], a[1], M{1, 5, 3, 7});  // a0[1] a1[1] a0[3] a1[3]
-  const LaneVec t2 = __builtin_shuffle(a[2], a[3], M{0, 4, 2, 6});
-  const LaneVec t3 = __builtin_shuffle(a[2], a[3], M{1, 5, 3, 7});
-  c0 = __builtin_shuffle(t0, t2, M{0, 1, 4, 5});
-  c1 = __builtin_shuffle(t1, t3, M{0, 1, 4, 5});
-  c2 = __builtin_shuffle(t0, t2, M{2, 3, 6, 7});
-  c3 = __builtin_shuffle(t1, t3, M{2, 3, 6, 7});
-}
-inline void load4(LaneVec& v, const double* p) { std::memcpy(&v, p, sizeof v); }
-}  // namespace
-
 template <bool Gravity, bool Shifted>
 ENGINE_LANE_CLONES int Engine::Lanes::pass(const Probe& p, const SlotState* __restrict st,
-                                           const std::uint32_t* __restrict entry, int n,
-                                           std::uint32_t pad, const double* __restrict shift4,
-                                           Passed out) {
+                                           const int* __restrict slot,
+                                           const std::uint8_t* __restrict code,
+                                           const Vec3* __restrict shift, int n, Passed out) {
   using V = Vec;
-  static_assert(std::is_same_v<V, LaneVec>);
-  static_assert(offsetof(SlotState, vy) == 4 * sizeof(double));  // rows x y z vx | vy vz t -
   const SlotState& a = p.a;
   int np = 0;
   for (int m = 0; m < n; m += kLanes) {
-    V lo[kLanes], hi[kLanes], sh[kLanes];
-#pragma GCC unroll 4
+    V bx, by, bz, bvx, bvy, bvz, tb, sx{}, sy{}, sz{};
     for (int l = 0; l < kLanes; ++l) {
-      const std::uint32_t e = m + l < n ? entry[m + l] : pad;
-      const SlotState& b = st[NeighbourLists::slot_of(e)];
-      load4(lo[l], &b.x);
-      load4(hi[l], &b.vy);
-      if constexpr (Shifted) load4(sh[l], shift4 + 4 * NeighbourLists::code_of(e));
+      const SlotState& b = st[slot[m + l]];
+      bx[l] = b.x, by[l] = b.y, bz[l] = b.z, bvx[l] = b.vx, bvy[l] = b.vy, bvz[l] = b.vz;
+      tb[l] = b.t;
+      if constexpr (Shifted) {
+        const Vec3& s = shift[code[m + l]];
+        sx[l] = s.x, sy[l] = s.y, sz[l] = s.z;
+      }
     }
-    V bx, by, bz, bvx, bvy, bvz, tb, rest, sx{}, sy{}, sz{};
-    transpose4(lo, bx, by, bz, bvx);
-    transpose4(hi, bvy, bvz, tb, rest);
-    if constexpr (Shifted) transpose4(sh, sx, sy, sz, rest);
     const Motion<V> b{bx, by, bz, bvx, bvy, bvz};
     const auto r = relative_motion<Gravity>(a, b, V(p.now - tb), sx, sy, sz, p.g);
     const V bb = r.x * r.vx + r.y * r.vy + r.z * r.vz;
     const V c = r.x * r.x + r.y * r.y + r.z * r.z - p.sigma2;
     const V v2 = r.vx * r.vx + r.vy * r.vy + r.vz * r.vz;
     const auto ok = (bb < 0) & (c < -2 * bb * p.horizon) & (bb * bb - v2 * c > 0);
-#pragma GCC unroll 4
     for (int l = 0; l < kLanes; ++l) {
       out.m[np] = m + l;
       out.b[np] = bb[l];
@@ -323,72 +275,36 @@ ENGINE_LANE_CLONES int Engine::Lanes::pass(const Probe& p, const SlotState* __re
   return np;
 }
 
-template <bool Shifted>
-ENGINE_LANE_CLONES int Engine::Lanes::near(const Centre& c, const Centre* __restrict centre,
-                                           const int* __restrict slot,
-                                           const std::uint8_t* __restrict code,
-                                           const double* __restrict shift4, int n, double reach2,
-                                           int* __restrict out) {
-  using V = Vec;
-  int np = 0;
-  for (int m = 0; m < n; m += kLanes) {
-    V row[kLanes], sh[kLanes];
-#pragma GCC unroll 4
-    for (int l = 0; l < kLanes; ++l) {
-      load4(row[l], &centre[slot[m + l]].x);
-      if constexpr (Shifted) load4(sh[l], shift4 + 4 * code[m + l]);
-    }
-    V x, y, z, rest;
-    transpose4(row, x, y, z, rest);
-    if constexpr (Shifted) {
-      V sx, sy, sz;
-      transpose4(sh, sx, sy, sz, rest);
-      x += sx, y += sy, z += sz;
-    }
-    x = c.x - x, y = c.y - y, z = c.z - z;
-    const auto ok = x * x + y * y + z * z < reach2;
-#pragma GCC unroll 4
-    for (int l = 0; l < kLanes; ++l) {
-      out[np] = m + l;
-      np += static_cast<int>(ok[l] & 1);
-    }
-  }
-  return np;
-}
-
 // ---------------------------------------------------------------------------------------------
 // Prediction.
 
-// The time k leaves its shell: the exact root of |o + v t| = rho (o = r - centre) without
-// gravity; with gravity a time before the exit, the earlier of the straight flight to
-// (1 - kGravityShare) rho and a fall of kGravityShare rho (the exit event then makes a new list
-// only if the sphere is far from its centre, process_exit).
-void Engine::predict_exit(int k) {
-  t_exit_[k] = kNever;
+void Engine::predict_crossing(int k) {
+  t_cell_[k] = kNever;
   if (!cfg_.pairs) return;
-  const Vec3 o = position(k) - centre_[k].r(), v = velocity(k);
-  const double radius = cfg_.g > 0 ? (1 - kGravityShare) * rho_ : rho_;
-  const double a = norm2(v), b = dot(o, v), c = norm2(o) - radius * radius;
-  double dt = kNever;
-  if (c >= 0)
-    dt = 0;  // at the shell (round-off) or, with gravity, beyond the straight flight's radius
-  else if (a > 0) {
-    const double root = std::sqrt(b * b - a * c);  // b^2 - a c > b^2 >= 0
-    dt = b > 0 ? -c / (b + root) : (root - b) / a;
+  const auto c = grid_.coords(s_[k].cell);
+  const Vec3 r = position(k), v = velocity(k);
+  for (int axis = 0; axis < 3; ++axis) {
+    const double lo = grid_.lower_face(axis, c[axis]), hi = grid_.upper_face(axis, c[axis]);
+    const double x = component(r, axis), vel = component(v, axis);
+    int side = 0;
+    const double dt = axis == 2 && cfg_.g > 0 ? parabolic_exit_time(x, vel, cfg_.g, lo, hi, side)
+                                              : linear_exit_time(x, vel, lo, hi, side);
+    if (now_ + dt < t_cell_[k]) {
+      t_cell_[k] = now_ + dt;
+      axis_[k] = static_cast<std::int8_t>(axis);
+      side_[k] = static_cast<std::int8_t>(side);
+    }
   }
-  if (cfg_.g > 0) dt = std::min(dt, std::sqrt(2 * kGravityShare * rho_ / cfg_.g));
-  t_exit_[k] = now_ + dt;
-  if (t_exit_[k] >= t_limit_) t_exit_[k] = kNever;
+  if (t_cell_[k] >= t_limit_) t_cell_[k] = kNever;
 }
 
-// The floor contact is searched up to the exit only, and only when the shell reaches down to
-// where a sphere can touch the floor (a centre at most A + d/2 above the mean floor): every
-// exit searches again.
+// The floor contact is searched up to the next crossing only: a particle that leaves the
+// bottom layer cannot touch the floor before it returns, and every crossing searches again.
 void Engine::predict_floor(int k) {
   if (!cfg_.has_floor) return;
   t_floor_[k] = kNever;
-  if (cfg_.pairs && centre_[k].z - rho_test_ > floor_.A() + 0.5 * cfg_.d) return;
-  const double bound = std::min(t_exit_[k], t_limit_);
+  if (cfg_.pairs && !grid_.bottom_layer(s_[k].cell)) return;
+  const double bound = std::min(t_cell_[k], t_limit_);
   const double tf = floor_.contact_time(now_, s_[k].z, s_[k].vz, bound);
   if (tf < bound) t_floor_[k] = tf;
 }
@@ -411,25 +327,29 @@ void Engine::take_cell_slow(int c, std::uint8_t code) {
   cand_.n = m;
 }
 
-// Candidates: the slots of the 27-cell stencil of `cell`, each with the code of its cell's
-// image shift (CellGrid::image_shift; written only when some cell is shifted). A cell's block
-// is copied whole, so there is no branch per member. Interior cells (no periodic wrap, no
+// Candidates: the slots of the 27-cell stencil of `cell`, or (face_axis >= 0) of the 9 cells
+// that became adjacent after a move along face_axis by face_side, each with the code of its
+// cell's image shift (CellGrid::image_shift; written only when some cell is shifted). A
+// cell's block is copied whole, so there is no branch per member, and its first records are
+// prefetched, so that the search finds them in the cache. Interior cells (no periodic wrap, no
 // missing layer: the usual case) take fixed offsets and need no shifts. The count and the
 // destination stay in locals: a member would be reloaded after every copy (it may alias).
-void Engine::gather(int cell) {
+void Engine::gather(int cell, int face_axis, int face_side) {
   int n = 0;
   int* slots = cand_.slot.data();
   std::uint8_t* codes = cand_.code.data();
   const int* counts = grid_.counts();
   const int* blocks = grid_.member_blocks();
-  const Centre* centres = centre_.data();
+  const SlotState* st = s_.data();
+  const bool blocks_of_8 = grid_.capacity() == 8;
   const auto take = [&](int c, std::uint8_t code, bool write_code) {
     const int count = counts[c];
-    if (count <= 8) [[likely]] {
+    if (blocks_of_8 && count <= 8) [[likely]] {
       const int* block = blocks + 8 * static_cast<std::ptrdiff_t>(c);
       std::memcpy(slots + n, block, 8 * sizeof(int));
       if (write_code) std::memset(codes + n, code, 8);
-      __builtin_prefetch(centres + block[0]);  // a stale entry is still a valid slot
+      __builtin_prefetch(st + block[0]);  // a stale entry is still a valid slot
+      __builtin_prefetch(st + block[1]);
       n += count;
       return;
     }
@@ -439,152 +359,62 @@ void Engine::gather(int cell) {
     slots = cand_.slot.data();
     codes = cand_.code.data();
   };
-  static_assert(CellGrid::kBlock == 8);
   cand_.shifted = !grid_.interior(cell);
   if (!cand_.shifted) {
-    // The 9 rows of 3 cells lie far apart in memory at large N: ask for all their counts and
-    // blocks before the first copy waits on one.
-    for (int q = 0; q < 27; q += 3) {
-      const int row = cell + grid_.stencil_offset(q);
-      __builtin_prefetch(counts + row);
-      __builtin_prefetch(blocks + 8 * static_cast<std::ptrdiff_t>(row));
-      __builtin_prefetch(blocks + 8 * static_cast<std::ptrdiff_t>(row) + 16);
-    }
-    for (int q = 0; q < 27; ++q) take(cell + grid_.stencil_offset(q), 0, false);
+    if (face_axis < 0) {
+      // The 9 rows of 3 cells lie far apart in memory at large N: ask for all their counts and
+      // blocks before the first copy waits on one.
+      for (int q = 0; q < 27; q += 3) {
+        const int row = cell + grid_.stencil_offset(q);
+        __builtin_prefetch(counts + row);
+        __builtin_prefetch(blocks + 8 * static_cast<std::ptrdiff_t>(row));
+        __builtin_prefetch(blocks + 8 * static_cast<std::ptrdiff_t>(row) + 16);
+      }
+      for (int q = 0; q < 27; ++q) take(cell + grid_.stencil_offset(q), 0, false);
+    } else
+      for (int q = 0; q < 9; ++q) take(cell + grid_.face_offset(face_axis, face_side, q), 0, false);
   } else {
-    grid_.for_each_searched_cell(
-        cell, [&](int c, int code) { take(c, static_cast<std::uint8_t>(code), true); });
+    grid_.for_each_searched_cell(cell, face_axis, face_side, [&](int c, int code) {
+      take(c, static_cast<std::uint8_t>(code), true);
+    });
   }
   cand_.n = n;
 }
 
-// Whether the shells of k and of j's image (shifted by code) are near enough that their
-// spheres can touch: centres less than d + 2 rho apart (as Lanes::near computes it).
-bool Engine::shells_meet(int k, int j, std::uint8_t code) const {
-  const Vec3& s = grid_.image_shift(code);
-  const Centre &a = centre_[k], &b = centre_[j];
-  const double x = a.x - (b.x + s.x), y = a.y - (b.y + s.y), z = a.z - (b.z + s.z);
-  return x * x + y * y + z * z < reach2_;
-}
-
-// The image of k's position inside the periodic box (a sphere leaves its shell at most rho
-// outside the box, but states given to the engine may lie farther out).
-void Engine::wrap_into_box(int k) {
-  const auto wrap = [](double& x, double L) {
-    if (!std::isfinite(x)) throw std::logic_error("engine: a position is not finite");
-    while (x < 0) x += L;
-    while (x >= L) x -= L;
-  };
-  wrap(s_[k].x, cfg_.box.x);
-  wrap(s_[k].y, cfg_.box.y);
-  if (cfg_.periodic_z) wrap(s_[k].z, cfg_.box.z);
-}
-
-// The candidates gathered around k's centre whose shells meet k's, by their index in cand_ (k
-// itself among them), in cand_.pass.
-int Engine::near_centre(int k) {
+// The first pass of search_candidates: the candidates that may touch slot k within the
+// horizon go to cand_.pass with their b = dr.dv, c = |dr|^2 - d^2 and v2 = |dv|^2, with no
+// branch per candidate: approaching (b < 0), near enough to touch within the horizon, and on a
+// path that meets (the discriminant of pair_contact_time_of); j == k (b = 0) never passes.
+template <bool Gravity, bool Shifted>
+int Engine::first_pass(int k, double horizon) {
   const int n = cand_.n;
-  for (int m = n; m < n + kLanes - 1; ++m) {  // pad with k itself, unshifted
+  for (int m = n; m < n + kLanes - 1; ++m) {  // pad with k itself, unshifted: it never passes
     cand_.slot[m] = k;
     cand_.code[m] = CellGrid::kNoShift;
   }
-  work_.list_tests += n;
-  const auto near = cand_.shifted ? Lanes::near<true> : Lanes::near<false>;
-  return near(centre_[k], centre_.data(), cand_.slot.data(), cand_.code.data(),
-              grid_.image_shifts4(), n, reach2_, cand_.pass.data());
-}
-
-// k's new shell, centred on its position now: k leaves its old partners' lists, takes the
-// centre's cell and finds its partners in the 27 cells around it, entering their lists too.
-void Engine::make_list(int k) {
-  const int n_old = lists_.size(k);
-  old_.assign(lists_.entries(k), lists_.entries(k) + n_old);
-  // Each old partner's list is a line elsewhere in memory: ask for all before the first waits.
-  for (const std::uint32_t e : old_) lists_.prefetch(NeighbourLists::slot_of(e));
-  for (const std::uint32_t e : old_) lists_.remove(NeighbourLists::slot_of(e), k);
-  lists_.clear(k);
-  wrap_into_box(k);
-  const Vec3 r = position(k);
-  centre_[k] = {r.x, r.y, r.z};
-  const int cell = grid_.cell_of(r);
-  if (cell != s_[k].cell) {
-    grid_.remove(k, s_[k].cell);
-    grid_.insert(k, cell);
-    s_[k].cell = cell;
-  }
-  gather(cell);
-  const int np = near_centre(k);
-  for (int q = 0; q < np; ++q) {
-    const int m = cand_.pass[q], j = cand_.slot[m];
-    if (j == k) continue;
-    const auto code = cand_.shifted ? cand_.code[m] : std::uint8_t{CellGrid::kNoShift};
-    lists_.add(k, j, code);
-    lists_.add(j, k, CellGrid::opposite(code));
-  }
-}
-
-// Every list anew from the centres (each pair entered once, by its lower slot; with 3 cells
-// along an axis a slot may be gathered twice, but only one of its images can meet the shell).
-void Engine::build_all_lists() {
-  for (int k = 0; k < size(); ++k) lists_.clear(k);
-  for (int k = 0; k < size(); ++k) {
-    gather(s_[k].cell);
-    const int np = near_centre(k);
-    for (int q = 0; q < np; ++q) {
-      const int m = cand_.pass[q], j = cand_.slot[m];
-      if (j <= k) continue;
-      const auto code = cand_.shifted ? cand_.code[m] : std::uint8_t{CellGrid::kNoShift};
-      lists_.add(k, j, code);
-      lists_.add(j, k, CellGrid::opposite(code));
-    }
-  }
-}
-
-// The first pass of search_candidates: the list partners that may touch slot k within the
-// horizon go to cand_.pass (their index in the list) with their b = dr.dv, c = |dr|^2 - d^2
-// and v2 = |dv|^2, with no branch per candidate: approaching (b < 0), near enough to touch
-// within the horizon, and on a path that meets (the discriminant of pair_contact_time_of).
-template <bool Gravity, bool Shifted>
-int Engine::first_pass(int k, double horizon) {
-  const int n = lists_.size(k);
-  if (static_cast<std::size_t>(n + kLanes) > cand_.pass.size()) {
-    cand_.slot.resize(static_cast<std::size_t>(n + kLanes));
-    cand_.code.resize(cand_.slot.size());
-    cand_.resize_results();
-  }
   const Lanes::Probe probe{s_[k], now_, cfg_.g, sigma2_, horizon};
-  const auto pad = static_cast<std::uint32_t>(k) << NeighbourLists::kCodeBits | CellGrid::kNoShift;
   return Lanes::pass<Gravity, Shifted>(
-      probe, s_.data(), lists_.entries(k), n, pad, grid_.image_shifts4(),
+      probe, s_.data(), cand_.slot.data(), cand_.code.data(), grid_.image_shifts(), n,
       {cand_.pass.data(), cand_.b.data(), cand_.c.data(), cand_.v2.data()});
 }
 
-// Keeps the kPairEntries earliest collisions of slot k with its list partners in its sorted
-// list. First pass: the cheap rejection (first_pass). Second pass: the contact times of the
-// rest from the first pass's invariants, against the bound that tightens as the list fills. A
-// collision already listed (the same partner, its counter unchanged: a search after an exit
-// meets the old partners again) is not listed twice.
-template <bool Gravity>
+// Keeps the kPairEntries earliest collisions of slot k with the gathered candidates in its
+// sorted list. First pass: the cheap rejection (first_pass). Second pass: the contact times of
+// the rest from the first pass's invariants, against the bound that tightens as the list fills.
+template <bool Gravity, bool Shifted>
 void Engine::search_candidates(int k) {
-  const int n = lists_.size(k);
-  work_.pair_tests += n;
+  work_.pair_tests += cand_.n;
   double bound = pair_bound(k);
   const double horizon = bound - now_;
-  const int np = lists_.shifted(k) ? first_pass<Gravity, true>(k, horizon)
-                                   : first_pass<Gravity, false>(k, horizon);
+  const int np = first_pass<Gravity, Shifted>(k, horizon);
   work_.roots += np;
   PairEntry* list = &pairs_[k * kPairEntries];
-  const std::uint32_t* entry = lists_.entries(k);
   for (int q = 0; q < np; ++q) {
     const double dt = pair_contact_time_of(cand_.b[q], cand_.c[q], cand_.v2[q], bound - now_);
     if (!(now_ + dt < bound)) continue;
-    const int j = NeighbourLists::slot_of(entry[cand_.pass[q]]);
-    const PairEntry e{now_ + dt, j, s_[j].counter};
-    bool listed = false;
-    for (int f = 0; f < kPairEntries; ++f)
-      listed |= list[f].partner == j && list[f].counter == e.counter;
-    if (listed) continue;
     // Insert in the sorted list; an equal time keeps the earlier entry first.
+    const int j = cand_.slot[cand_.pass[q]];
+    const PairEntry e{now_ + dt, j, s_[j].counter};
     int at = kPairEntries - 1;
     while (at > 0 && e.t < list[at - 1].t) {
       list[at] = list[at - 1];
@@ -597,18 +427,22 @@ void Engine::search_candidates(int k) {
 }
 
 void Engine::search(int k) {
-  cfg_.g != 0 ? search_candidates<true>(k) : search_candidates<false>(k);
+  const bool sh = cand_.shifted;
+  if (cfg_.g != 0)
+    sh ? search_candidates<true, true>(k) : search_candidates<true, false>(k);
+  else
+    sh ? search_candidates<false, true>(k) : search_candidates<false, false>(k);
 }
 
 void Engine::predict(int k) {
   ++work_.predictions;
-  predict_exit(k);
+  predict_crossing(k);
   predict_floor(k);
   PairEntry* list = &pairs_[k * kPairEntries];
   for (int e = 0; e < kPairEntries; ++e) list[e] = PairEntry{};
   truncated_[k] = 0;
   if (cfg_.pairs) {
-    work_.list_entries += lists_.size(k);
+    gather(s_[k].cell, -1, 0);
     search(k);
   }
   schedule(k);
@@ -623,8 +457,8 @@ void Engine::process(int k) {
     case EventKind::pair:
       process_pair(k);
       return;
-    case EventKind::exit:
-      process_exit(k);
+    case EventKind::cell:
+      process_cell(k);
       return;
     case EventKind::floor:
       process_floor(k);
@@ -680,18 +514,22 @@ void Engine::process_pair(int k) {
   predict(j);
 }
 
-void Engine::process_exit(int k) {
+void Engine::process_cell(int k) {
   advance(k, now_);
-  ++counts_.exit;
-  if (cfg_.g > 0 && norm2(position(k) - centre_[k].r()) < 0.25 * rho_ * rho_) {
-    // The bound of the fall came first with the sphere still near its centre: keep the list.
-    predict_exit(k);
-    schedule(k);
-    return;
-  }
-  make_list(k);
-  predict_exit(k);
+  const int axis = axis_[k], side = side_[k];
+  double shift = 0;
+  const int to = grid_.neighbour(s_[k].cell, axis, side, shift);
+  if (axis == 0) s_[k].x += shift;
+  if (axis == 1) s_[k].y += shift;
+  if (axis == 2) s_[k].z += shift;
+  grid_.remove(k, s_[k].cell);
+  grid_.insert(k, to);
+  s_[k].cell = to;
+  ++counts_.cell;
+  predict_crossing(k);
   predict_floor(k);
+  ++work_.face_searches;
+  gather(to, axis, side);
   search(k);
   schedule(k);
 }
@@ -784,16 +622,11 @@ void Engine::predict_all(double t_limit) {
   const int N = size();
   for (int k = 0; k < N; ++k) advance(k, now_);
   if (cfg_.pairs) {
-    for (int k = 0; k < N; ++k) {
-      wrap_into_box(k);
-      s_[k].cell = grid_.cell_of(position(k));
-    }
+    for (int k = 0; k < N; ++k) s_[k].cell = grid_.cell_of(position(k));
     sort_slots();
     grid_.clear();
     // Insert in reverse so that each cell lists its slots in increasing order.
     for (int k = N - 1; k >= 0; --k) grid_.insert(k, s_[k].cell);
-    for (int k = 0; k < N; ++k) centre_[k] = {s_[k].x, s_[k].y, s_[k].z};
-    build_all_lists();
   }
   for (int k = 0; k < N; ++k) predict(k);
   std::vector<double> times(N + 1);
@@ -806,9 +639,8 @@ double Engine::bytes_per_particle() const {
   if (size() == 0) return 0;
   const auto vec = [](const auto& v) { return static_cast<double>(v.capacity() * sizeof(v[0])); };
   const double total =
-      vec(s_) + vec(t_last_) + vec(id_) + vec(slot_) + vec(t_exit_) + vec(t_floor_) +
-      vec(centre_) + static_cast<double>(lists_.bytes()) + vec(pairs_) +
-      vec(truncated_) + static_cast<double>(grid_.bytes()) +
+      vec(s_) + vec(t_last_) + vec(id_) + vec(slot_) + vec(t_cell_) + vec(t_floor_) + vec(axis_) +
+      vec(side_) + vec(pairs_) + vec(truncated_) + static_cast<double>(grid_.bytes()) +
       static_cast<double>(cand_.slot.capacity() * (2 * sizeof(int) + 1 + 3 * sizeof(double))) +
       static_cast<double>(queue_.bytes());
   return total / size();
@@ -826,9 +658,6 @@ void Engine::check_slot(int k) const {
                            number_text(ri.z - 0.5 * cfg_.d - floor_.surface(now_)) + ")");
   }
   if (!cfg_.pairs) return;
-  if (norm(ri - centre_[k].r()) > rho_test_)
-    throw std::logic_error("validation: particle " + std::to_string(id_[k]) +
-                           " outside its shell at t = " + number_text(now_));
   for_each_neighbour(k, [&](int j, const Vec3&) {
     const double dist = norm(separation(ri, position_of_slot(j, now_)));
     if (dist < cfg_.d - tol) {
@@ -837,32 +666,6 @@ void Engine::check_slot(int k) const {
                              " at t = " + number_text(now_));
     }
   });
-}
-
-// k's list against the shells of the 27 cells around its centre: every shell that meets k's is
-// in the list with the code of its image, and k is in that partner's list with the opposite.
-std::string Engine::check_list(int k) const {
-  const auto has = [&](int a, int b, std::uint8_t code) {
-    for (int m = 0; m < lists_.size(a); ++m)
-      if (lists_.entries(a)[m] == (static_cast<std::uint32_t>(b) << NeighbourLists::kCodeBits | code))
-        return true;
-    return false;
-  };
-  int expected = 0;
-  std::string err;
-  grid_.for_each_searched_cell(s_[k].cell, [&](int c, int code) {
-    grid_.for_each_member(c, [&](int j) {
-      const auto u = static_cast<std::uint8_t>(code);
-      if (j == k || !err.empty() || !shells_meet(k, j, u)) return;
-      ++expected;
-      if (!has(k, j, u) || !has(j, k, CellGrid::opposite(u)))
-        err = "particles " + std::to_string(id_[k]) + " and " + std::to_string(id_[j]) +
-              ": shells meet but the lists miss them";
-    });
-  });
-  if (err.empty() && expected != lists_.size(k))
-    err = "particle " + std::to_string(id_[k]) + ": its list holds partners whose shells do not meet";
-  return err;
 }
 
 std::string Engine::validate_all(double t) const {
@@ -881,7 +684,6 @@ std::string Engine::validate_all(double t) const {
     });
     if (partner >= 0)
       return "particles " + std::to_string(id) + " and " + std::to_string(partner) + " overlap";
-    if (const auto err = check_list(k); !err.empty()) return err;
   }
   return "";
 }

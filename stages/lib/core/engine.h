@@ -1,23 +1,15 @@
 // The event-driven engine for smooth inelastic hard spheres (docs/PHYSICS.md section 3).
 //
 // Composed per scene from the parts it uses: gravity (parabolic flight along -z), periodic x and
-// y (and z in the box), the exact sinusoidal floor, pair collisions through neighbour lists, the
-// TC model. Lazy updates: each particle keeps the time of its stored state.
+// y (and z in the box), the exact sinusoidal floor, pair collisions through a cell grid, the TC
+// model. Lazy updates: each particle keeps the time of its stored state.
 //
-// Neighbour lists. Each particle owns a shell, a ball of radius rho (EngineConfig::shell)
-// centred where it was when its list was made; its list holds every particle whose shell centre
-// is less than d + 2 rho from its own, so that the two spheres can touch only if both are in
-// their lists while both stay inside their shells (NeighbourLists). A particle's collisions are
-// searched among its list partners only, and it makes a new list when it leaves its shell (the
-// exit event): the cell grid files the shell centres, in cells of width at least d + 2 rho, so
-// the new partners are in the 27 cells around the new centre.
-//
-// Events. Each particle keeps its shell exit, its next floor contact and the two earliest pair
-// collisions found with its partners; the earliest of these is its key in an indexed heap. A
-// pair entry carries the partner's collision counter, so an entry made stale by the partner's
-// later collision is dropped in O(1) and the next entry takes its place: only when both are
-// gone is the particle predicted anew. An exit changes no velocity, so the pair entries stay
-// valid across it and only the partners new to the list are searched.
+// Events. Each particle keeps its next cell crossing, its next floor contact and the two
+// earliest pair collisions found with its candidates; the earliest of these is its key in an
+// indexed heap. A pair entry carries the partner's collision counter, so an entry made stale
+// by the partner's later collision is dropped in O(1) and the next entry takes its place: only
+// when both are gone is the particle predicted anew. A cell crossing changes no velocity, so
+// the pair entries stay valid across it and only the 9 newly adjacent cells are searched.
 // Slot N of the heap belongs to the caller (sampling, ticks): run_until(t) processes events
 // until that slot is due.
 //
@@ -37,7 +29,6 @@
 #include "core/cell_grid.h"
 #include "core/event_queue.h"
 #include "core/floor.h"
-#include "core/neighbour_lists.h"
 #include "core/vec3.h"
 
 namespace core {
@@ -58,9 +49,6 @@ struct EngineConfig {
   double floor_A = 0, floor_omega = 0, floor_phase = 0;
   bool flat_floor = false;  // Floor's flat approximation (the speed-error study)
   double z_top = 0;         // top of the cell grid (leidenfrost); cells above are open-ended
-  // Radius of the neighbour-list shells in diameters; smaller where the periodic box is too
-  // narrow for 3 cells of width d + 2 rho (docs/SPEED.md: how it was chosen).
-  double shell = 1.0 / 3;
 };
 
 // One particle's state as the engine's callers see it (initial states, checkpoints, tests).
@@ -69,10 +57,10 @@ struct Particle {
   double t = 0;               // time of the stored state (lazy update)
   double t_last = -1e300;     // time of the last collision (TC model)
   std::uint32_t counter = 0;  // number of velocity changes, for stale-event detection
-  int cell = 0;               // the cell of its shell's centre
+  int cell = 0;
 };
 
-enum class EventKind : std::uint8_t { none, pair, exit, floor };
+enum class EventKind : std::uint8_t { none, pair, cell, floor };
 const char* event_kind_name(EventKind kind);
 
 // A particle's scheduled event as the callers see it (partner as a particle id).
@@ -81,20 +69,20 @@ struct Event {
   int partner = -1;
   std::uint32_t partner_counter = 0;
   EventKind kind = EventKind::none;
+  std::int8_t axis = 0, side = 0;  // cell crossings
 };
 
 struct EventCounts {
-  std::int64_t pair = 0, floor = 0, exit = 0, stale = 0, elastic_tc = 0;
-  std::int64_t total() const { return pair + floor + exit + stale; }
+  std::int64_t pair = 0, floor = 0, cell = 0, stale = 0, elastic_tc = 0;
+  std::int64_t total() const { return pair + floor + cell + stale; }
 };
 
 // What the engine did, for the benchmark (not part of the state: a resumed run counts anew).
 struct WorkCounts {
-  std::int64_t pair_tests = 0;    // candidate partners tested
-  std::int64_t roots = 0;         // candidates that passed the cheap rejection
-  std::int64_t predictions = 0;   // full predictions (after a velocity change, at ticks)
-  std::int64_t list_tests = 0;    // shell centres tested while making lists
-  std::int64_t list_entries = 0;  // list sizes summed over the full predictions
+  std::int64_t pair_tests = 0;     // candidate partners tested
+  std::int64_t roots = 0;          // candidates that passed the cheap rejection
+  std::int64_t predictions = 0;    // full predictions (after a velocity change, at ticks)
+  std::int64_t face_searches = 0;  // searches of the 9 new cells after a crossing
 };
 
 // Compensated (Neumaier) sum: cumulative energies stay exact to round-off over 1e9 terms.
@@ -164,9 +152,8 @@ class Engine {
   std::string validate_all(double t) const;
 
   Event event(int id) const;
-  // Bytes of engine state per particle (arrays, events, heap, cells, lists), for the benchmark.
+  // Bytes of engine state per particle (arrays, events, heap, cell lists), for the benchmark.
   double bytes_per_particle() const;
-  double shell() const { return rho_; }  // the shell radius in use
 
  private:
   // A pair entry: collision with the particle in slot `partner` at time t, valid while that
@@ -180,24 +167,19 @@ class Engine {
 
   void process(int k);
   void process_pair(int k);
-  void process_exit(int k);
+  void process_cell(int k);
   void process_floor(int k);
   void advance(int k, double t);
-  void predict(int k);                               // everything anew (after a velocity change)
-  void predict_exit(int k);                          // t_exit_
-  void predict_floor(int k);                         // t_floor_, bounded by the exit
-  void wrap_into_box(int k);                         // the periodic image inside the box
-  void make_list(int k);                             // new shell, its partners found
-  void build_all_lists();                            // every list from scratch (predict_all)
-  void gather(int cell);                             // fills cand_ from the 27 cells
-  void take_cell_slow(int cell, std::uint8_t code);  // appends a cell beyond its block
-  bool shells_meet(int k, int j, std::uint8_t code) const;
-  void search(int k);  // pair entries with k's list partners
-  template <bool Gravity>
+  void predict(int k);                                  // everything anew (after a velocity change)
+  void predict_crossing(int k);                         // t_cell_, axis_, side_
+  void predict_floor(int k);                            // t_floor_, bounded by the crossing
+  void gather(int cell, int face_axis, int face_side);  // fills cand_
+  void take_cell_slow(int cell, std::uint8_t code);     // appends a cell beyond its block
+  void search(int k);                                   // pair entries with the gathered cand_
+  template <bool Gravity, bool Shifted>
   void search_candidates(int k);
   template <bool Gravity, bool Shifted>
   int first_pass(int k, double horizon);  // the candidates past the cheap rejection
-  int near_centre(int k);                 // the gathered candidates within reach of k's shell
   void schedule(int k) { queue_.update(k, next_time(k)); }
   double next_time(int k) const;
   EventKind next_kind(int k) const;
@@ -209,7 +191,6 @@ class Engine {
   Vec3 position_of_slot(int k, double t) const;
   Vec3 separation(const Vec3& a, const Vec3& b) const;  // minimum image of a - b
   void check_slot(int k) const;
-  std::string check_list(int k) const;  // "" when k's list is that of its shell
   template <class F>
   void for_each_neighbour(int k, F&& f) const;  // f(slot j, shift of j's image)
 
@@ -229,13 +210,7 @@ class Engine {
     int cell = 0;
   };
   std::vector<SlotState> s_;
-  // A shell centre, padded to 4 doubles for loads of whole vectors.
-  struct alignas(32) Centre {
-    double x = 0, y = 0, z = 0, pad = 0;
-    Vec3 r() const { return {x, y, z}; }
-  };
-  // The first pass of a search and the shell test of a new list, a few candidates at a time
-  // (engine.cpp).
+  // The first pass of a search, a few candidates at a time (engine.cpp).
   static constexpr int kLanes = 4;
   struct Lanes {
     using Vec = double __attribute__((vector_size(kLanes * sizeof(double))));
@@ -248,35 +223,20 @@ class Engine {
       int* m;
       double *b, *c, *v2;
     };
-    // List entries 0..n-1 (slot << 5 | code), those from n up to the lane group's end read
-    // as `pad` (the searching slot itself, unshifted: it never passes); shift4: 4 doubles per
-    // code (CellGrid::image_shifts4), read only when Shifted.
     template <bool Gravity, bool Shifted>
-    static int pass(const Probe& p, const SlotState* st, const std::uint32_t* entry, int n,
-                    std::uint32_t pad, const double* shift4, Passed out);
-    // The indices of the gathered candidates (slot[m], image code[m]) whose shell centre is
-    // less than sqrt(reach2) from c; slot and code are padded to the lane group's end.
-    template <bool Shifted>
-    static int near(const Centre& c, const Centre* centre, const int* slot,
-                    const std::uint8_t* code, const double* shift4, int n, double reach2,
-                    int* out);
+    static int pass(const Probe& p, const SlotState* st, const int* slot, const std::uint8_t* code,
+                    const Vec3* shift, int n, Passed out);
   };
   std::vector<double> t_last_;  // with the TC model only (t_c > 0)
   std::vector<int> id_;         // id_[k]: the particle in slot k
   std::vector<int> slot_;       // slot_[id]: the slot of particle id
   // Slot arrays: events.
-  std::vector<double> t_exit_, t_floor_;  // t_floor_ with a floor only
-  // Neighbour lists: the shell centres and the lists; the old list while a list is remade.
-  std::vector<Centre> centre_;
-  NeighbourLists lists_;
-  std::vector<std::uint32_t> old_;
-  double rho_ = 0.25;       // shell radius
-  double rho_test_ = 0.25;  // the radius the list test uses: rho and a margin for round-off
-  double reach2_ = 2.25;    // (d + 2 rho_test)^2
+  std::vector<double> t_cell_, t_floor_;  // t_floor_ with a floor only
+  std::vector<std::int8_t> axis_, side_;
   std::vector<PairEntry> pairs_;         // kPairEntries per slot, sorted by time
   std::vector<std::uint8_t> truncated_;  // the slot's list has been full (see pair_bound)
-  // Scratch: the candidates of a new list, their slots and the codes of their image shifts;
-  // the list partners past the first pass of a search, with their invariants.
+  // Scratch of one search: the candidates' slots and the codes of their image shifts; those
+  // past the first pass with their invariants.
   struct Candidates {
     std::vector<int> slot, pass;
     std::vector<std::uint8_t> code;

@@ -76,7 +76,7 @@ struct RunRecord {
   double t_eq = 0, t_meas = 0, t_end = 0;
   double wall_s = 0;
   double energy_balance_rel_err = 0;
-  std::map<std::string, std::int64_t> events;  // counts by kind: "pair", "floor", "exit", ...
+  std::map<std::string, std::int64_t> events;  // counts by kind: "pair", "floor", "cell", ...
   std::int64_t event_count(const std::string& kind) const {
     const auto it = events.find(kind);
     return it == events.end() ? 0 : it->second;

@@ -1,6 +1,5 @@
 #include "core/simulation.h"
 
-#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -29,7 +28,6 @@ EngineConfig engine_config(const RunParams& p) {
   const auto& s = p.system;
   EngineConfig c;
   c.d = s.d;
-  if (const char* e = std::getenv("ENGINE_SHELL")) c.shell = std::atof(e);  // TUNING ONLY
   c.mass = s.d * s.d * s.d;
   c.r = s.r;
   c.r_wall = s.r_wall;
@@ -270,7 +268,7 @@ double Simulation::energy_balance_error() const {
 
 void Simulation::fill_record_attributes() {
   const auto& c = engine_->counts();
-  record_.events = {{"pair", c.pair},   {"floor", c.floor},           {"exit", c.exit},
+  record_.events = {{"pair", c.pair},   {"floor", c.floor},           {"cell", c.cell},
                     {"stale", c.stale}, {"elastic_tc", c.elastic_tc}, {"total", c.total()}};
   record_.t_end = static_cast<double>(tick_) * dt_tick_;
   record_.energy_balance_rel_err = energy_balance_error();

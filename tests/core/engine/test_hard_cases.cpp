@@ -434,9 +434,9 @@ TEST(HardCaseRoundOff, RandomNearContactPairs) {
 // round-off distance; the TC model turns them into elastic chatter (measured ~2.4e6 events per
 // time unit): time must advance, with no overlap and nobody below the floor (validation on).
 TEST(HardCaseRoundOff, RestingStackOnTheFloor) {
-  auto cfg = floor_config(4, 0, 0, 0, 0.5, 0.5, 1e-5);
-  Engine e(cfg, {make_particle({2, 2, 0.5}, {0, 0, 0}),
-                 make_particle({2, 2, 1.5 - 1e-15}, {0, 0, 0})});
+  auto cfg = floor_config(3, 0, 0, 0, 0.5, 0.5, 1e-5);
+  Engine e(cfg, {make_particle({1.5, 1.5, 0.5}, {0, 0, 0}),
+                 make_particle({1.5, 1.5, 1.5 - 1e-15}, {0, 0, 0})});
   e.set_validation(true);
   const double dt = 0.05;
   e.predict_all(dt);

@@ -158,7 +158,7 @@ void check_state(const Scene& s, std::uint64_t seed, int N, int events, OracleSt
       ev = e.event(slot);
       const bool stale =
           ev.kind == core::EventKind::pair && e.particle(ev.partner).counter != ev.partner_counter;
-      if (ev.kind == core::EventKind::exit || stale) {
+      if (ev.kind == core::EventKind::cell || stale) {
         ++stats.skipped;
         ASSERT_EQ(e.step(), slot);
         continue;
@@ -226,8 +226,7 @@ TEST(Oracle, LeidenfrostNextEventEqualsBruteForce) {
   OracleStats stats;
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
     core::Rng rng(seed, core::RngStream::placement);
-    // 3 or 4 cells of width d + 2h per side; below l = 3.6 the cubes narrow (h < 0.1 d).
-    const double l = 3.1 + 1.9 * rng.uniform();
+    const double l = 3 + 1.2 * rng.uniform();  // 3 or 4 cells per side
     const int N = 3 + static_cast<int>(rng.uniform() * 22);
     // Gamma = A omega^2 / g = 0.1 * 30^2 = 90 (the paper's value); random phase.
     Scene s{floor_config(l, 0.1, 30, 2 * M_PI * rng.uniform()), false};
@@ -246,7 +245,7 @@ TEST(Oracle, BoxNextEventEqualsBruteForce) {
   OracleStats stats;
   for (std::uint64_t seed = 101; seed <= 160; ++seed) {
     core::Rng rng(seed, core::RngStream::placement);
-    const double L = 3.1 + 1.9 * rng.uniform();  // as in the Leidenfrost oracle above
+    const double L = 3 + 1.2 * rng.uniform();
     const int N = 3 + static_cast<int>(rng.uniform() * (L < 3.5 ? 10 : 17));
     Scene s{box_config(L, 0.8), true};
     SCOPED_TRACE("seed " + std::to_string(seed) + ", L = " + std::to_string(L) +
