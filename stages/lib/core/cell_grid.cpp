@@ -76,9 +76,13 @@ CellGrid::CellGrid(const GridConfig& c) : z0_(c.z0), periodic_z_(c.periodic_z) {
       }
   members_.assign(static_cast<std::size_t>(cells()) * cap_, 0);
   build_axis_runs();
-  for (int code = 0; code < 27; ++code)
+  for (int code = 0; code < 27; ++code) {
     shift_[code] = {(code % 3 - 1) * len_[0], (code / 3 % 3 - 1) * len_[1],
                     (code / 9 - 1) * len_[2]};
+    shift4_[code][0] = shift_[code].x;
+    shift4_[code][1] = shift_[code].y;
+    shift4_[code][2] = shift_[code].z;
+  }
 }
 
 void CellGrid::build_axis_runs() {

@@ -106,6 +106,8 @@ class CellGrid {
   static constexpr int kNoShift = 13;
   const Vec3& image_shift(int code) const { return shift_[code]; }
   const Vec3* image_shifts() const { return shift_; }
+  // The same, 4 doubles per code (x, y, z, 0), for loads of whole vectors.
+  const double* image_shifts4() const { return shift4_[0]; }
   // Membership: each cell holds its slots in a fixed-size block (the most centres a cell of its
   // size can hold without overlap, so the block never overflows in a valid state); a cell
   // that holds more (overlapping test states, the open top layer) keeps the rest in a spill
@@ -152,6 +154,7 @@ class CellGrid {
   int stencil_[27] = {};
   std::vector<AxisRun> runs_[3];  // 3 per coordinate: side -1, 0 (all three), +1
   Vec3 shift_[27];
+  alignas(32) double shift4_[27][4] = {};
   int face_[3][2][9] = {};
   std::vector<int> members_;               // cap_ per cell
   std::vector<int> count_;                 // slots in each cell

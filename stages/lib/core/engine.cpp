@@ -1,9 +1,11 @@
 #include "core/engine.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <iterator>
 #include <stdexcept>
+#include <type_traits>
 
 #include "core/geometry.h"
 #include "core/number_text.h"
@@ -239,31 +241,57 @@ inline Motion<T> relative_motion(const A& a, const B& b, T tau, T sx, T sy, T sz
 #define ENGINE_LANE_CLONES
 #endif
 
+namespace {
+using LaneVec = double __attribute__((vector_size(4 * sizeof(double))));
+// Four rows of 4 doubles (one candidate each) to four columns (one quantity each): whole-row
+// loads and shuffles cost fewer instructions than filling lanes one double at a time, and the
+// values are moved, not computed, so the lanes hold what scalar loads would.
+inline void transpose4(const LaneVec (&a)[4], LaneVec& c0, LaneVec& c1, LaneVec& c2,
+                       LaneVec& c3) {
+  using M = long long __attribute__((vector_size(4 * sizeof(long long))));
+  const LaneVec t0 = __builtin_shuffle(a[0], a[1], M{0, 4, 2, 6});  // a0[0] a1[0] a0[2] a1[2]
+  const LaneVec t1 = __builtin_shuffle(a[0], a[1], M{1, 5, 3, 7});  // a0[1] a1[1] a0[3] a1[3]
+  const LaneVec t2 = __builtin_shuffle(a[2], a[3], M{0, 4, 2, 6});
+  const LaneVec t3 = __builtin_shuffle(a[2], a[3], M{1, 5, 3, 7});
+  c0 = __builtin_shuffle(t0, t2, M{0, 1, 4, 5});
+  c1 = __builtin_shuffle(t1, t3, M{0, 1, 4, 5});
+  c2 = __builtin_shuffle(t0, t2, M{2, 3, 6, 7});
+  c3 = __builtin_shuffle(t1, t3, M{2, 3, 6, 7});
+}
+// (By reference: a vector returned by value would change the ABI between the clones.)
+inline void load4(LaneVec& v, const double* p) { std::memcpy(&v, p, sizeof v); }
+}  // namespace
+
 template <bool Gravity, bool Shifted>
 ENGINE_LANE_CLONES int Engine::Lanes::pass(const Probe& p, const SlotState* __restrict st,
                                            const int* __restrict slot,
                                            const std::uint8_t* __restrict code,
-                                           const Vec3* __restrict shift, int n, Passed out) {
+                                           const double* __restrict shift4, int n, Passed out) {
   using V = Vec;
+  static_assert(std::is_same_v<V, LaneVec>);
+  static_assert(offsetof(SlotState, vy) == 4 * sizeof(double));  // rows: x y z vx | vy vz t -
   const SlotState& a = p.a;
   int np = 0;
   for (int m = 0; m < n; m += kLanes) {
-    V bx, by, bz, bvx, bvy, bvz, tb, sx{}, sy{}, sz{};
+    V lo[kLanes], hi[kLanes], sh[kLanes];
+#pragma GCC unroll 4
     for (int l = 0; l < kLanes; ++l) {
       const SlotState& b = st[slot[m + l]];
-      bx[l] = b.x, by[l] = b.y, bz[l] = b.z, bvx[l] = b.vx, bvy[l] = b.vy, bvz[l] = b.vz;
-      tb[l] = b.t;
-      if constexpr (Shifted) {
-        const Vec3& s = shift[code[m + l]];
-        sx[l] = s.x, sy[l] = s.y, sz[l] = s.z;
-      }
+      load4(lo[l], &b.x);
+      load4(hi[l], &b.vy);
+      if constexpr (Shifted) load4(sh[l], shift4 + 4 * code[m + l]);
     }
+    V bx, by, bz, bvx, bvy, bvz, tb, rest, sx{}, sy{}, sz{};
+    transpose4(lo, bx, by, bz, bvx);
+    transpose4(hi, bvy, bvz, tb, rest);
+    if constexpr (Shifted) transpose4(sh, sx, sy, sz, rest);
     const Motion<V> b{bx, by, bz, bvx, bvy, bvz};
     const auto r = relative_motion<Gravity>(a, b, V(p.now - tb), sx, sy, sz, p.g);
     const V bb = r.x * r.vx + r.y * r.vy + r.z * r.vz;
     const V c = r.x * r.x + r.y * r.y + r.z * r.z - p.sigma2;
     const V v2 = r.vx * r.vx + r.vy * r.vy + r.vz * r.vz;
     const auto ok = (bb < 0) & (c < -2 * bb * p.horizon) & (bb * bb - v2 * c > 0);
+#pragma GCC unroll 4
     for (int l = 0; l < kLanes; ++l) {
       out.m[np] = m + l;
       out.b[np] = bb[l];
@@ -394,7 +422,7 @@ int Engine::first_pass(int k, double horizon) {
   }
   const Lanes::Probe probe{s_[k], now_, cfg_.g, sigma2_, horizon};
   return Lanes::pass<Gravity, Shifted>(
-      probe, s_.data(), cand_.slot.data(), cand_.code.data(), grid_.image_shifts(), n,
+      probe, s_.data(), cand_.slot.data(), cand_.code.data(), grid_.image_shifts4(), n,
       {cand_.pass.data(), cand_.b.data(), cand_.c.data(), cand_.v2.data()});
 }
 

@@ -225,7 +225,7 @@ class Engine {
     };
     template <bool Gravity, bool Shifted>
     static int pass(const Probe& p, const SlotState* st, const int* slot, const std::uint8_t* code,
-                    const Vec3* shift, int n, Passed out);
+                    const double* shift4, int n, Passed out);  // shift4: image_shifts4
   };
   std::vector<double> t_last_;  // with the TC model only (t_c > 0)
   std::vector<int> id_;         // id_[k]: the particle in slot k
