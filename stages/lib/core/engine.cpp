@@ -246,8 +246,7 @@ using LaneVec = double __attribute__((vector_size(4 * sizeof(double))));
 // Four rows of 4 doubles (one candidate each) to four columns (one quantity each): whole-row
 // loads and shuffles cost fewer instructions than filling lanes one double at a time, and the
 // values are moved, not computed, so the lanes hold what scalar loads would.
-inline void transpose4(const LaneVec (&a)[4], LaneVec& c0, LaneVec& c1, LaneVec& c2,
-                       LaneVec& c3) {
+inline void transpose4(const LaneVec (&a)[4], LaneVec& c0, LaneVec& c1, LaneVec& c2, LaneVec& c3) {
   using M = long long __attribute__((vector_size(4 * sizeof(long long))));
   const LaneVec t0 = __builtin_shuffle(a[0], a[1], M{0, 4, 2, 6});  // a0[0] a1[0] a0[2] a1[2]
   const LaneVec t1 = __builtin_shuffle(a[0], a[1], M{1, 5, 3, 7});  // a0[1] a1[1] a0[3] a1[3]
@@ -259,7 +258,9 @@ inline void transpose4(const LaneVec (&a)[4], LaneVec& c0, LaneVec& c1, LaneVec&
   c3 = __builtin_shuffle(t1, t3, M{2, 3, 6, 7});
 }
 // (By reference: a vector returned by value would change the ABI between the clones.)
-inline void load4(LaneVec& v, const double* p) { std::memcpy(&v, p, sizeof v); }
+inline void load4(LaneVec& v, const double* p) {
+  std::memcpy(&v, p, sizeof v);
+}
 }  // namespace
 
 template <bool Gravity, bool Shifted>
