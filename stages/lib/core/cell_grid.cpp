@@ -75,7 +75,7 @@ CellGrid::CellGrid(const GridConfig& c) : z0_(c.z0), periodic_z_(c.periodic_z) {
           if (d[axis] != 0) face_[axis][d[axis] > 0][f[axis][d[axis] > 0]++] = off;
       }
   members_.assign(static_cast<std::size_t>(cells()) * cap_, 0);
-  build_axis_runs();
+  build_search_tables();
   for (int code = 0; code < 27; ++code) {
     shift_[code] = {(code % 3 - 1) * len_[0], (code / 3 % 3 - 1) * len_[1],
                     (code / 9 - 1) * len_[2]};
@@ -85,24 +85,62 @@ CellGrid::CellGrid(const GridConfig& c) : z0_(c.z0), periodic_z_(c.periodic_z) {
   }
 }
 
-void CellGrid::build_axis_runs() {
+namespace {
+// The neighbouring coordinates of coordinate k along an axis of n cells, for a search that may
+// wrap or leave the grid: all of k-1, k, k+1 (side = 0) or only k+side, the new face after a
+// move by side. Each as its term of the cell index relative to k's (coordinate change x
+// stride) and the sign of its image shift (-1, 0, +1: the position is shifted by sign x
+// length); coordinates off a non-periodic axis are left out.
+struct AxisRun {
+  int n = 0;
+  int term[3] = {};
+  int sign[3] = {};
+};
+AxisRun axis_run(int k, int n, int stride, bool periodic, int side) {
+  AxisRun run;
+  for (int d = side == 0 ? -1 : side; d <= (side == 0 ? 1 : side); ++d) {
+    int x = k + d, sign = 0;
+    if (x < 0 || x >= n) {
+      if (!periodic) continue;
+      sign = x < 0 ? -1 : 1;
+      x -= sign * n;
+    }
+    run.term[run.n] = (x - k) * stride;
+    run.sign[run.n++] = sign;
+  }
+  return run;
+}
+}  // namespace
+
+// Each edge class's walks, from a coordinate of that class along each axis (the first, one
+// between, the last): z outermost, then y, then x, as for_each_searched_cell promises.
+void CellGrid::build_search_tables() {
   const int stride[3] = {1, n_[0], n_[0] * n_[1]};
-  for (int axis = 0; axis < 3; ++axis) {
-    runs_[axis].assign(3 * static_cast<std::size_t>(n_[axis]), AxisRun{});
-    for (int k = 0; k < n_[axis]; ++k)
-      for (int side = -1; side <= 1; ++side) {
-        AxisRun& run = runs_[axis][3 * static_cast<std::size_t>(k) + (side + 1)];
-        for (int d = side == 0 ? -1 : side; d <= (side == 0 ? 1 : side); ++d) {
-          int x = k + d, sign = 0;
-          if (x < 0 || x >= n_[axis]) {
-            if (!periodic(axis)) continue;
-            sign = x < 0 ? -1 : 1;
-            x -= sign * n_[axis];
-          }
-          run.term[run.n] = x * stride[axis];
-          run.sign[run.n++] = sign;
-        }
-      }
+  tables_.assign(27, {});
+  for (int cls = 0; cls < 27; ++cls) {
+    const int c[3] = {cls % 3, cls / 3 % 3, cls / 9};
+    int k[3];
+    bool exists = true;
+    for (int axis = 0; axis < 3; ++axis) {
+      k[axis] = c[axis] == 0 ? 0 : c[axis] == 2 ? n_[axis] - 1 : 1;
+      exists = exists && edge_class(axis, k[axis]) == c[axis];
+    }
+    if (!exists) continue;  // e.g. no coordinate between the first and the last of 2 cells
+    for (int kind = 0; kind < 7; ++kind) {
+      const int face_axis = kind == 0 ? -1 : (kind - 1) / 2;
+      const int face_side = kind == 0 ? 0 : (kind - 1) % 2 == 0 ? -1 : 1;
+      AxisRun run[3];
+      for (int axis = 0; axis < 3; ++axis)
+        run[axis] = axis_run(k[axis], n_[axis], stride[axis], periodic(axis),
+                             axis == face_axis ? face_side : 0);
+      SearchTable& t = tables_[cls][kind];
+      for (int iz = 0; iz < run[2].n; ++iz)
+        for (int iy = 0; iy < run[1].n; ++iy)
+          for (int ix = 0; ix < run[0].n; ++ix)
+            t.step[t.n++] = {
+                run[2].term[iz] + run[1].term[iy] + run[0].term[ix],
+                kNoShift + run[0].sign[ix] + 3 * run[1].sign[iy] + 9 * run[2].sign[iz]};
+    }
   }
 }
 

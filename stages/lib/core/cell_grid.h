@@ -56,19 +56,6 @@ class CellGrid {
   int stencil_offset(int q) const { return stencil_[q]; }
   int face_offset(int axis, int side, int q) const { return face_[axis][side > 0][q]; }
   int index(int x, int y, int z) const { return (z * n_[1] + y) * n_[0] + x; }
-  // The neighbouring coordinates of coordinate k along an axis, for a search that may wrap or
-  // leave the grid: all of k-1, k, k+1 (side = 0) or only k+side, the new face after a move
-  // by side. Each is given as its term of the cell index (coordinate x stride) and the sign of
-  // its image shift (-1, 0, +1: the position is shifted by sign x length); coordinates off a
-  // non-periodic axis are left out. A searched cell is the sum of one term per axis.
-  struct AxisRun {
-    int n = 0;
-    int term[3] = {};
-    int sign[3] = {};
-  };
-  const AxisRun& axis_run(int axis, int k, int side) const {
-    return runs_[axis][3 * static_cast<std::size_t>(k) + (side + 1)];
-  }
   // Faces [lo, hi) of cell coordinate k along axis; the column's outer layers are open.
   double lower_face(int axis, int k) const {
     if (axis < 2 || periodic_z_) return k * w_[axis];
@@ -91,22 +78,29 @@ class CellGrid {
   // with different images, as it must: both images are within reach.
   template <class F>
   void for_each_searched_cell(int cell, int axis, int side, F&& f) const {
+    const SearchTable& t = search_table(cell, axis, side);
+    for (int q = 0; q < t.n; ++q) f(cell + t.step[q].offset, t.step[q].code);
+  }
+  // The same walk as a table: which cells a search visits, relative to `cell`, depends only on
+  // whether each coordinate is the first, the last or one between (its edge class), so the 27
+  // classes' walks are built once and a search of an edge cell is a loop over a short table.
+  struct SearchStep {
+    int offset = 0;  // searched cell - cell
+    int code = 0;    // its image shift
+  };
+  struct SearchTable {
+    int n = 0;
+    SearchStep step[27];
+  };
+  const SearchTable& search_table(int cell, int axis, int side) const {
     const auto& c = coord_[cell];
-    const auto& X = axis_run(0, c[0], axis == 0 ? side : 0);
-    const auto& Y = axis_run(1, c[1], axis == 1 ? side : 0);
-    const auto& Z = axis_run(2, c[2], axis == 2 ? side : 0);
-    for (int iz = 0; iz < Z.n; ++iz)
-      for (int iy = 0; iy < Y.n; ++iy) {
-        const int row = Z.term[iz] + Y.term[iy];
-        const int row_code = kNoShift + 3 * Y.sign[iy] + 9 * Z.sign[iz];
-        for (int ix = 0; ix < X.n; ++ix) f(row + X.term[ix], row_code + X.sign[ix]);
-      }
+    const int kind = axis < 0 ? 0 : 1 + 2 * axis + (side > 0);
+    return tables_[edge_class(0, c[0]) + 3 * edge_class(1, c[1]) + 9 * edge_class(2, c[2])][kind];
   }
   // The image shift of code kNoShift + sx + 3 sy + 9 sz: (sx Lx, sy Ly, sz Lz).
   static constexpr int kNoShift = 13;
   const Vec3& image_shift(int code) const { return shift_[code]; }
-  const Vec3* image_shifts() const { return shift_; }
-  // The same, 4 doubles per code (x, y, z, 0), for loads of whole vectors.
+  // The shifts, 4 doubles per code (x, y, z, 0), for loads of whole vectors.
   const double* image_shifts4() const { return shift4_[0]; }
   // Membership: each cell holds its slots in a fixed-size block (the most centres a cell of its
   // size can hold without overlap, so the block never overflows in a valid state); a cell
@@ -130,7 +124,8 @@ class CellGrid {
   std::size_t bytes() const;
 
  private:
-  void build_axis_runs();
+  void build_search_tables();
+  int edge_class(int axis, int k) const { return k == 0 ? 0 : k == n_[axis] - 1 ? 2 : 1; }
   // Wraps a periodic cell coordinate into [0, n) and returns the image shift of that cell.
   double wrap_shift(int& k, int axis) const {
     if (k < 0) {
@@ -152,7 +147,7 @@ class CellGrid {
   int cap_ = 8;
   std::vector<std::array<std::int16_t, 4>> coord_;  // x, y, z of each cell, interior flag
   int stencil_[27] = {};
-  std::vector<AxisRun> runs_[3];  // 3 per coordinate: side -1, 0 (all three), +1
+  std::vector<std::array<SearchTable, 7>> tables_;  // by edge class, then search kind
   Vec3 shift_[27];
   alignas(32) double shift4_[27][4] = {};
   int face_[3][2][9] = {};
