@@ -136,10 +136,11 @@ void CellGrid::build_search_tables() {
       SearchTable& t = tables_[cls][kind];
       for (int iz = 0; iz < run[2].n; ++iz)
         for (int iy = 0; iy < run[1].n; ++iy)
-          for (int ix = 0; ix < run[0].n; ++ix)
-            t.step[t.n++] = {
-                run[2].term[iz] + run[1].term[iy] + run[0].term[ix],
-                kNoShift + run[0].sign[ix] + 3 * run[1].sign[iy] + 9 * run[2].sign[iz]};
+          for (int ix = 0; ix < run[0].n; ++ix) {
+            t.offset[t.n] = run[2].term[iz] + run[1].term[iy] + run[0].term[ix];
+            t.code[t.n++] = static_cast<std::uint8_t>(kNoShift + run[0].sign[ix] +
+                                                      3 * run[1].sign[iy] + 9 * run[2].sign[iz]);
+          }
     }
   }
 }
@@ -184,7 +185,8 @@ void CellGrid::remove(int slot, int cell) {
 }
 
 std::size_t CellGrid::bytes() const {
-  return (members_.capacity() + count_.capacity() + where_.capacity()) * sizeof(int);
+  return (members_.capacity() + count_.capacity() + where_.capacity()) * sizeof(int) +
+         tables_.capacity() * sizeof(tables_[0]);
 }
 
 int CellGrid::cell_of(const Vec3& r) const {

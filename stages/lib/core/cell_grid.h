@@ -79,18 +79,15 @@ class CellGrid {
   template <class F>
   void for_each_searched_cell(int cell, int axis, int side, F&& f) const {
     const SearchTable& t = search_table(cell, axis, side);
-    for (int q = 0; q < t.n; ++q) f(cell + t.step[q].offset, t.step[q].code);
+    for (int q = 0; q < t.n; ++q) f(cell + t.offset[q], t.code[q]);
   }
   // The same walk as a table: which cells a search visits, relative to `cell`, depends only on
   // whether each coordinate is the first, the last or one between (its edge class), so the 27
   // classes' walks are built once and a search of an edge cell is a loop over a short table.
-  struct SearchStep {
-    int offset = 0;  // searched cell - cell
-    int code = 0;    // its image shift
-  };
   struct SearchTable {
     int n = 0;
-    SearchStep step[27];
+    int offset[27] = {};         // searched cell - cell
+    std::uint8_t code[27] = {};  // its image shift
   };
   const SearchTable& search_table(int cell, int axis, int side) const {
     const auto& c = coord_[cell];
