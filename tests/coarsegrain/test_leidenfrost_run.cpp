@@ -75,8 +75,7 @@ TEST(LeidenfrostRun, CountEnergyClosureAndHydrostatics) {
   // the residual errors are conservative (a telescoping time derivative): also bound the largest
   // residual relative to the total weight per area. Over seeds 11-34 of this file it is 0.057 on
   // average (largest 0.094, 10 of 24 above 0.06; an engine with neighbour lists, measured
-  // beside it, gave 0.053, largest 0.094): 0.12 bounds the noise of one seed, and a missed
-  // momentum flux of 10 % of the weight would still fail it.
+  // beside it, gave 0.053, largest 0.094): 0.12 bounds the noise of one seed.
   EXPECT_LT(h.attr_double("hydrostatic", "max_rel"), 0.12);
 }
 
