@@ -28,8 +28,9 @@ time unit ("Simtime: t, Collisions: c, Press: P*, ..."); the run is timed from i
 last line when its maxtime is earlier (t = 10 for Cell). Z is the mean of the per-unit P*/n over
 t > 2, with the standard error of those values (as simulate's Z from its per-tick values).
 
-Then the cost per event against N (box phi 0.30, our build only), with peak RSS per particle and
-simulate's engine_bytes_per_particle when its summary has that field.
+Then the cost per event against N (box phi 0.30), with peak RSS per particle and simulate's
+engine_bytes_per_particle when its summary has that field; with the peer, its programs run the
+same boxes (one run each, after ours) and a second table gives the collision rates of all.
 """
 import argparse
 import json
@@ -66,6 +67,7 @@ WINDOWS = {
     ("quasi_elastic", 0.0625): 2,
 }
 SCAN_K = [7, 14, 28, 64]  # N = 4 k^3
+SCAN_PHI = 0.30
 
 
 def die(msg):
@@ -211,6 +213,22 @@ def run_edmd(binary, case, work, label):
     }
 
 
+def scan_peers(programs, n, t_meas, work):
+    """The peer's programs on one box of the cost-per-event scan (the same FCC lattice, N and
+    phi as ours, to t = t_meas or the program's compiled maxtime): {program name: result}."""
+    out = {}
+    for p in programs:
+        if p["kind"] != "edmd":
+            continue
+        pdir = os.path.join(work, p["name"].replace(" ", "_"))
+        os.makedirs(pdir)
+        side = write_fcc_sph(os.path.join(pdir, "init.sph"), n, SCAN_PHI)
+        case = {"t_end": t_meas, "t_eq": 0, "n_dens": n / side**3}
+        out[p["name"]] = run_edmd(p["path"], case, pdir, f"scan N = {n}, {p['name']}")
+        progress(f"scan N = {n}, {p['name']}: {out[p['name']]['rate']:.4g} collisions/s")
+    return out
+
+
 def scale_one(bindir, family, study, out):
     """RUN.json of the single family/d/seed of a one-diameter study (scale)."""
     res = subprocess.run([os.path.join(bindir, "scale"), "--reference",
@@ -316,6 +334,24 @@ def loadavg():
     return " ".join(open("/proc/loadavg").read().split()[:3])
 
 
+def peer_scan_table(scan, peer_scan):
+    """Collisions per second against N, ours beside each peer program (one run each): how much
+    each program's cost per collision grows from the smallest N of the scan."""
+    names = ["ours"] + sorted({name for runs in peer_scan.values() for name in runs})
+    rate = {n: {"ours": x["rate"], **{k: v["rate"] for k, v in peer_scan[n].items()}}
+            for n, _, x in scan}
+    n0 = scan[0][0]
+    out = ["", "Collisions per second against N, ours beside the peer (the same boxes; the peer "
+           "runs to t_meas or to its compiled maxtime); in brackets the cost per collision "
+           f"relative to the same program at N = {n0}:", "",
+           "| N | " + " | ".join(names) + " |", "|---" * (len(names) + 1) + "|"]
+    for n, _, _ in scan:
+        cells = [f"{rate[n][k]:.0f} [{rate[n0][k] / rate[n][k]:.2f}]" if k in rate[n] else "-"
+                 for k in names]
+        out.append(f"| {n} | " + " | ".join(cells) + " |")
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -399,13 +435,13 @@ def main():
         # Cost per event against N (box, phi = 0.30, FCC start N = 4 k^3, about 9 events per
         # particle and time unit: t_meas ~ 2.5e5 / N, at least 1, for 2-9 million events per run;
         # the tick stays 1, as in the studies: every tick re-predicts all N), our build only.
-        scan = []
+        scan, peer_scan = [], {}
         for k in SCAN_K:
             n = 4 * k**3
             tm = max(1, round(2.5e5 / n))
             j = json.load(open("params/bench/box_phi030.json"))
             j["system"]["N"] = n
-            j["system"]["L"] = (n * math.pi / 6 / 0.30) ** (1 / 3)
+            j["system"]["L"] = (n * math.pi / 6 / SCAN_PHI) ** (1 / 3)
             j["run"].update(t_eq=0, t_meas=tm, dt_ts=0.5, dt_prof=0.5, dt_block=1)
             j["provenance"]["purpose"] = "make bench: cost per event against N"
             sdir = os.path.join(work, "scan", str(n))
@@ -415,6 +451,7 @@ def main():
             res = run_simulate(programs[0]["path"], pfile, sdir, f"scan N = {n}")
             scan.append((n, tm, res))
             progress(f"scan N = {n}: {res['events_per_s']:.4g} events/s, {res['wall_s']:.1f} s")
+            peer_scan[n] = scan_peers(programs, n, tm, sdir)
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
@@ -487,6 +524,8 @@ def main():
         out.append(f"| {n} | {tm} | {x['events_per_s']:.0f} | {1e9 * x['wall_s'] / x['events']:.0f} | "
                    f"{x['rss_kib'] * 1024 / n:.0f} | {fmt(x['engine_bytes_per_particle'], '.0f')} | "
                    f"{x['wall_s']:.2f} |")
+    if any(peer_scan.values()):
+        out += peer_scan_table(scan, peer_scan)
     text = "\n".join(out) + "\n"
     tmp = a.out + ".tmp"
     with open(tmp, "w") as f:
