@@ -51,12 +51,13 @@ $(DEPS_STAMP):
 	fi
 	@mkdir -p $(BUILD) && touch $@
 
-.PHONY: help deps build build-asan test test-release test-asan all quick ci pipeline clean format bench \
+.PHONY: help deps build build-asan test test-release test-asan all quick ci relaxation pipeline clean format bench \
         soak fuzz
 help:
 	@echo "make all    - paper study: every figure and report/REPORT.md (see README for run time)"
 	@echo "make quick  - a smaller study (d down to 1/4, 2 seeds); make ci - the CI subset"
 	@echo "make test   - all tests, Release and ASan+UBSan builds"
+	@echo "make relaxation - the relaxation times per S_d that set the windows (report/relaxation/)"
 	@echo "make soak | fuzz (docs/RELIABILITY.md)"
 	@echo "make bench [ROUNDS=3] [BASELINE=<rev>] [PEER_EDMD=<EDMD dir with Cell/md, Single/md>]"
 	@echo "             - speed beside a baseline build and the peer EDMD (report/bench.md)"
@@ -118,6 +119,11 @@ quick:
 	$(MAKE) $(pipeline_jobs) pipeline STUDY=quick
 ci:
 	$(MAKE) $(pipeline_jobs) pipeline STUDY=ci
+# relaxation: the relaxation times tau(d) from lattice starts (params/study/relaxation.json, about
+# 35 min on 2 cores), whose 1/d law sets the studies' windows; report/relaxation/.
+relaxation:
+	$(MAKE) $(pipeline_jobs) simulate STUDY=relaxation
+	/usr/bin/python3 tools/analysis/relaxation.py --study results/relaxation --out report/relaxation --d-max 0.5
 
 # The stage binaries are rebuilt (by cmake) whenever their sources change; the pipeline rules
 # depend on them, so editing a stage reruns exactly what it produces.

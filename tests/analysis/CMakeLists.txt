@@ -11,3 +11,8 @@ add_test_suite(test_oscillator test_oscillator.cpp)
 add_test(NAME analysis_order_profile
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/order_profile_check.py)
 set_tests_properties(analysis_order_profile PROPERTIES TIMEOUT 120)
+# tools/analysis/relaxation.py (relaxation times per S_d, report/relaxation/): tau recovered from
+# synthetic exponential approaches under an oscillation and noise, the 1/d law, bad input.
+add_test(NAME analysis_relaxation
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/relaxation_check.py)
+set_tests_properties(analysis_relaxation PROPERTIES TIMEOUT 120)
