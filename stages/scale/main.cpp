@@ -58,6 +58,23 @@ io::RunFile make_run(const core::Reference& ref, const core::ScaledSystem& s,
   return run;
 }
 
+// Where the run's t_eq and t_meas come from: the family's relaxation rule (with tau(d) and the
+// windows in units of it), a `windows_by_d` entry (a cut), or the fixed windows.
+nlohmann::json window_provenance(const io::Study& study, const std::string& family, std::size_t i,
+                                 double d) {
+  const auto r = study.settings_for(family, i, d);
+  const double tau = study.tau(family, d);
+  nlohmann::json j = {{"source", study.windows_override.count({family, i}) ? "windows_by_d"
+                                 : tau > 0                                 ? "relaxation"
+                                                                           : "fixed"}};
+  if (tau > 0) {
+    j["tau"] = tau;
+    j["t_eq_in_tau"] = r.t_eq / tau;
+    j["t_meas_in_tau"] = r.t_meas / tau;
+  }
+  return j;
+}
+
 core::ScaledSystem scale_checked(const core::Reference& ref, double d, double base,
                                  const std::string& study_file, const std::string& key) {
   try {
@@ -116,10 +133,11 @@ void add_scaled_runs(const core::Reference& ref, const io::Study& study,
     sd_list += " " + ref.family + "/" + tag;
     std::string seeds;
     for (auto seed : study.seeds_for(ref.family, i)) {
-      auto settings = study.family_run.at(ref.family);
+      auto settings = study.settings_for(ref.family, i, ds[i]);
       settings.seed = seed;
       const auto rel = fs::path(ref.family) / tag / ("seed" + std::to_string(seed));
       auto run = make_run(ref, s, settings, study.name, "scaled");
+      run.provenance["window"] = window_provenance(study, ref.family, i, ds[i]);
       if (chained && i > 0) {
         // The parent's coarse-grained profile: a prerequisite of this run in runs.mk.
         const auto parent = fs::path(ref.family) / io::diameter_tag(ds[i - 1]) / "FIELDS.h5";

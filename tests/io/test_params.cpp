@@ -155,6 +155,49 @@ TEST(Params, StudyDiametersMayBeFractions) {
   }
 }
 
+// Windows from the relaxation law tau(d) = tau_d / d: t_eq = max(t_eq, t_eq_tau tau) and
+// t_meas = max(t_meas, t_meas_tau tau), rounded up to whole blocks of 5; a `windows_by_d` entry
+// replaces the rule for its S_d; a window shorter than lfo_segment is refused, naming the d.
+TEST(Params, StudyWindowsFromTheRelaxationLaw) {
+  const test_support::ScratchDir dir("params_windows");
+  const auto study = [&](const std::string& extra) {
+    const auto f = dir / "study.json";
+    test_support::write_file(f, R"({"name": "w", "seeds": [1], "lfo_segment": 50,
+              "run": {"T0": 1, "t_eq": 100, "t_meas": 200, "dt_ts": 0.01, "dt_prof": 0.1,
+                      "dt_snap": 0, "dz": 0.05, "dt_block": 5},
+              "families": {"dissipative": {"diameters": [1, 0.25, 0.0625],
+                           "relaxation": {"tau_d": 3.7, "t_eq_tau": 3, "t_meas_tau": 4})" +
+                                    extra + "}}}");
+    return f.string();
+  };
+  const auto s = io::read_study(study(""));
+  EXPECT_DOUBLE_EQ(s.tau("dissipative", 0.0625), 3.7 * 16);
+  const auto r1 = s.settings_for("dissipative", 0, 1);
+  EXPECT_EQ(r1.t_eq, 100);  // 3 tau = 11.1 < 100
+  EXPECT_EQ(r1.t_meas, 200);
+  const auto r4 = s.settings_for("dissipative", 1, 0.25);
+  EXPECT_EQ(r4.t_eq, 100);   // 3 tau = 44.4
+  EXPECT_EQ(r4.t_meas, 200);  // 4 tau = 59.2
+  const auto r16 = s.settings_for("dissipative", 2, 0.0625);
+  EXPECT_EQ(r16.t_eq, 180);   // 3 tau = 177.6 -> 180
+  EXPECT_EQ(r16.t_meas, 240);  // 4 tau = 236.8 -> 240
+  const auto cut = io::read_study(study(R"(, "windows_by_d": {"1/16": {"t_eq": 120}})"));
+  EXPECT_EQ(cut.settings_for("dissipative", 2, 0.0625).t_eq, 120);
+  EXPECT_EQ(cut.settings_for("dissipative", 2, 0.0625).t_meas, 240);  // the rule's
+  EXPECT_EQ(cut.settings_for("dissipative", 1, 0.25).t_eq, 100);
+  try {
+    io::read_study(study(R"(, "windows_by_d": {"1/16": {"t_meas": 40}})"));
+    ADD_FAILURE() << "t_meas 40 < lfo_segment 50 accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("lfo_segment"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("d = 0.0625"), std::string::npos) << e.what();
+  }
+  for (const char* bad : {R"(, "windows_by_d": {"1/8": {"t_eq": 1}})",
+                          R"(, "windows_by_d": {"1/16": {"t_eqq": 1}})"}) {
+    EXPECT_THROW(io::read_study(study(bad)), io::InputError) << bad;
+  }
+}
+
 TEST(Params, DiameterTags) {
   EXPECT_EQ(io::diameter_tag(2), "d2");
   EXPECT_EQ(io::diameter_tag(1), "d1");

@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/number_text.h"
 #include "io/errors.h"
 #include "io/json_reader.h"
 
@@ -51,7 +52,40 @@ nlohmann::json settings_json(const core::RunSettings& r, bool with_seed) {
   return j;
 }
 
+// The index of the diameter that `key` ("1/16", "0.0625") names in the family's list.
+std::size_t diameter_index(const std::vector<double>& ds, const std::string& key,
+                           const JsonObject& where) {
+  const double d = parse_fraction(key).value_or(std::atof(key.c_str()));
+  std::size_t i = 0;
+  while (i < ds.size() && !(std::abs(ds[i] - d) <= 1e-12 * ds[i])) ++i;
+  if (i == ds.size()) where.fail(key, "is not one of the family's diameters");
+  return i;
+}
+
+void read_relaxation(const JsonObject& o, Study::Relaxation& r) {
+  r.tau_d = o.number("tau_d", Range::positive());
+  r.t_eq_tau = o.number("t_eq_tau", Range::non_negative());
+  r.t_meas_tau = o.number("t_meas_tau", Range::non_negative());
+  o.finish();
+}
+
+// x rounded up to a whole number of blocks (a window must end on a profile block).
+double whole_blocks(double x, double block) { return std::ceil(x / block - 1e-9) * block; }
+
 }  // namespace
+
+core::RunSettings Study::settings_for(const std::string& family, std::size_t i, double d) const {
+  auto r = family_run.at(family);
+  if (const auto w = windows_override.find({family, i}); w != windows_override.end()) {
+    r.t_eq = w->second.first;
+    r.t_meas = w->second.second;
+  } else if (const double t = tau(family, d); t > 0) {
+    const auto& rule = relaxation.at(family);
+    r.t_eq = std::max(r.t_eq, whole_blocks(rule.t_eq_tau * t, r.dt_block));
+    r.t_meas = std::max(r.t_meas, whole_blocks(rule.t_meas_tau * t, r.dt_block));
+  }
+  return r;
+}
 
 core::Reference read_reference(const std::string& file) {
   const auto j = parse_json_file(file);
@@ -99,20 +133,32 @@ Study read_study(const std::string& file) {
     if (f.has("seeds_by_d")) {
       const auto by_d = f.object("seeds_by_d");
       for (const auto& key : by_d.keys()) {
-        const auto& ds = s.diameters[fam];
-        std::size_t i = 0;
-        const double d = parse_fraction(key).value_or(std::atof(key.c_str()));
-        while (i < ds.size() && !(std::abs(ds[i] - d) <= 1e-12 * ds[i])) ++i;
-        if (i == ds.size()) by_d.fail(key, "is not one of the family's diameters");
+        const auto i = diameter_index(s.diameters[fam], key, by_d);
         for (auto seed : by_d.integers(key, 0, std::numeric_limits<std::int64_t>::max()))
           s.seeds_override[{fam, i}].push_back(static_cast<std::uint64_t>(seed));
       }
       by_d.finish();
     }
-    if (s.lfo_segment > run.t_meas)
-      o.fail("lfo_segment",
-             "must not exceed the t_meas = " + std::to_string(run.t_meas) + " of family " + fam);
     s.family_run[fam] = run;
+    if (f.has("relaxation")) read_relaxation(f.object("relaxation"), s.relaxation[fam]);
+    if (f.has("windows_by_d")) {
+      const auto by_d = f.object("windows_by_d");
+      for (const auto& key : by_d.keys()) {
+        const auto w = by_d.object(key);
+        const auto i = diameter_index(s.diameters[fam], key, by_d);
+        const auto rule = s.settings_for(fam, i, s.diameters[fam][i]);
+        s.windows_override[{fam, i}] = {w.number_or("t_eq", Range::non_negative(), rule.t_eq),
+                                        w.number_or("t_meas", Range::positive(), rule.t_meas)};
+        w.finish();
+      }
+      by_d.finish();
+    }
+    for (std::size_t i = 0; i < s.diameters[fam].size(); ++i) {
+      const auto r = s.settings_for(fam, i, s.diameters[fam][i]);
+      if (s.lfo_segment > r.t_meas)
+        o.fail("lfo_segment", "must not exceed the t_meas = " + std::to_string(r.t_meas) +
+                                  " of family " + fam + " at d = " + core::number_text(s.diameters[fam][i], 6));
+    }
     f.finish();
   }
   if (s.diameters.empty()) o.fail("families", "must name at least one family");

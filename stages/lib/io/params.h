@@ -31,6 +31,25 @@ struct Study {
     const auto it = seeds_override.find({family, i});
     return it == seeds_override.end() ? seeds : it->second;
   }
+  // Windows from the relaxation law tau(d) = tau_d / d of the family (report/relaxation/,
+  // docs/PHYSICS.md "Windows"): t_eq = max(t_eq, t_eq_tau tau(d)), t_meas = max(t_meas,
+  // t_meas_tau tau(d)), each rounded up to a whole number of profile blocks. A family without
+  // `relaxation` keeps its fixed windows.
+  struct Relaxation {
+    double tau_d = 0;  // tau(d) d [sqrt(d_1/g) d_1]; 0: no rule
+    double t_eq_tau = 0, t_meas_tau = 0;
+  };
+  std::map<std::string, Relaxation> relaxation;
+  // (family, index of a diameter) -> windows that replace the rule's for that S_d (`windows_by_d`:
+  // a window cut to fit the budget, which the report names).
+  std::map<std::pair<std::string, std::size_t>, std::pair<double, double>> windows_override;
+  // The run settings of one S_d (its windows by the rule or the override; seed unset).
+  core::RunSettings settings_for(const std::string& family, std::size_t i, double d) const;
+  // tau(d) of the family's rule, or 0 without one.
+  double tau(const std::string& family, double d) const {
+    const auto it = relaxation.find(family);
+    return it == relaxation.end() ? 0 : it->second.tau_d / d;
+  }
   std::vector<std::uint64_t> seeds;  // one run per seed and S_d
   core::RunSettings run;             // durations and sampling (seed unused)
   double lfo_segment = 100;          // Welch segment length for the lfo stage [sqrt(d_1/g)]
