@@ -51,13 +51,14 @@ $(DEPS_STAMP):
 	fi
 	@mkdir -p $(BUILD) && touch $@
 
-.PHONY: help deps build build-asan test test-release test-asan all quick ci relaxation pipeline clean format bench \
+.PHONY: help deps build build-asan test test-release test-asan all quick ci relaxation drive pipeline clean format bench \
         soak fuzz
 help:
 	@echo "make all    - paper study: every figure and report/REPORT.md (see README for run time)"
 	@echo "make quick  - a smaller study (d down to 1/4, 2 seeds); make ci - the CI subset"
 	@echo "make test   - all tests, Release and ASan+UBSan builds"
 	@echo "make relaxation - the relaxation times per S_d that set the windows (report/relaxation/)"
+	@echo "make drive - the drive's time scale against the dissipative downturn (report/drive/)"
 	@echo "make soak | fuzz (docs/RELIABILITY.md)"
 	@echo "make bench [ROUNDS=3] [BASELINE=<rev>] [PEER_EDMD=<EDMD dir with Cell/md, Single/md>]"
 	@echo "             - speed beside a baseline build and the peer EDMD (report/bench.md)"
@@ -124,6 +125,11 @@ ci:
 relaxation:
 	$(MAKE) $(pipeline_jobs) simulate STUDY=relaxation
 	/usr/bin/python3 tools/analysis/relaxation.py --study results/relaxation --out report/relaxation --d-max 0.5
+# drive: the paper's dissipative S_1/4 beside a slow, a fast and a stronger drive (params/study/
+# drive.json, about 5 min on 2 cores), judged against the paper report's downturn; report/drive/.
+drive:
+	$(MAKE) $(pipeline_jobs) coarsegrain STUDY=drive
+	/usr/bin/python3 tools/analysis/drive.py --study results/drive --paper report/figures --out report/drive
 
 # The stage binaries are rebuilt (by cmake) whenever their sources change; the pipeline rules
 # depend on them, so editing a stage reruns exactly what it produces.

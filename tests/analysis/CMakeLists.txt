@@ -16,3 +16,7 @@ set_tests_properties(analysis_order_profile PROPERTIES TIMEOUT 120)
 add_test(NAME analysis_relaxation
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/relaxation_check.py)
 set_tests_properties(analysis_relaxation PROPERTIES TIMEOUT 120)
+# tools/analysis/drive.py (the drive's time scale against the dissipative downturn, report/drive/):
+# responses, downturns and the three verdicts on synthetic FIELDS.h5 and figure data, bad input.
+add_test(NAME analysis_drive COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/drive_check.py)
+set_tests_properties(analysis_drive PROPERTIES TIMEOUT 120)
