@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "io/code_version.h"
 #include "render/evaluate.h"
 #include "render/figures.h"
@@ -394,6 +396,48 @@ inline std::string section_provenance(const Study& s) {
   return o;
 }
 
+// The window of a run as scale chose it (RUN.json provenance.window): its source and, under a
+// relaxation rule, tau(d). {"", NaN} for runs made before scale recorded it.
+inline std::pair<std::string, double> run_window(const core::RunRecord& r) {
+  const auto j = nlohmann::json::parse(r.run_json, nullptr, false);
+  if (j.is_discarded() || !j.contains("provenance") || !j["provenance"].contains("window"))
+    return {"", std::numeric_limits<double>::quiet_NaN()};
+  const auto& w = j["provenance"]["window"];
+  return {w.value("source", ""), w.value("tau", std::numeric_limits<double>::quiet_NaN())};
+}
+
+// Each S_d's steadiness, judged alone by the current criterion of the steady_state claim (the
+// mean drift over seeds, in a_0, inside the band kDriftBound at t95), beside its window and,
+// where a relaxation rule chose it, tau(d) and t_eq / tau.
+inline std::string section_steadiness(const Study& s) {
+  std::string o = "## Steadiness of each S_d\n\n";
+  o += "The drift is the mean z_cm of the window's last quarter minus its first quarter's, in a_0, "
+       "averaged over seeds (lfo); an S_d is steady (supported) when |drift| + t95(nu) err <= " +
+       fmt(kDriftBound) +
+       " a_0, not steady (not supported) when |drift| > t95(nu) err beyond that band, "
+       "inconclusive otherwise (docs/CLAIMS.md, version 3, steady_state). Window: `relaxation` "
+       "(t_eq and t_meas from the family's law tau(d) = tau_d / d, report/relaxation/), "
+       "`windows_by_d` (a window cut for the budget: it says what the claims lose), `fixed` (the "
+       "study's windows).\n\n";
+  Table t({"family", "d [d_1]", "seeds", "t_eq", "t_meas", "window", "tau(d)", "t_eq / tau",
+           "drift [a_0]", "|drift| + t95 err", "steady"});
+  const auto& crit = kCriteria[kCurrentVersion - 1];
+  for (const auto& fam : s.families)
+    for (const auto& sd : fam.sds) {
+      if (sd.runs.empty()) continue;
+      const auto& r = sd.runs.front();
+      const auto [source, tau] = run_window(r);
+      const double k = tolerance(crit, sd.drift.dof);
+      const Verdict v = bounded_verdict(sd.drift.v, sd.drift.err, k, kDriftBound);
+      t.row({family_label(fam.name), fmt(sd.d), std::to_string(sd.runs.size()), fmt(r.t_eq),
+             fmt(r.t_meas), source.empty() ? "-" : source, std::isfinite(tau) ? fmt(tau, 3) : "-",
+             std::isfinite(tau) ? fmt(r.t_eq / tau, 3) : "-", pm(sd.drift.v, sd.drift.err, 3),
+             fmt(std::abs(sd.drift.v) + k * sd.drift.err, 3),
+             std::string("**") + verdict_name(v) + "**"});
+    }
+  return o + t.str();
+}
+
 inline std::string report_markdown(const Study& s, const std::vector<Figure>& figs,
                                    const std::vector<Claim>& claims) {
   const auto find = [&](const std::string& n) -> const Figure* {
@@ -422,6 +466,7 @@ inline std::string report_markdown(const Study& s, const std::vector<Figure>& fi
     o += "## Fig. 6 (beyond the paper): convergence of the profiles\n\nNot drawn: every family "
          "has one diameter, and the convergence compares a family's diameters.\n\n";
   o += section_continuum(s, claims);
+  o += section_steadiness(s);
   o += section_claims(claims);
   o += section_provenance(s);
   return o;

@@ -176,10 +176,10 @@ TEST(Params, StudyWindowsFromTheRelaxationLaw) {
   EXPECT_EQ(r1.t_eq, 100);  // 3 tau = 11.1 < 100
   EXPECT_EQ(r1.t_meas, 200);
   const auto r4 = s.settings_for("dissipative", 1, 0.25);
-  EXPECT_EQ(r4.t_eq, 100);   // 3 tau = 44.4
+  EXPECT_EQ(r4.t_eq, 100);    // 3 tau = 44.4
   EXPECT_EQ(r4.t_meas, 200);  // 4 tau = 59.2
   const auto r16 = s.settings_for("dissipative", 2, 0.0625);
-  EXPECT_EQ(r16.t_eq, 180);   // 3 tau = 177.6 -> 180
+  EXPECT_EQ(r16.t_eq, 180);    // 3 tau = 177.6 -> 180
   EXPECT_EQ(r16.t_meas, 240);  // 4 tau = 236.8 -> 240
   const auto cut = io::read_study(study(R"(, "windows_by_d": {"1/16": {"t_eq": 120}})"));
   EXPECT_EQ(cut.settings_for("dissipative", 2, 0.0625).t_eq, 120);

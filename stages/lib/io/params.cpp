@@ -70,7 +70,9 @@ void read_relaxation(const JsonObject& o, Study::Relaxation& r) {
 }
 
 // x rounded up to a whole number of blocks (a window must end on a profile block).
-double whole_blocks(double x, double block) { return std::ceil(x / block - 1e-9) * block; }
+double whole_blocks(double x, double block) {
+  return std::ceil(x / block - 1e-9) * block;
+}
 
 }  // namespace
 
@@ -157,7 +159,8 @@ Study read_study(const std::string& file) {
       const auto r = s.settings_for(fam, i, s.diameters[fam][i]);
       if (s.lfo_segment > r.t_meas)
         o.fail("lfo_segment", "must not exceed the t_meas = " + std::to_string(r.t_meas) +
-                                  " of family " + fam + " at d = " + core::number_text(s.diameters[fam][i], 6));
+                                  " of family " + fam +
+                                  " at d = " + core::number_text(s.diameters[fam][i], 6));
     }
     f.finish();
   }
