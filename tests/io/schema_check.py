@@ -50,8 +50,9 @@ def main(src, scale):
              + [p for p in bench if "scene" not in load(p)],
              "run": [p for p in bench if "scene" in load(p)]}
     with tempfile.TemporaryDirectory() as tmp:
-        for study in ("ci", "paper"):
-            for ref in files["reference"]:
+        for study in ("ci", "paper", "drive", "relaxation"):
+            families = load(os.path.join(src, "params/study", study + ".json"))["families"]
+            for ref in (os.path.join(src, "params/reference", f + ".json") for f in families):
                 out = os.path.join(tmp, study)
                 subprocess.run([scale, "--reference", ref, "--study",
                                 os.path.join(src, "params/study", study + ".json"), "--out", out],
