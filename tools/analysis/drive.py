@@ -17,6 +17,8 @@ Writes DIR/drive.csv and DIR/DRIVE.md (temporary files renamed); exit 2 on bad i
 """
 import argparse
 import csv
+import glob
+import json
 import math
 import os
 import sys
@@ -122,12 +124,16 @@ def main():
     fields = {fam: read_fields(os.path.join(a.study, fam, "d1_4", "FIELDS.h5")) for fam, *_ in DRIVES}
     base = fields["dissipative"]
     dof = base["seeds"] - 1
+    summaries = glob.glob(os.path.join(a.study, "*", "d1_4", "seed*", "simulate.json"))
+    wall = sum(json.load(open(p)).get("wall_s", 0) for p in summaries)
 
     rows, md = [], ["# The drive's time scale and the dissipative downturn (d = 1/4)", "",
                     f"Drive study: {a.study} ({base['seeds']} seeds per drive, code version(s) "
                     f"{sorted({f['code_version'] for f in fields.values()})}); the downturn from "
                     f"{a.paper}/fig3.csv and fig2.csv (the paper report). Criteria: docs/CLAIMS.md, "
-                    "\"Tests of our own\". Values +- one standard error.", "",
+                    "\"Tests of our own\". Values +- one standard error.",
+                    f"Command: `make drive`; {len(summaries)} runs, {wall:.0f} s of simulate wall "
+                    "time in all (their simulate.json).", "",
                     "| drive | omega / omega_paper | A / A_paper | "
                     + " | ".join(f"{label} | delta" for _, label in QUANTITIES) + " |",
                     "|---|---|---|" + "---|---|" * len(QUANTITIES)]

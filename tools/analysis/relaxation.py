@@ -11,7 +11,8 @@ t >= --t-skip (past the launch from the lattice) by
 
     y(t) = y_inf + B exp(-(t - t_skip) / tau)
 
-(least squares, scipy's curve_fit). tau is the relaxation time of the slow approach; each S_d
+(least squares, scipy's curve_fit; a tau below two blocks or beyond the fitted stretch counts as
+a failed fit). tau is the relaxation time of the slow approach; each S_d
 gets the mean of its seeds' tau with the standard error of that mean (the fit's own error
 ignores the correlated residuals of the oscillation and is printed only for one seed). Beside
 it the energy time tau_K = <K> / (dD/dt) over the second half of the run (kinetic energy over
@@ -82,7 +83,9 @@ def fit_relaxation(tb, yb, t_skip):
         p, cov = curve_fit(model, t, y, p0=(tail, y[0] - tail, tau0), maxfev=20000)
     except RuntimeError:
         return None
-    if not (p[2] > 0 and np.isfinite(cov[2, 2])):
+    # A time shorter than two blocks is the oscillation, not the approach; one longer than the
+    # fitted stretch is not measured by it: both count as failed fits.
+    if not (2 * (tb[1] - tb[0]) <= p[2] <= t[-1] - t_skip and np.isfinite(cov[2, 2])):
         return None
     return p[2], math.sqrt(cov[2, 2]), p[1], p[0]
 
@@ -191,8 +194,8 @@ def main():
           f"Runs: {len(rows)} (seeds {sorted({str(r['seed']) for r in rows})}), code version(s) "
           f"{sorted({r['code_version'] for r in rows})}, {sum(r['wall_s'] for r in rows):.0f} s of "
           "simulate wall time in all; per run in relaxation.csv.", "",
-          "| family | d | seeds | tau(z_cm) | tau(z_cm) d | tau(E) | tau(E) d | tau_K d |",
-          "|---|---|---|---|---|---|---|---|"]
+          "| family | d | seeds | fitted window | tau(z_cm) | tau(z_cm) d | tau(E) | tau(E) d | window / tau(E) | tau_K d |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
     laws = []
     for fam in sorted({r["family"] for r in rows}):
         fr = [r for r in rows if r["family"] == fam]
@@ -203,8 +206,10 @@ def main():
             te, ee, _ = mean_err([r["tau_E"] for r in rs])
             tk, _, _ = mean_err([r["tau_K"] for r in rs])
             per_d.append((d, te, ee, tz, ez))
-            md.append(f"| {fam} | {d:g} | {n} | {tz:.3g} +- {ez:.2g} | {tz * d:.3g} | "
-                      f"{te:.3g} +- {ee:.2g} | {te * d:.3g} | {tk * d:.3g} |")
+            win = min(r["t_end"] for r in rs) - a.t_skip
+            md.append(f"| {fam} | {d:g} | {len(rs)} | {win:g} | {tz:.3g} +- {ez:.2g} ({n} fits) | "
+                      f"{tz * d:.3g} | {te:.3g} +- {ee:.2g} | {te * d:.3g} | {win / te:.3g} | "
+                      f"{tk * d:.3g} |")
         small = [r for r in fr if r["d"] <= a.d_max * (1 + 1e-9)]
         for label in ("E", "z_cm"):
             pts = [(r["d"], r[f"tau_{label}"]) for r in small if np.isfinite(r[f"tau_{label}"])]
