@@ -433,7 +433,7 @@ inline std::string section_steadiness(const Study& s) {
              fmt(r.t_meas), source.empty() ? "-" : source, std::isfinite(tau) ? fmt(tau, 3) : "-",
              std::isfinite(tau) ? fmt(r.t_eq / tau, 3) : "-", pm(sd.drift.v, sd.drift.err, 3),
              fmt(std::abs(sd.drift.v) + k * sd.drift.err, 3),
-             std::string("**") + verdict_name(v) + "**"});
+             verdict_name(v)});  // not bold: bold verdicts mark the claims table's rows
     }
   return o + t.str();
 }

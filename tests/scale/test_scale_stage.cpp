@@ -39,19 +39,12 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
       {"d1_4", 0.25},       {"d1_8", 0.125}, {"d1_16", 0.0625}};
   for (const auto& [fam, r1, F1] : fams) {
     for (const auto& [tag, d] : ds) {
-      // The paper study takes the quasi-elastic family down to d = 1/8 (cost, see params).
+      // seeds_by_d: 4 seeds at d = 1/8 and 1/16, but the quasi-elastic d = 1/16 (N = 12800)
+      // has seeds 1 and 2 only; 3 seeds elsewhere.
       const bool quasi = fam == std::string("quasi_elastic");
-      if (quasi && d < 0.1) {
-        EXPECT_FALSE(fs::exists(out / fam / tag));
-        continue;
-      }
-      for (int seed : {1, 2, 3}) {
-        // seeds_by_d: the costliest S_d of each family (dissipative d = 1/16, quasi-elastic
-        // d = 1/8) has seeds 1 and 2 only.
-        if ((d < 0.1 || (quasi && d < 0.2)) && seed == 3) {
-          EXPECT_FALSE(fs::exists(out / fam / tag / "seed3"));
-          continue;
-        }
+      const int seeds = d > 0.2 ? 3 : (quasi && d < 0.1) ? 2 : 4;
+      EXPECT_FALSE(fs::exists(out / fam / tag / ("seed" + std::to_string(seeds + 1))));
+      for (int seed = 1; seed <= seeds; ++seed) {
         const auto j = read_json(out / fam / tag / ("seed" + std::to_string(seed)) / "RUN.json");
         EXPECT_EQ(j["scene"], "leidenfrost");
         EXPECT_EQ(j["system"]["N"].get<long>(), std::lround(F1 * 25 / d));
@@ -67,6 +60,21 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
       }
     }
   }
+  // Windows: the relaxation law tau = tau_d / d (3.7 and 35) with t_eq = 3 tau and t_meas = 3 tau
+  // (dissipative) or 2 tau (quasi-elastic), at least the family's t_eq and 200, whole blocks of
+  // 5; the quasi-elastic d = 1/8 and 1/16 cut by windows_by_d.
+  const auto window = [&](const char* fam, const char* tag) {
+    const auto j = read_json(out / fam / tag / "seed1" / "RUN.json");
+    return std::tuple{j["run"]["t_eq"].get<double>(), j["run"]["t_meas"].get<double>(),
+                      j["provenance"]["window"]["source"].get<std::string>()};
+  };
+  EXPECT_EQ(window("dissipative", "d1"), std::tuple(100.0, 200.0, std::string("relaxation")));
+  EXPECT_EQ(window("dissipative", "d1_16"), std::tuple(180.0, 200.0, std::string("relaxation")));
+  EXPECT_EQ(window("quasi_elastic", "d1_2"), std::tuple(210.0, 200.0, std::string("relaxation")));
+  EXPECT_EQ(window("quasi_elastic", "d1_4"), std::tuple(420.0, 280.0, std::string("relaxation")));
+  EXPECT_EQ(window("quasi_elastic", "d1_8"), std::tuple(250.0, 250.0, std::string("windows_by_d")));
+  EXPECT_EQ(window("quasi_elastic", "d1_16"),
+            std::tuple(100.0, 100.0, std::string("windows_by_d")));
   // Chained starts: each S_d but the largest starts from the FIELDS.h5 of the one before it.
   EXPECT_FALSE(read_json(out / "dissipative" / "d2" / "seed1" / "RUN.json").contains("start"));
   EXPECT_EQ(read_json(out / "dissipative" / "d1_16" / "seed2" / "RUN.json")["start"]["profile"],
@@ -78,8 +86,8 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
   EXPECT_NE(text.find("$(R)/dissipative/d1_16/seed1/RUN.h5: $(R)/dissipative/d1_8/FIELDS.h5\n"),
             std::string::npos);
   EXPECT_EQ(text.find("$(R)/dissipative/d2/seed1/RUN.h5:"), std::string::npos);
-  EXPECT_NE(text.find("dissipative/d1_16/seed2"), std::string::npos);
-  EXPECT_EQ(text.find("dissipative/d1_16/seed3"), std::string::npos);
+  EXPECT_NE(text.find("dissipative/d1_16/seed4"), std::string::npos);
+  EXPECT_EQ(text.find("dissipative/d1_16/seed5"), std::string::npos);
   EXPECT_NE(text.find("FIG1_DIRS := fig1/d1 fig1/d1_2 fig1/d1_4"), std::string::npos);
   // The Fig. 1 variant keeps the base at 5 d_1.
   const auto f = read_json(out / "fig1" / "d1_4" / "RUN.json");
