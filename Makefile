@@ -121,7 +121,7 @@ quick:
 ci:
 	$(MAKE) $(pipeline_jobs) pipeline STUDY=ci
 # relaxation: the relaxation times tau(d) from lattice starts (params/study/relaxation.json, about
-# 35 min on 2 cores), whose 1/d law sets the studies' windows; report/relaxation/.
+# 30 min on 2 cores), whose 1/d law sets the studies' windows; report/relaxation/.
 relaxation:
 	$(MAKE) $(pipeline_jobs) simulate STUDY=relaxation
 	/usr/bin/python3 tools/analysis/relaxation.py --study results/relaxation --out report/relaxation --d-max 0.5
