@@ -76,6 +76,17 @@ def read_csv(path):
     return [dict(zip(head, map(float, r))) for r in rows[1:]]
 
 
+def paper_version(figures):
+    """The render line of fig3.csv's header ("# render <version> from study folder ...")."""
+    with open(os.path.join(figures, "fig3.csv")) as f:
+        for line in f:
+            if line.startswith("# render "):
+                return line[2:].strip()
+            if not line.startswith("#"):
+                break
+    return "unknown"
+
+
 def paper_downturn(figures):
     """X(1/4), X(1/16) of the dissipative family (index 0) from the paper report's figure data."""
     out = {}
@@ -130,7 +141,8 @@ def main():
     rows, md = [], ["# The drive's time scale and the dissipative downturn (d = 1/4)", "",
                     f"Drive study: {a.study} ({base['seeds']} seeds per drive, code version(s) "
                     f"{sorted({f['code_version'] for f in fields.values()})}); the downturn from "
-                    f"{a.paper}/fig3.csv and fig2.csv (the paper report). Criteria: docs/CLAIMS.md, "
+                    f"{a.paper}/fig3.csv and fig2.csv (the paper report: {paper_version(a.paper)}). "
+                    "Criteria: docs/CLAIMS.md, "
                     "\"Tests of our own\". Values +- one standard error.",
                     f"Command: `make drive`; {len(summaries)} runs, {wall:.0f} s of simulate wall "
                     "time in all (their simulate.json).", "",
