@@ -50,7 +50,7 @@ def main(src, scale):
              + [p for p in bench if "scene" not in load(p)],
              "run": [p for p in bench if "scene" in load(p)]}
     with tempfile.TemporaryDirectory() as tmp:
-        for study in ("ci", "paper", "drive", "relaxation"):
+        for study in ("ci", "paper", "extended", "drive", "relaxation"):
             families = load(os.path.join(src, "params/study", study + ".json"))["families"]
             for ref in (os.path.join(src, "params/reference", f + ".json") for f in families):
                 out = os.path.join(tmp, study)
