@@ -17,15 +17,11 @@ import tempfile
 import h5py
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-TOOL = os.path.join(os.path.dirname(os.path.dirname(HERE)), "tools", "analysis", "drive.py")
-failures = []
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_check import Checks, tool_path  # noqa: E402
 
-
-def check(cond, what):
-    print("%s %s" % ("ok  " if cond else "FAIL", what))
-    if not cond:
-        failures.append(what)
+TOOL = tool_path("drive")
+check = Checks()
 
 
 def fields(path, T_tot, I_d, T_floor, err=(0.002, 0.05, 0.03)):
@@ -82,5 +78,4 @@ with tempfile.TemporaryDirectory() as tmp:
     check(p.returncode == 2 and "FIELDS.h5: missing" in p.stderr, "a missing FIELDS.h5: exit 2")
     check(not os.path.exists(os.path.join(tmp, "o2")), "no output after bad input")
 
-print(f"{len(failures)} failure(s)")
-sys.exit(1 if failures else 0)
+check.exit()

@@ -15,7 +15,6 @@ Checks, in a periodic box:
     with /profiles): CSV and JSON written, the crystal found solid and phi right; and bad input
     (a missing file, a file that is not HDF5) refused with exit code 2.
 """
-import importlib.util
 import io
 import json
 import math
@@ -26,20 +25,12 @@ import tempfile
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-TOOL = os.path.join(ROOT, "tools", "analysis", "order_profile.py")
-spec = importlib.util.spec_from_file_location("order_profile", TOOL)
-op = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(op)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_check import Checks, load_tool, tool_path  # noqa: E402
 
-failures = []
-
-
-def check(cond, what):
-    print("%s %s" % ("ok  " if cond else "FAIL", what))
-    if not cond:
-        failures.append(what)
+TOOL = tool_path("order_profile")
+op = load_tool("order_profile")
+check = Checks()
 
 
 def fcc(n, a):
@@ -170,5 +161,4 @@ with tempfile.TemporaryDirectory() as tmp:
                          capture_output=True, text=True)
     check(res.returncode == 2 and "missing" in res.stderr, "HDF5 without the RUN.h5 attributes refused with exit 2")
 
-print("%d failure(s)" % len(failures))
-sys.exit(1 if failures else 0)
+check.exit()

@@ -13,7 +13,6 @@ Checks, on synthetic study folders (RUN.json + RUN.h5 with the observables simul
   - two seeds of one S_d: the mean and its standard error;
   - bad input refused with exit code 2: no runs in the folder, a RUN.h5 without z_cm.
 """
-import importlib.util
 import json
 import math
 import os
@@ -24,20 +23,12 @@ import tempfile
 import h5py
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-TOOL = os.path.join(ROOT, "tools", "analysis", "relaxation.py")
-spec = importlib.util.spec_from_file_location("relaxation", TOOL)
-rx = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(rx)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tool_check import Checks, load_tool, tool_path  # noqa: E402
 
-failures = []
-
-
-def check(cond, what):
-    print("%s %s" % ("ok  " if cond else "FAIL", what))
-    if not cond:
-        failures.append(what)
+TOOL = tool_path("relaxation")
+rx = load_tool("relaxation")
+check = Checks()
 
 
 def write_run(folder, d, tau, seed, t_end=None, with_z=True):
@@ -113,5 +104,4 @@ with tempfile.TemporaryDirectory() as tmp:
     check(p.returncode == 2 and "no dataset /observables/z_cm" in p.stderr, "a RUN.h5 without z_cm: exit 2")
     check(not os.path.exists(os.path.join(tmp, "o2", "relaxation.csv")), "no output after bad input")
 
-print(f"{len(failures)} failure(s)")
-sys.exit(1 if failures else 0)
+check.exit()
