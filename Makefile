@@ -51,11 +51,12 @@ $(DEPS_STAMP):
 	fi
 	@mkdir -p $(BUILD) && touch $@
 
-.PHONY: help deps build build-asan test test-release test-asan all quick ci relaxation drive pipeline clean format bench \
+.PHONY: help deps build build-asan test test-release test-asan all quick ci extended relaxation drive pipeline clean format bench \
         soak fuzz
 help:
 	@echo "make all    - paper study: every figure and report/REPORT.md (see README for run time)"
 	@echo "make quick  - a smaller study (d down to 1/4, 2 seeds); make ci - the CI subset"
+	@echo "make extended - the dissipative family to d = 1/32 (report/extended/, LAUNCH=slurm works)"
 	@echo "make test   - all tests, Release and ASan+UBSan builds"
 	@echo "make relaxation - the relaxation times per S_d that set the windows (report/relaxation/)"
 	@echo "make drive - the drive's time scale against the dissipative downturn (report/drive/)"
@@ -120,6 +121,10 @@ quick:
 	$(MAKE) $(pipeline_jobs) pipeline STUDY=quick
 ci:
 	$(MAKE) $(pipeline_jobs) pipeline STUDY=ci
+# extended: beyond the paper, the dissipative family to d = 1/32 (params/study/extended.json),
+# report/extended/; `render --redraw report/extended` draws its figures again from the CSVs.
+extended:
+	$(MAKE) $(pipeline_jobs) pipeline STUDY=extended
 # relaxation: the relaxation times tau(d) from lattice starts (params/study/relaxation.json, about
 # 30 min on 2 cores), whose 1/d law sets the studies' windows; report/relaxation/.
 relaxation:
@@ -192,7 +197,7 @@ CONTINUUM_FILES := $(foreach sd,$(SD_DIRS),$(R)/$(sd)/CONTINUUM.h5)
 FIT_FILES := $(foreach f,$(FAMILIES),$(R)/$(f)/FIT.h5)
 
 # render: every figure (CSV, PNG, SVG) and REPORT.md; the paper study's report is report/.
-REPORT_DIR := $(if $(filter paper,$(STUDY)),report,$(R)/report)
+REPORT_DIR := $(if $(filter paper,$(STUDY)),report,$(if $(filter extended,$(STUDY)),report/extended,$(R)/report))
 $(REPORT_DIR)/REPORT.md: $(FIELDS_FILES) $(LFO_FILES) $(FIT_FILES) $(CONTINUUM_FILES) $(FIG1_FILES) $(BIN)/render \
                          $(wildcard stages/render/gnuplot/*.gp)
 	$(call timed,render,$@,$(BIN)/render --study $(R) --out $(REPORT_DIR) --params params/study/$(STUDY).json,$(R)/render.json)

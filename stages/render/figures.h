@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/number_text.h"
 #include "io/code_version.h"
 #include "io/csv.h"
@@ -323,6 +325,40 @@ inline void run_gnuplot(const Figure& f, const fs::path& scripts, const fs::path
     if (!fs::exists(p) || fs::file_size(p) == 0)
       throw io::RunError("gnuplot " + f.script + " wrote no " + p.string());
   }
+}
+
+// figures/redraw.json: what run_gnuplot needs to draw each figure again from its CSVs alone
+// (render --redraw), so that a committed report's figures can be redrawn without the runs.
+inline nlohmann::json redraw_json(const std::vector<Figure>& figs) {
+  nlohmann::json j = {{"figures", nlohmann::json::array()}};
+  for (const auto& f : figs)
+    j["figures"].push_back(
+        {{"name", f.name}, {"script", f.script}, {"csvs", f.csvs}, {"legend", f.legend}});
+  return j;
+}
+
+inline std::vector<Figure> figures_from_redraw_json(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw io::InputError(file.string() + ": cannot be read (render it first)");
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  std::vector<Figure> figs;
+  if (j.is_discarded() || !j.contains("figures") || !j["figures"].is_array())
+    throw io::InputError(file.string() + ": key figures: must be an array of figures");
+  try {
+    for (const auto& f : j["figures"])
+      figs.push_back({f.at("name").get<std::string>(), f.at("script").get<std::string>(),
+                      f.at("csvs").get<std::vector<std::string>>(),
+                      f.at("legend").get<std::string>()});
+  } catch (const nlohmann::json::exception& e) {
+    throw io::InputError(file.string() + ": key figures: " + e.what());
+  }
+  // Names only: a figure is drawn from files beside redraw.json by a script of the render's own.
+  for (const auto& f : figs)
+    for (const auto* name : {&f.name, &f.script})
+      if (name->empty() || name->find('/') != std::string::npos || name->find("..") == 0)
+        throw io::InputError(file.string() + ": key figures: \"" + *name +
+                             "\" must be a file name (no folder)");
+  return figs;
 }
 
 }  // namespace render

@@ -3,13 +3,15 @@
 //
 //   render --study results/<study> --out DIR [--families dissipative,quasi_elastic]
 //          [--params params/study/<study>.json] [--gnuplot-dir stages/render/gnuplot]
+//   render --redraw DIR [--gnuplot-dir stages/render/gnuplot]
 //
 // Reads (render/study.h): each family's manifest.json, FIELDS.h5 and LFO.h5 of every S_d, the
 // family's FIT.h5, the RUN.h5 attributes of every run (provenance), the last snapshot of every
 // fig1 run, and timing.log. Writes:
 //   DIR/figures/fig1.csv, fig2.csv, fig3.csv, fig4.csv, fig5_spectra.csv, fig5_q.csv, fig6.csv
 //     (render/figures.h: header "name [unit]", provenance comments) and figN.png, figN.svg drawn
-//     by gnuplot from them (stages/render/gnuplot/figN.gp);
+//     by gnuplot from them (stages/render/gnuplot/figN.gp), and figures/redraw.json, from which
+//     `render --redraw DIR` draws them again without the study folder;
 //   DIR/REPORT.md (render/report.h) with the claims' verdicts (render/claims.h, evaluate.h);
 //   one JSON line on stdout: the figures and every claim's verdict.
 // Everything is read and validated first; the outputs are produced in a staging folder beside
@@ -57,7 +59,43 @@ std::vector<render::Figure> draw_figures(const render::Study& s, const fs::path&
     std::cerr << "render: drawing " << f.name << "\n";
     render::run_gnuplot(f, scripts, dir);
   }
+  io::write_text_atomic(dir / "redraw.json", render::redraw_json(figs).dump(2) + "\n");
   return figs;
+}
+
+// render --redraw DIR: the figures of DIR/figures drawn again from their CSVs and redraw.json
+// alone (a committed report without its study folder); each image is drawn in a staging
+// folder and renamed into place, so a failure leaves the old images.
+int redraw(const std::string& report_dir, const std::string& gnuplot_dir) {
+  const fs::path figs_dir = fs::path(report_dir) / "figures";
+  const auto figs = render::figures_from_redraw_json(figs_dir / "redraw.json");
+  const auto scripts = render::find_scripts(gnuplot_dir);
+  for (const auto& f : figs)
+    for (const auto& csv : f.csvs)
+      if (!fs::exists(figs_dir / csv))
+        throw io::InputError((figs_dir / csv).string() + ": missing (named by redraw.json)");
+  const fs::path stage = figs_dir / (".redraw-" + std::to_string(::getpid()));
+  fs::remove_all(stage);
+  fs::create_directories(stage);
+  try {
+    for (const auto& f : figs) {
+      for (const auto& csv : f.csvs) fs::copy_file(figs_dir / csv, stage / csv);
+      std::cerr << "render: redrawing " << f.name << "\n";
+      render::run_gnuplot(f, scripts, stage);
+    }
+    for (const auto& f : figs)
+      for (const char* ext : {".png", ".svg"})
+        fs::rename(stage / (f.name + ext), figs_dir / (f.name + ext));
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(stage, ec);
+    throw;
+  }
+  fs::remove_all(stage);
+  nlohmann::json j = {{"redrawn", nlohmann::json::array()}, {"out", figs_dir.string()}};
+  for (const auto& f : figs) j["redrawn"].push_back(f.name);
+  std::cout << j.dump() << "\n";
+  return 0;
 }
 
 // Moves the staged files into out (each rename atomic), REPORT.md last; removes figure files of
@@ -143,15 +181,26 @@ int render_study(const std::string& study_dir, const std::string& out_dir,
 
 int main(int argc, char** argv) {
   CLI::App app{"render: the paper's figures (CSV, PNG, SVG) and REPORT.md from a study folder"};
-  std::string study, out, families, params, gnuplot_dir;
-  app.add_option("--study", study, "study folder, results/<study>")->required();
-  app.add_option("--out", out, "output folder (REPORT.md and figures/)")->required();
+  std::string study, out, families, params, gnuplot_dir, redraw_dir;
+  auto* study_opt = app.add_option("--study", study, "study folder, results/<study>");
+  auto* out_opt = app.add_option("--out", out, "output folder (REPORT.md and figures/)");
+  auto* redraw_opt =
+      app.add_option("--redraw", redraw_dir,
+                     "a rendered report folder: draw its figures again from figures/*.csv and "
+                     "figures/redraw.json alone (no study folder needed)");
+  redraw_opt->excludes(study_opt)->excludes(out_opt);
+  study_opt->needs(out_opt);
+  out_opt->needs(study_opt);
   app.add_option("--families", families,
                  "comma-separated families (default: every <family>/manifest.json)");
   app.add_option("--params", params, "the study's params file, quoted in the provenance");
   app.add_option("--gnuplot-dir", gnuplot_dir,
                  "folder of the figN.gp scripts (default: stages/render/gnuplot of the source "
                  "tree the binary was built in)");
-  return io::parse_and_run("render", app, argc, argv,
-                           [&] { return render_study(study, out, families, params, gnuplot_dir); });
+  return io::parse_and_run("render", app, argc, argv, [&] {
+    if (!redraw_dir.empty()) return redraw(redraw_dir, gnuplot_dir);
+    if (study.empty())
+      throw io::InputError("give --study and --out (a new report) or --redraw (its figures again)");
+    return render_study(study, out, families, params, gnuplot_dir);
+  });
 }

@@ -304,6 +304,41 @@ TEST_F(RenderStage, OneDiameterFamilyGivesFiguresAndInconclusiveComparisons) {
             std::string::npos);
 }
 
+// render --redraw: the figures of a rendered report drawn again from its CSVs and redraw.json
+// alone, with the study folder gone; the CSVs stay as they were; a report folder without
+// redraw.json, or one whose redraw.json names a missing CSV, is refused (exit 2) and leaves the
+// images; --redraw with --study is a usage error.
+TEST_F(RenderStage, RedrawFromTheCsvsAlone) {
+  build({dissipative(), quasi_elastic()});
+  const fs::path report = dir / "report", figs = report / "figures";
+  std::string out, err;
+  ASSERT_EQ(render("--study " + (dir / "study").string() + " --out " + report.string(), &out, &err),
+            0)
+      << err;
+  ASSERT_TRUE(fs::exists(figs / "redraw.json"));
+  const auto csv_before = test_support::slurp(figs / "fig3.csv");
+  fs::remove_all(dir / "study");
+  for (const char* f : {"fig2.png", "fig3.svg", "fig6.png"}) fs::remove(figs / f);
+  ASSERT_EQ(render("--redraw " + report.string(), &out, &err), 0) << err;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["redrawn"].size(), 6u) << out;  // fig1 .. fig6
+  for (const char* f : {"fig2.png", "fig3.svg", "fig6.png"}) {
+    EXPECT_TRUE(fs::exists(figs / f)) << f;
+    EXPECT_GT(fs::file_size(figs / f), 1000u) << f;
+  }
+  EXPECT_EQ(test_support::slurp(figs / "fig3.csv"), csv_before);
+  for (const auto& e : fs::directory_iterator(figs))
+    EXPECT_EQ(e.path().filename().string().find(".redraw"), std::string::npos) << e.path();
+
+  fs::remove(figs / "fig3.csv");
+  EXPECT_EQ(render("--redraw " + report.string(), &out, &err), 2);
+  EXPECT_NE(err.find("fig3.csv: missing"), std::string::npos) << err;
+  EXPECT_TRUE(fs::exists(figs / "fig2.png"));
+  EXPECT_EQ(render("--redraw " + dir.string(), &out, &err), 2);
+  EXPECT_NE(err.find("redraw.json: cannot be read"), std::string::npos) << err;
+  EXPECT_NE(render("--redraw " + report.string() + " --study " + dir.string(), &out, &err), 0);
+}
+
 TEST_F(RenderStage, MissingStudyFolder) {
   expect_bad("--study " + (dir / "nowhere").string(), (dir / "nowhere").string());
 }
