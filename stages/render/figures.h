@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -353,11 +354,19 @@ inline std::vector<Figure> figures_from_redraw_json(const fs::path& file) {
     throw io::InputError(file.string() + ": key figures: " + e.what());
   }
   // Names only: a figure is drawn from files beside redraw.json by a script of the render's own.
-  for (const auto& f : figs)
+  // The legend goes to `gnuplot -e '...'`, so it must be what render writes: assignments of
+  // numbers or double-quoted strings without quotes, backslashes or backquotes.
+  static const std::regex legend_form(
+      R"((\s*[A-Za-z_][A-Za-z0-9_]*=("[^"'`\\]*"|[-+0-9.eE]+);)*\s*)");
+  for (const auto& f : figs) {
     for (const auto* name : {&f.name, &f.script})
       if (name->empty() || name->find('/') != std::string::npos || name->find("..") == 0)
         throw io::InputError(file.string() + ": key figures: \"" + *name +
                              "\" must be a file name (no folder)");
+    if (!std::regex_match(f.legend, legend_form))
+      throw io::InputError(file.string() + ": key figures: the legend of " + f.name +
+                           " must be gnuplot assignments of numbers or plain strings");
+  }
   return figs;
 }
 

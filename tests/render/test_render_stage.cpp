@@ -336,6 +336,12 @@ TEST_F(RenderStage, RedrawFromTheCsvsAlone) {
   EXPECT_TRUE(fs::exists(figs / "fig2.png"));
   EXPECT_EQ(render("--redraw " + dir.string(), &out, &err), 2);
   EXPECT_NE(err.find("redraw.json: cannot be read"), std::string::npos) << err;
+  // a legend that would leave gnuplot's -e quotes is refused before anything runs
+  auto r = nlohmann::json::parse(test_support::slurp(figs / "redraw.json"));
+  r["figures"][1]["legend"] = "nfam=1; '; system \"true\"; '";
+  std::ofstream(figs / "redraw.json") << r.dump();
+  EXPECT_EQ(render("--redraw " + report.string(), &out, &err), 2);
+  EXPECT_NE(err.find("the legend of fig2 must be gnuplot assignments"), std::string::npos) << err;
   EXPECT_NE(render("--redraw " + report.string() + " --study " + dir.string(), &out, &err), 0);
 }
 
