@@ -5,11 +5,11 @@
 // scripts in stages/render/gnuplot/; the command line passes only file names and legend text.
 #pragma once
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -338,6 +338,30 @@ inline nlohmann::json redraw_json(const std::vector<Figure>& figs) {
   return j;
 }
 
+// "a=1; b=\"text\"; ": each `;`-separated piece empty or name=value, the value a number or a
+// double-quoted string holding no quote, backslash or backquote.
+inline bool plain_assignments(const std::string& text) {
+  std::stringstream in(text);
+  std::string piece;
+  while (std::getline(in, piece, ';')) {
+    const auto b = piece.find_first_not_of(' ');
+    if (b == std::string::npos) continue;
+    const auto e = piece.find_last_not_of(' ');
+    const std::string a = piece.substr(b, e - b + 1);
+    const auto eq = a.find('=');
+    if (eq == 0 || eq == std::string::npos) return false;
+    for (std::size_t k = 0; k < eq; ++k)
+      if (!(std::isalnum(static_cast<unsigned char>(a[k])) || a[k] == '_')) return false;
+    const std::string v = a.substr(eq + 1);
+    if (v.size() >= 2 && v.front() == '"' && v.back() == '"') {
+      if (v.substr(1, v.size() - 2).find_first_of("\"'`\\") != std::string::npos) return false;
+    } else if (v.empty() || v.find_first_not_of("0123456789.eE+-") != std::string::npos) {
+      return false;
+    }
+  }
+  return true;
+}
+
 inline std::vector<Figure> figures_from_redraw_json(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw io::InputError(file.string() + ": cannot be read (render it first)");
@@ -356,14 +380,12 @@ inline std::vector<Figure> figures_from_redraw_json(const fs::path& file) {
   // Names only: a figure is drawn from files beside redraw.json by a script of the render's own.
   // The legend goes to `gnuplot -e '...'`, so it must be what render writes: assignments of
   // numbers or double-quoted strings without quotes, backslashes or backquotes.
-  static const std::regex legend_form(
-      R"((\s*[A-Za-z_][A-Za-z0-9_]*=("[^"'`\\]*"|[-+0-9.eE]+);)*\s*)");
   for (const auto& f : figs) {
     for (const auto* name : {&f.name, &f.script})
       if (name->empty() || name->find('/') != std::string::npos || name->find("..") == 0)
         throw io::InputError(file.string() + ": key figures: \"" + *name +
                              "\" must be a file name (no folder)");
-    if (!std::regex_match(f.legend, legend_form))
+    if (!plain_assignments(f.legend))
       throw io::InputError(file.string() + ": key figures: the legend of " + f.name +
                            " must be gnuplot assignments of numbers or plain strings");
   }
