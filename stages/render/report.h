@@ -1,6 +1,8 @@
 // REPORT.md, generated from the study's files: every number below comes from the
 // inputs or from the criteria in render/claims.h; nothing is typed by hand.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
@@ -406,6 +408,32 @@ inline std::pair<std::string, double> run_window(const core::RunRecord& r) {
   return {w.value("source", ""), w.value("tau", std::numeric_limits<double>::quiet_NaN())};
 }
 
+// The fewest seeds that would bring a drift measured from n seeds inside the band at t95, if
+// the seeds' scatter (err sqrt(n)) stayed what it is; 0 when no number up to max_seeds would
+// (|drift| at or beyond the band, or the band needing more seeds than a study can afford).
+inline int seeds_for_band(double drift, double err, int n, double bound, int max_seeds = 64) {
+  if (!std::isfinite(drift) || !std::isfinite(err) || n < 2) return 0;
+  const double scatter = err * std::sqrt(static_cast<double>(n));
+  for (int m = std::max(n, 2); m <= max_seeds; ++m)
+    if (std::abs(drift) + analysis::student_t95(m - 1) * scatter / std::sqrt(double(m)) <= bound)
+      return m;
+  return 0;
+}
+
+// Why an S_d is not shown steady, from what the table holds: a window cut below the relaxation
+// rule's for the budget, a significant drift (t_eq too short), or too few seeds for the band at
+// the measured scatter. Empty for a steady S_d.
+inline std::string steadiness_reason(Verdict v, const Value& drift, int seeds, bool cut,
+                                     double t_eq_in_tau) {
+  if (v == Verdict::supported) return "";
+  std::string why;
+  if (cut) why = "window cut for the budget (t_eq = " + fmt(t_eq_in_tau, 2) + " tau); ";
+  if (v == Verdict::not_supported) return why + "drifts significantly: t_eq too short";
+  const int m = seeds_for_band(drift.v, drift.err, seeds, kDriftBound);
+  if (m > 0) return why + "too few seeds: the band needs " + std::to_string(m) + " at this scatter";
+  return why + "|drift| near the band: more seeds cannot tell, a longer window can";
+}
+
 // Each S_d's steadiness, judged alone by the current criterion of the steady_state claim (the
 // mean drift over seeds, in a_0, inside the band kDriftBound at t95), beside its window and,
 // where a relaxation rule chose it, tau(d) and t_eq / tau.
@@ -418,9 +446,12 @@ inline std::string section_steadiness(const Study& s) {
        "inconclusive otherwise (docs/CLAIMS.md, version 3, steady_state). Window: `relaxation` "
        "(t_eq and t_meas from the family's law tau(d) = tau_d / d, report/relaxation/), "
        "`windows_by_d` (a window cut for the budget: it says what the claims lose), `fixed` (the "
-       "study's windows).\n\n";
+       "study's windows). Why not: what keeps an S_d from steady, from the same numbers: a cut "
+       "window, a significant drift, or too few seeds for the band (the seeds that would bring "
+       "t95 err inside it at the measured scatter, err sqrt(seeds); none when |drift| is too near "
+       "the band for up to 64 seeds).\n\n";
   Table t({"family", "d [d_1]", "seeds", "t_eq", "t_meas", "window", "tau(d)", "t_eq / tau",
-           "drift [a_0]", "|drift| + t95 err", "steady"});
+           "drift [a_0]", "|drift| + t95 err", "steady", "why not"});
   const auto& crit = kCriteria[kCurrentVersion - 1];
   for (const auto& fam : s.families)
     for (const auto& sd : fam.sds) {
@@ -433,7 +464,9 @@ inline std::string section_steadiness(const Study& s) {
              fmt(r.t_meas), source.empty() ? "-" : source, std::isfinite(tau) ? fmt(tau, 3) : "-",
              std::isfinite(tau) ? fmt(r.t_eq / tau, 3) : "-", pm(sd.drift.v, sd.drift.err, 3),
              fmt(std::abs(sd.drift.v) + k * sd.drift.err, 3),
-             verdict_name(v)});  // not bold: bold verdicts mark the claims table's rows
+             verdict_name(v),  // not bold: bold verdicts mark the claims table's rows
+             steadiness_reason(v, sd.drift, static_cast<int>(sd.runs.size()),
+                               source == "windows_by_d", r.t_eq / tau)});
     }
   return o + t.str();
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "render/evaluate.h"
+#include "render/report.h"
 
 namespace {
 
@@ -300,6 +301,30 @@ TEST(RenderClaims, SteadyStateNeedsEvidenceOfSteadinessInVersion3) {
   c = render::claim_steady(f, kCriteriaV3);
   EXPECT_EQ(c.verdict, Verdict::not_supported) << c.measured;
   EXPECT_EQ(render::claim_steady(f, kCriteriaV2).verdict, Verdict::not_supported);
+}
+
+TEST(RenderClaims, SeedsForTheSteadinessBand) {
+  // The paper report's dissipative d = 1/4: -0.156 +- 0.33 from 3 seeds (scatter 0.572).
+  // 4 seeds: 0.156 + 3.18 * 0.572 / 2 = 1.07 > 1; 5 seeds: 0.156 + 2.78 * 0.256 = 0.87.
+  EXPECT_EQ(render::seeds_for_band(-0.156, 0.33, 3, 1.0), 5);
+  // Already inside the band: the seeds it has.
+  EXPECT_EQ(render::seeds_for_band(0.1, 0.05, 3, 1.0), 3);
+  // |drift| beyond the band, or too near it for 64 seeds (0.935 +- 1.4 from 2): none.
+  EXPECT_EQ(render::seeds_for_band(1.2, 0.01, 4, 1.0), 0);
+  EXPECT_EQ(render::seeds_for_band(0.935, 1.4, 2, 1.0), 0);
+  EXPECT_EQ(render::seeds_for_band(0.1, 0.05, 1, 1.0), 0);  // one seed: no scatter known
+}
+
+TEST(RenderClaims, WhyAnSdIsNotShownSteady) {
+  using render::steadiness_reason;
+  EXPECT_EQ(steadiness_reason(Verdict::supported, {0.1, 0.05, 2}, 3, false, 5), "");
+  EXPECT_EQ(steadiness_reason(Verdict::inconclusive, {-0.156, 0.33, 2}, 3, false, 6.8),
+            "too few seeds: the band needs 5 at this scatter");
+  EXPECT_EQ(steadiness_reason(Verdict::not_supported, {2.0, 0.3, 2}, 3, false, 3),
+            "drifts significantly: t_eq too short");
+  EXPECT_EQ(steadiness_reason(Verdict::inconclusive, {0.935, 1.4, 1}, 2, true, 0.179),
+            "window cut for the budget (t_eq = 0.18 tau); |drift| near the band: more seeds "
+            "cannot tell, a longer window can");
 }
 
 TEST(RenderClaims, FourDecadesInconclusiveWhereTheDiametersCannotReachThem) {
