@@ -15,6 +15,7 @@ def tool_path(name):
 
 
 def load_tool(name):
+    sys.path.insert(0, os.path.dirname(tool_path(name)))  # the tools' shared tool_io
     spec = importlib.util.spec_from_file_location(name, tool_path(name))
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

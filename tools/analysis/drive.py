@@ -21,11 +21,12 @@ import glob
 import json
 import math
 import os
-import sys
 
 import h5py
 import numpy as np
 from scipy.stats import t as t_dist
+
+from tool_io import die, write_atomic  # tools/analysis/tool_io.py
 
 DRIVES = [  # (family folder, label, omega factor, A factor)
     ("dissipative", "S_1/4 (the paper's drive)", 1, 1),
@@ -37,10 +38,6 @@ PHI_MIN = 0.01  # slabs where max T* is looked for
 BAND = (0.5, 2.0)  # delta_X / Delta_X for "the size of the downturn"
 QUANTITIES = [("T_tot", "T*_tot [g d_1]"), ("I_d_over_d", "I_d/d"), ("T_max", "max T* [g d_1]")]
 
-
-def die(msg):
-    print(f"drive.py: {msg}", file=sys.stderr)
-    sys.exit(2)
 
 
 def max_T(phi, T, T_err):
@@ -117,11 +114,6 @@ def verdict(ratio, err, dof):
         return "not supported", lo, hi
     return "inconclusive", lo, hi
 
-
-def write_atomic(path, text):
-    tmp = path + ".tmp"
-    open(tmp, "w").write(text)
-    os.replace(tmp, path)
 
 
 def main():

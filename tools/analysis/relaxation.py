@@ -32,21 +32,18 @@ import glob
 import json
 import math
 import os
-import sys
 
 import h5py
 import numpy as np
 from scipy.optimize import curve_fit
 from scipy.stats import t as t_dist
 
+from tool_io import die, write_atomic  # tools/analysis/tool_io.py
+
 # The band of the exponent s around 1 inside which the 1/d law is supported (fixed before the
 # relaxation study was run).
 LAW_BAND = 0.15
 
-
-def die(msg):
-    print(f"relaxation.py: {msg}", file=sys.stderr)
-    sys.exit(2)
 
 
 def series(f, path, name):
@@ -183,9 +180,7 @@ def main():
     for r in rows:
         r = dict(r, path=os.path.relpath(r["path"], a.study))
         lines.append(",".join(f"{r[c]:.6g}" if isinstance(r[c], float) else str(r[c]) for c in cols))
-    tmp = os.path.join(a.out, "relaxation.csv.tmp")
-    open(tmp, "w").write("\n".join(lines) + "\n")
-    os.replace(tmp, os.path.join(a.out, "relaxation.csv"))
+    write_atomic(os.path.join(a.out, "relaxation.csv"), "\n".join(lines) + "\n")
 
     md = ["# Relaxation times per S_d", "",
           f"Study: {a.study}; blocks of {a.block:g}, fit from t = {a.t_skip:g} "
@@ -221,9 +216,7 @@ def main():
                         f"with s = {s:.3f} +- {s_err:.2g}; tau d = {np.mean(cd):.3g} (runs from "
                         f"{min(cd):.3g} to {max(cd):.3g}); 1/d law: {law_verdict(s, s_err, dof)}")
     md += ["", "Laws:"] + (laws or ["- fewer than two S_d with d <= d_max in every family"])
-    tmp = os.path.join(a.out, "RELAXATION.md.tmp")
-    open(tmp, "w").write("\n".join(md) + "\n")
-    os.replace(tmp, os.path.join(a.out, "RELAXATION.md"))
+    write_atomic(os.path.join(a.out, "RELAXATION.md"), "\n".join(md) + "\n")
     print("\n".join(md))
 
 
