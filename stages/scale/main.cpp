@@ -61,8 +61,7 @@ io::RunFile make_run(const core::Reference& ref, const core::ScaledSystem& s,
 // Where the run's t_eq and t_meas come from: the family's relaxation rule (with tau(d) and the
 // windows in units of it), a `windows_by_d` entry (a cut), or the fixed windows.
 nlohmann::json window_provenance(const io::Study& study, const std::string& family, std::size_t i,
-                                 double d) {
-  const auto r = study.settings_for(family, i, d);
+                                 double d, const core::RunSettings& r) {
   const double tau = study.tau(family, d);
   nlohmann::json j = {{"source", study.windows_override.count({family, i}) ? "windows_by_d"
                                  : tau > 0                                 ? "relaxation"
@@ -132,12 +131,13 @@ void add_scaled_runs(const core::Reference& ref, const io::Study& study,
     const auto tag = io::diameter_tag(ds[i]);
     sd_list += " " + ref.family + "/" + tag;
     std::string seeds;
+    const auto window = study.settings_for(ref.family, i, ds[i]);
     for (auto seed : study.seeds_for(ref.family, i)) {
-      auto settings = study.settings_for(ref.family, i, ds[i]);
+      auto settings = window;
       settings.seed = seed;
       const auto rel = fs::path(ref.family) / tag / ("seed" + std::to_string(seed));
       auto run = make_run(ref, s, settings, study.name, "scaled");
-      run.provenance["window"] = window_provenance(study, ref.family, i, ds[i]);
+      run.provenance["window"] = window_provenance(study, ref.family, i, ds[i], window);
       if (chained && i > 0) {
         // The parent's coarse-grained profile: a prerequisite of this run in runs.mk.
         const auto parent = fs::path(ref.family) / io::diameter_tag(ds[i - 1]) / "FIELDS.h5";
