@@ -645,8 +645,7 @@ inline const Family* find_family(const Study& s, const std::string& name) {
 inline void one_diameter_inconclusive(std::vector<Claim>& claims, const Study& s) {
   const bool both = find_family(s, "dissipative") && find_family(s, "quasi_elastic");
   for (auto& c : claims) {
-    if (c.id == "energy_closure" || c.id == "steady_state" || (c.family.empty() && !both))
-      continue;
+    if (c.id == "energy_closure" || c.id == "steady_state" || (c.family.empty() && !both)) continue;
     std::string why;
     for (const auto& f : s.families)
       if (f.sds.size() < 2 && (c.family.empty() || c.family == f.name))

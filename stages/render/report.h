@@ -14,6 +14,7 @@
 #include "io/code_version.h"
 #include "render/evaluate.h"
 #include "render/figures.h"
+#include "render/smallest_d.h"
 #include "render/study.h"
 
 namespace render {
@@ -471,6 +472,24 @@ inline std::string section_steadiness(const Study& s) {
   return o + t.str();
 }
 
+// Beyond the paper: the questions it leaves open, asked of each family's three smallest d.
+inline std::string section_smallest_d(const Study& s) {
+  std::string o = "## The three smallest diameters (beyond the paper)\n\n";
+  o += "Does a_0 ~ d^1/2 hold over the three smallest d, does omega_0 settle, does the "
+       "dissipative downturn of T*_tot and I_d/d continue? Each test compares neighbouring S_d "
+       "with the seeds' errors (oscillator means over converged fits for a_0 and omega_0), at "
+       "t95 of the Welch-Satterthwaite degrees of freedom of the two; intervals in brackets are "
+       "the t95 intervals. Criteria: docs/CLAIMS.md, \"Tests of our own\", fixed before the "
+       "extended study ran.\n\n";
+  Table t({"family", "d", "question", "criterion", "measured", "verdict"});
+  for (const auto& x : smallest_d_tests(s)) {
+    const Family* f = find_family(s, x.family);
+    t.row({family_label(x.family), f ? d_list(smallest_three(*f)) : "-", x.question, x.criterion,
+           x.measured, verdict_name(x.verdict)});
+  }
+  return o + t.str();
+}
+
 inline std::string report_markdown(const Study& s, const std::vector<Figure>& figs,
                                    const std::vector<Claim>& claims) {
   const auto find = [&](const std::string& n) -> const Figure* {
@@ -500,6 +519,7 @@ inline std::string report_markdown(const Study& s, const std::vector<Figure>& fi
          "has one diameter, and the convergence compares a family's diameters.\n\n";
   o += section_continuum(s, claims);
   o += section_steadiness(s);
+  o += section_smallest_d(s);
   o += section_claims(claims);
   o += section_provenance(s);
   return o;

@@ -8,6 +8,7 @@
 
 #include "render/evaluate.h"
 #include "render/report.h"
+#include "render/smallest_d.h"
 
 namespace {
 
@@ -325,6 +326,67 @@ TEST(RenderClaims, WhyAnSdIsNotShownSteady) {
   EXPECT_EQ(steadiness_reason(Verdict::inconclusive, {0.935, 1.4, 1}, 2, true, 0.179),
             "window cut for the budget (t_eq = 0.18 tau); |drift| near the band: more seeds "
             "cannot tell, a longer window can");
+}
+
+// A family whose four S_d have a_0 = 0.1 d^beta, omega_0 = 0.3 d^-slope, T*_tot = 5 + c d and
+// I_d/d = 20 + c d, each with 1 % errors from 4 seeds (dof 3).
+render::Family smallest_family(double beta, double slope, double c) {
+  render::Family f;
+  f.name = "dissipative";
+  for (double d : {0.25, 0.125, 0.0625, 0.03125}) {
+    render::Sd s;
+    s.d = d;
+    const auto v = [](double x) { return render::Value{x, 0.01 * std::abs(x), 3, 1}; };
+    s.a_0 = v(0.1 * std::pow(d, beta));
+    s.omega_0 = v(0.3 * std::pow(d, -slope));
+    s.T_tot = v(5 + c * d);
+    s.I_d_over_d = v(20 + c * d);
+    f.sds.push_back(s);
+  }
+  return f;
+}
+
+TEST(RenderClaims, TheThreeSmallestDiameters) {
+  const auto tests = [](const render::Family& f) {
+    render::Study s;
+    s.families = {f};
+    return render::smallest_d_tests(s);
+  };
+  // The exact local slope of a power law, and its error: sqrt(2) 1 % / ln 2.
+  const render::Point a{0.0625, 0.025, 0.00025, 3}, b{0.03125, 0.025 * std::sqrt(0.5), 0, 3};
+  const auto sl = render::local_slope(a, {b.d, b.value, 0.01 * b.value, 3});
+  EXPECT_NEAR(sl.value, 0.5, 1e-12);
+  EXPECT_NEAR(sl.err, std::sqrt(2.0) * 0.01 / std::log(2.0), 1e-12);
+  EXPECT_NEAR(sl.dof, render::pair_t95(0.01, 3, 0.01, 3), 1e-12);  // t95(6) = 2.447
+  EXPECT_NEAR(sl.dof, 2.4469, 1e-4);
+  // a_0 ~ d^1/2, omega_0 flat, T*_tot and I_d/d falling as d -> 0 (c = 100): all supported, over
+  // the three smallest d only (d = 1/4 left out).
+  auto t = tests(smallest_family(0.5, 0.0, 100));
+  ASSERT_EQ(t.size(), 3u);
+  for (const auto& x : t) EXPECT_EQ(x.verdict, Verdict::supported) << x.question << x.measured;
+  EXPECT_EQ(t[0].measured.find("0.25 ->"), std::string::npos) << t[0].measured;
+  // a_0 ~ d (beta = 1), omega_0 ~ d^-0.3, T*_tot and I_d/d rising as d -> 0: not supported.
+  t = tests(smallest_family(1.0, 0.3, -10));
+  for (const auto& x : t) EXPECT_EQ(x.verdict, Verdict::not_supported) << x.question << x.measured;
+  // Within the bands' edges but too noisy to tell (errors of 20 %): inconclusive.
+  auto f = smallest_family(0.5, 0.0, 10);
+  for (auto& s : f.sds) s.a_0.err = 0.2 * s.a_0.v, s.omega_0.err = 0.2 * s.omega_0.v;
+  for (auto& s : f.sds) s.T_tot.err = 0.2 * s.T_tot.v, s.I_d_over_d.err = 0.2 * s.I_d_over_d.v;
+  t = tests(f);
+  for (const auto& x : t) EXPECT_EQ(x.verdict, Verdict::inconclusive) << x.question << x.measured;
+  // An S_d without an oscillator mean: the oscillator tests are inconclusive, saying where.
+  f = smallest_family(0.5, 0.0, 100);
+  f.sds[2].omega_0.v = NAN;
+  t = tests(f);
+  EXPECT_EQ(t[1].verdict, Verdict::inconclusive);
+  EXPECT_NE(t[1].measured.find("no oscillator mean at d = 0.0625"), std::string::npos);
+  EXPECT_EQ(t[2].verdict, Verdict::supported);  // the downturn needs no oscillator
+  // Two diameters: one inconclusive row that says why.
+  f.sds.resize(2);
+  t = tests(f);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].verdict, Verdict::inconclusive);
+  EXPECT_EQ(t[0].measured, "the family has 2");
 }
 
 TEST(RenderClaims, FourDecadesInconclusiveWhereTheDiametersCannotReachThem) {

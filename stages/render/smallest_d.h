@@ -1,0 +1,147 @@
+// Beyond the paper: what the three smallest diameters of a family say about the questions the
+// paper leaves open (docs/CLAIMS.md, "Tests of our own", "The three smallest diameters"): does
+// a_0 ~ d^1/2 hold over them, does omega_0 settle, does the dissipative downturn of T*_tot and
+// I_d/d continue. Each test compares neighbouring S_d with the seeds' errors, at t95 of the
+// Welch-Satterthwaite degrees of freedom of the two.
+#pragma once
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "render/claims.h"
+#include "render/evaluate.h"
+#include "render/study.h"
+
+namespace render {
+
+struct SmallestDTest {
+  std::string family, question, criterion, measured;
+  Verdict verdict = Verdict::inconclusive;
+};
+
+// t95 of the difference of two independent points; NaN when either has no degrees of freedom.
+inline double pair_t95(double e1, double dof1, double e2, double dof2) {
+  if (!(dof1 >= 1) || !(dof2 >= 1)) return std::numeric_limits<double>::quiet_NaN();
+  const double e[2] = {e1, e2}, n[2] = {dof1, dof2};
+  return analysis::student_t95(analysis::combined_dof(e, n));
+}
+
+// The log-log slope from a to b, d ln x / d ln d, with its first-order error and the t95 of
+// that error (value, err, t95 in a Point's value, err, dof).
+inline Point local_slope(const Point& a, const Point& b) {
+  const double L = std::log(b.d / a.d), ra = a.err / a.value, rb = b.err / b.value;
+  return {b.d, std::log(b.value / a.value) / L, std::hypot(ra, rb) / std::abs(L),
+          pair_t95(ra, a.dof, rb, b.dof)};
+}
+
+// "x ± err (t95 interval [lo, hi])"
+inline std::string interval_text(const Point& s, int digits = 3) {
+  return pm(s.value, s.err, digits) + " [" + fmt(s.value - s.dof * s.err, digits) + ", " +
+         fmt(s.value + s.dof * s.err, digits) + "]";
+}
+
+// Every verdict supported: supported; any not supported: not supported; else inconclusive.
+inline Verdict all_of(const std::vector<Verdict>& v) {
+  bool all = !v.empty();
+  for (auto x : v) {
+    if (x == Verdict::not_supported) return Verdict::not_supported;
+    all = all && x == Verdict::supported;
+  }
+  return all ? Verdict::supported : Verdict::inconclusive;
+}
+
+// a_0 ~ d^1/2 over the three smallest d: both local exponents inside 1/2 +- kBetaBound at t95.
+inline SmallestDTest test_a0_local(const Family& f, const std::vector<Point>& p) {
+  SmallestDTest t{f.name, "a_0 ~ d^1/2 over the three smallest d",
+                  "both local exponents beta = d ln a_0 / d ln d (neighbouring S_d, seeds' "
+                  "errors): t95 interval inside 0.5 +- " +
+                      fmt(kBetaBound) +
+                      " (supported); either beyond t95 err from 0.5 (not supported); otherwise "
+                      "inconclusive",
+                  ""};
+  std::vector<Verdict> v;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    const Point s = local_slope(p[i], p[i + 1]);
+    t.measured += std::string(i ? "; " : "") + "beta(" + fmt(p[i].d) + " -> " + fmt(p[i + 1].d) +
+                  ") = " + interval_text(s);
+    v.push_back(bounded_verdict(s.value - kBetaExpected, s.err, s.dof, kBetaBound));
+  }
+  t.verdict = all_of(v);
+  return t;
+}
+
+// omega_0 settles: its local log-log slope over the last step inside +-kOmegaSlopeBound at t95.
+inline SmallestDTest test_omega_settles(const Family& f, const std::vector<Point>& p) {
+  const Point s = local_slope(p[p.size() - 2], p.back());
+  return {f.name, "omega_0 settles",
+          "local slope d ln omega_0 / d ln d between the two smallest d: t95 interval inside +-" +
+              fmt(kOmegaSlopeBound) +
+              " (supported); beyond t95 err from 0 (not supported); otherwise inconclusive",
+          "omega_0 = " + pm(p[p.size() - 2].value, p[p.size() - 2].err, 4) + " -> " +
+              pm(p.back().value, p.back().err, 4) + "; slope " + interval_text(s),
+          bounded_verdict(s.value, s.err, s.dof, kOmegaSlopeBound)};
+}
+
+// The downturn continues: X(smallest d) - X(next) < 0 beyond t95 for X = T*_tot and I_d/d.
+inline SmallestDTest test_downturn(const Family& f) {
+  SmallestDTest t{f.name, "the downturn of T*_tot and I_d/d continues",
+                  "the step X(smallest d) - X(the next larger d) of X = T*_tot and I_d/d: below 0 "
+                  "by more than t95 err for both (supported); above 0 by more "
+                  "than t95 err for either (not supported); otherwise inconclusive",
+                  ""};
+  std::vector<Verdict> v;
+  for (auto [name, q] : {std::pair{"T*_tot", &Sd::T_tot}, std::pair{"I_d/d", &Sd::I_d_over_d}}) {
+    const auto p = points(f, q);
+    const Point& a = p[p.size() - 2];
+    const Point& b = p.back();
+    const double x = b.value - a.value, e = std::hypot(a.err, b.err);
+    const double k = pair_t95(a.err, a.dof, b.err, b.dof);
+    t.measured += std::string(t.measured.empty() ? "" : "; ") + name + ": " + fmt(a.value) +
+                  " -> " + fmt(b.value) + ", step " + interval_text({b.d, x, e, k});
+    v.push_back(!std::isfinite(k) ? Verdict::inconclusive
+                : x + k * e < 0   ? Verdict::supported
+                : x - k * e > 0   ? Verdict::not_supported
+                                  : Verdict::inconclusive);
+  }
+  t.verdict = all_of(v);
+  return t;
+}
+
+// The three smallest S_d of a family (the family's S_d run from large to small d), or fewer.
+inline Family smallest_three(const Family& f) {
+  Family out = f;
+  if (out.sds.size() > 3) out.sds.erase(out.sds.begin(), out.sds.end() - 3);
+  return out;
+}
+
+// The tests of each family (the downturn for the dissipative one only): inconclusive, saying
+// why, for a family with fewer than three diameters or an S_d without an oscillator mean.
+inline std::vector<SmallestDTest> smallest_d_tests(const Study& s) {
+  std::vector<SmallestDTest> out;
+  for (const auto& whole : s.families) {
+    const Family f = smallest_three(whole);
+    std::vector<SmallestDTest> ts;
+    if (f.sds.size() < 3) {
+      ts.push_back({f.name, "all", "needs three diameters",
+                    "the family has " + std::to_string(f.sds.size())});
+    } else {
+      std::string none;
+      for (const auto& sd : f.sds)
+        if (!std::isfinite(sd.a_0.v) || !std::isfinite(sd.omega_0.v))
+          none += (none.empty() ? "" : ", ") + fmt(sd.d);
+      ts.push_back(test_a0_local(f, points(f, &Sd::a_0)));
+      ts.push_back(test_omega_settles(f, points(f, &Sd::omega_0)));
+      for (auto& t : ts)
+        if (!none.empty()) {
+          t.measured += "; no oscillator mean at d = " + none;
+          t.verdict = Verdict::inconclusive;
+        }
+      if (f.name == "dissipative") ts.push_back(test_downturn(f));
+    }
+    out.insert(out.end(), ts.begin(), ts.end());
+  }
+  return out;
+}
+
+}  // namespace render
