@@ -3,6 +3,7 @@
 // writes nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "core/slab_volume.h"
 #include "files.h"
 #include "io/csv.h"
+#include "io/fields_h5.h"
 #include "io/h5_file.h"
 #include "io/run_h5.h"
 #include "leidenfrost_record.h"
@@ -125,6 +127,17 @@ TEST_F(CoarsegrainStage, GoodSeedsGiveExactPhi) {
   EXPECT_NEAR(csv.columns[1][20], phi[20], 1e-15);
   EXPECT_TRUE(fs::exists(dir / "out" / "fields" / "hydrostatic.csv"));
   EXPECT_TRUE(fs::exists(dir / "out" / "fields" / "totals.csv"));
+  // The reader returns what the degrees of freedom of the errors need: the seeds, the blocks,
+  // and each total's two errors, of which its error is the larger.
+  const auto f = io::read_fields_h5(p("out/FIELDS.h5"));
+  EXPECT_EQ(f.seeds.size(), 2u);
+  EXPECT_EQ(f.totals.runs, 2);
+  EXPECT_EQ(f.totals.blocks, h.attr_int("/", "blocks"));
+  EXPECT_GT(f.totals.blocks, 0);
+  EXPECT_EQ(f.totals.T_tot.err_seeds, h.attr_double("totals", "T_tot_err_seeds"));
+  EXPECT_EQ(f.totals.T_tot.err_blocks, h.attr_double("totals", "T_tot_err_blocks"));
+  EXPECT_EQ(f.totals.T_tot.err, std::max(f.totals.T_tot.err_seeds, f.totals.T_tot.err_blocks));
+  EXPECT_DOUBLE_EQ(f.totals.t_meas, h.attr_double("/", "t_meas_total"));
 }
 
 TEST_F(CoarsegrainStage, MissingFile) {

@@ -218,6 +218,13 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
     EXPECT_EQ(v2.at(k), v.at(k)) << k;
   EXPECT_EQ(v3.at("N_per_area_four_decades/dissipative"), "inconclusive");
   EXPECT_EQ(v3.at("N_per_area_four_decades/quasi_elastic"), "supported");
+  // Version 3 on coarsegrain's totals and profiles, whose errors' degrees of freedom render reads
+  // from FIELDS.h5 (seeds - 1 or blocks - 1): where the constructed numbers leave no doubt it
+  // decides as version 1 does (without the degrees of freedom every t95 would be missing and
+  // these verdicts inconclusive).
+  for (const auto* k : {"I_d_over_d_variation/quasi_elastic", "energy_closure/quasi_elastic",
+                        "energy_closure/dissipative"})
+    EXPECT_EQ(v3.at(k), v.at(k)) << k;
   // the measured numbers behind them
   EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "dissipative", "value_v1"), 0.5, 1e-6);
   // (omega_0 varies with d, so the window holds a different fraction of a period: not exact)

@@ -245,6 +245,9 @@ void read_totals(const H5Reader& h, core::FieldsRecord& r) {
     const std::string n = q.name;
     v.value = h.attr_double("totals", n);
     v.err = h.attr_double("totals", n + "_err");
+    // Which of the two errors v.err is (seeds or blocks) sets its degrees of freedom.
+    v.err_seeds = h.attr_double("totals", n + "_err_seeds");
+    v.err_blocks = h.attr_double("totals", n + "_err_blocks");
     if (!std::isfinite(v.value) || !std::isfinite(v.err) || v.err < 0)
       throw InputError(h.path() + ": attribute totals/" + n + " = " + num(v.value) + " +- " +
                        num(v.err) + ": must be finite with a standard error >= 0");
@@ -254,6 +257,11 @@ void read_totals(const H5Reader& h, core::FieldsRecord& r) {
   r.totals.N_rel_error = h.attr_double("totals", "N_rel_error");
   r.code_version = h.attr_string("/", "code_version");
   r.inputs = h.attr_strings("/", "inputs");
+  // The seeds and blocks behind the errors: their degrees of freedom (seeds - 1, blocks - 1).
+  r.seeds = h.attr_strings("/", "seeds");
+  r.totals.runs = static_cast<int>(h.attr_int("/", "runs"));
+  r.totals.blocks = static_cast<int>(h.attr_int("/", "blocks"));
+  r.totals.t_meas = h.attr_double("/", "t_meas_total");
 }
 
 }  // namespace
