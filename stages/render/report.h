@@ -1,6 +1,8 @@
 // REPORT.md, generated from the study's files: every number below comes from the
 // inputs or from the criteria in render/claims.h; nothing is typed by hand.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
@@ -12,6 +14,7 @@
 #include "io/code_version.h"
 #include "render/evaluate.h"
 #include "render/figures.h"
+#include "render/smallest_d.h"
 #include "render/study.h"
 
 namespace render {
@@ -406,6 +409,32 @@ inline std::pair<std::string, double> run_window(const core::RunRecord& r) {
   return {w.value("source", ""), w.value("tau", std::numeric_limits<double>::quiet_NaN())};
 }
 
+// The fewest seeds that would bring a drift measured from n seeds inside the band at t95, if
+// the seeds' scatter (err sqrt(n)) stayed what it is; 0 when no number up to max_seeds would
+// (|drift| at or beyond the band, or the band needing more seeds than a study can afford).
+inline int seeds_for_band(double drift, double err, int n, double bound, int max_seeds = 64) {
+  if (!std::isfinite(drift) || !std::isfinite(err) || n < 2) return 0;
+  const double scatter = err * std::sqrt(static_cast<double>(n));
+  for (int m = std::max(n, 2); m <= max_seeds; ++m)
+    if (std::abs(drift) + analysis::student_t95(m - 1) * scatter / std::sqrt(double(m)) <= bound)
+      return m;
+  return 0;
+}
+
+// Why an S_d is not shown steady, from what the table holds: a window cut below the relaxation
+// rule's for the budget, a significant drift (t_eq too short), or too few seeds for the band at
+// the measured scatter. Empty for a steady S_d.
+inline std::string steadiness_reason(Verdict v, const Value& drift, int seeds, bool cut,
+                                     double t_eq_in_tau) {
+  if (v == Verdict::supported) return "";
+  std::string why;
+  if (cut) why = "window cut for the budget (t_eq = " + fmt(t_eq_in_tau, 2) + " tau); ";
+  if (v == Verdict::not_supported) return why + "drifts significantly: t_eq too short";
+  const int m = seeds_for_band(drift.v, drift.err, seeds, kDriftBound);
+  if (m > 0) return why + "too few seeds: the band needs " + std::to_string(m) + " at this scatter";
+  return why + "|drift| near the band: more seeds cannot tell, a longer window can";
+}
+
 // Each S_d's steadiness, judged alone by the current criterion of the steady_state claim (the
 // mean drift over seeds, in a_0, inside the band kDriftBound at t95), beside its window and,
 // where a relaxation rule chose it, tau(d) and t_eq / tau.
@@ -418,9 +447,12 @@ inline std::string section_steadiness(const Study& s) {
        "inconclusive otherwise (docs/CLAIMS.md, version 3, steady_state). Window: `relaxation` "
        "(t_eq and t_meas from the family's law tau(d) = tau_d / d, report/relaxation/), "
        "`windows_by_d` (a window cut for the budget: it says what the claims lose), `fixed` (the "
-       "study's windows).\n\n";
+       "study's windows). Why not: what keeps an S_d from steady, from the same numbers: a cut "
+       "window, a significant drift, or too few seeds for the band (the seeds that would bring "
+       "t95 err inside it at the measured scatter, err sqrt(seeds); none when |drift| is too near "
+       "the band for up to 64 seeds).\n\n";
   Table t({"family", "d [d_1]", "seeds", "t_eq", "t_meas", "window", "tau(d)", "t_eq / tau",
-           "drift [a_0]", "|drift| + t95 err", "steady"});
+           "drift [a_0]", "|drift| + t95 err", "steady", "why not"});
   const auto& crit = kCriteria[kCurrentVersion - 1];
   for (const auto& fam : s.families)
     for (const auto& sd : fam.sds) {
@@ -433,8 +465,28 @@ inline std::string section_steadiness(const Study& s) {
              fmt(r.t_meas), source.empty() ? "-" : source, std::isfinite(tau) ? fmt(tau, 3) : "-",
              std::isfinite(tau) ? fmt(r.t_eq / tau, 3) : "-", pm(sd.drift.v, sd.drift.err, 3),
              fmt(std::abs(sd.drift.v) + k * sd.drift.err, 3),
-             verdict_name(v)});  // not bold: bold verdicts mark the claims table's rows
+             verdict_name(v),  // not bold: bold verdicts mark the claims table's rows
+             steadiness_reason(v, sd.drift, static_cast<int>(sd.runs.size()),
+                               source == "windows_by_d", r.t_eq / tau)});
     }
+  return o + t.str();
+}
+
+// Beyond the paper: the questions it leaves open, asked of each family's three smallest d.
+inline std::string section_smallest_d(const Study& s) {
+  std::string o = "## The three smallest diameters (beyond the paper)\n\n";
+  o += "Does a_0 ~ d^1/2 hold over the three smallest d, does omega_0 settle, does the "
+       "dissipative downturn of T*_tot and I_d/d continue? Each test compares neighbouring S_d "
+       "with the seeds' errors (oscillator means over converged fits for a_0 and omega_0), at "
+       "t95 of the Welch-Satterthwaite degrees of freedom of the two; intervals in brackets are "
+       "the t95 intervals. Criteria: docs/CLAIMS.md, \"Tests of our own\", fixed before the "
+       "extended study ran.\n\n";
+  Table t({"family", "d", "question", "criterion", "measured", "verdict"});
+  for (const auto& x : smallest_d_tests(s)) {
+    const Family* f = find_family(s, x.family);
+    t.row({family_label(x.family), f ? d_list(smallest_three(*f)) : "-", x.question, x.criterion,
+           x.measured, verdict_name(x.verdict)});
+  }
   return o + t.str();
 }
 
@@ -467,6 +519,7 @@ inline std::string report_markdown(const Study& s, const std::vector<Figure>& fi
          "has one diameter, and the convergence compares a family's diameters.\n\n";
   o += section_continuum(s, claims);
   o += section_steadiness(s);
+  o += section_smallest_d(s);
   o += section_claims(claims);
   o += section_provenance(s);
   return o;
