@@ -480,7 +480,7 @@ inline std::string section_smallest_d(const Study& s) {
        "with the seeds' errors (oscillator means over converged fits for a_0 and omega_0), at "
        "t95 of the Welch-Satterthwaite degrees of freedom of the two; intervals in brackets are "
        "the t95 intervals. Criteria: docs/CLAIMS.md, \"Tests of our own\", fixed before the "
-       "extended study ran.\n\n";
+       "extended study's d = 1/32 runs had finished.\n\n";
   Table t({"family", "d", "question", "criterion", "measured", "verdict"});
   for (const auto& x : smallest_d_tests(s)) {
     const Family* f = find_family(s, x.family);

@@ -27,18 +27,22 @@ inline double pair_t95(double e1, double dof1, double e2, double dof2) {
   return analysis::student_t95(analysis::combined_dof(e, n));
 }
 
-// The log-log slope from a to b, d ln x / d ln d, with its first-order error and the t95 of
-// that error (value, err, t95 in a Point's value, err, dof).
-inline Point local_slope(const Point& a, const Point& b) {
+// A number compared between two S_d: its value, standard error and the t95 of that error.
+struct Estimate {
+  double value = 0, err = 0, t95 = std::numeric_limits<double>::quiet_NaN();
+};
+
+// The log-log slope from a to b, d ln x / d ln d, with its first-order error.
+inline Estimate local_slope(const Point& a, const Point& b) {
   const double L = std::log(b.d / a.d), ra = a.err / a.value, rb = b.err / b.value;
-  return {b.d, std::log(b.value / a.value) / L, std::hypot(ra, rb) / std::abs(L),
+  return {std::log(b.value / a.value) / L, std::hypot(ra, rb) / std::abs(L),
           pair_t95(ra, a.dof, rb, b.dof)};
 }
 
-// "x ± err (t95 interval [lo, hi])"
-inline std::string interval_text(const Point& s, int digits = 3) {
-  return pm(s.value, s.err, digits) + " [" + fmt(s.value - s.dof * s.err, digits) + ", " +
-         fmt(s.value + s.dof * s.err, digits) + "]";
+// "x ± err [lo, hi]" with the t95 interval in brackets
+inline std::string interval_text(const Estimate& s, int digits = 3) {
+  return pm(s.value, s.err, digits) + " [" + fmt(s.value - s.t95 * s.err, digits) + ", " +
+         fmt(s.value + s.t95 * s.err, digits) + "]";
 }
 
 // Every verdict supported: supported; any not supported: not supported; else inconclusive.
@@ -62,10 +66,10 @@ inline SmallestDTest test_a0_local(const Family& f, const std::vector<Point>& p)
                   ""};
   std::vector<Verdict> v;
   for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-    const Point s = local_slope(p[i], p[i + 1]);
+    const Estimate s = local_slope(p[i], p[i + 1]);
     t.measured += std::string(i ? "; " : "") + "beta(" + fmt(p[i].d) + " -> " + fmt(p[i + 1].d) +
                   ") = " + interval_text(s);
-    v.push_back(bounded_verdict(s.value - kBetaExpected, s.err, s.dof, kBetaBound));
+    v.push_back(bounded_verdict(s.value - kBetaExpected, s.err, s.t95, kBetaBound));
   }
   t.verdict = all_of(v);
   return t;
@@ -73,14 +77,14 @@ inline SmallestDTest test_a0_local(const Family& f, const std::vector<Point>& p)
 
 // omega_0 settles: its local log-log slope over the last step inside +-kOmegaSlopeBound at t95.
 inline SmallestDTest test_omega_settles(const Family& f, const std::vector<Point>& p) {
-  const Point s = local_slope(p[p.size() - 2], p.back());
+  const Estimate s = local_slope(p[p.size() - 2], p.back());
   return {f.name, "omega_0 settles",
           "local slope d ln omega_0 / d ln d between the two smallest d: t95 interval inside +-" +
               fmt(kOmegaSlopeBound) +
               " (supported); beyond t95 err from 0 (not supported); otherwise inconclusive",
           "omega_0 = " + pm(p[p.size() - 2].value, p[p.size() - 2].err, 4) + " -> " +
               pm(p.back().value, p.back().err, 4) + "; slope " + interval_text(s),
-          bounded_verdict(s.value, s.err, s.dof, kOmegaSlopeBound)};
+          bounded_verdict(s.value, s.err, s.t95, kOmegaSlopeBound)};
 }
 
 // The downturn continues: X(smallest d) - X(next) < 0 beyond t95 for X = T*_tot and I_d/d.
@@ -98,7 +102,7 @@ inline SmallestDTest test_downturn(const Family& f) {
     const double x = b.value - a.value, e = std::hypot(a.err, b.err);
     const double k = pair_t95(a.err, a.dof, b.err, b.dof);
     t.measured += std::string(t.measured.empty() ? "" : "; ") + name + ": " + fmt(a.value) +
-                  " -> " + fmt(b.value) + ", step " + interval_text({b.d, x, e, k});
+                  " -> " + fmt(b.value) + ", step " + interval_text({x, e, k});
     v.push_back(!std::isfinite(k) ? Verdict::inconclusive
                 : x + k * e < 0   ? Verdict::supported
                 : x - k * e > 0   ? Verdict::not_supported
