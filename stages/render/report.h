@@ -415,7 +415,7 @@ inline std::pair<std::string, double> run_window(const core::RunRecord& r) {
 inline int seeds_for_band(double drift, double err, int n, double bound, int max_seeds = 64) {
   if (!std::isfinite(drift) || !std::isfinite(err) || n < 2) return 0;
   const double scatter = err * std::sqrt(static_cast<double>(n));
-  for (int m = std::max(n, 2); m <= max_seeds; ++m)
+  for (int m = n; m <= max_seeds; ++m)
     if (std::abs(drift) + analysis::student_t95(m - 1) * scatter / std::sqrt(double(m)) <= bound)
       return m;
   return 0;
@@ -482,11 +482,9 @@ inline std::string section_smallest_d(const Study& s) {
        "the t95 intervals. Criteria: docs/CLAIMS.md, \"Tests of our own\", fixed before the "
        "extended study's d = 1/32 runs had finished.\n\n";
   Table t({"family", "d", "question", "criterion", "measured", "verdict"});
-  for (const auto& x : smallest_d_tests(s)) {
-    const Family* f = find_family(s, x.family);
-    t.row({family_label(x.family), f ? d_list(smallest_three(*f)) : "-", x.question, x.criterion,
-           x.measured, verdict_name(x.verdict)});
-  }
+  for (const auto& x : smallest_d_tests(s))
+    t.row({family_label(x.family), x.diameters, x.question, x.criterion, x.measured,
+           verdict_name(x.verdict)});
   return o + t.str();
 }
 

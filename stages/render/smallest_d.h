@@ -16,15 +16,14 @@
 namespace render {
 
 struct SmallestDTest {
-  std::string family, question, criterion, measured;
+  std::string family, diameters, question, criterion, measured;
   Verdict verdict = Verdict::inconclusive;
 };
 
-// t95 of the difference of two independent points; NaN when either has no degrees of freedom.
-inline double pair_t95(double e1, double dof1, double e2, double dof2) {
-  if (!(dof1 >= 1) || !(dof2 >= 1)) return std::numeric_limits<double>::quiet_NaN();
-  const double e[2] = {e1, e2}, n[2] = {dof1, dof2};
-  return analysis::student_t95(analysis::combined_dof(e, n));
+// t95 of the difference of two independent points under the current criteria (claims.h's
+// step_tolerance: Welch-Satterthwaite dof; NaN when either point has none).
+inline double pair_t95(const Point& a, const Point& b) {
+  return step_tolerance(kCriteria[kCurrentVersion - 1], a, b);
 }
 
 // A number compared between two S_d: its value, standard error and the t95 of that error.
@@ -36,7 +35,7 @@ struct Estimate {
 inline Estimate local_slope(const Point& a, const Point& b) {
   const double L = std::log(b.d / a.d), ra = a.err / a.value, rb = b.err / b.value;
   return {std::log(b.value / a.value) / L, std::hypot(ra, rb) / std::abs(L),
-          pair_t95(ra, a.dof, rb, b.dof)};
+          pair_t95({a.d, 0, ra, a.dof}, {b.d, 0, rb, b.dof})};
 }
 
 // "x ± err [lo, hi]" with the t95 interval in brackets
@@ -57,7 +56,7 @@ inline Verdict all_of(const std::vector<Verdict>& v) {
 
 // a_0 ~ d^1/2 over the three smallest d: both local exponents inside 1/2 +- kBetaBound at t95.
 inline SmallestDTest test_a0_local(const Family& f, const std::vector<Point>& p) {
-  SmallestDTest t{f.name, "a_0 ~ d^1/2 over the three smallest d",
+  SmallestDTest t{f.name, d_list(f), "a_0 ~ d^1/2 over the three smallest d",
                   "both local exponents beta = d ln a_0 / d ln d (neighbouring S_d, seeds' "
                   "errors): t95 interval inside 0.5 +- " +
                       fmt(kBetaBound) +
@@ -78,7 +77,9 @@ inline SmallestDTest test_a0_local(const Family& f, const std::vector<Point>& p)
 // omega_0 settles: its local log-log slope over the last step inside +-kOmegaSlopeBound at t95.
 inline SmallestDTest test_omega_settles(const Family& f, const std::vector<Point>& p) {
   const Estimate s = local_slope(p[p.size() - 2], p.back());
-  return {f.name, "omega_0 settles",
+  return {f.name,
+          d_list(f),
+          "omega_0 settles",
           "local slope d ln omega_0 / d ln d between the two smallest d: t95 interval inside +-" +
               fmt(kOmegaSlopeBound) +
               " (supported); beyond t95 err from 0 (not supported); otherwise inconclusive",
@@ -89,7 +90,7 @@ inline SmallestDTest test_omega_settles(const Family& f, const std::vector<Point
 
 // The downturn continues: X(smallest d) - X(next) < 0 beyond t95 for X = T*_tot and I_d/d.
 inline SmallestDTest test_downturn(const Family& f) {
-  SmallestDTest t{f.name, "the downturn of T*_tot and I_d/d continues",
+  SmallestDTest t{f.name, d_list(f), "the downturn of T*_tot and I_d/d continues",
                   "the step X(smallest d) - X(the next larger d) of X = T*_tot and I_d/d: below 0 "
                   "by more than t95 err for both (supported); above 0 by more "
                   "than t95 err for either (not supported); otherwise inconclusive",
@@ -100,7 +101,7 @@ inline SmallestDTest test_downturn(const Family& f) {
     const Point& a = p[p.size() - 2];
     const Point& b = p.back();
     const double x = b.value - a.value, e = std::hypot(a.err, b.err);
-    const double k = pair_t95(a.err, a.dof, b.err, b.dof);
+    const double k = pair_t95(a, b);
     t.measured += std::string(t.measured.empty() ? "" : "; ") + name + ": " + fmt(a.value) +
                   " -> " + fmt(b.value) + ", step " + interval_text({x, e, k});
     v.push_back(!std::isfinite(k) ? Verdict::inconclusive
@@ -127,7 +128,7 @@ inline std::vector<SmallestDTest> smallest_d_tests(const Study& s) {
     const Family f = smallest_three(whole);
     std::vector<SmallestDTest> ts;
     if (f.sds.size() < 3) {
-      ts.push_back({f.name, "all", "needs three diameters",
+      ts.push_back({f.name, d_list(f), "all", "needs three diameters",
                     "the family has " + std::to_string(f.sds.size())});
     } else {
       std::string none;

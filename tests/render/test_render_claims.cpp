@@ -357,7 +357,8 @@ TEST(RenderClaims, TheThreeSmallestDiameters) {
   const auto sl = render::local_slope(a, {b.d, b.value, 0.01 * b.value, 3});
   EXPECT_NEAR(sl.value, 0.5, 1e-12);
   EXPECT_NEAR(sl.err, std::sqrt(2.0) * 0.01 / std::log(2.0), 1e-12);
-  EXPECT_NEAR(sl.t95, render::pair_t95(0.01, 3, 0.01, 3), 1e-12);  // t95(6) = 2.447
+  EXPECT_NEAR(sl.t95, render::step_tolerance(kCriteriaV3, {0, 0, 0.01, 3}, {0, 0, 0.01, 3}),
+              1e-12);  // t95(6) = 2.447
   EXPECT_NEAR(sl.t95, 2.4469, 1e-4);
   // a_0 ~ d^1/2, omega_0 flat, T*_tot and I_d/d falling as d -> 0 (c = 100): all supported, over
   // the three smallest d only (d = 1/4 left out).

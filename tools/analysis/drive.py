@@ -39,7 +39,6 @@ BAND = (0.5, 2.0)  # delta_X / Delta_X for "the size of the downturn"
 QUANTITIES = [("T_tot", "T*_tot [g d_1]"), ("I_d_over_d", "I_d/d"), ("T_max", "max T* [g d_1]")]
 
 
-
 def max_T(phi, T, T_err):
     sel = np.nonzero(np.asarray(phi) >= PHI_MIN)[0]
     if len(sel) == 0:
@@ -113,7 +112,6 @@ def verdict(ratio, err, dof):
     if hi < BAND[0] or lo > BAND[1]:
         return "not supported", lo, hi
     return "inconclusive", lo, hi
-
 
 
 def main():

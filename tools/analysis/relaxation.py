@@ -45,7 +45,6 @@ from tool_io import die, write_atomic  # tools/analysis/tool_io.py
 LAW_BAND = 0.15
 
 
-
 def series(f, path, name):
     key = f"observables/{name}"
     if key not in f:
