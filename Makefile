@@ -149,7 +149,12 @@ ifneq ($(filter $(PIPELINE_GOALS),$(MAKECMDGOALS)),)
 # temporary renamed to $(4) on success, so a summary is never seen half written (temporaries of
 # dead recipe shells are removed); then appends "<stage> <target> <wall seconds>" to the
 # study's timing.log in one write (render keeps the last line of each target).
-timed = s=$$(date +%s.%N); for f in $(4).tmp*; do [ -e "$$f" ] && ! kill -0 "$${f/*.tmp/}" 2> /dev/null && rm -f "$$f"; done; \
+# A shell counts as dead when kill -0 fails or /proc says it is a zombie (state Z): a killed
+# shell that no init has reaped yet (containers without a reaper keep it forever) still answers
+# kill -0.
+timed = s=$$(date +%s.%N); for f in $(4).tmp*; do [ -e "$$f" ] || continue; p=$${f/*.tmp/}; \
+  if kill -0 "$$p" 2> /dev/null && ! [[ "$$(cat /proc/$$p/stat 2> /dev/null)" =~ ^[0-9]+\ \(.*\)\ Z ]]; then continue; fi; \
+  rm -f "$$f"; done; \
   { $(3); } > $(4).tmp$$$$ || { e=$$?; rm -f $(4).tmp$$$$; exit $$e; }; \
   mv -f $(4).tmp$$$$ $(4) && echo "$(1) $(2) $$(awk "BEGIN{print $$(date +%s.%N) - $$s}")" >> $(R)/timing.log
 

@@ -134,15 +134,24 @@ printf '#!/bin/sh\nexec "$@" --checkpoint-every 0.05\n' > "$W/ckpt_often.sh"
 chmod +x "$W/ckpt_often.sh"
 setsid make "${MAKE_ARGS[@]}" LAUNCH_SIMULATE="$W/ckpt_often.sh" -j2 pipeline > make_c.log 2>&1 &
 c=$!
+# Killed as soon as d1/seed1 has a checkpoint (a later kill could come after the run ended and
+# removed it, leaving nothing to resume).
 for _ in $(seq 1 6000); do
   [ -e "$R/dissipative/d1/seed1/RUN.h5.ckpt" ] && break
   kill -0 $c 2> /dev/null || fail "make ended before the first checkpoint of d1/seed1"
   sleep 0.01
 done
-sleep 0.3
 kill -KILL -- -$c 2> /dev/null || true
 wait $c 2> /dev/null || true
-sleep 0.2  # the killed group's children are gone
+# Until no process of the killed group runs: its recipe shells may stay zombies (state Z) where no
+# init reaps them, and the Makefile's staleness check must take those for dead.
+live_in_group() { ps -e -o pgid=,stat= | awk -v g="$1" '$1 == g && $2 !~ /^Z/ {n++} END {print n + 0}'; }
+for _ in $(seq 1 1000); do
+  [ "$(live_in_group $c)" -eq 0 ] && break
+  sleep 0.01
+done
+[ "$(live_in_group $c)" -eq 0 ] || fail "the killed make's group still runs after 10 s"
+[ -e "$R/dissipative/d1/seed1/RUN.h5" ] && fail "d1/seed1 finished before the kill: nothing to resume"
 echo "make_concurrent: make killed; checkpoints: $(ls "$R"/dissipative/d1/seed*/RUN.h5.ckpt 2> /dev/null | wc -l)"
 # A summary that is there is complete (the killed runs' output went to temporaries).
 for j in $(summaries); do
