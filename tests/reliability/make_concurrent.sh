@@ -166,7 +166,18 @@ for s in 1 2; do
     done
   fi
 done
+# A temporary whose shell is a zombie (dead, never reaped: what a container without an init
+# reaper leaves of a killed recipe) is stale as well: plant one for d1/seed2's summary.
+bash -c 'sleep 0.01 & echo $! > zombie.pid; exec sleep 60' & zombie_parent=$!
+for _ in $(seq 1 200); do
+  [ -s zombie.pid ] && [[ "$(cat /proc/"$(cat zombie.pid)"/stat 2> /dev/null)" =~ \)\ Z ]] && break
+  sleep 0.01
+done
+zpid=$(cat zombie.pid)
+kill -0 "$zpid" 2> /dev/null || fail "the planted zombie $zpid does not answer kill -0"
+: > "$R/dissipative/d1/seed2/simulate.json.tmp$zpid"
 make "${MAKE_ARGS[@]}" -j2 pipeline > make_d.log 2>&1 || { tail -20 make_d.log; fail "rerun after the kill"; }
+kill "$zombie_parent" 2> /dev/null || true
 grep -q "simulate: results/tiny/dissipative/d1/seed1/RUN.h5: resumed from results/tiny/dissipative/d1/seed1/RUN.h5.ckpt" make_d.log ||
   fail "the rerun did not resume d1/seed1 from its checkpoint"
 echo "make_concurrent: the rerun: $(grep "resumed from" make_d.log | tr '\n' ';')"
