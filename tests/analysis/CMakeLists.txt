@@ -20,3 +20,7 @@ set_tests_properties(analysis_relaxation PROPERTIES TIMEOUT 120)
 # responses, downturns and the three verdicts on synthetic FIELDS.h5 and figure data, bad input.
 add_test(NAME analysis_drive COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/drive_check.py)
 set_tests_properties(analysis_drive PROPERTIES TIMEOUT 120)
+# tools/analysis/timings.py (report/TIMINGS.md from the reports' provenance): a synthetic report's
+# cost table, the committed paper report's total, bad input.
+add_test(NAME analysis_timings COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/timings_check.py)
+set_tests_properties(analysis_timings PROPERTIES TIMEOUT 60)
