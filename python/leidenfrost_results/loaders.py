@@ -1,17 +1,68 @@
 """One loader per file of the pipeline (layouts: docs/FORMATS.md). Each returns an object
 whose `attrs` holds the root attributes (text as str, numbers as float or int), whose tables
-are pandas DataFrames with one column per dataset (their units in df.attrs["units"]) and whose
-`units` maps every number's name, attribute or column, to its unit (units.py). The files are
-read once and closed; nothing is kept open."""
+are pandas DataFrames with one column per dataset in the files' order (ORDER; their units in
+df.attrs["units"]) and whose `units` maps every number's name, attribute or column, to its unit
+(units.py: a file's own unit attribute where it has one). Counts are integers (COUNTS). The
+files are read once and closed; nothing is kept open."""
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import h5py
 import numpy as np
 import pandas as pd
 
 from . import units as _units
 from ._h5 import attrs as _attrs, open_kind, strings, value
+
+# The order of each table's columns (rows for the totals) as the stage writes them: that of the
+# CSV beside the file where one holds the same data, else that of docs/FORMATS.md. The files
+# keep no creation order (h5py would give their datasets by name); a name a file has beyond
+# these follows them, by name.
+_ERRORS = ("", "_err", "_err_seeds", "_err_blocks")
+ORDER = {
+    ("RUN", "observables"): ["z_cm", "kinetic_energy", "potential_energy", "dissipated_energy",
+                             "floor_work", "floor_z"],
+    ("RUN", "profiles"): ["block_t0", "block_duration", "block_samples", "volume", "volume_v",
+                          "volume_v2", "centre_mass", "kinetic_flux", "collision_flux"],
+    ("RUN", "particles"): ["diameter", "mass", "species", "id"],
+    ("FIELDS", "profiles"): ["z"] + [q + e for q in ("phi", "T", "u_z") for e in _ERRORS],
+    ("FIELDS", "hydrostatic"): ["z_edge", "kinetic", "collisional", "weight", "residual",
+                                "residual_err", "applies"],
+    ("FIELDS", "totals"): ["I_d", "J_in", "I_d_over_d", "T_tot", "I_d_over_dT", "J_minus_I",
+                           "energy_closure", "N_recovered"],
+    ("LFO", "spectrum"): ["omega", "psd", "psd_err"],
+    ("LFO", "runs"): ["seed", "a_0", "a_0_err_blocked", "z_mean", "t_window", "drift", "omega_0",
+                      "omega_0_err", "gamma", "gamma_err", "nu", "Q", "Q_err", "s_osc",
+                      "s_osc_err", "s_slow", "s_slow_err", "s_floor", "fit_chi2_dof",
+                      "fit_deviance_per_bin", "converged", "at_bound", "fit_reason",
+                      "omega_peak", "fwhm", "Q_peak", "psd_peak", "resolved", "interpolated",
+                      "file"],
+    ("FIT", "table"): ["d", "N", "n_seeds", "a_0", "a_0_err", "omega_0", "omega_0_err", "Q",
+                       "Q_err", "gamma", "gamma_err", "in_small_d", "file"],
+    ("CONTINUUM", "mode"): ["z", "phi", "T", "q"],
+}
+# The counts a file stores as floating-point numbers: given as integers.
+COUNTS = {("FIELDS", "totals"): {"N"}, ("FIT", "table"): {"N", "n_seeds"}}
+
+
+def ordered(key, names):
+    """names in the order ORDER[key] gives, the names it does not list after them by name."""
+    first = [n for n in ORDER[key] if n in names]
+    return first + sorted(set(names) - set(first))
+
+
+def _count(path, where, v):
+    """A count stored as a float as an int (an int64 array for an array); ValueError naming the
+    file and the field when it is not a whole number."""
+    a = np.asarray(v)
+    if a.dtype.kind in "iu":
+        return v
+    whole = np.isfinite(a) & (a == np.round(a)) & (np.abs(a) < 2.0**53)
+    if not np.all(whole):
+        bad = a[~whole].ravel()[0]
+        raise ValueError(f"{path}: {where} = {bad!r}: a count, which must be a whole number")
+    return int(a) if a.ndim == 0 else a.astype(np.int64)
 
 
 def _is_number(v):
@@ -19,22 +70,26 @@ def _is_number(v):
         isinstance(v, np.ndarray) and v.dtype.kind in "iuf")
 
 
-def _frame(kind, group, names=None, index=None):
-    """The 1-D datasets of an HDF5 group as a DataFrame (strings decoded), with units."""
+def _frame(kind, group, key, skip=()):
+    """The 1-D datasets of an HDF5 group but `skip` as a DataFrame in the order of ORDER[key]
+    (strings decoded, COUNTS as integers), with units."""
+    counts = COUNTS.get(key, set())
     cols = {}
-    for name in names or group.keys():
+    for name in ordered(key, [n for n in group.keys() if n not in skip]):
         ds = group[name]
-        cols[name] = strings(ds) if ds.dtype.kind in "SO" else ds[()]
-    df = pd.DataFrame(cols, index=index)
+        v = strings(ds) if ds.dtype.kind in "SO" else ds[()]
+        cols[name] = _count(group.file.filename, ds.name, v) if name in counts else v
+    df = pd.DataFrame(cols)
     units = {c: _file_unit(kind, group[c], c) for c in df.columns}
     df.attrs["units"] = {c: u for c, u in units.items() if u is not None}
     return df
 
 
 def _file_unit(kind, obj, name):
-    """The unit a dataset states itself (attribute `unit`, H5MD), else units.py's."""
+    """The unit a dataset states itself (attribute `unit`, H5MD), as the file writes it; else
+    units.py's."""
     if "unit" in obj.attrs:
-        return _units.from_h5md(value(obj.attrs["unit"]))
+        return value(obj.attrs["unit"])
     if obj.dtype.kind in "SO":
         return None
     return _units.unit(kind, name)
@@ -82,10 +137,12 @@ class Run(_Loaded):
 
 
 def _observables(g):
-    names = list(g.keys())
-    t = g[names[0]]["time"][()]
-    cols = {"time": t, "step": g[names[0]]["step"][()]}
-    units = {"time": _units.TIME, "step": _units.ONE}
+    names = ordered(("RUN", "observables"), list(g.keys()))
+    first = g[names[0]]
+    t = first["time"][()]
+    cols = {"time": t, "step": first["step"][()]}
+    units = {"time": _file_unit("RUN", first["time"], "time"),
+             "step": _file_unit("RUN", first["step"], "step")}
     for n in names:
         if not np.array_equal(g[n]["time"][()], t):
             raise ValueError(f"{g.file.filename}: observables/{n}/time differs from "
@@ -117,9 +174,11 @@ def load_run(path, snapshots=True):
         if snapshots:
             r.position = p["position/value"][()]
             r.velocity = p["velocity/value"][()]
-        for name in ("time", "step", "position", "velocity", "box"):
-            r.units[name] = _units.unit("RUN", name)
-        table = [n for n in ("diameter", "mass", "species", "id") if n in p]
+        for name, ds in (("time", "position/time"), ("step", "position/step"),
+                         ("position", "position/value"), ("velocity", "velocity/value"),
+                         ("box", "box/edges/value")):
+            r.units[name] = _file_unit("RUN", p[ds], name)
+        table = ordered(("RUN", "particles"), [n for n in p if isinstance(p[n], h5py.Dataset)])
         if table:
             r.particles = pd.DataFrame({n: p[n][()] for n in table})
             for n in table:
@@ -128,7 +187,7 @@ def load_run(path, snapshots=True):
         if "profiles" in h5:
             g = h5["profiles"]
             r.profile_attrs = _attrs(g)
-            r.profiles = {n: g[n][()] for n in g.keys()}
+            r.profiles = {n: g[n][()] for n in ordered(("RUN", "profiles"), list(g.keys()))}
             r.units.update(_units.units_for("RUN", list(g.keys()) + list(g.attrs.keys())))
         r._merge_units(r.observables)
     return r
@@ -150,13 +209,19 @@ class Fields(_Loaded):
 
 
 def _totals(g):
+    """The totals (one row each, their unit the file's where it is in the loaders' notation,
+    else units.py's) and the counts of /totals."""
     a = _attrs(g)
-    names = [k[: -len("_unit")] for k in a if k.endswith("_unit")]
+    key = ("FIELDS", "totals")
+    names = ordered(key, [k[: -len("_unit")] for k in a if k.endswith("_unit")])
     rows = {n: {"value": a[n], "err": a[n + "_err"], "err_seeds": a[n + "_err_seeds"],
-                "err_blocks": a[n + "_err_blocks"], "unit": a[n + "_unit"]} for n in names}
+                "err_blocks": a[n + "_err_blocks"],
+                "unit": _units.file_unit(a[n + "_unit"]) or _units.unit("FIELDS", n)}
+            for n in names}
     df = pd.DataFrame.from_dict(rows, orient="index")
     df.index.name = "total"
-    counts = {k: a[k] for k in ("N", "N_above_top", "N_rel_error")}
+    counts = {k: _count(g.file.filename, f"{g.name}@{k}", a[k]) if k in COUNTS[key] else a[k]
+              for k in ("N", "N_above_top", "N_rel_error")}
     return df, counts
 
 
@@ -165,9 +230,8 @@ def load_fields(path):
     with open_kind(path, "FIELDS") as h5:
         a = _attrs(h5)
         f = Fields(Path(path), a, _attr_units("FIELDS", a))
-        f.profiles = _frame("FIELDS", h5["profiles"], ["z"] + [n for n in h5["profiles"]
-                                                               if n != "z"])
-        f.hydrostatic = _frame("FIELDS", h5["hydrostatic"])
+        f.profiles = _frame("FIELDS", h5["profiles"], ("FIELDS", "profiles"))
+        f.hydrostatic = _frame("FIELDS", h5["hydrostatic"], ("FIELDS", "hydrostatic"))
         f.hydrostatic_checks = _attrs(h5["hydrostatic"])
         f.totals, f.counts = _totals(h5["totals"])
         f._merge_units(f.profiles, f.hydrostatic)
@@ -195,11 +259,11 @@ def load_lfo(path):
     with open_kind(path, "LFO") as h5:
         a = _attrs(h5)
         r = Lfo(Path(path), a, _attr_units("LFO", a))
-        r.spectrum = _frame("LFO", h5["spectrum"], ["omega", "psd", "psd_err"])
+        r.spectrum = _frame("LFO", h5["spectrum"], ("LFO", "spectrum"), skip=("psd_runs",))
         r.psd_runs = h5["spectrum/psd_runs"][()]
-        r.runs = _frame("LFO", h5["runs"], ["seed"] + [n for n in h5["runs"] if n != "seed"])
+        r.runs = _frame("LFO", h5["runs"], ("LFO", "runs"))
         r._merge_units(r.spectrum, r.runs)
-        r.units["psd_runs"] = _units.PSD
+        r.units["psd_runs"] = _file_unit("LFO", h5["spectrum/psd_runs"], "psd_runs")
     return r
 
 
@@ -223,7 +287,7 @@ def load_fit(path):
     with open_kind(path, "FIT") as h5:
         a = _attrs(h5)
         r = Fit(Path(path), a, _attr_units("FIT", a))
-        r.table = _frame("FIT", h5["table"], ["d"] + [n for n in h5["table"] if n != "d"])
+        r.table = _frame("FIT", h5["table"], ("FIT", "table"))
         r.table["in_small_d"] = r.table["in_small_d"].astype(bool)
         r._merge_units(r.table)
     return r
@@ -248,7 +312,7 @@ def load_continuum(path):
         for name in ("floor_T", "wall_input"):
             if name not in h5:
                 continue
-            r.modes[name] = _frame("CONTINUUM", h5[name], ["z", "phi", "T", "q"])
+            r.modes[name] = _frame("CONTINUUM", h5[name], ("CONTINUUM", "mode"))
             r.mode_attrs[name] = _attrs(h5[name])
             r._merge_units(r.modes[name])
             r.units.update(_attr_units("CONTINUUM", r.mode_attrs[name]))
