@@ -6,7 +6,7 @@ their names and units, text as str, and a study folder's runs and files (Study, 
     import leidenfrost_results as lr
     s = lr.Study("results/ci")
     f = s.fields("dissipative", 1.0)
-    f.profiles[["z", "phi", "T"]], f.units["T"]      # DataFrame; "g d_1"
+    f.profiles[["z", "phi", "T"]], f.units["T"]      # DataFrame; "d1+2 tau-2" (g d_1)
 
 Uses Debian's python3-h5py, python3-numpy and python3-pandas only.
 """

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from . import units as _units
 from .loaders import load_continuum, load_fields, load_fit, load_lfo, load_run
 
 
@@ -93,7 +94,7 @@ def list_runs(study_dir):
                          "run_h5": run_h5, "done": run_h5.is_file()})
     df = pd.DataFrame(rows).sort_values(["family", "d", "seed"], ascending=[True, False, True])
     df = df.reset_index(drop=True)
-    df.attrs["units"] = {"d": "d_1", "seed": "1", "N": "1"}
+    df.attrs["units"] = {"d": _units.LENGTH, "seed": _units.ONE, "N": _units.ONE}
     return df
 
 
@@ -135,19 +136,19 @@ class Study:
         """The runs of one S_d of the family, d given as a number, a fraction or a tag."""
         rows = self._family(family)
         x = _number(d)
-        if x is None:
-            if not (isinstance(d, str) and re.fullmatch(r"d[0-9][0-9_p]*", d)):
-                raise ValueError(f"d = {d!r}: not a diameter; give a number (0.5), a fraction "
-                                 f"(\"1/2\") or a folder tag (\"d1_2\")")
+        if x is not None:
+            found = rows[(rows["d"] - x).abs() <= REL_TOL * rows["d"]]
+        elif re.fullmatch(r"d[0-9][0-9_p]*", d):
             found = rows[rows["tag"] == d]
         else:
-            found = rows[(rows["d"] - x).abs() <= REL_TOL * rows["d"]]
+            raise ValueError(f"d = {d!r}: not a diameter; give a number (0.5), a fraction "
+                             f"(\"1/2\") or a folder tag (\"d1_2\")")
         if found.empty:
+            within = "" if x is None else f" (within a relative {REL_TOL:g})"
             sds = rows.drop_duplicates("d").sort_values("d", ascending=False)
-            raise NotInStudy(f"{self.dir}: family {family} has no d = {d!r}"
-                             f"{'' if x is None else f' (within a relative {REL_TOL:g})'}; "
-                             f"its diameters: "
-                             f"{', '.join(describe_diameter(r.d, r.tag) for r in sds.itertuples())}")
+            listed = ", ".join(describe_diameter(r.d, r.tag) for r in sds.itertuples())
+            raise NotInStudy(f"{self.dir}: family {family} has no d = {d!r}{within}; its "
+                             f"diameters: {listed}")
         return found[found["d"] == found["d"].iloc[0]]
 
     def diameter(self, family, d):

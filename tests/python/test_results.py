@@ -507,6 +507,8 @@ class StudyHelper(unittest.TestCase):
         self.assertEqual(runs["d"].tolist(), [2.0, 1.0])
         self.assertEqual(runs["tag"].tolist(), ["d2", "d1"])
         self.assertEqual(runs["N"].tolist(), [150, 300])
+        self.assertEqual(runs["N"].dtype, np.int64)
+        self.assertEqual(runs.attrs["units"]["d"], lr.unit("RUN", "d"))
         self.assertTrue(runs["done"].all())
         self.assertTrue(all(isinstance(x, str) for x in runs["dir"]))
         s = lr.Study(study_dir)
