@@ -8,7 +8,6 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import h5py
 import numpy as np
 import pandas as pd
 
@@ -178,7 +177,7 @@ def load_run(path, snapshots=True):
                          ("position", "position/value"), ("velocity", "velocity/value"),
                          ("box", "box/edges/value")):
             r.units[name] = _file_unit("RUN", p[ds], name)
-        table = ordered(("RUN", "particles"), [n for n in p if isinstance(p[n], h5py.Dataset)])
+        table = [n for n in ORDER[("RUN", "particles")] if n in p]
         if table:
             r.particles = pd.DataFrame({n: p[n][()] for n in table})
             for n in table:

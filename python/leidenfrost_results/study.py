@@ -70,7 +70,7 @@ def _seed(seed):
     raise ValueError(f"seed = {seed!r}: a seed is a whole number")
 
 
-def describe_diameter(d, tag):
+def _describe_diameter(d, tag):
     """A study's diameter in every form the study helper takes: "2 (d2)", "1/3 = 0.333...
     (d1_3)"."""
     f = Fraction(d).limit_denominator(1000)
@@ -146,7 +146,7 @@ class Study:
         if found.empty:
             within = "" if x is None else f" (within a relative {REL_TOL:g})"
             sds = rows.drop_duplicates("d").sort_values("d", ascending=False)
-            listed = ", ".join(describe_diameter(r.d, r.tag) for r in sds.itertuples())
+            listed = ", ".join(_describe_diameter(r.d, r.tag) for r in sds.itertuples())
             raise NotInStudy(f"{self.dir}: family {family} has no d = {d!r}{within}; its "
                              f"diameters: {listed}")
         return found[found["d"] == found["d"].iloc[0]]
