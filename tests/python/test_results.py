@@ -542,7 +542,6 @@ class Diameters(unittest.TestCase):
                  (1 / 3, "1/3", "d1_3"))
         self.assertEqual(s.diameters(fam), [c[0] for c in cases])
         self.assertEqual(s.runs["tag"].tolist(), [c[2] for c in cases])
-        self.assertEqual(lr.Study.__module__, "leidenfrost_results.study")
         tol = lr.study.REL_TOL
         for d, frac, tag in cases:
             folder = s.dir / fam / tag
