@@ -4,12 +4,14 @@
 # LAMMPS runs written as RUN.h5 and analysed by our own coarsegrain and lfo; S_1 again with the
 # contact time halved. One job at a time; about 15-20 minutes on an idle 2-core machine.
 # Needs Debian's lammps package (apt-get install -y --no-install-recommends lammps); not part of CI.
+## LMP=<path>        lammps: the LAMMPS binary (default: lmp or lmp_serial on PATH)
+## LAMMPS_SDS=<sds>  lammps: the S_d compared (default "d1 d1_2")
 LMP ?= $(firstword $(shell command -v lmp lmp_serial 2>/dev/null))
 LAMMPS_OUT ?= results/lammps
 LAMMPS_SDS ?= d1 d1_2
 
 .PHONY: lammps lammps-check
-lammps-check:
+lammps-check: ## whether LAMMPS and what make lammps needs are installed
 	@if [ -z "$(LMP)" ] || ! command -v "$(LMP)" > /dev/null 2>&1; then \
 	  echo "make lammps: LAMMPS is not installed (no lmp or lmp_serial on PATH)."; \
 	  echo "  Install it with: apt-get install -y --no-install-recommends lammps   (or pass LMP=/path/to/lmp)"; exit 1; fi
@@ -17,5 +19,5 @@ lammps-check:
 	  echo "make lammps: needs /usr/bin/python3 with numpy and h5py (apt-get install -y --no-install-recommends python3-h5py)"; exit 1; }
 	@command -v gnuplot > /dev/null || { echo "make lammps: needs gnuplot (apt-get install -y --no-install-recommends gnuplot-nox)"; exit 1; }
 
-lammps: lammps-check $(BIN)/scale $(BIN)/simulate $(BIN)/coarsegrain $(BIN)/lfo
+lammps: lammps-check $(BIN)/scale $(BIN)/simulate $(BIN)/coarsegrain $(BIN)/lfo ## [LMP LAMMPS_SDS] beside LAMMPS (report/LAMMPS.md)
 	/usr/bin/python3 tools/lammps/pipeline.py --bin $(BIN) --lmp $(LMP) --out $(LAMMPS_OUT) --report report --sds "$(LAMMPS_SDS)"

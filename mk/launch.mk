@@ -3,17 +3,18 @@
 #   LAUNCH=slurm   each simulate is one SLURM job, submitted with srun by
 #                  tools/slurm/srun_simulate.sh (blocking, so make -jN keeps up to N jobs
 #                  queued or running and its dependency graph still holds).
-# The SLURM settings (empty = not given / estimated from the run):
-#   SLURM_PARTITION    srun --partition; empty: the cluster's default partition
-#   SLURM_ACCOUNT      srun --account; empty: the user's default account
-#   SLURM_TIME_LIMIT   srun --time of every job (minutes or [D-]HH:MM:SS); empty: estimated
-#                      per run from N, d, t_eq + t_meas (tools/slurm/srun_simulate.sh --help)
-#   SLURM_MEM          srun --mem of every job (e.g. 1G); empty: estimated per run
-#   SLURM_RETRIES      resubmissions of a job that ended early after saving a checkpoint (3)
-#   SLURM_SRUN_OPTS    more srun options, e.g. SLURM_SRUN_OPTS="--qos=long --constraint=avx2"
-#   SLURM_EVENTS_PER_S expected events per second of one core for the estimate (8e5)
-#   SLURM_TIME_FACTOR  safety factor of the estimated time limit (2)
-#   SLURM_MIN_TIME     smallest estimated time limit in minutes (5)
+# The SLURM settings (empty = not given / estimated from the run), as `make help` lists them:
+## SLURM_PARTITION=  LAUNCH=slurm: srun --partition (default: the cluster's default partition)
+## SLURM_ACCOUNT=    LAUNCH=slurm: srun --account (default: the user's default account)
+## SLURM_TIME_LIMIT= LAUNCH=slurm: srun --time of every job (default: estimated per run)
+## SLURM_MEM=        LAUNCH=slurm: srun --mem of every job, e.g. 1G (default: estimated per run)
+## SLURM_RETRIES=    LAUNCH=slurm: resubmissions of a job ended early with a checkpoint (3)
+## SLURM_SRUN_OPTS=  LAUNCH=slurm: more srun options, e.g. "--qos=long --constraint=avx2"
+## SLURM_EVENTS_PER_S= LAUNCH=slurm: events per second of one core for the estimates (8e5)
+## SLURM_TIME_FACTOR= LAUNCH=slurm: safety factor of the estimated time limit (2)
+## SLURM_MIN_TIME=   LAUNCH=slurm: smallest estimated time limit in minutes (5)
+# The time limit is given in minutes or [D-]HH:MM:SS; its estimate is made per run from N, d and
+# t_eq + t_meas (tools/slurm/srun_simulate.sh --help).
 SLURM_PARTITION ?=
 SLURM_ACCOUNT ?=
 SLURM_TIME_LIMIT ?=

@@ -5,6 +5,7 @@
 # RUN.json is unchanged is reused; `make speed-error-clean` starts afresh).
 # About 20 minutes of single-core simulation on an idle machine (report/SPEED_ERROR.md says how
 # long the last one took). Needs /usr/bin/python3 with h5py and numpy, and gnuplot.
+## SE_PLAN=<json>    speed-error: the plan (default params/speed_error/plan.json)
 SE_PLAN ?= params/speed_error/plan.json
 SE_OUT ?= results/speed_error
 SE_REPORT ?= report/speed_error
@@ -12,12 +13,13 @@ SE_MD ?= report/SPEED_ERROR.md
 SE_PY := /usr/bin/python3
 # SE_BIN=DIR: use the stage binaries in DIR instead of building $(BIN) (e.g. a build of a clean
 # export of a commit while the working tree holds someone's unfinished engine).
+## SE_BIN=<dir>      speed-error: the stage binaries in dir instead of building them
 SE_BIN ?=
 SE_STAGES := $(or $(SE_BIN),$(BIN))
 SE_BIN_NOTE ?= $(if $(SE_BIN),the binaries in SE_BIN,$(BIN) built from this checkout)
 
 .PHONY: speed-error speed-error-report speed-error-clean
-speed-error: $(if $(SE_BIN),,build)
+speed-error: $(if $(SE_BIN),,build) ## [SE_PLAN SE_BIN] the speed-against-error study (report/SPEED_ERROR.md)
 	@s=$$(date +%s); \
 	$(SE_PY) tools/speed_error/speed_error.py --bin $(SE_STAGES) --plan $(SE_PLAN) --out $(SE_OUT) \
 	    --csv $(SE_REPORT) --bin-note "$(SE_BIN_NOTE)" && \
@@ -26,9 +28,9 @@ speed-error: $(if $(SE_BIN),,build)
 	    --plotdir $(SE_OUT)/plot --make-args "make speed-error$(if $(SE_BIN), SE_BIN=$(SE_BIN), BUILD=$(BUILD))"
 
 # Tables and figures again from the CSVs of the last run (no simulation).
-speed-error-report:
+speed-error-report: ## [SE_PLAN] its tables and figures again from the CSVs of the last run
 	$(SE_PY) tools/speed_error/report.py --csv $(SE_REPORT) --plan $(SE_PLAN) --md $(SE_MD) \
 	    --plotdir $(SE_OUT)/plot --make-args "make speed-error$(if $(SE_BIN), SE_BIN=$(SE_BIN), BUILD=$(BUILD))"
 
-speed-error-clean:
+speed-error-clean: ## remove results/speed_error/ (the next speed-error starts afresh)
 	rm -rf $(SE_OUT)
