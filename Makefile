@@ -11,7 +11,8 @@ SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
 ## STUDY=<name>      the study of the pipeline targets: params/study/<name>.json (default paper)
-## BUILD=<dir>       the Release build folder (default build); ASAN_BUILD=<dir> the sanitizer one
+## BUILD=<dir>       the Release build folder (default build)
+## ASAN_BUILD=<dir>  the AddressSanitizer+UBSan build folder (default build-asan)
 ## CMAKE_FLAGS=...   more cmake configure arguments of both builds
 ## V=1               every recipe and cmake's output in full (default: one short line each)
 BUILD ?= build
@@ -19,6 +20,8 @@ ASAN_BUILD ?= build-asan
 BIN := $(BUILD)/bin
 STUDY ?= paper
 STUDIES := $(sort $(basename $(notdir $(wildcard params/study/*.json))))
+## FAMILIES=<names> the families of the study run (default: all of its "families")
+## R=<dir>           the study's results folder (default results/<STUDY>)
 # The families of the study: the keys of its "families" (each needs params/reference/<family>.json);
 # the paper's two where python3 is not installed yet (a fresh machine's first make).
 ifeq ($(origin FAMILIES),undefined)
@@ -27,7 +30,7 @@ FAMILIES := $(or $(shell python3 -c 'import json, sys; print(" ".join(json.load(
 endif
 R := results/$(STUDY)
 CMAKE_FLAGS ?=
-## JOBS=<n>          jobs at once of all, quick, ci, extended, relaxation, drive (default: cores; -jN wins)
+## JOBS=<n>          jobs of all, quick, ci, extended, relaxation, drive (cores; -jN wins)
 JOBS ?= $(shell nproc)
 ## FORCE=1           scale --force: overwrite a RUN.json edited by hand (scale refuses without it)
 FORCE ?=
@@ -50,7 +53,7 @@ else
 Q := @
 step = @echo '$(1)'
 endif
-## LAUNCH=local|slurm simulate here (default) or as SLURM jobs (docs/SLURM.md; SLURM_* in mk/launch.mk)
+## LAUNCH=local|slurm simulate here (default) or as SLURM jobs (docs/SLURM.md)
 LAUNCH ?= local
 -include mk/launch.mk
 # Studies beside the pipeline: make speed-error (mk/speed_error.mk), make lammps
@@ -111,15 +114,16 @@ format: ## clang-format every C++ file git knows
 	clang-format -i $$(git ls-files '*.cpp' '*.h')
 
 # clean keeps results/ (an hour of `make all`); clean-results removes it, saying first what.
-clean: ## [BUILD ASAN_BUILD] remove the two builds; results/ is kept (make clean-results)
-	rm -rf $(BUILD) $(ASAN_BUILD)
+clean: ## [BUILD ASAN_BUILD] remove both builds, keep results/ (make clean-results)
+	$(call step,make clean: removing $(BUILD)/ and $(ASAN_BUILD)/)
+	$(Q)rm -rf $(BUILD) $(ASAN_BUILD)
 	@if [ -d results ]; then echo "make clean: results/ kept ($$(du -sh results | cut -f1)); make clean-results removes it"; fi
 clean-results: ## [STUDY] remove results/ (or results/<STUDY>), naming each study and its size
 	@mk/clean_results.sh results $(if $(filter command line,$(origin STUDY)),$(STUDY))
 
 # check: a study file and its families' reference systems against the JSON Schemas of
 # docs/schema/ (each problem with the file, the key and the rule; exit 2 on any).
-check: ## [STUDY] a study and its references against docs/schema/ (every study without STUDY)
+check: ## [STUDY] a study and its references against docs/schema/ (no STUDY: all)
 	@python3 tools/check_study.py $(if $(filter command line,$(origin STUDY)),params/study/$(STUDY).json,$(wildcard params/study/*.json))
 
 # bench: collisions and events per second of simulate (box at phi 0.30 and 0.45; Leidenfrost
@@ -131,12 +135,12 @@ check: ## [STUDY] a study and its references against docs/schema/ (every study w
 ## ROUNDS=<n>        bench: rounds of paired runs (default 3)
 ## BASELINE=<rev>    bench: also a build of simulate at that git revision (build-baseline/)
 ## PEER_EDMD=<dir>   bench: also the peer EDMD's dir/Cell/md and dir/Single/md on the box cases
-bench: build ## [ROUNDS BASELINE PEER_EDMD] simulate's speed, beside a baseline and EDMD (report/)
+bench: build ## [ROUNDS BASELINE PEER_EDMD] simulate's speed (report/bench.md)
 	ROUNDS='$(ROUNDS)' BASELINE='$(BASELINE)' PEER_EDMD='$(PEER_EDMD)' tests/bench/run_bench.sh $(BIN) report/bench.md
 
 # soak: 10^9 events at d = 1/16 with a validation pass every 10^7 (about 25 min; not in CI);
 # fuzz: the libFuzzer harnesses, 3 minutes each (needs Debian's clang). docs/RELIABILITY.md.
-soak: build ## 10^9 events at d = 1/16 validated every 10^7 (about 25 min; docs/RELIABILITY.md)
+soak: build ## 10^9 events at d = 1/16, validated every 10^7 (25 min; docs/RELIABILITY.md)
 	tests/reliability/soak.sh $(BIN) results/soak report/soak.json
 fuzz: build ## the libFuzzer harnesses, 3 minutes each (needs clang; docs/RELIABILITY.md)
 	@command -v clang++ > /dev/null || { echo "make fuzz needs clang++: apt-get install -y --no-install-recommends clang"; exit 1; }
@@ -148,13 +152,13 @@ fuzz: build ## the libFuzzer harnesses, 3 minutes each (needs clang; docs/RELIAB
 # passes its job server on, which the recipe sees in MAKEFLAGS).
 pipeline_jobs = $$(case "$$MAKEFLAGS" in *jobserver*) ;; *) echo -j$(JOBS) ;; esac)
 SUBMAKE_FLAGS = --no-print-directory $(pipeline_jobs)
-all: ## [JOBS LAUNCH FORCE V] the paper study: every figure and report/REPORT.md (about 1 h)
+all: ## [JOBS LAUNCH FORCE V] the paper study: report/REPORT.md, its figures (1 h)
 	$(call step,make pipeline STUDY=paper)
 	$(Q)$(MAKE) $(SUBMAKE_FLAGS) pipeline STUDY=paper
-quick: ## [JOBS LAUNCH FORCE V] a smaller study (d down to 1/4, 2 seeds): results/quick/report/
+quick: ## [JOBS LAUNCH FORCE V] a smaller study: d down to 1/4, 2 seeds (3-4 min)
 	$(call step,make pipeline STUDY=quick)
 	$(Q)$(MAKE) $(SUBMAKE_FLAGS) pipeline STUDY=quick
-ci: ## [JOBS LAUNCH FORCE V] the small study CI reproduces (d = 2, 1, 1/2): results/ci/report/
+ci: ## [JOBS LAUNCH FORCE V] the study CI reproduces: d = 2, 1, 1/2 (about 1 min)
 	$(call step,make pipeline STUDY=ci)
 	$(Q)$(MAKE) $(SUBMAKE_FLAGS) pipeline STUDY=ci
 # extended: beyond the paper, the dissipative family to d = 1/32 (params/study/extended.json),
@@ -164,7 +168,7 @@ extended: ## [JOBS LAUNCH FORCE V] the dissipative family to d = 1/32 (report/ex
 	$(Q)$(MAKE) $(SUBMAKE_FLAGS) pipeline STUDY=extended
 # relaxation: the relaxation times tau(d) from lattice starts (params/study/relaxation.json, about
 # 30 min on 2 cores), whose 1/d law sets the studies' windows; report/relaxation/.
-relaxation: ## [JOBS LAUNCH V] the relaxation times that set the windows (report/relaxation/)
+relaxation: ## [JOBS LAUNCH V] the relaxation times behind the windows (report/relaxation/)
 	$(call step,make simulate STUDY=relaxation)
 	$(Q)$(MAKE) $(SUBMAKE_FLAGS) simulate STUDY=relaxation
 	/usr/bin/python3 tools/analysis/relaxation.py --study results/relaxation --out report/relaxation --d-max 0.5
@@ -197,21 +201,21 @@ endef
 $(foreach s,$(STAGES),$(eval $(call STAGE_RULE,$(s))))
 
 # The pipeline targets, each over the study STUDY (their rules below, read only for them).
-scale: ## [STUDY FORCE V] the RUN.json of every run and the manifests (results/<STUDY>/)
-simulate: ## [STUDY JOBS LAUNCH FORCE V] every RUN.h5 (the simulations), with a progress line
+scale: ## [STUDY FORCE V] the RUN.json of every run, the manifests (results/<STUDY>/)
+simulate: ## [STUDY JOBS LAUNCH FORCE V] every RUN.h5 (the runs), with progress lines
 coarsegrain: ## [STUDY ...] one FIELDS.h5 per S_d: the profiles phi(z), T*(z) and the totals
 lfo: ## [STUDY ...] one LFO.h5 per S_d: the low-frequency oscillation a_0, omega_0
 fit: ## [STUDY ...] one FIT.h5 per family: a_0 ~ d^beta and omega_0 against d
 continuum: ## [STUDY ...] one CONTINUUM.h5 per S_d: the steady hydrodynamic solution
-render: ## [STUDY ...] the figures and REPORT.md (paper: report/, else results/<STUDY>/report/)
-pipeline: ## [STUDY JOBS LAUNCH FORCE V] all of the above for STUDY (make all = STUDY=paper)
+render: ## [STUDY ...] REPORT.md and its figures (report/, results/<STUDY>/report/)
+pipeline: ## [STUDY JOBS LAUNCH FORCE V] all of the above (make all: STUDY=paper)
 notebook: ## [STUDY JUPYTER] Figs. 2 and 4 redrawn in Python (results/<STUDY>/notebook/)
 ## FAMILY=<name>     movie: the family (default dissipative; fig1: the Fig. 1 run of diameter D)
 ## D=<d>             movie: the diameter of the run (default 1; 1/2 or 0.5)
 ## MOVIE_DT=<t>      movie: the time between snapshots (default 0.1)
 ## MOVIE_LENGTH=<t>  movie: the length of the movie in time units (default 20)
 ## MOVIE_TEQ=<t>     movie: where it starts (default: the run's t_eq)
-movie: ## [STUDY FAMILY D MOVIE_*] a side view of seed 1 of S_D (mp4, gif; docs/HOWTO.md)
+movie: ## [STUDY FAMILY D MOVIE_*] a side view of seed 1 of S_D (docs/HOWTO.md)
 movie-needs: ## (used by movie) the runs a movie needs first, MOVIE_NEEDS
 .PHONY: scale simulate coarsegrain lfo fit continuum render notebook movie movie-needs
 
@@ -243,14 +247,16 @@ timed = s=$$(date +%s.%N); for f in $(4).tmp*; do [ -e "$$f" ] || continue; p=$$
 # scale refuses to overwrite a RUN.json edited since it wrote it (exit 2, naming the keys that
 # differ); FORCE=1 passes --force and makes scale run again (the manifests are made anew once: on
 # make's restart after they changed, MAKE_RESTARTS is set and the rule is up to date). Under
-# make -n the manifests are still made (make remakes the makefiles it includes), but not by force.
+# make -n the manifests are still made when out of date (make remakes the makefiles it includes,
+# and takes -n out of the recipe's MAKEFLAGS), but never by force: make -n is told by the "n" in
+# MAKEFLAGS while the Makefile is read.
 .PHONY: force-scale
 force-scale: ## (used by scale with FORCE=1) makes the manifests out of date
-SCALE_FORCE := $(if $(filter 1,$(FORCE)),--force)
+DRY_RUN := $(findstring n,$(firstword -$(MAKEFLAGS)))
+SCALE_FORCE := $(if $(DRY_RUN),,$(if $(filter 1,$(FORCE)),--force))
 $(R)/%/runs.mk: params/study/$(STUDY).json params/reference/%.json $(BIN)/scale $(if $(SCALE_FORCE),$(if $(MAKE_RESTARTS),,force-scale))
 	$(call step,scale $(R)/$*)
-	$(Q)force='$(SCALE_FORCE)'; case "$${MAKEFLAGS%% *}" in *n*) force=;; esac; \
-	  $(BIN)/scale --reference params/reference/$*.json --study params/study/$(STUDY).json --out $(R) $$force > /dev/null || \
+	$(Q)$(BIN)/scale --reference params/reference/$*.json --study params/study/$(STUDY).json --out $(R) $(SCALE_FORCE) > /dev/null || \
 	  { e=$$?; [ $$e = 2 ] && echo "make: scale refused (above); a RUN.json edited by hand is overwritten with FORCE=1" >&2; exit $$e; }
 
 include $(foreach f,$(FAMILIES),$(R)/$(f)/runs.mk)
@@ -269,11 +275,14 @@ progress-plan: $(BIN)/simulate $(BIN)/coarsegrain ## (used by simulate) before t
 	@$(PROGRESS) plan --make '$(MAKE_COMMAND)' --results $(R) --id $(MAKE_ID) -- $(MAKECMDGOALS) || true
 # simulate's own progress lines (one a second, "simulate: <RUN.h5>: t = ...") reach the terminal
 # at most every 30 s per run unless V=1; its other lines all do, and RUN.h5.log keeps them all.
+# The filter ignores SIGINT and SIGTERM (a Ctrl-C reaches the whole process group): it must read
+# on until simulate has written its checkpoint and its last line, or simulate would die of
+# SIGPIPE first. It ends when simulate closes its stderr.
 ifeq ($(V),1)
 thin_progress = $(1)
 else
-thin_progress = { $(1) 2>&1 1>&3 3>&- | gawk -v every=30 'BEGIN { last = systime() } \
-  /^simulate: [^ ]+: t = / { now = systime(); if (now - last < every) next; last = now } { print; fflush() }' >&2; \
+thin_progress = { $(1) 2>&1 1>&3 3>&- | (trap '' INT TERM; exec gawk -v every=30 'BEGIN { last = systime() } \
+  /^simulate: [^ ]+: t = / { now = systime(); if (now - last < every) next; last = now } { print; fflush() }' >&2); \
   e=$${PIPESTATUS[0]}; } 3>&1; (exit $$e)
 endif
 $(R)/%/RUN.h5: $(R)/%/RUN.json $(BIN)/simulate | progress-plan
@@ -324,6 +333,7 @@ $(REPORT_DIR)/REPORT.md: $(FIELDS_FILES) $(LFO_FILES) $(FIT_FILES) $(CONTINUUM_F
 # $(R)/notebook/ (the executed notebook, fig2.png, fig4.png); it checks its numbers against the
 # report's figure data. Written under a temporary name, renamed when it ran through.
 NOTEBOOK := python/examples/paper_figures.ipynb
+## JUPYTER=<cmd>     notebook: the jupyter command (default jupyter)
 JUPYTER ?= jupyter
 $(R)/notebook/paper_figures.ipynb: $(REPORT_DIR)/REPORT.md $(NOTEBOOK) $(wildcard python/leidenfrost_results/*.py)
 	@mkdir -p $(@D)

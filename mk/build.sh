@@ -45,8 +45,8 @@ if [ $rc = 0 ]; then
   run cmake --build "$dir" -j2 ${targets[@]:+--target "${targets[@]}"} || rc=$?
 fi
 if [ $rc != 0 ]; then
-  # The compiler's and cmake's messages, not the "[ 42%] Building ..." lines.
-  grep -v -E '^\[ *[0-9]+%\] |^(gmake|make)(\[[0-9]+\])?: (Entering|Leaving) directory' "$log" >&2
+  # The compiler's and cmake's messages, not the "[ 42%] Building ..." lines (V=1 showed them).
+  [ "${V:-0}" = 1 ] || grep -v -E '^\[ *[0-9]+%\] |^(gmake|make)(\[[0-9]+\])?: (Entering|Leaving) directory' "$log" >&2
   echo "build $name: FAILED (exit $rc) after $(( $(date +%s) - s )) s; the full log: $log" >&2
   exit $rc
 fi

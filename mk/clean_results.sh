@@ -23,7 +23,7 @@ else
   echo "make clean-results: there is no $root/: nothing to remove"
   exit 0
 fi
-echo "make clean-results: removing ${targets[0]}/ ($(du -sh "${targets[0]}" | cut -f1)):"
+echo "make clean-results: removing ${targets[0]}/ ($(du -sh "${targets[0]}" | cut -f1))$([ -n "$study" ] || echo :)"
 if [ -z "$study" ]; then
   for d in "$root"/*/ "$root"/.[!.]*/; do
     [ -d "$d" ] && printf '  %-8s %s\n' "$(du -sh "$d" | cut -f1)" "${d%/}"

@@ -6,6 +6,7 @@
 # Needs Debian's lammps package (apt-get install -y --no-install-recommends lammps); not part of CI.
 ## LMP=<path>        lammps: the LAMMPS binary (default: lmp or lmp_serial on PATH)
 ## LAMMPS_SDS=<sds>  lammps: the S_d compared (default "d1 d1_2")
+## LAMMPS_OUT=<dir>  lammps: its runs' folder (default results/lammps)
 LMP ?= $(firstword $(shell command -v lmp lmp_serial 2>/dev/null))
 LAMMPS_OUT ?= results/lammps
 LAMMPS_SDS ?= d1 d1_2
@@ -19,5 +20,5 @@ lammps-check: ## whether LAMMPS and what make lammps needs are installed
 	  echo "make lammps: needs /usr/bin/python3 with numpy and h5py (apt-get install -y --no-install-recommends python3-h5py)"; exit 1; }
 	@command -v gnuplot > /dev/null || { echo "make lammps: needs gnuplot (apt-get install -y --no-install-recommends gnuplot-nox)"; exit 1; }
 
-lammps: lammps-check $(BIN)/scale $(BIN)/simulate $(BIN)/coarsegrain $(BIN)/lfo ## [LMP LAMMPS_SDS] beside LAMMPS (report/LAMMPS.md)
+lammps: lammps-check $(BIN)/scale $(BIN)/simulate $(BIN)/coarsegrain $(BIN)/lfo ## [LMP LAMMPS_SDS LAMMPS_OUT] beside LAMMPS (report/LAMMPS.md)
 	/usr/bin/python3 tools/lammps/pipeline.py --bin $(BIN) --lmp $(LMP) --out $(LAMMPS_OUT) --report report --sds "$(LAMMPS_SDS)"

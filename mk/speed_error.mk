@@ -7,6 +7,9 @@
 # long the last one took). Needs /usr/bin/python3 with h5py and numpy, and gnuplot.
 ## SE_PLAN=<json>    speed-error: the plan (default params/speed_error/plan.json)
 SE_PLAN ?= params/speed_error/plan.json
+## SE_OUT=<dir>      speed-error: its runs' folder (default results/speed_error)
+## SE_REPORT=<dir>   speed-error: its tables and figures (default report/speed_error)
+## SE_MD=<file>      speed-error: its report (default report/SPEED_ERROR.md)
 SE_OUT ?= results/speed_error
 SE_REPORT ?= report/speed_error
 SE_MD ?= report/SPEED_ERROR.md
@@ -16,10 +19,11 @@ SE_PY := /usr/bin/python3
 ## SE_BIN=<dir>      speed-error: the stage binaries in dir instead of building them
 SE_BIN ?=
 SE_STAGES := $(or $(SE_BIN),$(BIN))
+## SE_BIN_NOTE=<text> speed-error: how the report names the binaries used
 SE_BIN_NOTE ?= $(if $(SE_BIN),the binaries in SE_BIN,$(BIN) built from this checkout)
 
 .PHONY: speed-error speed-error-report speed-error-clean
-speed-error: $(if $(SE_BIN),,build) ## [SE_PLAN SE_BIN] the speed-against-error study (report/SPEED_ERROR.md)
+speed-error: $(if $(SE_BIN),,build) ## [SE_PLAN SE_BIN SE_OUT SE_REPORT SE_MD] speed against error (20 min)
 	@s=$$(date +%s); \
 	$(SE_PY) tools/speed_error/speed_error.py --bin $(SE_STAGES) --plan $(SE_PLAN) --out $(SE_OUT) \
 	    --csv $(SE_REPORT) --bin-note "$(SE_BIN_NOTE)" && \

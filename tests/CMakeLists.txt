@@ -23,7 +23,7 @@ function(add_test_suite name)
 endfunction()
 
 # The libraries (tests/<library>/) and the stage programs (tests/<stage>/), then the
-# cross-cutting reliability suites and the Python package (python/).
+# cross-cutting reliability suites, the Makefile (tests/make/) and the Python package (python/).
 add_subdirectory(core)
 add_subdirectory(analysis)
 add_subdirectory(hydro)
@@ -36,4 +36,5 @@ add_subdirectory(continuum)
 add_subdirectory(render)
 add_subdirectory(view)
 add_subdirectory(reliability)
+add_subdirectory(make)
 add_subdirectory(python)

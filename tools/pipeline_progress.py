@@ -114,7 +114,7 @@ class CostModel:
 
     def describe(self):
         if not self.n:
-            return "cost model: no run measured yet, the paper runs' speed (README.md)"
+            return "cost model: README.md's paper runs, no run measured yet"
         return f"cost model: {self.n} measured run{'s' if self.n > 1 else ''}"
 
     def cost(self, run):
@@ -150,6 +150,8 @@ def makespan(todo, running, after, jobs):
 
 
 def duration(s):
+    if s < 9.95:
+        return f"{s:.1f} s"
     if s < 90:
         return f"{s:.0f} s"
     if s < 5400:
