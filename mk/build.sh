@@ -27,6 +27,9 @@ if [ -n "${STAMP:-}" ] && [ -e "$STAMP" ] && [ ${#targets[@]} -eq 1 ] && [ -x "$
   [ $stale = 0 ] && exit 0
 fi
 
+# The make that runs this passes its flags on (MAKEFLAGS): under make -n, cmake's own make would
+# only print what it would build. The build is its own, with its own two jobs.
+unset MAKEFLAGS MFLAGS MAKELEVEL
 mkdir -p "$dir"
 exec 9> "$dir/.build.lock"
 flock 9

@@ -69,7 +69,8 @@ timing_lines() { if [ -e "$R/timing.log" ]; then wc -l < "$R/timing.log"; else e
 # "builds" like cmake would: a stage whose sources (stages/<stage>/, stages/lib/{core,analysis,io}
 # and hydro for continuum, the CMake files) include one newer than its binary is relinked
 # (build/bin/<stage> rewritten), except for files named unused*, which no stage includes. It
-# logs each call to $W/cmake.calls; FAKE_CMAKE_FAIL=1 makes it fail like a compile error.
+# logs each call to $W/cmake.calls; FAKE_CMAKE_FAIL=1 makes it fail like a compile error. Like
+# cmake's make, it only pretends when the MAKEFLAGS it is given say -n.
 add_fake_sources() {
   local f
   for f in CMakeLists.txt stages/CMakeLists.txt cmake/code_version.cmake \
@@ -91,6 +92,8 @@ if [ "$1" != --build ]; then  # configure: cmake -S . -B DIR ...
   mkdir -p "$dir" && touch "$dir/CMakeCache.txt"; echo "-- Configuring done"; exit 0
 fi
 dir=$2; shift 2
+# cmake's make takes the flags of a make above it: -n there would build nothing here
+case "${MAKEFLAGS%% *}" in *n*) dry=1 ;; *) dry=0 ;; esac
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in --target) shift; while [ $# -gt 0 ] && [[ "$1" != -* ]]; do targets+=("$1"); shift; done ;;
@@ -106,7 +109,7 @@ for t in "${targets[@]}"; do
   [ "$t" = continuum ] && libs="$libs stages/lib/hydro"
   newer=$(find stages/$t $libs CMakeLists.txt stages/CMakeLists.txt cmake -type f ! -name 'unused*' \
             -newer "$dir/bin/$t" 2> /dev/null | head -1)
-  if [ -n "$newer" ]; then
+  if [ -n "$newer" ] && [ $dry = 0 ]; then
     echo "[ 99%] Linking CXX executable ../bin/$t"
     touch "$dir/bin/$t"; echo "relinked $t" >> cmake.calls
   fi
