@@ -185,10 +185,11 @@ drive: ## [JOBS LAUNCH V] the drive's time scale against the downturn (report/dr
 # it only when its code changed, and make looks at its time again after the recipe, so editing a
 # stage reruns exactly what it produces. The recipe runs under `make -n` too (+), so that
 # `make -n <target>` lists what would run with the binaries as they will be, not every target
-# that depends on a binary (but not in the dry run of the progress line, PROGRESS_DRY_RUN=1,
-# which runs after the binaries it needs are built and must not build the others unseen). A file here that cmake finds irrelevant to a stage (a header it does
-# not include) leaves the binary older than it; the stamp in $(BUILD)/stamps/ says that cmake was
-# asked since, so the next make does not ask again.
+# that depends on a binary; but not in the progress line's dry run (PROGRESS_DRY_RUN=1), which
+# comes after the binaries it needs are built and must not build the others unseen. A file here
+# that cmake finds irrelevant to a stage (a header it does not include) leaves the binary older
+# than it; the stamp in $(BUILD)/stamps/ says that cmake was asked since, so the next make does
+# not ask again.
 STAGES := scale simulate coarsegrain lfo fit continuum render
 STAGE_LIB_SOURCES := $(wildcard $(foreach l,core analysis io,stages/lib/$(l)/*))
 BUILD_SOURCES := $(wildcard CMakeLists.txt stages/CMakeLists.txt cmake/*.cmake)

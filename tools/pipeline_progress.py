@@ -154,6 +154,8 @@ def duration(s):
         return f"{s:.1f} s"
     if s < 90:
         return f"{s:.0f} s"
+    if s < 600:
+        return f"{s / 60:.1f} min"
     if s < 5400:
         return f"{s / 60:.0f} min"
     return f"{s / 3600:.1f} h"
