@@ -11,6 +11,7 @@ RESULTS_DIR/.progress/ID.json and prints e.g.
 done (after each run; RUN_DIR relative to RESULTS_DIR): counts the planned runs this make
 finished (RUN.h5 newer than the plan), e.g.
   pipeline: 5 of 14 runs done (this make); about 2 min left with 2 jobs
+(a count already printed, when two runs ended together, is not printed again: ID.count).
 
 The cost of a run is OVERHEAD_S + k N (t_eq + t_meas) / d seconds: a particle collides about
 1/d times as often per unit time at diameter d (its mean free path shrinks like d, its speed does
@@ -25,6 +26,7 @@ first with what is left of their cost. Never fails the build: anything unreadabl
 run out of the estimate, and any error prints one line and exits 0.
 """
 import argparse
+import fcntl
 import glob
 import heapq
 import json
@@ -244,8 +246,8 @@ def strip_jobs(flags):
 
 
 def remove_dead_plans(results):
-    for p in glob.glob(os.path.join(results, ".progress", "*.json")):
-        ident = os.path.basename(p)[:-5]
+    for p in glob.glob(os.path.join(results, ".progress", "*")):
+        ident = os.path.basename(p).split(".")[0]
         if not ident.isdigit() or not alive(int(ident)):
             try:
                 os.remove(p)
@@ -272,6 +274,10 @@ def plan(args):
     with open(path + ".part", "w") as f:
         json.dump({"started": time.time(), "runs": names}, f)
     os.replace(path + ".part", path)
+    try:
+        os.remove(path[:-5] + ".count")  # a plan of this make before (a restart)
+    except OSError:
+        pass
     jobs = make_jobs(args.jobs)
     left, model = estimate(args.results, names, jobs)
     print(f"pipeline: {len(names)} run{'s' if len(names) > 1 else ''} to do (this make), about "
@@ -280,13 +286,16 @@ def plan(args):
 
 
 def done(args):
+    path = plan_path(args.results, args.id)
     try:
-        with open(plan_path(args.results, args.id)) as f:
-            p = json.load(f)
+        f = open(path)
+        p = json.load(f)
     except (OSError, ValueError):
         print(f"pipeline: {args.run} done (no plan of this make to count against)",
               file=sys.stderr)
         return
+    # Runs that end together would print the same count: under a lock, the first prints it.
+    fcntl.flock(f, fcntl.LOCK_EX)
     finished, rest = [], []
     for name in p["runs"]:
         h5 = os.path.join(args.results, name, "RUN.h5")
@@ -294,6 +303,15 @@ def done(args):
             finished.append(name)
         else:
             rest.append(name)
+    counted = path[:-5] + ".count"
+    try:
+        with open(counted) as c:
+            if int(c.read()) >= len(finished):
+                return
+    except (OSError, ValueError):
+        pass
+    with open(counted, "w") as c:
+        c.write(str(len(finished)))
     line = f"pipeline: {len(finished)} of {len(p['runs'])} runs done (this make)"
     if rest:
         jobs = make_jobs(args.jobs)

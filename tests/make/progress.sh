@@ -4,10 +4,11 @@
 # chained from d = 2):
 #   1. the first make -j2: "4 runs to do (this make), about T with 2 jobs" once, before the first
 #      run starts, from the built-in speed (no run measured); then after each run "k of 4 runs
-#      done", k the runs ended by then, up to 4;
+#      done", k the runs ended by then, each k once (runs ending together print one line), up
+#      to 4;
 #   2. the two d = 1 RUN.json touched: "2 runs to do (this make)", from the runs measured in 1,
 #      about the wall time those two took there (both at once on the 2 jobs, the cost of the
-#      same d measured: their mean); "1 of 2" and "2 of 2", no count of 4;
+#      same d measured: their mean); "2 of 2" once, no count of 4;
 #   3. up to date: no progress line at all;
 #   4. with -j1 the same two runs are estimated one after the other (the sum).
 # usage: progress.sh BIN_DIR SOURCE_DIR
@@ -26,12 +27,12 @@ plan=$(grep 'runs to do' make.out)
 [[ "$plan" =~ ^pipeline:\ 4\ runs\ to\ do\ \(this\ make\),\ about\ [0-9.]+\ s\ with\ 2\ jobs\ \(cost\ model:\ README.md.s\ paper\ runs,\ no\ run\ measured\ yet\)$ ]] ||
   fail "1. the plan line: $plan"
 [ "$(first_line 'runs to do')" -lt "$(first_line '^simulate results/')" ] || fail "1. the plan came after the first run: $(cat make.out)"
-# one line after each run, counting the runs ended by then (two may end at once): never less
-# than the line before, the last "4 of 4"
+# after each run the count of the runs ended by then, each count once (two runs ending together
+# print one line): growing, up to "4 of 4"
 counts=$(grep -oE '^pipeline: [0-9]+ of 4 runs done \(this make\)' make.out | awk '{print $2}' | tr '\n' ' ')
-[ "$(count 'runs done')" -eq 4 ] || fail "1. progress lines: $(grep 'runs done' make.out)"
-awk '{for (i = 2; i <= NF; i++) if ($i < $(i - 1)) exit 1; exit $NF != 4}' <<< "$counts" ||
-  fail "1. the counts $counts do not grow to 4"
+[ "$(count 'runs done')" -ge 2 ] || fail "1. progress lines: $(grep 'runs done' make.out)"
+awk '{for (i = 2; i <= NF; i++) if ($i <= $(i - 1)) exit 1; exit $NF != 4}' <<< "$counts" ||
+  fail "1. the counts $counts do not grow to 4, each once"
 grep -q '^pipeline: 4 of 4 runs done (this make), in ' make.out || fail "1. the last line: $(grep 'runs done' make.out)"
 echo "$TEST_NAME: 1. $plan"
 
@@ -47,8 +48,8 @@ est=${BASH_REMATCH[1]}
 python3 -c "import sys; e, m = $est, $mean; sys.exit(abs(e - m) > 0.05 + 0.02 * m)" ||
   fail "2. estimated $est s for two runs at once whose cost was measured as $mean s each"
 grep -q ' of 4 ' make.out && fail "2. a count of all four runs: $(grep 'runs done' make.out)"
-[ "$(count '^pipeline: [12] of 2 runs done (this make)')" -eq 2 ] || fail "2. progress lines: $(grep 'runs done' make.out)"
-[ "$(count '^pipeline: 2 of 2 runs done (this make), in ')" -ge 1 ] || fail "2. '2 of 2': $(grep 'runs done' make.out)"
+[ "$(count '^pipeline: 2 of 2 runs done (this make), in ')" -eq 1 ] || fail "2. '2 of 2': $(grep 'runs done' make.out)"
+[ "$(count '^pipeline: 1 of 2 runs done (this make); about')" -le 1 ] || fail "2. '1 of 2': $(grep 'runs done' make.out)"
 echo "$TEST_NAME: 2. $plan (measured: $mean s each)"
 
 # ---- 3. nothing to do: no progress line
