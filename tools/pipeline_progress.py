@@ -18,7 +18,7 @@ The cost of a run is OVERHEAD_S + k N (t_eq + t_meas) / d seconds: a particle co
 not: the S_d are macroscopically identical), and k is measured on this machine. k comes from the
 finished runs of the same family (simulate.json's wall time, scaled to the whole run when it was
 resumed; in RESULTS_DIR and results/), those of the nearest d; for a family with none, from the
-built-in k of the paper runs (README.md's run times on a 2-core machine) times how much faster or
+built-in k of the paper study's runs on a 2-core machine (BUILTIN_K) times how much faster or
 slower the measured runs of other families were than theirs. The time left is a list schedule of
 the runs still to do on the jobs (make's -j, from MAKEFLAGS, unless --jobs): longest first among
 those whose chained start (the FIELDS.h5 of the next larger S_d) is ready, the running ones
@@ -38,10 +38,11 @@ import sys
 import time
 
 OVERHEAD_S = 0.3  # start-up and writing of one run
-# k [s] of the paper runs on a 2-core machine (README.md: dissipative d = 1/8 and 1/16 about 95 s
-# and 440 s for 300 and 380 time units, N = 2400 and 4800; quasi-elastic d = 1/8 and 1/16 about
-# 620 s and 835 s for 500 and 200, N = 6400 and 12800): dissipative 1.65e-5 and 1.51e-5,
-# quasi-elastic 2.42e-5 and 2.04e-5. A family is told by its restitution.
+# k [s] of the paper study's runs on an idle 2-core machine (make all, 2026-12-18: dissipative
+# d = 1/8 and 1/16 about 95 s and 440 s for 300 and 380 time units, N = 2400 and 4800;
+# quasi-elastic d = 1/8 and 1/16 about 620 s and 835 s for 500 and 200, N = 6400 and 12800):
+# dissipative 1.65e-5 and 1.51e-5, quasi-elastic 2.42e-5 and 2.04e-5; the ci study's dissipative
+# d = 2 and 1 runs give 1.5e-5 with OVERHEAD_S. A family is told by its restitution.
 BUILTIN_K = {"dissipative": 1.6e-5, "quasi_elastic": 2.2e-5}
 
 
@@ -116,7 +117,7 @@ class CostModel:
 
     def describe(self):
         if not self.n:
-            return "cost model: README.md's paper runs, no run measured yet"
+            return "cost model: the paper study's speed, no run measured here yet"
         return f"cost model: {self.n} measured run{'s' if self.n > 1 else ''}"
 
     def cost(self, run):

@@ -24,7 +24,7 @@ first_line() { grep -n -m1 -- "$1" make.out | cut -d: -f1; }
 mk STUDY=tiny -j2 simulate > /dev/null || fail "1. make: $(tail -20 make.out)"
 [ "$(count 'runs to do')" -eq 1 ] || fail "1. plan lines: $(grep 'runs to do' make.out)"
 plan=$(grep 'runs to do' make.out)
-[[ "$plan" =~ ^pipeline:\ 4\ runs\ to\ do\ \(this\ make\),\ about\ [0-9.]+\ s\ with\ 2\ jobs\ \(cost\ model:\ README.md.s\ paper\ runs,\ no\ run\ measured\ yet\)$ ]] ||
+[[ "$plan" =~ ^pipeline:\ 4\ runs\ to\ do\ \(this\ make\),\ about\ [0-9.]+\ s\ with\ 2\ jobs\ \(cost\ model:\ the\ paper\ study.s\ speed,\ no\ run\ measured\ here\ yet\)$ ]] ||
   fail "1. the plan line: $plan"
 [ "$(first_line 'runs to do')" -lt "$(first_line '^simulate results/')" ] || fail "1. the plan came after the first run: $(cat make.out)"
 # after each run the count of the runs ended by then, each count once (two runs ending together

@@ -50,7 +50,7 @@ class Cost(unittest.TestCase):
     def test_no_measurement_uses_the_builtin_speed(self):
         m = pp.CostModel([])
         r = run("dissipative", 0.125, 2400, 300)
-        # README.md's paper run: about 95 s
+        # the paper study's dissipative d = 1/8 run: about 95 s
         self.assertAlmostEqual(m.cost(r), pp.OVERHEAD_S + pp.BUILTIN_K["dissipative"] * 2400 * 300 * 8)
         self.assertTrue(60 < m.cost(r) < 130, m.cost(r))
         self.assertIn("no run measured", m.describe())
