@@ -84,7 +84,7 @@ $(DEPS_STAMP):
 	fi
 	@mkdir -p $(BUILD) && touch $@
 
-.PHONY: help deps build build-asan test test-release test-asan all quick ci extended relaxation drive pipeline clean \
+.PHONY: timings help deps build build-asan test test-release test-asan all quick ci extended relaxation drive pipeline clean \
         clean-results check format bench soak fuzz
 # `make help`: the "## " lines of the Makefile and of mk/*.mk (mk/help.awk), in their order.
 help: ## this list (the default target)
@@ -178,6 +178,11 @@ drive: ## [JOBS LAUNCH V] the drive's time scale against the downturn (report/dr
 	$(call step,make coarsegrain STUDY=drive)
 	$(Q)$(MAKE) $(SUBMAKE_FLAGS) coarsegrain STUDY=drive
 	/usr/bin/python3 tools/analysis/drive.py --study results/drive --paper report/figures --out report/drive
+# timings: report/TIMINGS.md, what the committed studies cost, from their reports' provenance
+# and the dated elapsed times of whole make targets in report/make_times.csv.
+timings: ## report/TIMINGS.md from the committed reports' provenance and report/make_times.csv
+	/usr/bin/python3 tools/analysis/timings.py --out report/TIMINGS.md --make-times report/make_times.csv \
+	    report/REPORT.md report/extended/REPORT.md
 
 # The stage binaries: build/bin/<stage> is built (alone: `cmake --build --target <stage>`, behind
 # one line, mk/build.sh) when a file it is built from is newer: its stages/<stage>/ sources, the
