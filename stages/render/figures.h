@@ -16,11 +16,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "claims/family.h"
 #include "core/number_text.h"
 #include "io/code_version.h"
 #include "io/csv.h"
 #include "io/errors.h"
-#include "render/evaluate.h"
 #include "render/study.h"
 
 namespace render {

@@ -12,7 +12,7 @@
 //     (render/figures.h: header "name [unit]", provenance comments) and figN.png, figN.svg drawn
 //     by gnuplot from them (stages/render/gnuplot/figN.gp), and figures/redraw.json, from which
 //     `render --redraw DIR` draws them again without the study folder;
-//   DIR/REPORT.md (render/report.h) with the claims' verdicts (render/claims.h, evaluate.h);
+//   DIR/REPORT.md (render/report.h) with the claims' verdicts (the claims library, claims/);
 //   one JSON line on stdout: the figures and every claim's verdict.
 // Everything is read and validated first; the outputs are produced in a staging folder beside
 // DIR and moved into place only when all of them exist, so bad input (exit 2, the message
@@ -27,11 +27,11 @@
 #include <string>
 #include <vector>
 
+#include "claims/claims.h"
 #include "io/atomic_file.h"
 #include "io/csv.h"
 #include "io/errors.h"
 #include "io/stage_main.h"
-#include "render/evaluate.h"
 #include "render/figures.h"
 #include "render/report.h"
 #include "render/study.h"
@@ -53,7 +53,7 @@ std::vector<render::Figure> draw_figures(const render::Study& s, const fs::path&
   figs.push_back(render::fig5_csv(s, dir));
   // Fig. 6 compares each family's S_d with its smallest: nothing to draw with one d each.
   if (std::any_of(s.families.begin(), s.families.end(),
-                  [](const render::Family& f) { return f.sds.size() >= 2; }))
+                  [](const claims::Family& f) { return f.sds.size() >= 2; }))
     figs.push_back(render::fig6_csv(s, dir));
   for (const auto& f : figs) {
     std::cerr << "render: drawing " << f.name << "\n";
@@ -120,7 +120,7 @@ void commit(const fs::path& stage, const fs::path& out) {
 }
 
 nlohmann::json summary(const fs::path& out, const std::vector<render::Figure>& figs,
-                       const std::vector<render::Claim>& claims) {
+                       const std::vector<claims::Claim>& claims) {
   nlohmann::json j;
   j["out"] = out.string();
   j["report"] = (out / "REPORT.md").string();
@@ -130,13 +130,13 @@ nlohmann::json summary(const fs::path& out, const std::vector<render::Figure>& f
   int n[3] = {0, 0, 0};
   for (const auto& c : claims) {
     nlohmann::json cj = {{"id", c.id},
-                         {"verdict", render::verdict_name(c.verdict)},
-                         {"criteria_version", render::kCurrentVersion}};
+                         {"verdict", claims::verdict_name(c.verdict)},
+                         {"criteria_version", claims::kCurrentVersion}};
     if (!c.family.empty()) cj["family"] = c.family;
     if (std::isfinite(c.value)) cj["value"] = c.value;
     for (std::size_t v = 0; v < c.earlier.size(); ++v) {  // verdict_v1, value_v1, verdict_v2, ...
       const std::string tag = "_v" + std::to_string(v + 1);
-      cj["verdict" + tag] = render::verdict_name(c.earlier[v].verdict);
+      cj["verdict" + tag] = claims::verdict_name(c.earlier[v].verdict);
       if (std::isfinite(c.earlier[v].value)) cj["value" + tag] = c.earlier[v].value;
     }
     j["claims"].push_back(cj);
@@ -153,7 +153,7 @@ int render_study(const std::string& study_dir, const std::string& out_dir,
                  const std::string& gnuplot_dir) {
   const auto study = render::read_study(study_dir, io::split(families, ',', true), params);
   const auto scripts = render::find_scripts(gnuplot_dir);
-  const auto claims = render::evaluate_claims(study);
+  const auto claims = claims::evaluate_claims(study.families);
 
   fs::path out = fs::absolute(out_dir).lexically_normal();
   if (out.filename().empty()) out = out.parent_path();  // "report/" -> "report"

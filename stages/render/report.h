@@ -1,5 +1,5 @@
-// REPORT.md, generated from the study's files: every number below comes from the
-// inputs or from the criteria in render/claims.h; nothing is typed by hand.
+// REPORT.md, generated from the study's files: every number below comes from the inputs or
+// from the claims library (claims/: the criteria of docs/CLAIMS.md); nothing is typed by hand.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -11,10 +11,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "claims/claims.h"
+#include "claims/family.h"
+#include "claims/smallest_d.h"
+#include "claims/steadiness.h"
 #include "io/code_version.h"
-#include "render/evaluate.h"
 #include "render/figures.h"
-#include "render/smallest_d.h"
 #include "render/study.h"
 
 namespace render {
@@ -269,7 +271,7 @@ inline std::string section_claims(const std::vector<Claim>& claims) {
   std::string o = "## The paper's claims\n\n";
   o += "Each criterion was fixed before the data were seen: docs/CLAIMS.md, version " +
        std::to_string(kCurrentVersion) +
-       " (constants in `stages/render/claims.h`). A deviation counts when it exceeds t95(nu) "
+       " (constants in `stages/lib/claims/criteria.h`). A deviation counts when it exceeds t95(nu) "
        "standard errors, the 95 % point of Student's t for the nu degrees of freedom of the "
        "error (seeds - 1, blocks - 1, or a fit's n - p, whose errors include its Birge ratio "
        "max(1, sqrt(chi2/dof))); trends are tested over every d of their range. A claim that "
@@ -409,32 +411,6 @@ inline std::pair<std::string, double> run_window(const core::RunRecord& r) {
   return {w.value("source", ""), w.value("tau", std::numeric_limits<double>::quiet_NaN())};
 }
 
-// The fewest seeds that would bring a drift measured from n seeds inside the band at t95, if
-// the seeds' scatter (err sqrt(n)) stayed what it is; 0 when no number up to max_seeds would
-// (|drift| at or beyond the band, or the band needing more seeds than a study can afford).
-inline int seeds_for_band(double drift, double err, int n, double bound, int max_seeds = 64) {
-  if (!std::isfinite(drift) || !std::isfinite(err) || n < 2) return 0;
-  const double scatter = err * std::sqrt(static_cast<double>(n));
-  for (int m = n; m <= max_seeds; ++m)
-    if (std::abs(drift) + analysis::student_t95(m - 1) * scatter / std::sqrt(double(m)) <= bound)
-      return m;
-  return 0;
-}
-
-// Why an S_d is not shown steady, from what the table holds: a window cut below the relaxation
-// rule's for the budget, a significant drift (t_eq too short), or too few seeds for the band at
-// the measured scatter. Empty for a steady S_d.
-inline std::string steadiness_reason(Verdict v, const Value& drift, int seeds, bool cut,
-                                     double t_eq_in_tau) {
-  if (v == Verdict::supported) return "";
-  std::string why;
-  if (cut) why = "window cut for the budget (t_eq = " + fmt(t_eq_in_tau, 2) + " tau); ";
-  if (v == Verdict::not_supported) return why + "drifts significantly: t_eq too short";
-  const int m = seeds_for_band(drift.v, drift.err, seeds, kDriftBound);
-  if (m > 0) return why + "too few seeds: the band needs " + std::to_string(m) + " at this scatter";
-  return why + "|drift| near the band: more seeds cannot tell, a longer window can";
-}
-
 // Each S_d's steadiness, judged alone by the current criterion of the steady_state claim (the
 // mean drift over seeds, in a_0, inside the band kDriftBound at t95), beside its window and,
 // where a relaxation rule chose it, tau(d) and t_eq / tau.
@@ -453,20 +429,18 @@ inline std::string section_steadiness(const Study& s) {
        "the band for up to 64 seeds).\n\n";
   Table t({"family", "d [d_1]", "seeds", "t_eq", "t_meas", "window", "tau(d)", "t_eq / tau",
            "drift [a_0]", "|drift| + t95 err", "steady", "why not"});
-  const auto& crit = kCriteria[kCurrentVersion - 1];
   for (const auto& fam : s.families)
     for (const auto& sd : fam.sds) {
       if (sd.runs.empty()) continue;
       const auto& r = sd.runs.front();
       const auto [source, tau] = run_window(r);
-      const double k = tolerance(crit, sd.drift.dof);
-      const Verdict v = bounded_verdict(sd.drift.v, sd.drift.err, k, kDriftBound);
+      const SdSteadiness st = sd_steadiness(sd);
       t.row({family_label(fam.name), fmt(sd.d), std::to_string(sd.runs.size()), fmt(r.t_eq),
              fmt(r.t_meas), source.empty() ? "-" : source, std::isfinite(tau) ? fmt(tau, 3) : "-",
              std::isfinite(tau) ? fmt(r.t_eq / tau, 3) : "-", pm(sd.drift.v, sd.drift.err, 3),
-             fmt(std::abs(sd.drift.v) + k * sd.drift.err, 3),
-             verdict_name(v),  // not bold: bold verdicts mark the claims table's rows
-             steadiness_reason(v, sd.drift, static_cast<int>(sd.runs.size()),
+             fmt(st.upper, 3),
+             verdict_name(st.verdict),  // not bold: bold verdicts mark the claims table's rows
+             steadiness_reason(st.verdict, sd.drift, static_cast<int>(sd.runs.size()),
                                source == "windows_by_d", r.t_eq / tau)});
     }
   return o + t.str();
@@ -482,7 +456,7 @@ inline std::string section_smallest_d(const Study& s) {
        "the t95 intervals. Criteria: docs/CLAIMS.md, \"Tests of our own\", fixed before the "
        "extended study's d = 1/32 runs had finished.\n\n";
   Table t({"family", "d", "question", "criterion", "measured", "verdict"});
-  for (const auto& x : smallest_d_tests(s))
+  for (const auto& x : smallest_d_tests(s.families))
     t.row({family_label(x.family), x.diameters, x.question, x.criterion, x.measured,
            verdict_name(x.verdict)});
   return o + t.str();

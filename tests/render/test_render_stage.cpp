@@ -178,8 +178,8 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
   EXPECT_EQ(j["figures"].size(), 6u);
 
   // the verdicts the constructed inputs imply under the criteria of version 1 (2 standard
-  // errors, end points, small d = d <= 1); version 2's rules are tested on constructed numbers
-  // in test_render_claims.cpp
+  // errors, end points, small d = d <= 1); the later versions' rules are tested on constructed
+  // numbers in tests/claims/
   const auto v = verdicts(j, "verdict_v1");
   const std::map<std::string, std::string> expected = {
       {"profiles_converge/dissipative", "supported"},

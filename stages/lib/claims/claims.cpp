@@ -1,165 +1,113 @@
-// From the study's numbers to the convergence distances and the claims' verdicts (criteria in
-// render/claims.h). No I/O.
-#pragma once
+#include "claims/claims.h"
+
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
-#include <map>
-#include <stdexcept>
-#include <string>
-#include <vector>
 
-#include "analysis/powerlaw_fit.h"
-#include "render/claims.h"
-#include "render/study.h"
+#include "analysis/statistics.h"
+#include "claims/family.h"
+#include "claims/series.h"
+#include "claims/text.h"
 
-namespace render {
+namespace claims {
 
-struct SdDistance {
-  double d = 0;
-  Distance phi, T;
-};
+namespace {
 
-// Distances of every S_d but the smallest from the smallest d's profiles (decreasing d).
-inline std::vector<SdDistance> convergence(const Family& f) {
-  std::vector<SdDistance> out;
-  if (f.sds.size() < 2) return out;
-  const Sd& ref = f.sds.back();
-  for (std::size_t i = 0; i + 1 < f.sds.size(); ++i) {
-    const Sd& s = f.sds[i];
-    const auto mask = dense_mask(s.phi, ref.phi);
-    out.push_back({s.d, profile_distance(s.phi, ref.phi), profile_distance(s.T, ref.T, &mask)});
-  }
-  return out;
-}
-
-// The family without its S_d smaller than d_min.
-inline Family down_to(const Family& f, double d_min) {
-  Family out = f;
-  std::erase_if(out.sds, [&](const Sd& s) { return s.d < d_min; });
-  return out;
-}
-
-// The family without its S_d larger than d_max.
-inline Family down_to_max(const Family& f, double d_max) {
-  Family out = f;
-  std::erase_if(out.sds, [&](const Sd& s) { return s.d > d_max * (1 + 1e-12); });
-  return out;
-}
-
-// Each S_d's distance from its own continuum solution (CONTINUUM.h5), per converged mode.
-struct ContinuumDistance {
-  double d = 0;
-  std::string mode;
-  double T_floor = 0;
-  Distance phi, T;
-};
-inline std::vector<ContinuumDistance> continuum_distances(const Family& f) {
-  std::vector<ContinuumDistance> out;
-  for (const auto& s : f.sds)
-    for (const auto& m : s.continuum) {
-      if (!m.converged) continue;
-      const auto mask = dense_mask(s.phi, m.phi);
-      out.push_back({s.d, m.name, m.T_floor, profile_distance(s.phi, m.phi),
-                     profile_distance(s.T, m.T, &mask)});
-    }
-  return out;
-}
-
-// a_0 = C d^beta over the small diameters, as the fit stage wrote it in FIT.h5.
-inline const SmallDFit& small_d_fit(const Family& f) {
-  return f.fit.small_d;
-}
-
-// The small-d fit over d <= d_max: FIT.h5's when it is over that range; otherwise (the earlier
-// criteria's range, for the report's comparison) the same weighted fit of the S_d's a_0
-// (analysis::fit_power_law, as the fit stage does it).
-inline SmallDFit small_d_fit(const Family& f, double d_max) {
-  if (std::abs(f.fit.small_d.max - d_max) <= 1e-12 * d_max) return f.fit.small_d;
-  SmallDFit s;
-  s.max = d_max;
-  std::vector<double> a, e;
+// The log-log slope of the Welch peak's omega_peak against d (Birge-scaled, dof n - 2); NaN when
+// it cannot be fitted.
+// A version-2 claim about the oscillator is inconclusive when the fit of some run did not
+// converge.
+void require_converged_fits(Claim& c, const Family& f) {
+  std::string u;
   for (const auto& sd : f.sds)
-    if (sd.d <= d_max * (1 + 1e-12))
-      s.d.push_back(sd.d), a.push_back(sd.a_0.v), e.push_back(sd.a_0.err);
-  try {
-    const auto fit = analysis::fit_power_law(s.d, a, e);
-    s.ok = true;
-    s.C = fit.C;
-    s.beta = {fit.beta, fit.beta_err, static_cast<double>(fit.dof), fit.err_scale};
-  } catch (const std::invalid_argument& ex) {
-    s.why = ex.what();
+    if (sd.fits_converged < sd.lfo_seeds)
+      u += (u.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
+           std::to_string(sd.fits_converged) + "/" + std::to_string(sd.lfo_seeds) + ")";
+  if (!u.empty()) {
+    c.measured += "; oscillator fits not converged (converged / seeds): " + u;
+    c.verdict = Verdict::inconclusive;
   }
-  return s;
 }
 
-// The S_d of a family whose LFO peak was not resolved in every seed ("" if none).
-inline std::string unresolved_peaks(const Family& f) {
-  std::string s;
-  for (const auto& sd : f.sds)
-    if (sd.peaks_resolved < sd.lfo_seeds)
-      s += (s.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
-           std::to_string(sd.peaks_resolved) + "/" + std::to_string(sd.lfo_seeds) + ")";
-  return s;
-}
-
-inline std::string family_label(const std::string& f) {
-  return f == "quasi_elastic" ? "quasi-elastic" : f;
-}
-
-inline std::vector<Point> points(const Family& f, Value Sd::*q) {
-  std::vector<Point> p;
-  for (const auto& s : f.sds) p.push_back({s.d, (s.*q).v, (s.*q).err, (s.*q).dof});
-  return p;
-}
-
-inline std::string d_list(const Family& f) {
-  std::string s;
-  for (const auto& sd : f.sds) s += (s.empty() ? "" : ", ") + fmt(sd.d);
-  return s;
-}
-
-// ---- each claim ------------------------------------------------------------------------------
-// Every claim is make_claim(id, title, family, the paper's words, the criterion) plus its range
-// and the measurement: the text `measured`, the tested `value` and the `verdict`, all under one
-// version of the criteria (docs/CLAIMS.md).
-
-// The error a criterion uses: a fit's with its Birge ratio (version 2) or without (version 1).
-inline double err_of(const Value& v, const Criteria& c) {
-  return c.birge ? v.err : v.err / v.err_scale;
-}
-
-inline std::string all_d(const Family& f) {
-  return "all d (" + d_list(f) + ")";
-}
-
-// The degrees of freedom of a profile's errors: the seeds coarsegrain reduced, less one.
-inline double profile_dof(const Sd& s) {
-  return static_cast<double>(s.fields_seeds) - 1;
-}
-
-// Distances of every S_d of the range from the range's smallest d (decreasing d); each
-// distance's dof is that of the fewer seeds of the two profiles.
-inline std::vector<Point> distance_points(const Family& f, bool of_phi) {
-  std::vector<Point> p;
-  if (f.sds.empty()) return p;
-  const double ref_dof = profile_dof(f.sds.back());
-  for (const auto& x : convergence(f)) {
-    const auto& sd =
-        *std::find_if(f.sds.begin(), f.sds.end(), [&](const Sd& s) { return s.d == x.d; });
-    const Distance& dist = of_phi ? x.phi : x.T;
-    p.push_back({x.d, dist.l2, dist.l2_err, std::min(ref_dof, profile_dof(sd))});
+// A version-3 claim about the oscillator is inconclusive where an S_d has no mean over
+// converged fits (fewer than two converged: lfo's min_converged_fits); the S_d's counts are in
+// the measured text wherever a fit did not converge.
+void require_oscillator_means(Claim& c, const Family& f) {
+  std::string u, none;
+  for (const auto& sd : f.sds) {
+    if (sd.fits_converged < sd.lfo_seeds)
+      u += (u.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
+           std::to_string(sd.fits_converged) + "/" + std::to_string(sd.lfo_seeds) + ")";
+    if (!std::isfinite(sd.omega_0.v)) none += (none.empty() ? "" : ", ") + fmt(sd.d);
   }
-  return p;
+  if (!u.empty()) c.measured += "; means over the converged fits (converged / seeds): " + u;
+  if (!none.empty()) {
+    c.measured += "; no mean at d = " + none;
+    c.verdict = Verdict::inconclusive;
+  }
 }
 
-inline std::string distance_text(const std::vector<Point>& p) {
-  std::string m;
-  for (const auto& x : p) m += " " + pm(x.value, x.err, 3) + " (d=" + fmt(x.d) + ")";
-  return m;
+// A version-1 claim about the LFO peaks is inconclusive when lfo did not resolve the peak of
+// every run.
+void require_resolved_peaks(Claim& c, const Family& f) {
+  if (const auto u = unresolved_peaks(f); !u.empty()) {
+    c.measured += "; peaks not resolved (runs resolved / seeds): " + u;
+    c.verdict = Verdict::inconclusive;
+  }
 }
 
-inline Claim claim_convergence(const Family& whole, const Criteria& crit) {
+// A claim on how a quantity changes as d -> 0 (sign +1: rises, -1: falls): version 2 tests the
+// trend over every d (trend), version 1 the sign of (value at the smallest d) - (value at the
+// largest d).
+void judge_change(Claim& c, const std::vector<Point>& p, int sign, const Criteria& crit) {
+  if (crit.trends) {
+    const Trend t = trend(p, sign, crit);
+    c.value = t.slope;
+    c.verdict = t.verdict;
+    c.measured += (c.measured.empty() ? "" : "; ") + t.text;
+    return;
+  }
+  const auto ch = change_to_small_d(p);
+  c.value = ch.value;
+  c.verdict = sign_verdict(ch.value, ch.err, sign, kSigmasV1);
+}
+
+std::string change_criterion(const std::string& q, int sign, const Criteria& crit) {
+  if (crit.trends)
+    return std::string(sign > 0 ? "rises" : "falls") + " as d -> 0: the log-log slope of " + q +
+           (sign > 0 ? " < 0" : " > 0") + " beyond " + tolerance_text(crit) +
+           " (nu = n - 2) and no step to a smaller d against the trend beyond " +
+           tolerance_text(crit) +
+           " (supported); the slope beyond it the other way or such a "
+           "step (not supported); otherwise, or fewer than 3 diameters, inconclusive";
+  return sign_criterion(q + " at the smallest d minus " + q + " at the largest d", sign, crit);
+}
+
+// A claim that compares diameters cannot be judged in a family of one S_d (nor a claim across
+// the two families when one of them has one): inconclusive, saying why. The claims on each S_d
+// alone, the energy closure and steadiness, stand; so does the reason of a claim across
+// families in a study without both.
+void one_diameter_inconclusive(std::vector<Claim>& claims, const std::vector<Family>& families) {
+  const bool both = find_family(families, "dissipative") && find_family(families, "quasi_elastic");
+  for (auto& c : claims) {
+    if (c.id == "energy_closure" || c.id == "steady_state" || (c.family.empty() && !both)) continue;
+    std::string why;
+    for (const auto& f : families)
+      if (f.sds.size() < 2 && (c.family.empty() || c.family == f.name))
+        why += (why.empty() ? "" : "; ") + family_label(f.name) + " has " +
+               std::to_string(f.sds.size()) + " diameter" +
+               (f.sds.empty() ? "s" : " (d = " + fmt(f.sds.front().d) + ")");
+    if (why.empty()) continue;
+    c.measured = "needs at least two diameters: " + why;
+    c.value = std::numeric_limits<double>::quiet_NaN();
+    c.verdict = Verdict::inconclusive;
+  }
+}
+
+}  // namespace
+
+Claim claim_convergence(const Family& whole, const Criteria& crit) {
   const Family f = std::isfinite(crit.converge_d) ? down_to_max(whole, crit.converge_d) : whole;
   Claim c = make_claim(
       "profiles_converge", "profiles converge as d -> 0", whole.name,
@@ -191,16 +139,7 @@ inline Claim claim_convergence(const Family& whole, const Criteria& crit) {
 }
 
 // The common reference of the two families: the larger of their smallest d, if both have it.
-inline double shared_reference(const Family* diss, const Family* qe) {
-  if (!diss || !qe || diss->sds.empty() || qe->sds.empty()) return 0;
-  const double ref = std::max(diss->sds.back().d, qe->sds.back().d);
-  const auto has = [&](const Family* f) {
-    return std::any_of(f->sds.begin(), f->sds.end(), [&](const Sd& s) { return s.d == ref; });
-  };
-  return has(diss) && has(qe) ? ref : 0;
-}
-
-inline Claim claim_qe_faster(const Family* diss, const Family* qe, const Criteria& crit) {
+Claim claim_qe_faster(const Family* diss, const Family* qe, const Criteria& crit) {
   Claim c = make_claim(
       "quasi_elastic_converges_faster",
       "quasi-elastic profiles converge faster than dissipative ones", "",
@@ -252,7 +191,7 @@ inline Claim claim_qe_faster(const Family* diss, const Family* qe, const Criteri
   return c;
 }
 
-inline Claim claim_id_variation(const Family& f, bool dissipative, const Criteria& crit) {
+Claim claim_id_variation(const Family& f, bool dissipative, const Criteria& crit) {
   const double lo = dissipative ? kIdVariationDissLo : kIdVariationQeLo;
   const double hi = dissipative ? kIdVariationDissHi : kIdVariationQeHi;
   Claim c = make_claim(
@@ -272,7 +211,7 @@ inline Claim claim_id_variation(const Family& f, bool dissipative, const Criteri
   return c;
 }
 
-inline Claim claim_variation_order(const Family* diss, const Family* qe, const Criteria& crit) {
+Claim claim_variation_order(const Family* diss, const Family* qe, const Criteria& crit) {
   Claim c =
       make_claim("I_d_over_d_variation_smaller_quasi_elastic",
                  "I_d/d varies less in the quasi-elastic family", "",
@@ -296,7 +235,7 @@ inline Claim claim_variation_order(const Family* diss, const Family* qe, const C
   return c;
 }
 
-inline Claim claim_beta(const Family& f, const Criteria& crit) {
+Claim claim_beta(const Family& f, const Criteria& crit) {
   Claim c = make_claim(
       "a0_sqrt_d", "a_0 ~ d^(1/2) at small d", f.name,
       "\"a_0 ... is seen to be proportional to d^(1/2)\"; \"for d small enough, the "
@@ -329,62 +268,7 @@ inline Claim claim_beta(const Family& f, const Criteria& crit) {
   return c;
 }
 
-// The log-log slope of the Welch peak's omega_peak against d (Birge-scaled, dof n - 2); NaN when
-// it cannot be fitted.
-inline Value peak_slope(const Family& f) {
-  std::vector<double> d, w, e;
-  for (const auto& s : f.sds)
-    d.push_back(s.d), w.push_back(s.omega_peak.v), e.push_back(s.omega_peak.err);
-  try {
-    const auto fit = analysis::fit_power_law(d, w, e);
-    return {fit.beta, fit.beta_err, static_cast<double>(fit.dof), fit.err_scale};
-  } catch (const std::invalid_argument&) {
-    return {NAN, NAN, NAN, 1};
-  }
-}
-
-// A version-2 claim about the oscillator is inconclusive when the fit of some run did not
-// converge.
-inline void require_converged_fits(Claim& c, const Family& f) {
-  std::string u;
-  for (const auto& sd : f.sds)
-    if (sd.fits_converged < sd.lfo_seeds)
-      u += (u.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
-           std::to_string(sd.fits_converged) + "/" + std::to_string(sd.lfo_seeds) + ")";
-  if (!u.empty()) {
-    c.measured += "; oscillator fits not converged (converged / seeds): " + u;
-    c.verdict = Verdict::inconclusive;
-  }
-}
-
-// A version-3 claim about the oscillator is inconclusive where an S_d has no mean over
-// converged fits (fewer than two converged: lfo's min_converged_fits); the S_d's counts are in
-// the measured text wherever a fit did not converge.
-inline void require_oscillator_means(Claim& c, const Family& f) {
-  std::string u, none;
-  for (const auto& sd : f.sds) {
-    if (sd.fits_converged < sd.lfo_seeds)
-      u += (u.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
-           std::to_string(sd.fits_converged) + "/" + std::to_string(sd.lfo_seeds) + ")";
-    if (!std::isfinite(sd.omega_0.v)) none += (none.empty() ? "" : ", ") + fmt(sd.d);
-  }
-  if (!u.empty()) c.measured += "; means over the converged fits (converged / seeds): " + u;
-  if (!none.empty()) {
-    c.measured += "; no mean at d = " + none;
-    c.verdict = Verdict::inconclusive;
-  }
-}
-
-// A version-1 claim about the LFO peaks is inconclusive when lfo did not resolve the peak of
-// every run.
-inline void require_resolved_peaks(Claim& c, const Family& f) {
-  if (const auto u = unresolved_peaks(f); !u.empty()) {
-    c.measured += "; peaks not resolved (runs resolved / seeds): " + u;
-    c.verdict = Verdict::inconclusive;
-  }
-}
-
-inline Claim claim_omega(const Family& f, const Criteria& crit) {
+Claim claim_omega(const Family& f, const Criteria& crit) {
   Claim c = make_claim(
       "omega0_constant", "omega_0 independent of d", f.name,
       "\"the characteristic frequency omega_0 ... shows a roughly constant behaviour with "
@@ -428,7 +312,7 @@ inline Claim claim_omega(const Family& f, const Criteria& crit) {
   return c;
 }
 
-inline Claim claim_decades(const Family& f, const Criteria& crit) {
+Claim claim_decades(const Family& f, const Criteria& crit) {
   Claim c = make_claim(
       "N_per_area_four_decades", "N/l^2 spans more than four decades", f.name,
       "\"equivalent systems with a difference of more than four orders of magnitude in "
@@ -457,7 +341,7 @@ inline Claim claim_decades(const Family& f, const Criteria& crit) {
   return c;
 }
 
-inline Claim claim_steady(const Family& f, const Criteria& crit) {
+Claim claim_steady(const Family& f, const Criteria& crit) {
   Claim c = make_claim(
       "steady_state", "runs are steady (no z_cm drift)", f.name,
       "\"In steady states ...\" (every profile and LFO of the paper is of a steady state)",
@@ -505,7 +389,7 @@ inline Claim claim_steady(const Family& f, const Criteria& crit) {
 
 // Beyond the paper: the phi distance of each S_d from its continuum solution
 // (floor-temperature mode) keeps falling as d -> 0 (the test of the Fig. 6 convergence claims).
-inline Claim claim_approaches_continuum(const Family& f, const Criteria& crit) {
+Claim claim_approaches_continuum(const Family& f, const Criteria& crit) {
   Claim c =
       make_claim("approaches_continuum", "profiles approach the continuum solution", f.name,
                  "(beyond the paper) the profiles tend to the solution of the hydrodynamic "
@@ -533,7 +417,7 @@ inline Claim claim_approaches_continuum(const Family& f, const Criteria& crit) {
   return c;
 }
 
-inline Claim claim_closure(const Family& f, const Criteria& crit) {
+Claim claim_closure(const Family& f, const Criteria& crit) {
   Claim c =
       make_claim("energy_closure", "energy closure J_in = I_d", f.name,
                  "\"In steady states the injected energy is equal to the total dissipated energy\" "
@@ -553,34 +437,7 @@ inline Claim claim_closure(const Family& f, const Criteria& crit) {
   return c;
 }
 
-// A claim on how a quantity changes as d -> 0 (sign +1: rises, -1: falls): version 2 tests the
-// trend over every d (trend), version 1 the sign of (value at the smallest d) - (value at the
-// largest d).
-inline void judge_change(Claim& c, const std::vector<Point>& p, int sign, const Criteria& crit) {
-  if (crit.trends) {
-    const Trend t = trend(p, sign, crit);
-    c.value = t.slope;
-    c.verdict = t.verdict;
-    c.measured += (c.measured.empty() ? "" : "; ") + t.text;
-    return;
-  }
-  const auto ch = change_to_small_d(p);
-  c.value = ch.value;
-  c.verdict = sign_verdict(ch.value, ch.err, sign, kSigmasV1);
-}
-
-inline std::string change_criterion(const std::string& q, int sign, const Criteria& crit) {
-  if (crit.trends)
-    return std::string(sign > 0 ? "rises" : "falls") + " as d -> 0: the log-log slope of " + q +
-           (sign > 0 ? " < 0" : " > 0") + " beyond " + tolerance_text(crit) +
-           " (nu = n - 2) and no step to a smaller d against the trend beyond " +
-           tolerance_text(crit) +
-           " (supported); the slope beyond it the other way or such a "
-           "step (not supported); otherwise, or fewer than 3 diameters, inconclusive";
-  return sign_criterion(q + " at the smallest d minus " + q + " at the largest d", sign, crit);
-}
-
-inline Claim claim_peaks_sharpen(const Family& f, const Criteria& crit) {
+Claim claim_peaks_sharpen(const Family& f, const Criteria& crit) {
   Claim c =
       make_claim("lfo_peaks_sharpen", "LFO peaks sharpen as d -> 0", f.name,
                  "\"z_cm(t) is seen to become ... closer to a harmonic oscillation with a clearly "
@@ -602,7 +459,7 @@ inline Claim claim_peaks_sharpen(const Family& f, const Criteria& crit) {
   return c;
 }
 
-inline Claim claim_T_rises(const Family& f, const Criteria& crit) {
+Claim claim_T_rises(const Family& f, const Criteria& crit) {
   Claim c =
       make_claim("T_tot_rises", "T*_tot rises as d -> 0", f.name,
                  "\"<T*(z)> presents a twofold increase accompanied by a rising total temperature "
@@ -616,7 +473,7 @@ inline Claim claim_T_rises(const Family& f, const Criteria& crit) {
   return c;
 }
 
-inline Claim claim_phi_max_decreases(const Family& f, const Criteria& crit) {
+Claim claim_phi_max_decreases(const Family& f, const Criteria& crit) {
   Claim c = make_claim("phi_max_decreases", "max phi decreases as d -> 0", f.name,
                        "\"the maximum of <phi(z)> also decreases slightly as d -> 0\" (Fig. 2)",
                        change_criterion("max phi", -1, crit));
@@ -632,73 +489,46 @@ inline Claim claim_phi_max_decreases(const Family& f, const Criteria& crit) {
   return c;
 }
 
-inline const Family* find_family(const Study& s, const std::string& name) {
-  for (const auto& f : s.families)
-    if (f.name == name) return &f;
-  return nullptr;
-}
-
-// A claim that compares diameters cannot be judged in a family of one S_d (nor a claim across
-// the two families when one of them has one): inconclusive, saying why. The claims on each S_d
-// alone, the energy closure and steadiness, stand; so does the reason of a claim across
-// families in a study without both.
-inline void one_diameter_inconclusive(std::vector<Claim>& claims, const Study& s) {
-  const bool both = find_family(s, "dissipative") && find_family(s, "quasi_elastic");
-  for (auto& c : claims) {
-    if (c.id == "energy_closure" || c.id == "steady_state" || (c.family.empty() && !both)) continue;
-    std::string why;
-    for (const auto& f : s.families)
-      if (f.sds.size() < 2 && (c.family.empty() || c.family == f.name))
-        why += (why.empty() ? "" : "; ") + family_label(f.name) + " has " +
-               std::to_string(f.sds.size()) + " diameter" +
-               (f.sds.empty() ? "s" : " (d = " + fmt(f.sds.front().d) + ")");
-    if (why.empty()) continue;
-    c.measured = "needs at least two diameters: " + why;
-    c.value = std::numeric_limits<double>::quiet_NaN();
-    c.verdict = Verdict::inconclusive;
-  }
-}
-
 // Every claim under one version of the criteria, in the order of the report. Families other
 // than the two of the paper get the per-family claims with the quasi-elastic band for I_d/d
 // only when named quasi_elastic.
-inline std::vector<Claim> evaluate_claims(const Study& s, const Criteria& crit) {
+std::vector<Claim> evaluate_claims(const std::vector<Family>& families, const Criteria& crit) {
   std::vector<Claim> out;
-  const Family* diss = find_family(s, "dissipative");
-  const Family* qe = find_family(s, "quasi_elastic");
-  for (const auto& f : s.families) out.push_back(claim_convergence(f, crit));
+  const Family* diss = find_family(families, "dissipative");
+  const Family* qe = find_family(families, "quasi_elastic");
+  for (const auto& f : families) out.push_back(claim_convergence(f, crit));
   out.push_back(claim_qe_faster(diss, qe, crit));
-  for (const auto& f : s.families)
+  for (const auto& f : families)
     if (f.name == "dissipative" || f.name == "quasi_elastic")
       out.push_back(claim_id_variation(f, f.name == "dissipative", crit));
   out.push_back(claim_variation_order(diss, qe, crit));
   if (diss) out.push_back(claim_T_rises(*diss, crit));
   if (diss) out.push_back(claim_phi_max_decreases(*diss, crit));
-  for (const auto& f : s.families) out.push_back(claim_beta(f, crit));
-  for (const auto& f : s.families) out.push_back(claim_omega(f, crit));
-  for (const auto& f : s.families) out.push_back(claim_peaks_sharpen(f, crit));
-  for (const auto& f : s.families) out.push_back(claim_decades(f, crit));
-  for (const auto& f : s.families) out.push_back(claim_closure(f, crit));
-  for (const auto& f : s.families) out.push_back(claim_steady(f, crit));
-  for (const auto& f : s.families)  // only where the study ran the continuum stage
+  for (const auto& f : families) out.push_back(claim_beta(f, crit));
+  for (const auto& f : families) out.push_back(claim_omega(f, crit));
+  for (const auto& f : families) out.push_back(claim_peaks_sharpen(f, crit));
+  for (const auto& f : families) out.push_back(claim_decades(f, crit));
+  for (const auto& f : families) out.push_back(claim_closure(f, crit));
+  for (const auto& f : families) out.push_back(claim_steady(f, crit));
+  for (const auto& f : families)  // only where the study ran the continuum stage
     if (std::any_of(f.sds.begin(), f.sds.end(), [](const Sd& x) { return !x.continuum.empty(); }))
       out.push_back(claim_approaches_continuum(f, crit));
-  one_diameter_inconclusive(out, s);
+  one_diameter_inconclusive(out, families);
   return out;
 }
 
 // The claims under the current criteria (the last of kCriteria), each with the verdicts of the
 // earlier versions beside (Claim::earlier).
-inline std::vector<Claim> evaluate_claims(const Study& s) {
+std::vector<Claim> evaluate_claims(const std::vector<Family>& families) {
   constexpr std::size_t n = std::size(kCriteria);
   static_assert(kCriteria[n - 1].version == kCurrentVersion);
-  auto now = evaluate_claims(s, kCriteria[n - 1]);
+  auto now = evaluate_claims(families, kCriteria[n - 1]);
   for (std::size_t v = 0; v + 1 < n; ++v) {
-    const auto before = evaluate_claims(s, kCriteria[v]);
+    const auto before = evaluate_claims(families, kCriteria[v]);
     for (std::size_t i = 0; i < now.size(); ++i)
       now[i].earlier.push_back({before[i].verdict, before[i].value});
   }
   return now;
 }
 
-}  // namespace render
+}  // namespace claims

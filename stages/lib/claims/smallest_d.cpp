@@ -1,61 +1,16 @@
-// Beyond the paper: what the three smallest diameters of a family say about the questions the
-// paper leaves open (docs/CLAIMS.md, "Tests of our own", "The three smallest diameters"): does
-// a_0 ~ d^1/2 hold over them, does omega_0 settle, does the dissipative downturn of T*_tot and
-// I_d/d continue. Each test compares neighbouring S_d with the seeds' errors, at t95 of the
-// Welch-Satterthwaite degrees of freedom of the two.
-#pragma once
+#include "claims/smallest_d.h"
+
 #include <cmath>
-#include <limits>
-#include <string>
-#include <vector>
+#include <utility>
 
-#include "render/claims.h"
-#include "render/evaluate.h"
-#include "render/study.h"
+#include "claims/family.h"
+#include "claims/series.h"
+#include "claims/text.h"
 
-namespace render {
-
-struct SmallestDTest {
-  std::string family, diameters, question, criterion, measured;
-  Verdict verdict = Verdict::inconclusive;
-};
-
-// t95 of the difference of two independent points under the current criteria (claims.h's
-// step_tolerance: Welch-Satterthwaite dof; NaN when either point has none).
-inline double pair_t95(const Point& a, const Point& b) {
-  return step_tolerance(kCriteria[kCurrentVersion - 1], a, b);
-}
-
-// A number compared between two S_d: its value, standard error and the t95 of that error.
-struct Estimate {
-  double value = 0, err = 0, t95 = std::numeric_limits<double>::quiet_NaN();
-};
-
-// The log-log slope from a to b, d ln x / d ln d, with its first-order error.
-inline Estimate local_slope(const Point& a, const Point& b) {
-  const double L = std::log(b.d / a.d), ra = a.err / a.value, rb = b.err / b.value;
-  return {std::log(b.value / a.value) / L, std::hypot(ra, rb) / std::abs(L),
-          pair_t95({a.d, 0, ra, a.dof}, {b.d, 0, rb, b.dof})};
-}
-
-// "x ± err [lo, hi]" with the t95 interval in brackets
-inline std::string interval_text(const Estimate& s, int digits = 3) {
-  return pm(s.value, s.err, digits) + " [" + fmt(s.value - s.t95 * s.err, digits) + ", " +
-         fmt(s.value + s.t95 * s.err, digits) + "]";
-}
-
-// Every verdict supported: supported; any not supported: not supported; else inconclusive.
-inline Verdict all_of(const std::vector<Verdict>& v) {
-  bool all = !v.empty();
-  for (auto x : v) {
-    if (x == Verdict::not_supported) return Verdict::not_supported;
-    all = all && x == Verdict::supported;
-  }
-  return all ? Verdict::supported : Verdict::inconclusive;
-}
+namespace claims {
 
 // a_0 ~ d^1/2 over the three smallest d: both local exponents inside 1/2 +- kBetaBound at t95.
-inline SmallestDTest test_a0_local(const Family& f, const std::vector<Point>& p) {
+SmallestDTest test_a0_local(const Family& f, const std::vector<Point>& p) {
   SmallestDTest t{f.name, d_list(f), "a_0 ~ d^1/2 over the three smallest d",
                   "both local exponents beta = d ln a_0 / d ln d (neighbouring S_d, seeds' "
                   "errors): t95 interval inside 0.5 +- " +
@@ -75,7 +30,7 @@ inline SmallestDTest test_a0_local(const Family& f, const std::vector<Point>& p)
 }
 
 // omega_0 settles: its local log-log slope over the last step inside +-kOmegaSlopeBound at t95.
-inline SmallestDTest test_omega_settles(const Family& f, const std::vector<Point>& p) {
+SmallestDTest test_omega_settles(const Family& f, const std::vector<Point>& p) {
   const Estimate s = local_slope(p[p.size() - 2], p.back());
   return {f.name,
           d_list(f),
@@ -89,7 +44,7 @@ inline SmallestDTest test_omega_settles(const Family& f, const std::vector<Point
 }
 
 // The downturn continues: X(smallest d) - X(next) < 0 beyond t95 for X = T*_tot and I_d/d.
-inline SmallestDTest test_downturn(const Family& f) {
+SmallestDTest test_downturn(const Family& f) {
   SmallestDTest t{f.name, d_list(f), "the downturn of T*_tot and I_d/d continues",
                   "the step X(smallest d) - X(the next larger d) of X = T*_tot and I_d/d: below 0 "
                   "by more than t95 err for both (supported); above 0 by more "
@@ -114,7 +69,7 @@ inline SmallestDTest test_downturn(const Family& f) {
 }
 
 // The three smallest S_d of a family (the family's S_d run from large to small d), or fewer.
-inline Family smallest_three(const Family& f) {
+Family smallest_three(const Family& f) {
   Family out = f;
   if (out.sds.size() > 3) out.sds.erase(out.sds.begin(), out.sds.end() - 3);
   return out;
@@ -122,9 +77,9 @@ inline Family smallest_three(const Family& f) {
 
 // The tests of each family (the downturn for the dissipative one only): inconclusive, saying
 // why, for a family with fewer than three diameters or an S_d without an oscillator mean.
-inline std::vector<SmallestDTest> smallest_d_tests(const Study& s) {
+std::vector<SmallestDTest> smallest_d_tests(const std::vector<Family>& families) {
   std::vector<SmallestDTest> out;
-  for (const auto& whole : s.families) {
+  for (const auto& whole : families) {
     const Family f = smallest_three(whole);
     std::vector<SmallestDTest> ts;
     if (f.sds.size() < 3) {
@@ -149,4 +104,4 @@ inline std::vector<SmallestDTest> smallest_d_tests(const Study& s) {
   return out;
 }
 
-}  // namespace render
+}  // namespace claims

@@ -1,0 +1,76 @@
+// A family's numbers as the claims use them: its points across d, the distances of its
+// profiles, its sub-ranges of d and its small-d fit.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "claims/criteria.h"
+#include "claims/model.h"
+#include "claims/profile.h"
+#include "claims/series.h"
+
+namespace claims {
+
+struct SdDistance {
+  double d = 0;
+  Distance phi, T;
+};
+
+// Distances of every S_d but the smallest from the smallest d's profiles (decreasing d).
+std::vector<SdDistance> convergence(const Family& f);
+
+// The family without its S_d smaller than d_min.
+Family down_to(const Family& f, double d_min);
+// The family without its S_d larger than d_max.
+Family down_to_max(const Family& f, double d_max);
+
+// Each S_d's distance from its own continuum solution (CONTINUUM.h5), per converged mode.
+struct ContinuumDistance {
+  double d = 0;
+  std::string mode;
+  double T_floor = 0;
+  Distance phi, T;
+};
+std::vector<ContinuumDistance> continuum_distances(const Family& f);
+
+// a_0 = C d^beta over the small diameters, as the fit stage wrote it in FIT.h5.
+const SmallDFit& small_d_fit(const Family& f);
+// The small-d fit over d <= d_max: FIT.h5's when it is over that range; otherwise (the earlier
+// criteria's range, for the report's comparison) the same weighted fit of the S_d's a_0
+// (analysis::fit_power_law, as the fit stage does it).
+SmallDFit small_d_fit(const Family& f, double d_max);
+
+// The S_d of a family whose LFO peak was not resolved in every seed ("" if none).
+std::string unresolved_peaks(const Family& f);
+
+// A quantity of every S_d as points.
+std::vector<Point> points(const Family& f, Value Sd::*q);
+
+// "2, 1, 0.5": the family's diameters; all_d: "all d (2, 1, 0.5)".
+std::string d_list(const Family& f);
+std::string all_d(const Family& f);
+
+// The error a criterion uses: a fit's with its Birge ratio (version 2) or without (version 1).
+double err_of(const Value& v, const Criteria& c);
+
+// The degrees of freedom of a profile's errors: the seeds coarsegrain reduced, less one.
+double profile_dof(const Sd& s);
+
+// Distances of every S_d of the range from the range's smallest d (decreasing d); each
+// distance's dof is that of the fewer seeds of the two profiles.
+std::vector<Point> distance_points(const Family& f, bool of_phi);
+// " 0.1 ± 0.01 (d=2) ...": the distances as text.
+std::string distance_text(const std::vector<Point>& p);
+
+// The common reference of the two families: the larger of their smallest d, if both have it
+// (0 otherwise).
+double shared_reference(const Family* diss, const Family* qe);
+
+// The log-log slope of the Welch peak's omega_peak against d (Birge-scaled, dof n - 2); NaN when
+// it cannot be fitted.
+Value peak_slope(const Family& f);
+
+// The family of that name, or nullptr.
+const Family* find_family(const std::vector<Family>& families, const std::string& name);
+
+}  // namespace claims
