@@ -156,9 +156,22 @@ inline Figure fig3_csv(const Study& s, const fs::path& dir) {
   return f;
 }
 
+// Whether any S_d of the study has an estimate of the frequency's theory (FIELDS.h5).
+inline bool has_theory(const Study& s) {
+  for (const auto& fam : s.families)
+    for (const auto& sd : fam.sds)
+      if (sd.theory.sqrt_g_rho_over_m.v > 0 || sd.theory.spring.v > 0) return true;
+  return false;
+}
+
 inline Figure fig4_csv(const Study& s, const fs::path& dir) {
-  Figure f{"fig4", "fig4.gp", {"fig4.csv"}, family_legend(s)};
-  Columns c(15);
+  Figure f{"fig4",
+           "fig4.gp",
+           {"fig4.csv"},
+           family_legend(s) + "hastheory=" + (has_theory(s) ? "1" : "0") + "; "};
+  // 0 where an estimate is not recorded (fig4.gp draws only positive values)
+  const auto pos = [](double x) { return x > 0 ? x : 0.0; };
+  Columns c(19);
   for (std::size_t k = 0; k < s.families.size(); ++k) {
     const auto& fam = s.families[k];
     const Fit& fit = fam.fit;
@@ -169,7 +182,7 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
     const bool laws = fit.power_laws_ok;
     for (const auto& sd : fam.sds) {
       const bool in_small = small.ok && sd.d <= small.max * (1 + 1e-12);
-      const double row[15] = {
+      const double row[19] = {
           static_cast<double>(k),
           sd.d,
           sd.a_0.v,
@@ -184,28 +197,36 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
           in_small ? 1.0 : 0.0,
           sd.gamma.v,
           sd.gamma.err,
-          fit.gamma_ok ? fit.gamma_amp.v * std::pow(sd.d, fit.gamma_slope.v) : 0.0};
-      for (int j = 0; j < 15; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
+          fit.gamma_ok ? fit.gamma_amp.v * std::pow(sd.d, fit.gamma_slope.v) : 0.0,
+          pos(sd.theory.sqrt_g_rho_over_m.v),
+          pos(sd.theory.sqrt_g_rho_over_m.v) > 0 ? sd.theory.sqrt_g_rho_over_m.err : 0.0,
+          pos(sd.theory.spring.v),
+          pos(sd.theory.spring.v) > 0 ? sd.theory.spring.err : 0.0};
+      for (int j = 0; j < 19; ++j) c[static_cast<std::size_t>(j)].push_back(row[j]);
     }
   }
-  io::write_csv((dir / "fig4.csv").string(),
-                {"family [1]", "d [d_1]", "a_0 [d_1]", "a_0_err [d_1]", "a_0_fit_half [d_1]",
-                 "a_0_fit_beta [d_1]", "omega_0 [sqrt(g/d_1)]", "omega_0_err [sqrt(g/d_1)]",
-                 "omega_0_mean [sqrt(g/d_1)]", "omega_0_fit_slope [sqrt(g/d_1)]",
-                 "a_0_fit_small_d [d_1]", "in_small_d_fit [1]", "gamma [sqrt(g/d_1)]",
-                 "gamma_err [sqrt(g/d_1)]", "gamma_fit [sqrt(g/d_1)]"},
-                c,
-                provenance(s,
-                           "Fig. 4: LFO amplitude, frequency and damping per S_d (lfo: "
-                           "omega_0 and gamma of the oscillator model), fits (fit): "
-                           "a_0 = C_half d^(1/2), a_0 = C d^beta, omega_0 = C_w d^slope, "
-                           "gamma = C_g d^slope_g (a fit's column 0 when not fitted, e.g. "
-                           "in a family of one diameter); "
-                           "a_0_fit_small_d: a_0 = C_s d^beta_s over the S_d with "
-                           "in_small_d_fit = 1 (d <= " +
-                               (s.families.empty() ? std::string("?")
-                                                   : fmt(s.families.front().fit.small_d.max)) +
-                               ", the claim's fit)"));
+  io::write_csv(
+      (dir / "fig4.csv").string(),
+      {"family [1]", "d [d_1]", "a_0 [d_1]", "a_0_err [d_1]", "a_0_fit_half [d_1]",
+       "a_0_fit_beta [d_1]", "omega_0 [sqrt(g/d_1)]", "omega_0_err [sqrt(g/d_1)]",
+       "omega_0_mean [sqrt(g/d_1)]", "omega_0_fit_slope [sqrt(g/d_1)]", "a_0_fit_small_d [d_1]",
+       "in_small_d_fit [1]", "gamma [sqrt(g/d_1)]", "gamma_err [sqrt(g/d_1)]",
+       "gamma_fit [sqrt(g/d_1)]", "omega_t_sqrt [sqrt(g/d_1)]", "omega_t_sqrt_err [sqrt(g/d_1)]",
+       "omega_t_spring [sqrt(g/d_1)]", "omega_t_spring_err [sqrt(g/d_1)]"},
+      c,
+      provenance(
+          s,
+          "Fig. 4: LFO amplitude, frequency and damping per S_d (lfo: "
+          "omega_0 and gamma of the oscillator model), fits (fit): "
+          "a_0 = C_half d^(1/2), a_0 = C d^beta, omega_0 = C_w d^slope, "
+          "gamma = C_g d^slope_g (a fit's column 0 when not fitted, e.g. "
+          "in a family of one diameter); "
+          "a_0_fit_small_d: a_0 = C_s d^beta_s over the S_d with "
+          "in_small_d_fit = 1 (d <= " +
+              (s.families.empty() ? std::string("?") : fmt(s.families.front().fit.small_d.max)) +
+              ", the claim's fit); omega_t_sqrt = sqrt(g rho_g / m_s) and "
+              "omega_t_spring, the dense-gas spring, from phi(z) (coarsegrain; "
+              "0 when not recorded)"));
   return f;
 }
 

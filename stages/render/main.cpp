@@ -127,12 +127,13 @@ nlohmann::json summary(const fs::path& out, const std::vector<render::Figure>& f
   j["figures"] = nlohmann::json::array();
   for (const auto& f : figs) j["figures"].push_back(f.name);
   j["claims"] = nlohmann::json::array();
-  int n[3] = {0, 0, 0};
+  int n[6] = {0, 0, 0, 0, 0, 0};  // claims, then pipeline checks, by verdict
   for (const auto& c : claims) {
     nlohmann::json cj = {{"id", c.id},
                          {"verdict", claims::verdict_name(c.verdict)},
                          {"criteria_version", claims::kCurrentVersion}};
     if (!c.family.empty()) cj["family"] = c.family;
+    if (c.check) cj["pipeline_check"] = true;  // not counted among the paper's claims
     if (std::isfinite(c.value)) cj["value"] = c.value;
     for (std::size_t v = 0; v < c.earlier.size(); ++v) {  // verdict_v1, value_v1, verdict_v2, ...
       const std::string tag = "_v" + std::to_string(v + 1);
@@ -140,11 +141,14 @@ nlohmann::json summary(const fs::path& out, const std::vector<render::Figure>& f
       if (std::isfinite(c.earlier[v].value)) cj["value" + tag] = c.earlier[v].value;
     }
     j["claims"].push_back(cj);
-    ++n[static_cast<int>(c.verdict)];
+    ++n[static_cast<int>(c.verdict) + (c.check ? 3 : 0)];
   }
   j["supported"] = n[0];
   j["not_supported"] = n[1];
   j["inconclusive"] = n[2];
+  j["checks_passed"] = n[3];
+  j["checks_failed"] = n[4];
+  j["checks_inconclusive"] = n[5];
   return j;
 }
 

@@ -13,7 +13,7 @@
 
 #include "claims/claims.h"
 #include "claims/family.h"
-#include "claims/smallest_d.h"
+#include "claims/own_tests.h"
 #include "claims/steadiness.h"
 #include "io/code_version.h"
 #include "render/figures.h"
@@ -235,7 +235,20 @@ inline std::string section_fig6(const Study& s, const Figure& f, const std::vect
       t.row({family_label(fam.name), fmt(x.d), fmt(fam.sds.back().d), pm(x.phi.l2, x.phi.l2_err, 3),
              fmt(x.phi.l2_raw, 3), fmt(x.phi.noise, 3), fmt(x.phi.max, 3),
              pm(x.T.l2, x.T.l2_err, 3), fmt(x.T.l2_raw, 3), fmt(x.T.noise, 3), fmt(x.T.max, 3)});
-  return o + t.str();
+  o += t.str();
+  o += "The distances the convergence claims test (version 4): between neighbouring S_d, each on "
+       "the smaller d's slabs, noise floor removed as above; their rate p of D ~ d^p over d <= " +
+       fmt(kCurrent.converge_d) +
+       " is in the claims table (the distance from the smallest d above shrinks towards the "
+       "last member of any sequence, so it is drawn, not tested).\n\n";
+  Table n({"family", "pair d", "L2 distance phi", "measured", "noise floor", "L2 distance T*",
+           "measured", "noise floor"});
+  for (const auto& fam : s.families)
+    for (const auto& x : neighbour_distances(fam))
+      n.row({family_label(fam.name), fmt(x.d_hi) + " -> " + fmt(x.d_lo),
+             pm(x.phi.l2, x.phi.l2_err, 3), fmt(x.phi.l2_raw, 3), fmt(x.phi.noise, 3),
+             pm(x.T.l2, x.T.l2_err, 3), fmt(x.T.l2_raw, 3), fmt(x.T.noise, 3)});
+  return o + n.str();
 }
 
 inline std::string section_continuum(const Study& s, const std::vector<Claim>& claims) {
@@ -267,32 +280,53 @@ inline std::string section_continuum(const Study& s, const std::vector<Claim>& c
   return o + t.str();
 }
 
+// What the current criteria count as checks of the pipeline, not claims of the paper (true by
+// construction or by bookkeeping: docs/CLAIMS.md, version 4), with what the earlier versions,
+// which counted them as claims, said.
+inline std::string section_checks(const std::vector<Claim>& claims);
+
+// The verdicts of a claim under the current version and, beside, under each earlier one (the
+// newest first): the claims table's and the checks table's last columns.
+inline std::vector<std::string> version_columns(const std::vector<Claim>& claims) {
+  std::vector<std::string> head;
+  const std::size_t earlier = claims.empty() ? 0 : claims.front().earlier.size();
+  for (std::size_t v = earlier; v-- > 0;) head.push_back("version " + std::to_string(v + 1));
+  return head;
+}
+inline void add_earlier(std::vector<std::string>& row, const Claim& c) {
+  for (std::size_t v = c.earlier.size(); v-- > 0;)
+    row.push_back(verdict_name(c.earlier[v].verdict));
+}
+
 inline std::string section_claims(const std::vector<Claim>& claims) {
   std::string o = "## The paper's claims\n\n";
   o += "Each criterion was fixed before the data were seen: docs/CLAIMS.md, version " +
        std::to_string(kCurrentVersion) +
-       " (constants in `stages/lib/claims/criteria.h`). A deviation counts when it exceeds t95(nu) "
-       "standard errors, the 95 % point of Student's t for the nu degrees of freedom of the "
-       "error (seeds - 1, blocks - 1, or a fit's n - p, whose errors include its Birge ratio "
-       "max(1, sqrt(chi2/dof))); trends are tested over every d of their range. A claim that "
-       "something is steady, constant or consistent with a value needs its whole t95 interval "
-       "inside a stated band (supported), is not supported when it deviates significantly, and "
-       "is inconclusive when the interval is too wide to tell. A range test is supported when "
-       "the measurement lies in the range, not supported when it lies outside by more than the "
-       "tolerance, and inconclusive in between. The oscillator's values are means over the "
-       "runs whose fit converged to an interior maximum; an S_d with fewer than two has none. "
-       "The last columns are the verdicts of the same numbers under the earlier criteria "
-       "(version 2: as version 3 but a steady, constant or consistent claim passes whenever "
-       "its deviation is not significant, the oscillator claims need every fit to converge, "
-       "and a study whose diameters cannot span four decades of N/l^2 fails that claim; "
-       "version 1: 2 standard errors, end points, small d = d <= 1, the Welch peak).\n\n";
+       " (constants in `stages/lib/claims/criteria.h`). A deviation counts when it exceeds "
+       "t95(nu) standard errors, the 95 % point of Student's t for the nu degrees of freedom of "
+       "the error (seeds - 1, blocks - 1; a fit's error, which includes its Birge ratio max(1, "
+       "sqrt(chi2/dof)), has the points' Welch-Satterthwaite degrees of freedom while chi2/dof "
+       "<= 1 and n - p once the scatter sets it). A claim that something is steady, constant or "
+       "within a band is supported when its whole t95 interval lies inside the band, not "
+       "supported only when the whole interval lies outside it, and inconclusive otherwise (two "
+       "one-sided tests); a range or sign claim the same way. Convergence is judged by the rate "
+       "at which the distances between neighbouring S_d shrink; omega_0 by a band on every S_d; "
+       "I_d/d's deviation by its rms over d; the continuum comparison as a measured plateau. "
+       "Statements true by construction or by bookkeeping are pipeline checks, in their own "
+       "table below. The last columns are the verdicts of the same numbers under the earlier "
+       "criteria (version 3: t95(n - p) for every fit, not supported whenever a deviation is "
+       "significant, distances from the smallest d, the slope of omega_0, (max - min)/mean of "
+       "I_d/d; version 2: as version 3 but a steady, constant or consistent claim passes "
+       "whenever its deviation is not significant, the oscillator claims need every fit to "
+       "converge; version 1: 2 standard errors, end points, small d = d <= 1, the Welch "
+       "peak).\n\n";
   std::vector<std::string> head = {"#",     "claim (paper)", "family", "statistic and threshold",
                                    "range", "measured",      "verdict"};
-  const std::size_t earlier = claims.empty() ? 0 : claims.front().earlier.size();
-  for (std::size_t v = earlier; v-- > 0;) head.push_back("version " + std::to_string(v + 1));
+  for (auto& h : version_columns(claims)) head.push_back(h);
   Table t(head);
   int i = 0;
   for (const auto& c : claims) {
+    if (c.check) continue;
     std::vector<std::string> row = {std::to_string(++i),
                                     c.sentence,
                                     c.family.empty() ? "both" : family_label(c.family),
@@ -300,14 +334,44 @@ inline std::string section_claims(const std::vector<Claim>& claims) {
                                     c.range,
                                     c.measured,
                                     std::string("**") + verdict_name(c.verdict) + "**"};
-    for (std::size_t v = c.earlier.size(); v-- > 0;)
-      row.push_back(verdict_name(c.earlier[v].verdict));
+    add_earlier(row, c);
     t.row(row);
   }
-  return o + t.str();
+  return o + t.str() + section_checks(claims);
 }
 
-inline std::string section_summary(const std::vector<Claim>& claims) {
+inline std::string section_checks(const std::vector<Claim>& claims) {
+  std::string o = "### Pipeline checks\n\n";
+  o += "True by construction (the S_d scaling fixes N/l^2 = N_1 / (25 d^3)) or by bookkeeping "
+       "(the energy balance of a steady run): they test the pipeline, not the paper, and are "
+       "not counted among its claims. A check passes, fails or cannot tell by the criterion "
+       "shown; the verdicts of the earlier versions, which counted them as claims, beside.\n\n";
+  std::vector<std::string> head = {"check (paper's words)", "family", "criterion", "measured",
+                                   "result"};
+  for (auto& h : version_columns(claims)) head.push_back(h);
+  Table t(head);
+  int n = 0;
+  for (const auto& c : claims) {
+    if (!c.check) continue;
+    std::vector<std::string> row = {c.sentence, c.family.empty() ? "both" : family_label(c.family),
+                                    c.criterion, c.measured,
+                                    c.verdict == Verdict::supported       ? "passes"
+                                    : c.verdict == Verdict::not_supported ? "fails"
+                                                                          : "cannot tell"};
+    add_earlier(row, c);
+    t.row(row);
+    ++n;
+  }
+  return n == 0 ? "" : o + t.str();
+}
+
+inline std::string section_summary(const std::vector<Claim>& all) {
+  std::vector<Claim> claims;  // the paper's claims, without the pipeline checks
+  int checks = 0, passed = 0;
+  for (const auto& c : all) {
+    if (!c.check) claims.push_back(c);
+    checks += c.check, passed += c.check && c.verdict == Verdict::supported;
+  }
   std::map<Verdict, std::vector<std::string>> by;
   for (const auto& c : claims)
     by[c.verdict].push_back(c.title +
@@ -318,7 +382,11 @@ inline std::string section_summary(const std::vector<Claim>& claims) {
        std::to_string(by[Verdict::not_supported].size()) + " not supported, " +
        std::to_string(by[Verdict::inconclusive].size()) +
        " inconclusive (criteria in the table "
-       "of claims below).\n\n";
+       "of claims below)" +
+       (checks ? "; " + std::to_string(passed) + " of " + std::to_string(checks) +
+                     " pipeline checks pass (listed apart)"
+               : std::string()) +
+       ".\n\n";
   const auto list = [&](Verdict v, const char* head) {
     o += head;
     if (by[v].empty())
@@ -417,10 +485,14 @@ inline std::pair<std::string, double> run_window(const core::RunRecord& r) {
 inline std::string section_steadiness(const Study& s) {
   std::string o = "## Steadiness of each S_d\n\n";
   o += "The drift is the mean z_cm of the window's last quarter minus its first quarter's, in a_0, "
-       "averaged over seeds (lfo); an S_d is steady (supported) when |drift| + t95(nu) err <= " +
-       fmt(kDriftBound) +
-       " a_0, not steady (not supported) when |drift| > t95(nu) err beyond that band, "
-       "inconclusive otherwise (docs/CLAIMS.md, version 3, steady_state). Window: `relaxation` "
+       "averaged over seeds (lfo); the halves are the relative changes (X_2 - X_1) / mean of "
+       "X = I_d and X = T*_tot between the first and the second half of the window "
+       "(coarsegrain). An S_d is steady (supported) when the t95 intervals of the drift lie "
+       "inside +-" +
+       fmt(kDriftBound) + " a_0 and of both halves' changes inside +-" + fmt(100 * kHalvesBound) +
+       " %, not steady (not supported) when one lies wholly outside its band, inconclusive "
+       "otherwise (docs/CLAIMS.md, version 4, steady_state; version 3, the drift alone with "
+       "not supported whenever |drift| > t95 err, beside). Window: `relaxation` "
        "(t_eq and t_meas from the family's law tau(d) = tau_d / d, report/relaxation/), "
        "`windows_by_d` (a window cut for the budget: it says what the claims lose), `fixed` (the "
        "study's windows). Why not: what keeps an S_d from steady, from the same numbers: a cut "
@@ -428,22 +500,35 @@ inline std::string section_steadiness(const Study& s) {
        "t95 err inside it at the measured scatter, err sqrt(seeds); none when |drift| is too near "
        "the band for up to 64 seeds).\n\n";
   Table t({"family", "d [d_1]", "seeds", "t_eq", "t_meas", "window", "tau(d)", "t_eq / tau",
-           "drift [a_0]", "|drift| + t95 err", "steady", "why not"});
+           "drift [a_0]", "|drift| + t95 err", "I_d halves", "T*_tot halves", "steady", "version 3",
+           "why not"});
   for (const auto& fam : s.families)
     for (const auto& sd : fam.sds) {
       if (sd.runs.empty()) continue;
       const auto& r = sd.runs.front();
       const auto [source, tau] = run_window(r);
       const SdSteadiness st = sd_steadiness(sd);
+      std::string why =
+          steadiness_reason(st.drift.verdict, sd.drift, static_cast<int>(sd.runs.size()),
+                            source == "windows_by_d", r.t_eq / tau);
+      if (const auto h = halves_reason(st); !h.empty()) why += (why.empty() ? "" : "; ") + h;
       t.row({family_label(fam.name), fmt(sd.d), std::to_string(sd.runs.size()), fmt(r.t_eq),
              fmt(r.t_meas), source.empty() ? "-" : source, std::isfinite(tau) ? fmt(tau, 3) : "-",
              std::isfinite(tau) ? fmt(r.t_eq / tau, 3) : "-", pm(sd.drift.v, sd.drift.err, 3),
-             fmt(st.upper, 3),
+             fmt(st.upper, 3), st.I_d.text, st.T_tot.text,
              verdict_name(st.verdict),  // not bold: bold verdicts mark the claims table's rows
-             steadiness_reason(st.verdict, sd.drift, static_cast<int>(sd.runs.size()),
-                               source == "windows_by_d", r.t_eq / tau)});
+             verdict_name(sd_steadiness(sd, kCriteriaV3).verdict), why});
     }
   return o + t.str();
+}
+
+// A table of our own tests: the current verdict and, where the test existed then, version 3's.
+inline std::string own_tests_table(const std::vector<OwnTest>& tests) {
+  Table t({"family", "d", "question", "criterion", "measured", "verdict", "version 3"});
+  for (const auto& x : tests)
+    t.row({family_label(x.family), x.diameters, x.question, x.criterion, x.measured,
+           verdict_name(x.verdict), x.v3 ? verdict_name(*x.v3) : "-"});
+  return t.str();
 }
 
 // Beyond the paper: the questions it leaves open, asked of each family's three smallest d.
@@ -454,12 +539,25 @@ inline std::string section_smallest_d(const Study& s) {
        "with the seeds' errors (oscillator means over converged fits for a_0 and omega_0), at "
        "t95 of the Welch-Satterthwaite degrees of freedom of the two; intervals in brackets are "
        "the t95 intervals. Criteria: docs/CLAIMS.md, \"Tests of our own\", fixed before the "
-       "extended study's d = 1/32 runs had finished.\n\n";
-  Table t({"family", "d", "question", "criterion", "measured", "verdict"});
-  for (const auto& x : smallest_d_tests(s.families))
-    t.row({family_label(x.family), x.diameters, x.question, x.criterion, x.measured,
-           verdict_name(x.verdict)});
-  return o + t.str();
+       "extended study's d = 1/32 runs had finished; version 4 judges their bands by two "
+       "one-sided tests (not supported only when the interval lies wholly outside), version 3's "
+       "verdict beside.\n\n";
+  return o + own_tests_table(smallest_d_tests(s.families));
+}
+
+// Beyond the paper: omega_0 against its theory from the measured phi(z).
+inline std::string section_theory(const Study& s) {
+  std::string o = "## The frequency's theory (beyond the paper)\n\n";
+  o += "The paper's omega_0^t = g rho_g / m_s (rho_g the gas density, m_s the bed's mass per "
+       "unit base area) is an angular frequency squared; its square root, and a dense-gas "
+       "spring (the gas layer's stiffness from its equation of state carrying the bed), are "
+       "computed per S_d from the measured phi(z) (coarsegrain, FIELDS.h5) and drawn in Fig. "
+       "4(b). Each is tested against omega_0 on every S_d of the paper's range: "
+       "ln(omega_0 / omega_t) within +-" +
+       fmt(kTheoryBound, 3) +
+       ", the band of a roughly constant omega_0 (docs/CLAIMS.md, \"Tests of our own\", "
+       "written before any run was judged by it).\n\n";
+  return o + own_tests_table(frequency_theory_tests(s.families));
 }
 
 inline std::string report_markdown(const Study& s, const std::vector<Figure>& figs,
@@ -492,6 +590,7 @@ inline std::string report_markdown(const Study& s, const std::vector<Figure>& fi
   o += section_continuum(s, claims);
   o += section_steadiness(s);
   o += section_smallest_d(s);
+  o += section_theory(s);
   o += section_claims(claims);
   o += section_provenance(s);
   return o;

@@ -9,16 +9,19 @@
 #include "analysis/lfo.h"
 #include "claims/claims.h"
 #include "claims/family.h"
+#include "claims/own_tests.h"
 #include "claims/records.h"
 #include "claims/series.h"
-#include "claims/smallest_d.h"
 #include "claims/steadiness.h"
+#include "families.h"
 
 namespace {
 
 using claims::kCriteriaV1;
 using claims::kCriteriaV2;
 using claims::Verdict;
+using claims_test::family;
+using claims_test::line;
 
 TEST(Claims, ConsistentWithValue) {
   EXPECT_EQ(claims::consistent_with(0.5, 0.1, 0.5, 2), Verdict::supported);
@@ -80,16 +83,6 @@ TEST(Claims, TrendOverEveryDiameter) {
   EXPECT_EQ(claims::trend(flat, +1, kCriteriaV2).verdict, Verdict::inconclusive);
 }
 
-claims::Profile line(int n, double offset, double err) {
-  claims::Profile p;
-  for (int k = 0; k < n; ++k) {
-    p.z.push_back(0.05 * (k + 0.5));
-    p.y.push_back(1.0 + offset);
-    p.err.push_back(err);
-  }
-  return p;
-}
-
 TEST(Claims, ProfileDistanceClosedForms) {
   // a constant offset c on a constant profile 1: relative L2 = c, max = c
   const auto ref = line(100, 0, 0), a = line(100, 0.1, 0);
@@ -144,26 +137,6 @@ TEST(Claims, Variation) {
   EXPECT_NEAR(v.err, 0.5 / 22, 1e-15);
   EXPECT_EQ(v.d_max, 0.5);
   EXPECT_EQ(v.d_min, 2);
-}
-
-// A family of in-memory S_d with constant profiles phi = p(d), T = 2 p(d).
-claims::Family family(const std::string& name, const std::vector<double>& ds,
-                      double (*phi)(double)) {
-  claims::Family f;
-  f.name = name;
-  for (double d : ds) {
-    claims::Sd s;
-    s.d = d;
-    s.N = static_cast<std::int64_t>(300 / d);
-    s.l = 5 * d;
-    s.phi = line(200, phi(d) - 1, 1e-4);
-    s.T = line(200, 2 * phi(d) - 1, 1e-4);
-    s.fields_seeds = 3;
-    s.I_d_over_d = {20, 0.1, 2, 1};
-    s.a_0 = {0.1 * std::sqrt(d), 0.004 * std::sqrt(d), 2, 1};
-    f.sds.push_back(s);
-  }
-  return f;
 }
 
 TEST(Claims, QuasiElasticFasterFlipsWithTheDistances) {

@@ -100,7 +100,8 @@ class SingleDiameter(unittest.TestCase):
         reason = "needs at least two diameters: dissipative has 1 diameter (d = 1)"
         across = [c for c in claims if "family" not in c]  # the study has one family
         self.assertEqual(text.count(reason), len(claims) - len(PER_SD) - len(across))
-        self.assertEqual(text.count("needs both families"), 1)
+        # the two claims across families: the quasi-elastic convergence and the I_d/d order
+        self.assertEqual(text.count("needs both families"), 2)
         self.assertIn("no fits against d", text)
 
 

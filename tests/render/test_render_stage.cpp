@@ -90,7 +90,7 @@ class RenderStage : public ::testing::Test {
 };
 
 // The verdicts of the summary's claims by "id/family" under one version of the criteria (key
-// "verdict": the current version 2, "verdict_v1": version 1).
+// "verdict": the current version 4, "verdict_v1": version 1, ...).
 std::map<std::string, std::string> verdicts(const nlohmann::json& j, const char* key) {
   std::map<std::string, std::string> v;
   for (const auto& c : j["claims"])
@@ -153,8 +153,12 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
   // has two such diameters (the quasi-elastic 0.5 and 0.05; the dissipative family has one), and
   // passes through the constructed a_0 = A d there
   const auto f4 = io::read_csv((figs / "fig4.csv").string());
-  ASSERT_EQ(f4.header.size(), 15u);
+  ASSERT_EQ(f4.header.size(), 19u);
   EXPECT_EQ(f4.header[11], "in_small_d_fit [1]");
+  // the frequency's theory: 0 where FIELDS.h5 does not record it (the synthetic study does not)
+  EXPECT_EQ(f4.header[15], "omega_t_sqrt [sqrt(g/d_1)]");
+  for (std::size_t k = 15; k < 19; ++k)
+    for (double x : f4.columns[k]) EXPECT_EQ(x, 0.0) << f4.header[k];
   for (std::size_t i = 0; i < f4.columns[0].size(); ++i) {
     const bool quasi_elastic = f4.columns[0][i] == 1;
     EXPECT_EQ(f4.columns[11][i], quasi_elastic && f4.columns[1][i] <= 0.5 ? 1.0 : 0.0)
@@ -207,10 +211,25 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
     EXPECT_EQ(v.at(k), want) << k;
   }
   EXPECT_EQ(v.size(), expected.size() + 2);  // + lfo_peaks_sharpen per family
-  // Versions 2 and 3 judge every claim too; the count of decades has no error, so versions 1
+  // Versions 2 to 4 judge every claim too; the count of decades has no error, so versions 1
   // and 2 agree; version 3 finds the dissipative d = 2 .. 1/2 (3 log10 4 = 1.8 decades by
   // construction) unable to reach four decades: inconclusive, not failed.
-  const auto v2 = verdicts(j, "verdict_v2"), v3 = verdicts(j, "verdict");
+  const auto v2 = verdicts(j, "verdict_v2"), v3 = verdicts(j, "verdict_v3");
+  const auto v4 = verdicts(j, "verdict");
+  EXPECT_EQ(v4.size(), v.size());
+  // Version 4 where the construction decides: the quasi-elastic drift of 1.6 a_0 in every seed
+  // lies wholly beyond the band; the rms deviations of I_d/d, 2/22 = 9.1 % and 5.2/46 = 11 %,
+  // lie below the dissipative band [10 %, 40 %] and above the quasi-elastic 10 % (the ranges of
+  // version 3, 18 % and 26 %, inside and outside); the quasi-elastic profiles change less over
+  // the shared d = 2, 1, 1/2 (path length) than the dissipative ones; one pair of S_d with
+  // d <= 1/2 at most: no rate of convergence.
+  EXPECT_EQ(v4.at("steady_state/quasi_elastic"), "not supported");
+  EXPECT_EQ(v4.at("I_d_over_d_variation/dissipative"), "not supported");
+  EXPECT_EQ(v3.at("I_d_over_d_variation/dissipative"), "supported");
+  EXPECT_EQ(v4.at("I_d_over_d_variation/quasi_elastic"), "not supported");
+  EXPECT_EQ(v4.at("quasi_elastic_converges_faster/both"), "supported");
+  EXPECT_EQ(v4.at("profiles_converge/dissipative"), "inconclusive");
+  EXPECT_EQ(v4.at("profiles_converge/quasi_elastic"), "inconclusive");
   EXPECT_EQ(v2.size(), v.size());
   EXPECT_EQ(v3.size(), v.size());
   for (const auto* k :
@@ -234,27 +253,48 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
   // (within 0.02: the tone's diffusing phase moves each run's a_0 by about 1 %)
   EXPECT_NEAR(claim_value(j, "a0_sqrt_d", "quasi_elastic"), 1.0, 0.02);
   EXPECT_TRUE(std::isnan(claim_value(j, "a0_sqrt_d", "dissipative")));
-  EXPECT_NEAR(claim_value(j, "I_d_over_d_variation", "dissipative"), 4.0 / 22, 1e-9);
-  EXPECT_NEAR(claim_value(j, "I_d_over_d_variation", "quasi_elastic"), 12.0 / 46, 1e-9);
+  // (max - min) / mean under version 3, the rms deviation s / mean under version 4
+  EXPECT_NEAR(claim_value(j, "I_d_over_d_variation", "dissipative", "value_v3"), 4.0 / 22, 1e-9);
+  EXPECT_NEAR(claim_value(j, "I_d_over_d_variation", "quasi_elastic", "value_v3"), 12.0 / 46, 1e-9);
+  EXPECT_NEAR(claim_value(j, "I_d_over_d_variation", "dissipative"), 2.0 / 22, 1e-9);
+  EXPECT_NEAR(claim_value(j, "I_d_over_d_variation", "quasi_elastic"), std::sqrt(80.0 / 3) / 46,
+              1e-9);
   EXPECT_NEAR(claim_value(j, "energy_closure", "dissipative"), 0.01, 1e-9);
   EXPECT_NEAR(claim_value(j, "energy_closure", "quasi_elastic"), 0.2, 1e-9);
   EXPECT_NEAR(claim_value(j, "N_per_area_four_decades", "dissipative"), std::log10(64.0), 1e-12);
   EXPECT_NEAR(claim_value(j, "N_per_area_four_decades", "quasi_elastic"), std::log10(64000.0),
               1e-12);
-  EXPECT_NEAR(claim_value(j, "omega0_constant", "quasi_elastic"), 0.2, 0.02);
+  EXPECT_NEAR(claim_value(j, "omega0_constant", "quasi_elastic", "value_v3"), 0.2, 0.02);
+  EXPECT_NEAR(claim_value(j, "omega0_constant", "dissipative", "value_v3"), 0.0, 1e-9);
+  // version 4: the largest |ln(omega_0 / omega_bar)| over the paper's range (d >= 1/16: the
+  // quasi-elastic 2, 1, 0.5 of omega_0 ~ d^0.2, so 0.2 ln 2)
+  EXPECT_NEAR(claim_value(j, "omega0_constant", "quasi_elastic"), 0.2 * std::log(2.0), 0.02);
   EXPECT_NEAR(claim_value(j, "omega0_constant", "dissipative"), 0.0, 1e-9);
   EXPECT_LT(std::abs(claim_value(j, "steady_state", "dissipative")), 0.4);
   EXPECT_NEAR(claim_value(j, "steady_state", "quasi_elastic"), 1.6, 0.3);
 
-  // the report: a row per claim with its verdict, the summary, the provenance
+  // the pipeline checks of version 4: the span of N/l^2 and the energy closure, apart
+  int checks = 0;
+  for (const auto& c : j["claims"])
+    if (c.value("pipeline_check", false)) {
+      ++checks;
+      EXPECT_TRUE(c["id"] == "N_per_area_four_decades" || c["id"] == "energy_closure") << c["id"];
+    }
+  EXPECT_EQ(checks, 4);
+  EXPECT_EQ(j["checks_passed"].get<int>() + j["checks_failed"].get<int>() +
+                j["checks_inconclusive"].get<int>(),
+            checks);
+  // the report: a row per claim with its verdict (bold), a row per check in its own table, the
+  // summary, the provenance
   int rows = 0;
   std::istringstream in(report);
   std::string line;
   while (std::getline(in, line))
     if (line.rfind("| ", 0) == 0 && line.find("| **") != std::string::npos) ++rows;
-  EXPECT_EQ(rows, static_cast<int>(v.size()));
+  EXPECT_EQ(rows, static_cast<int>(v.size()) - checks);
+  EXPECT_NE(report.find("### Pipeline checks"), std::string::npos);
   EXPECT_NE(
-      report.find("20 claims tested: " + std::to_string(j["supported"].get<int>()) + " supported"),
+      report.find("16 claims tested: " + std::to_string(j["supported"].get<int>()) + " supported"),
       std::string::npos);
   EXPECT_NE(report.find("`synthetic-v1`"), std::string::npos);  // code version of the runs
   EXPECT_NE(report.find("{\"name\": \"synthetic\"}"), std::string::npos);  // params file
@@ -293,6 +333,7 @@ TEST_F(RenderStage, OneDiameterFamilyGivesFiguresAndInconclusiveComparisons) {
   // Steadiness is judged with one diameter too: the drift is small (supported under version
   // 2), but two seeds give t95(1) = 12.7, too wide an interval for version 3's evidence.
   EXPECT_EQ(verdicts(j, "verdict_v2").at("steady_state/dissipative"), "supported");
+  EXPECT_EQ(verdicts(j, "verdict_v3").at("steady_state/dissipative"), "inconclusive");
   EXPECT_EQ(v.at("steady_state/dissipative"), "inconclusive");
   int comparing = 0;
   for (const auto& c : j["claims"]) {

@@ -8,8 +8,9 @@ add_library(granular_claims STATIC
   records.cpp
   family.cpp
   claims.cpp
-  smallest_d.cpp
+  own_tests.cpp
   steadiness.cpp
+  v4.cpp
 )
 target_include_directories(granular_claims PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(granular_claims PUBLIC granular_analysis granular_core)

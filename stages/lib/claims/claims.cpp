@@ -8,23 +8,18 @@
 #include "analysis/statistics.h"
 #include "claims/family.h"
 #include "claims/series.h"
+#include "claims/steadiness.h"
 #include "claims/text.h"
+#include "claims/v4.h"
 
 namespace claims {
 
 namespace {
 
-// The log-log slope of the Welch peak's omega_peak against d (Birge-scaled, dof n - 2); NaN when
-// it cannot be fitted.
 // A version-2 claim about the oscillator is inconclusive when the fit of some run did not
 // converge.
 void require_converged_fits(Claim& c, const Family& f) {
-  std::string u;
-  for (const auto& sd : f.sds)
-    if (sd.fits_converged < sd.lfo_seeds)
-      u += (u.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
-           std::to_string(sd.fits_converged) + "/" + std::to_string(sd.lfo_seeds) + ")";
-  if (!u.empty()) {
+  if (const auto u = converged_counts(f); !u.empty()) {
     c.measured += "; oscillator fits not converged (converged / seeds): " + u;
     c.verdict = Verdict::inconclusive;
   }
@@ -34,13 +29,10 @@ void require_converged_fits(Claim& c, const Family& f) {
 // converged fits (fewer than two converged: lfo's min_converged_fits); the S_d's counts are in
 // the measured text wherever a fit did not converge.
 void require_oscillator_means(Claim& c, const Family& f) {
-  std::string u, none;
-  for (const auto& sd : f.sds) {
-    if (sd.fits_converged < sd.lfo_seeds)
-      u += (u.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
-           std::to_string(sd.fits_converged) + "/" + std::to_string(sd.lfo_seeds) + ")";
+  const std::string u = converged_counts(f);
+  std::string none;
+  for (const auto& sd : f.sds)
     if (!std::isfinite(sd.omega_0.v)) none += (none.empty() ? "" : ", ") + fmt(sd.d);
-  }
   if (!u.empty()) c.measured += "; means over the converged fits (converged / seeds): " + u;
   if (!none.empty()) {
     c.measured += "; no mean at d = " + none;
@@ -70,15 +62,17 @@ void judge_change(Claim& c, const std::vector<Point>& p, int sign, const Criteri
   }
   const auto ch = change_to_small_d(p);
   c.value = ch.value;
-  c.verdict = sign_verdict(ch.value, ch.err, sign, kSigmasV1);
+  c.verdict = sign_verdict(crit, ch.value, ch.err, sign, kSigmasV1);
 }
 
 std::string change_criterion(const std::string& q, int sign, const Criteria& crit) {
   if (crit.trends)
     return std::string(sign > 0 ? "rises" : "falls") + " as d -> 0: the log-log slope of " + q +
            (sign > 0 ? " < 0" : " > 0") + " beyond " + tolerance_text(crit) +
-           " (nu = n - 2) and no step to a smaller d against the trend beyond " +
-           tolerance_text(crit) +
+           (crit.fit_dof ? " (nu: the points' Welch-Satterthwaite dof while chi2/dof <= 1, else "
+                           "n - 2)"
+                         : " (nu = n - 2)") +
+           " and no step to a smaller d against the trend beyond " + tolerance_text(crit) +
            " (supported); the slope beyond it the other way or such a "
            "step (not supported); otherwise, or fewer than 3 diameters, inconclusive";
   return sign_criterion(q + " at the smallest d minus " + q + " at the largest d", sign, crit);
@@ -105,6 +99,16 @@ void one_diameter_inconclusive(std::vector<Claim>& claims, const std::vector<Fam
   }
 }
 
+// The degrees of freedom of the small-d beta's error by version 4's rule: FIT.h5's where it
+// records them, else from the points of the fit (fit_error_dof).
+double beta_error_dof(const Family& f, const SmallDFit& s) {
+  if (std::isfinite(s.err_dof)) return s.err_dof;
+  std::vector<Point> p;
+  for (const auto& sd : f.sds)
+    if (sd.d <= s.max * (1 + 1e-12)) p.push_back({sd.d, sd.a_0.v, sd.a_0.err, sd.a_0.dof});
+  return fit_error_dof(p);
+}
+
 }  // namespace
 
 Claim claim_convergence(const Family& whole, const Criteria& crit) {
@@ -114,13 +118,25 @@ Claim claim_convergence(const Family& whole, const Criteria& crit) {
       "\"Macroscopic fields are seen to converge in the limit d -> 0\" (Fig. 2; conclusions: "
       "\"seen to converge to a limit macroscopic state as d -> 0\"; \"only for small d the "
       "conserved fields converge\")",
-      "noise-corrected relative L2 distance of <phi(z)> and of <T*(z)> (where phi >= " +
-          fmt(kPhiMinForT) + ") from the smallest d's profile never grows by more than " +
-          tolerance_text(crit) +
-          " of the step's combined error from one d to the next smaller one (needs >= 3 "
-          "diameters)");
+      crit.successive
+          ? "the noise-corrected relative L2 distances D between neighbouring S_d of <phi(z)> "
+            "and of <T*(z)> (where phi >= " +
+                fmt(kPhiMinForT) +
+                "): their rate p of D ~ d^p > 0 beyond t95(nu) err in both fields (supported: "
+                "the distances shrink geometrically, the profiles have a limit); < 0 beyond it "
+                "in either (not supported); otherwise, fewer than two pairs or a distance within "
+                "the noise, inconclusive"
+          : "noise-corrected relative L2 distance of <phi(z)> and of <T*(z)> (where phi >= " +
+                fmt(kPhiMinForT) + ") from the smallest d's profile never grows by more than " +
+                tolerance_text(crit) +
+                " of the step's combined error from one d to the next smaller one (needs >= 3 "
+                "diameters)");
   c.range = std::isfinite(crit.converge_d) ? "d <= " + fmt(crit.converge_d) + " (" + d_list(f) + ")"
                                            : all_d(f);
+  if (crit.successive) {
+    judge_successive(c, f, crit);
+    return c;
+  }
   const auto pp = distance_points(f, true), pt = distance_points(f, false);
   std::string wp, wt;
   const Verdict vp = converges(pp, crit, &wp), vt = converges(pt, crit, &wt);
@@ -138,19 +154,30 @@ Claim claim_convergence(const Family& whole, const Criteria& crit) {
   return c;
 }
 
-// The common reference of the two families: the larger of their smallest d, if both have it.
 Claim claim_qe_faster(const Family* diss, const Family* qe, const Criteria& crit) {
   Claim c = make_claim(
       "quasi_elastic_converges_faster",
       "quasi-elastic profiles converge faster than dissipative ones", "",
       "\"quasi-elastic systems show a much higher agreement as d is varied\"; \"the convergence "
       "considerably faster for lower energy dissipation\"",
-      "at every d the two families share, both measured from the smallest d they share (same "
-      "reference d), the quasi-elastic (noise-corrected) relative L2 distances of phi and T* are "
-      "below the dissipative ones (supported); above them by more than " +
-          tolerance_text(crit) +
-          " of the combined error at some d (not supported); otherwise inconclusive");
+      crit.successive
+          ? "the path length of each family's profiles over the d both share (the sum of the "
+            "noise-corrected distances between neighbouring S_d), for phi and T*: dissipative "
+            "minus quasi-elastic > 0 beyond t95(nu) err in both fields (supported); < 0 beyond "
+            "it in either (not supported); otherwise inconclusive"
+          : "at every d the two families share, both measured from the smallest d they share "
+            "(same reference d), the quasi-elastic (noise-corrected) relative L2 distances of "
+            "phi and T* are below the dissipative ones (supported); above them by more than " +
+                tolerance_text(crit) +
+                " of the combined error at some d (not supported); otherwise inconclusive");
   c.range = "every d both families share";
+  if (crit.successive) {
+    if (diss && qe)
+      judge_path_length(c, *diss, *qe, crit);
+    else
+      c.measured = "needs both families";
+    return c;
+  }
   const double ref = shared_reference(diss, qe);
   if (ref == 0) {
     c.measured = "needs a smallest d that both families share";
@@ -200,9 +227,22 @@ Claim claim_id_variation(const Family& f, bool dissipative, const Criteria& crit
       dissipative
           ? "\"In dissipative systems deviations are of the order of ~20%\" (I_d/d, Fig. 3a)"
           : "\"while in quasi-elastic systems it is only ~5%\" (I_d/d, Fig. 3a)",
-      "(max - min) / mean of I_d/d in [" + fmt(100 * lo) + " %, " + fmt(100 * hi) +
-          " %] (supported), outside by more than " + tolerance_text(crit) + " (not supported)");
+      crit.rms_variation
+          ? "the deviation of I_d/d from d-invariance, s / mean over d (the rms deviation): its "
+            "t95 interval " +
+                (lo > 0 ? "in [" + fmt(100 * lo) + " %, " + fmt(100 * hi) + " %]"
+                        : "at most " + fmt(100 * hi) + " %") +
+                " (supported), wholly outside (not supported), otherwise inconclusive; beside: "
+                "(max - min) / mean, and both without d = 2; the floor's restitution r_w = r_d"
+          : "(max - min) / mean of I_d/d in [" + fmt(100 * lo) + " %, " + fmt(100 * hi) +
+                " %] (supported), outside by more than " + tolerance_text(crit) +
+                " (not supported)");
   c.range = all_d(f);
+  if (crit.rms_variation) {
+    // "at most": a spread cannot be negative, its lower bound 0 is not tested
+    judge_id_rms(c, f, lo > 0 ? lo : -std::numeric_limits<double>::infinity(), hi, crit);
+    return c;
+  }
   const auto v = variation(points(f, &Sd::I_d_over_d));
   c.value = v.value;
   c.measured = pm(100 * v.value, 100 * v.err, 3) + " % (max at d = " + fmt(v.d_max) +
@@ -212,26 +252,35 @@ Claim claim_id_variation(const Family& f, bool dissipative, const Criteria& crit
 }
 
 Claim claim_variation_order(const Family* diss, const Family* qe, const Criteria& crit) {
-  Claim c =
-      make_claim("I_d_over_d_variation_smaller_quasi_elastic",
-                 "I_d/d varies less in the quasi-elastic family", "",
-                 "\"The improvement for higher r suggests that the deviations stem from neglecting "
-                 "higher order epsilon dependencies\" (I_d/d varies less for quasi-elastic)",
-                 sign_criterion("variation(dissipative) - variation(quasi-elastic)", +1, crit));
+  Claim c = make_claim(
+      "I_d_over_d_variation_smaller_quasi_elastic", "I_d/d varies less in the quasi-elastic family",
+      "",
+      "\"The improvement for higher r suggests that the deviations stem from neglecting "
+      "higher order epsilon dependencies\" (I_d/d varies less for quasi-elastic)",
+      sign_criterion(crit.rms_variation ? "s/mean(dissipative) - s/mean(quasi-elastic) of I_d/d"
+                                        : "variation(dissipative) - variation(quasi-elastic)",
+                     +1, crit));
   c.range = "all d of each family";
   if (!diss || !qe) {
     c.measured = "needs both families";
     return c;
   }
-  const auto a = variation(points(*diss, &Sd::I_d_over_d));
-  const auto b = variation(points(*qe, &Sd::I_d_over_d));
+  // version 4: the rms deviations s / mean; earlier: (max - min) / mean
+  const auto statistic = [&](const Family& f) -> Point {
+    const auto p = points(f, &Sd::I_d_over_d);
+    if (crit.rms_variation) return rms_deviation(p);
+    const Variation v = variation(p);
+    return {0, v.value, v.err, v.dof};
+  };
+  const Point a = statistic(*diss), b = statistic(*qe);
   c.value = a.value - b.value;
-  c.measured = "dissipative " + pm(100 * a.value, 100 * a.err, 3) + " %, quasi-elastic " +
+  c.measured = std::string(crit.rms_variation ? "s/mean: " : "") + "dissipative " +
+               pm(100 * a.value, 100 * a.err, 3) + " %, quasi-elastic " +
                pm(100 * b.value, 100 * b.err, 3) + " %";
   const double e[2] = {a.err, b.err}, n[2] = {a.dof, b.dof};
   const double k = a.dof >= 1 && b.dof >= 1 ? tolerance(crit, analysis::combined_dof(e, n))
                                             : tolerance(crit, NAN);
-  c.verdict = sign_verdict(c.value, std::hypot(a.err, b.err), +1, k);
+  c.verdict = sign_verdict(crit, c.value, std::hypot(a.err, b.err), +1, k);
   return c;
 }
 
@@ -240,7 +289,13 @@ Claim claim_beta(const Family& f, const Criteria& crit) {
       "a0_sqrt_d", "a_0 ~ d^(1/2) at small d", f.name,
       "\"a_0 ... is seen to be proportional to d^(1/2)\"; \"for d small enough, the "
       "behaviour of a_0(d) is consistent with a sqrt(N) law\" (Fig. 4a)",
-      crit.bounded
+      crit.equivalence
+          ? "free fit a_0 = C d^beta (Birge-scaled error; nu: the a_0 errors' Welch-"
+            "Satterthwaite dof while chi2/dof <= 1, else n - 2): the t95 interval beta +- "
+            "t95(nu) beta_err inside " +
+                fmt(kBetaExpected) + " +- " + fmt(kBetaBound) +
+                " (supported); wholly outside it (not supported); otherwise inconclusive"
+      : crit.bounded
           ? "free fit a_0 = C d^beta (Birge-scaled error, nu = n - 2): the t95 interval beta +- "
             "t95(nu) beta_err inside " +
                 fmt(kBetaExpected) + " +- " + fmt(kBetaBound) +
@@ -261,9 +316,11 @@ Claim claim_beta(const Family& f, const Criteria& crit) {
   c.measured += " (" + fmt((s.beta.v - kBetaExpected) / err, 2) + " sigma from 1/2; chi2/dof " +
                 fmt(s.beta.err_scale * s.beta.err_scale, 3) +
                 " or less); all d: beta = " + pm(f.fit.beta.v, err_of(f.fit.beta, crit), 3);
-  const double k = tolerance(crit, s.beta.dof);
-  c.verdict = crit.bounded ? bounded_verdict(s.beta.v - kBetaExpected, err, k, kBetaBound)
+  const double dof = crit.fit_dof ? beta_error_dof(f, s) : s.beta.dof;
+  const double k = tolerance(crit, dof);
+  c.verdict = crit.bounded ? band_verdict(crit, s.beta.v - kBetaExpected, err, k, kBetaBound)
                            : consistent_with(s.beta.v, err, kBetaExpected, k);
+  if (crit.fit_dof) c.measured += "; nu = " + fmt(dof, 3);
   if (crit.bounded) c.measured += "; t95 interval +- " + fmt(k * err, 3);
   return c;
 }
@@ -273,7 +330,13 @@ Claim claim_omega(const Family& f, const Criteria& crit) {
       "omega0_constant", "omega_0 independent of d", f.name,
       "\"the characteristic frequency omega_0 ... shows a roughly constant behaviour with "
       "d\" (Fig. 4b)",
-      crit.bounded
+      crit.omega_band
+          ? "every S_d of the paper's range: ln(omega_0 / omega_bar) (omega_bar the geometric "
+            "mean over them) with its t95 interval inside +-" +
+                fmt(kOmegaLevelBound, 3) +
+                " (supported, every S_d); some S_d wholly outside (not supported); otherwise, or "
+                "an S_d without omega_0, inconclusive; chi2/dof about the weighted mean beside"
+      : crit.bounded
           ? "log-log slope of omega_0 (the means over converged oscillator fits) vs d: "
             "its t95 interval inside +-" +
                 fmt(kOmegaSlopeBound) +
@@ -284,6 +347,10 @@ Claim claim_omega(const Family& f, const Criteria& crit) {
                                  : "; inconclusive when lfo did not resolve the LFO peak "
                                    "of every run"));
   c.range = all_d(f);
+  if (crit.omega_band) {
+    judge_omega_band(c, f, crit);
+    return c;
+  }
   // Version 2: the oscillator's omega_0 (FIT.h5); version 1: the Welch peak's, fitted here as
   // the fit stage fits omega_0.
   const Value slope = crit.oscillator ? f.fit.omega_slope : peak_slope(f);
@@ -318,11 +385,17 @@ Claim claim_decades(const Family& f, const Criteria& crit) {
       "\"equivalent systems with a difference of more than four orders of magnitude in "
       "N/l^2\"",
       "log10(max N/l^2 / min N/l^2) over the family's S_d > " + fmt(kDecadesNl2) +
-          (crit.bounded ? " (supported); at most that while the scaling N/l^2 ~ d^-3 over the "
-                          "study's diameters, 3 log10(d_max / d_min), reaches it (not supported); "
-                          "inconclusive when the study's diameters cannot reach it by construction"
-                        : ""));
+          (crit.pipeline_checks
+               ? " (passes); at most that while the scaling N/l^2 ~ d^-3 over the study's "
+                 "diameters, 3 log10(d_max / d_min), reaches it (fails); cannot tell when the "
+                 "study's diameters cannot reach it by construction"
+           : crit.bounded
+               ? " (supported); at most that while the scaling N/l^2 ~ d^-3 over the "
+                 "study's diameters, 3 log10(d_max / d_min), reaches it (not supported); "
+                 "inconclusive when the study's diameters cannot reach it by construction"
+               : ""));
   c.range = all_d(f);
+  c.check = crit.pipeline_checks;  // true by construction (version 4)
   double lo = 1e300, hi = 0;
   for (const auto& s : f.sds) {
     lo = std::min(lo, s.n_per_area());
@@ -345,7 +418,16 @@ Claim claim_steady(const Family& f, const Criteria& crit) {
   Claim c = make_claim(
       "steady_state", "runs are steady (no z_cm drift)", f.name,
       "\"In steady states ...\" (every profile and LFO of the paper is of a steady state)",
-      crit.bounded
+      crit.halves
+          ? "for every S_d: (a) the drift (mean z_cm of the window's last quarter minus its "
+            "first quarter's, over seeds, in a_0) with its t95 interval inside +-" +
+                fmt(kDriftBound) +
+                " a_0, (b) the change of I_d and of T*_tot between the window's halves, "
+                "relative, with its t95 interval inside +-" +
+                fmt(100 * kHalvesBound) +
+                " % (supported: (a) and (b) at every S_d); some part wholly outside its band at "
+                "some S_d (not supported); otherwise, or without the halves, inconclusive"
+      : crit.bounded
           ? "for every S_d, the drift (mean z_cm of the window's last quarter minus its first "
             "quarter's, over seeds, in a_0): the upper end |drift| + t95(nu) err of its "
             "interval below " +
@@ -356,6 +438,10 @@ Claim claim_steady(const Family& f, const Criteria& crit) {
             "quarter's, over seeds, in a_0) is within " +
                 fmt(kDriftMax) + " a_0 of zero or within " + tolerance_text(crit) + " of it");
   c.range = all_d(f);
+  if (crit.halves) {
+    judge_steady_halves(c, f, crit);
+    return c;
+  }
   const Sd* worst = nullptr;
   bool all = true, any_drift = false;
   double top = 0;  // the largest upper end of an interval (version 3)
@@ -390,14 +476,25 @@ Claim claim_steady(const Family& f, const Criteria& crit) {
 // Beyond the paper: the phi distance of each S_d from its continuum solution
 // (floor-temperature mode) keeps falling as d -> 0 (the test of the Fig. 6 convergence claims).
 Claim claim_approaches_continuum(const Family& f, const Criteria& crit) {
-  Claim c =
-      make_claim("approaches_continuum", "profiles approach the continuum solution", f.name,
-                 "(beyond the paper) the profiles tend to the solution of the hydrodynamic "
-                 "equations (the paper's eqs. 3) as d -> 0",
-                 "the L2 distance of <phi(z)> from the continuum solution (measured floor T) does "
-                 "not grow by more than " +
-                     tolerance_text(crit) + " at any step towards smaller d");
+  Claim c = make_claim(
+      "approaches_continuum", "profiles approach the continuum solution", f.name,
+      "(beyond the paper) the profiles tend to the solution of the hydrodynamic "
+      "equations (the paper's eqs. 3) as d -> 0",
+      crit.plateau ? "the model error: the L2 distance D of <phi(z)> from the continuum "
+                     "solution (measured floor T), its level and spread over d, and the slope "
+                     "of ln D vs ln d with the scatter's error (nu = n - 2): > 0 beyond t95 "
+                     "err (supported); < 0 beyond it, or its t95 interval inside +-" +
+                         fmt(kPlateauSlopeBound) +
+                         " (a plateau) (not supported); otherwise, or fewer than 3 d, "
+                         "inconclusive"
+                   : "the L2 distance of <phi(z)> from the continuum solution (measured floor "
+                     "T) does not grow by more than " +
+                         tolerance_text(crit) + " at any step towards smaller d");
   c.range = "all d with a converged continuum solution";
+  if (crit.plateau) {
+    judge_plateau(c, f, crit);
+    return c;
+  }
   std::vector<Point> p;
   for (const auto& x : continuum_distances(f)) {
     if (x.mode != "floor_T") continue;
@@ -418,13 +515,18 @@ Claim claim_approaches_continuum(const Family& f, const Criteria& crit) {
 }
 
 Claim claim_closure(const Family& f, const Criteria& crit) {
-  Claim c =
-      make_claim("energy_closure", "energy closure J_in = I_d", f.name,
-                 "\"In steady states the injected energy is equal to the total dissipated energy\" "
-                 "(eq. 7: J_in = I_d)",
-                 "largest |J_in - I_d| / I_d over the S_d <= " + fmt(100 * kClosureMax) +
-                     " % (not supported when above by more than " + tolerance_text(crit) + ")");
+  Claim c = make_claim(
+      "energy_closure", "energy closure J_in = I_d", f.name,
+      "\"In steady states the injected energy is equal to the total dissipated energy\" "
+      "(eq. 7: J_in = I_d)",
+      crit.equivalence
+          ? "|J_in - I_d| / I_d of every S_d with its t95 interval at most " +
+                fmt(100 * kClosureMax) +
+                " % (passes); some S_d's wholly above (fails); otherwise inconclusive"
+          : "largest |J_in - I_d| / I_d over the S_d <= " + fmt(100 * kClosureMax) +
+                " % (not supported when above by more than " + tolerance_text(crit) + ")");
   c.range = all_d(f);
+  c.check = crit.pipeline_checks;  // the energy bookkeeping of a steady run (version 4)
   const Sd* worst = nullptr;
   for (const auto& s : f.sds)
     if (!worst || s.closure.v > worst->closure.v) worst = &s;
@@ -432,6 +534,15 @@ Claim claim_closure(const Family& f, const Criteria& crit) {
   c.value = worst->closure.v;
   c.measured =
       pm(100 * worst->closure.v, 100 * worst->closure.err, 3) + " % at d = " + fmt(worst->d);
+  if (crit.equivalence) {  // every S_d's interval at most kClosureMax (a closure is >= 0)
+    std::vector<Verdict> v;
+    for (const auto& s : f.sds)
+      v.push_back(interval_verdict(s.closure.v, s.closure.err,
+                                   -std::numeric_limits<double>::infinity(), kClosureMax,
+                                   tolerance(crit, s.closure.dof)));
+    c.verdict = all_of(v);
+    return c;
+  }
   c.verdict = inside(worst->closure.v, worst->closure.err, 0, kClosureMax,
                      tolerance(crit, worst->closure.dof));
   return c;

@@ -23,6 +23,9 @@ struct Claim {
   std::string measured;                                     // the numbers, as text
   double value = std::numeric_limits<double>::quiet_NaN();  // the tested number (JSON summary)
   Verdict verdict = Verdict::inconclusive;  // under the current version (kCurrentVersion)
+  // true where the current version counts it as a check of the pipeline (true by construction
+  // or bookkeeping), not a claim of the paper: the report lists it apart
+  bool check = false;
   // The same numbers under the earlier versions: earlier[v - 1] is version v's verdict and the
   // number it tests, for v = 1 .. kCurrentVersion - 1.
   struct Earlier {

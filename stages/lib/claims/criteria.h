@@ -1,13 +1,16 @@
 // The versions of the criteria of docs/CLAIMS.md and their constants, fixed before the data
 // that judge them.
 //
-// The criteria are versioned (Criteria): version 3, the default, tolerates t95(nu) standard
-// errors (Student's t for the degrees of freedom nu of each error; a fit's error includes its
-// Birge ratio), tests trends over every d of their range and needs the t95 interval of a
-// "steady", "constant" or "consistent with" claim inside a stated band; version 2 is version 3
-// without the bands; version 1, the criteria of the earlier reports, tolerates 2 standard
-// errors (fits' quoted errors alone) and compares end points. Every version is evaluated on the
-// same numbers; the report shows every verdict.
+// The criteria are versioned (Criteria): version 4, the default, judges bands and ranges by two
+// one-sided tests, gives a fit's error the degrees of freedom of the errors that set it, tests
+// convergence by successive distances, omega_0 by a band on every S_d, I_d/d's deviation by its
+// rms over d, the continuum distance as a plateau, and shows construction and bookkeeping as
+// pipeline checks; version 3 tolerates t95(nu) standard errors (Student's t for the degrees of
+// freedom nu of each error; a fit's error includes its Birge ratio), tests trends over every d
+// of their range and needs the t95 interval of a "steady", "constant" or "consistent with" claim
+// inside a stated band; version 2 is version 3 without the bands; version 1, the criteria of the
+// earlier reports, tolerates 2 standard errors (fits' quoted errors alone) and compares end
+// points. Every version is evaluated on the same numbers; the report shows every verdict.
 #pragma once
 #include <limits>
 
@@ -15,7 +18,7 @@ namespace claims {
 
 // One version of the criteria of docs/CLAIMS.md.
 struct Criteria {
-  int version = 3;
+  int version = 4;
   bool student = true;      // tolerance t95(nu); else kSigmasV1 for every error
   bool birge = true;        // fits' errors with their Birge ratio; else the quoted errors alone
   bool trends = true;       // trends by slope and steps over every d; else by the end points
@@ -28,16 +31,45 @@ struct Criteria {
   // instead of requiring every fit to converge; the N/l^2 span is inconclusive where the
   // study's diameters cannot reach it.
   bool bounded = true;
+  // Version 4 (docs/CLAIMS.md, one flag per change):
+  bool equivalence = true;      // bands, ranges and signs by two one-sided tests
+  bool fit_dof = true;          // a fit's error with the dof of the errors that set it
+  bool successive = true;       // convergence by successive distances and their rate
+  bool omega_band = true;       // omega_0 roughly constant: a band on every S_d
+  bool rms_variation = true;    // I_d/d's deviation as its rms over d
+  bool plateau = true;          // the continuum distance as a measured plateau
+  bool pipeline_checks = true;  // N/l^2's span and the energy closure as pipeline checks
+  bool halves = true;           // steadiness by the drift and the halves of I_d and T*_tot
 };
 inline constexpr double kSigmasV1 = 2.0;
-inline constexpr Criteria kCriteriaV3{};
-inline constexpr Criteria kCriteriaV2{2, true, true, true, 0.5, 0.5, true, false};
-inline constexpr Criteria kCriteriaV1{
-    1, false, false, false, 1.0, std::numeric_limits<double>::infinity(), false, false};
+inline constexpr Criteria kCriteriaV4{};
+inline constexpr Criteria kCriteriaV3{.version = 3,
+                                      .equivalence = false,
+                                      .fit_dof = false,
+                                      .successive = false,
+                                      .omega_band = false,
+                                      .rms_variation = false,
+                                      .plateau = false,
+                                      .pipeline_checks = false,
+                                      .halves = false};
+inline constexpr Criteria kCriteriaV2 = [] {
+  Criteria c = kCriteriaV3;
+  c.version = 2;
+  c.bounded = false;
+  return c;
+}();
+inline constexpr Criteria kCriteriaV1 = [] {
+  Criteria c = kCriteriaV2;
+  c.version = 1;
+  c.student = c.birge = c.trends = c.oscillator = false;
+  c.small_d = 1.0;
+  c.converge_d = std::numeric_limits<double>::infinity();
+  return c;
+}();
 // Every version, oldest first; the last is the current one, the report shows each claim's
 // verdict under it and under each earlier one.
-inline constexpr Criteria kCriteria[] = {kCriteriaV1, kCriteriaV2, kCriteriaV3};
-inline constexpr int kCurrentVersion = 3;
+inline constexpr Criteria kCriteria[] = {kCriteriaV1, kCriteriaV2, kCriteriaV3, kCriteriaV4};
+inline constexpr int kCurrentVersion = 4;
 // The current criteria.
 inline constexpr const Criteria& kCurrent = kCriteria[kCurrentVersion - 1];
 
@@ -78,6 +110,34 @@ inline constexpr double kOmegaSlopeBound = 0.1;
 // kBetaBound, i.e. the data tell beta = 1/2 from 1/4 and from 3/4 (a weaker and a stronger
 // power of N).
 inline constexpr double kBetaBound = 0.25;
+
+// Version 4: the range of d the paper shows (Figs. 2 to 4: d = 2 to 1/16), over which omega_0
+// is "roughly constant" with d.
+inline constexpr double kPaperDMax = 2.0, kPaperDMin = 1.0 / 16;
+// Version 4: "roughly constant" omega_0: every S_d's ln(omega_0 / omega_bar) inside
+// +-kOmegaLevelBound = 0.05 ln 32, the band version 3's slope bound kOmegaSlopeBound keeps over
+// the paper's factor 32 in d about the range's geometric centre (+19 %, -16 %).
+inline constexpr double kLn32 = 3.4657359027997265;  // 5 ln 2
+inline constexpr double kOmegaLevelBound = 0.5 * kOmegaSlopeBound * kLn32;
+// Version 4: a plateau of the continuum distance: the t95 interval of its log-log slope inside
+// +-kPlateauSlopeBound, the band of a "roughly constant" quantity of version 3.
+inline constexpr double kPlateauSlopeBound = kOmegaSlopeBound;
+// Version 4: the relative change of I_d and of T*_tot between the window's halves inside
+// +-kHalvesBound. Why 2 %: the halves' change bounds the bias of the window's mean for a linear
+// relaxation; the finest distinction the claims on the totals make is the quasi-elastic I_d/d
+// band's edge (10 %) against the paper's ~5 %, and a bias of at most 2 % per S_d moves a
+// relative spread by at most about 2 %, under half that margin.
+inline constexpr double kHalvesBound = 0.02;
+// Ours, version 4: ln(omega_0 / omega_t) of every S_d of the paper's range inside
+// +-kTheoryBound: a theory of a roughly constant omega_0 must match it within the band that
+// defines roughly constant.
+inline constexpr double kTheoryBound = kOmegaLevelBound;
+// Version 4's omega_0 of an S_d: the one oscillator fit over all its seeds' periodograms (lfo's
+// joint fit, Sd::omega_0_joint) or, until LFO.h5 records it, the mean over converged per-seed
+// fits (Sd::omega_0). The single switch of its source.
+enum class Omega0Source { seed_means, joint_fit };
+inline constexpr Omega0Source kOmega0Source = Omega0Source::seed_means;
+
 // T*(z) differences are compared only where both profiles have phi >= kPhiMinForT (above the
 // column T* is undefined and very noisy).
 inline constexpr double kPhiMinForT = 0.01;

@@ -77,6 +77,15 @@ std::string unresolved_peaks(const Family& f) {
   return s;
 }
 
+std::string converged_counts(const Family& f) {
+  std::string u;
+  for (const auto& sd : f.sds)
+    if (sd.fits_converged < sd.lfo_seeds)
+      u += (u.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
+           std::to_string(sd.fits_converged) + "/" + std::to_string(sd.lfo_seeds) + ")";
+  return u;
+}
+
 std::vector<Point> points(const Family& f, Value Sd::*q) {
   std::vector<Point> p;
   for (const auto& s : f.sds) p.push_back({s.d, (s.*q).v, (s.*q).err, (s.*q).dof});
@@ -139,6 +148,47 @@ Value peak_slope(const Family& f) {
   } catch (const std::invalid_argument&) {
     return {NAN, NAN, NAN, 1};
   }
+}
+
+std::vector<PairDistance> neighbour_distances(const Family& f) {
+  std::vector<PairDistance> out;
+  for (std::size_t i = 0; i + 1 < f.sds.size(); ++i) {
+    const Sd& a = f.sds[i];
+    const Sd& b = f.sds[i + 1];  // the smaller d: its finer slabs are the grid
+    const auto mask = dense_mask(a.phi, b.phi);
+    out.push_back({a.d, b.d, profile_distance(a.phi, b.phi), profile_distance(a.T, b.T, &mask)});
+  }
+  return out;
+}
+
+std::vector<Point> successive_distances(const Family& f, bool of_phi,
+                                        std::vector<std::pair<double, double>>* pairs) {
+  std::vector<Point> out;
+  const auto all = neighbour_distances(f);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const Distance& dist = of_phi ? all[i].phi : all[i].T;
+    out.push_back({std::sqrt(all[i].d_hi * all[i].d_lo), dist.l2, dist.l2_err,
+                   std::min(profile_dof(f.sds[i]), profile_dof(f.sds[i + 1]))});
+    if (pairs) pairs->push_back({all[i].d_hi, all[i].d_lo});
+  }
+  return out;
+}
+
+Family within(const Family& f, double d_min, double d_max) {
+  Family out = f;
+  std::erase_if(
+      out.sds, [&](const Sd& s) { return s.d > d_max * (1 + 1e-12) || s.d < d_min * (1 - 1e-12); });
+  return out;
+}
+
+const Value& omega_0_v4(const Sd& sd) {
+  return kOmega0Source == Omega0Source::joint_fit ? sd.omega_0_joint : sd.omega_0;
+}
+
+const char* omega_0_v4_source() {
+  return kOmega0Source == Omega0Source::joint_fit
+             ? "the joint oscillator fit over the S_d's seeds"
+             : "the mean over converged per-seed oscillator fits";
 }
 
 const Family* find_family(const std::vector<Family>& families, const std::string& name) {

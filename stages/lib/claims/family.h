@@ -2,6 +2,7 @@
 // profiles, its sub-ranges of d and its small-d fit.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "claims/criteria.h"
@@ -43,6 +44,10 @@ SmallDFit small_d_fit(const Family& f, double d_max);
 // The S_d of a family whose LFO peak was not resolved in every seed ("" if none).
 std::string unresolved_peaks(const Family& f);
 
+// "d = 1 (2/3), ...": the S_d where some run's oscillator fit did not converge, with converged /
+// seeds ("" if none).
+std::string converged_counts(const Family& f);
+
 // A quantity of every S_d as points.
 std::vector<Point> points(const Family& f, Value Sd::*q);
 
@@ -69,6 +74,28 @@ double shared_reference(const Family* diss, const Family* qe);
 // The log-log slope of the Welch peak's omega_peak against d (Birge-scaled, dof n - 2); NaN when
 // it cannot be fitted.
 Value peak_slope(const Family& f);
+
+// ---- version 4 ---------------------------------------------------------------------------------
+
+// The distances between neighbouring S_d: each S_d and the next smaller d of the family, on the
+// smaller d's slabs (T* only where both phi >= kPhiMinForT), noise-corrected.
+struct PairDistance {
+  double d_hi = 0, d_lo = 0;  // the pair's diameters, the larger first
+  Distance phi, T;
+};
+std::vector<PairDistance> neighbour_distances(const Family& f);
+// The same as points of one field: d is the pair's geometric mean, dof that of the fewer seeds
+// of the two. pairs (if given) receives each pair's diameters (the larger, the smaller).
+std::vector<Point> successive_distances(const Family& f, bool of_phi,
+                                        std::vector<std::pair<double, double>>* pairs = nullptr);
+
+// The family's S_d within [d_min, d_max].
+Family within(const Family& f, double d_min, double d_max);
+
+// omega_0 of an S_d as version 4 reads it: the joint fit's or the mean over converged fits
+// (kOmega0Source), and its name for the report.
+const Value& omega_0_v4(const Sd& sd);
+const char* omega_0_v4_source();
 
 // The family of that name, or nullptr.
 const Family* find_family(const std::vector<Family>& families, const std::string& name);

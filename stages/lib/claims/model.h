@@ -31,9 +31,29 @@ struct ContinuumMode {
   Profile phi, T;  // errors zero: a solution, not a measurement
 };
 
+// A total over the first and the second half of every seed's window (coarsegrain), for the
+// steadiness of version 4. present false where FIELDS.h5 has no halves.
+struct HalfTotals {
+  bool present = false;
+  Value first, second;  // means over seeds of each half's value
+  // second - first paired by seed, with its seed error and seeds - 1 dof; NaN when not
+  // recorded (then first and second are combined as independent errors)
+  Value change{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+};
+
+// The frequency of the oscillation from the measured phi(z) (coarsegrain, FIELDS.h5): NaN where
+// not recorded.
+struct FrequencyTheory {
+  static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  Value sqrt_g_rho_over_m{nan, nan};  // sqrt(g rho_g / m_s), the paper's omega_0^t made a frequency
+  Value spring{nan, nan};             // the dense-gas spring estimate
+  std::string split;                  // how the gas and the bed were told apart (report text)
+};
+
 struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   std::string family, tag, dir;
   double d = 0, l = 0;
+  double r = 0, r_wall = 0;  // the pairs' and the floor's restitution (FIELDS.h5)
   std::int64_t N = 0;
   Profile phi, T;
   Value I_d, J_in, I_d_over_d, T_tot, I_d_over_dT, closure, N_recovered;
@@ -41,6 +61,10 @@ struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   Value gamma, s_osc, s_slow;       // its damping rate and the a_0 parts of its two terms
   Value omega_peak, Q_peak;         // the Welch peak's frequency and omega_peak / FWHM
   std::int64_t fits_converged = 0;  // runs whose oscillator fit converged
+  // omega_0 of one oscillator fit over all the seeds' periodograms (lfo's joint fit; NaN until
+  // LFO.h5 records it); version 4 reads it when kOmega0Source says so
+  Value omega_0_joint{std::numeric_limits<double>::quiet_NaN(),
+                      std::numeric_limits<double>::quiet_NaN()};
   double Q_mean_spectrum = 0, omega_d = 0;
   // mean over seeds of the z_cm drift / a_0 (lfo's steadiness check; NaN in older LFO.h5 files
   // and, for the error, with one seed)
@@ -52,6 +76,8 @@ struct Sd {  // one S_d: fields, totals and the LFO of its seeds
   std::vector<core::RunRecord> runs;  // the root attributes of each seed's RUN.h5
   std::string fields_version, lfo_version;
   std::vector<ContinuumMode> continuum;  // empty when the S_d has no CONTINUUM.h5
+  HalfTotals I_d_halves, T_tot_halves;   // the window's halves (version 4's steadiness)
+  FrequencyTheory theory;                // omega_0 from phi(z) (our test of its theory)
   double n_per_area() const { return static_cast<double>(N) / (l * l); }
 };
 
@@ -62,6 +88,9 @@ struct SmallDFit {
   Value beta;
   std::vector<double> d;
   std::string why;  // when not ok
+  // the degrees of freedom of beta's error by version 4's rule where FIT.h5 records them (NaN:
+  // not recorded; the claims compute them from the points, fit_error_dof)
+  double err_dof = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Fit {  // FIT.h5 of a family

@@ -20,6 +20,8 @@ Value value_of(const core::ValueErr& v, double dof) {
 void add_fields(const core::FieldsRecord& f, Sd& sd) {
   sd.l = f.l;
   sd.N = f.N;
+  sd.r = f.r;
+  sd.r_wall = f.r_wall;
   sd.fields_version = f.code_version;
   const auto& p = f.profiles;
   sd.phi = {p.z, p.phi.value, p.phi.err};
@@ -119,6 +121,30 @@ Fit fit_of(const core::FitRecord& r) {
   f.small_d.C = r.small_d.C;
   f.small_d.beta = fit_value(r.small_d.beta, r.small_d.beta_err, r.small_d);
   return f;
+}
+
+void add_halves(const HalvesInput& h, Sd& sd) {
+  // each half holds half of every seed's blocks
+  const int blocks = h.blocks / 2;
+  const auto half = [&](const core::Quantity& a, const core::Quantity& b, const core::Quantity& c,
+                        HalfTotals& out) {
+    out.present = true;
+    out.first = value_of(a, h.n_seeds, blocks);
+    out.second = value_of(b, h.n_seeds, blocks);
+    if (h.has_change) out.change = value_of(c, h.n_seeds, blocks);
+  };
+  half(h.I_d_first, h.I_d_second, h.I_d_change, sd.I_d_halves);
+  half(h.T_tot_first, h.T_tot_second, h.T_tot_change, sd.T_tot_halves);
+}
+
+void add_frequency_theory(const FrequencyTheoryInput& t, Sd& sd) {
+  sd.theory.sqrt_g_rho_over_m = value_of(t.sqrt_g_rho_over_m, t.dof);
+  sd.theory.spring = value_of(t.spring, t.dof);
+  sd.theory.split = t.split;
+}
+
+void add_joint_omega(const core::ValueErr& omega_0, double dof, Sd& sd) {
+  sd.omega_0_joint = value_of(omega_0, dof);
 }
 
 }  // namespace claims

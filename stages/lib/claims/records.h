@@ -3,6 +3,8 @@
 // checks that a record belongs to its S_d (its d, its family) are the reader's.
 #pragma once
 #include <cstddef>
+#include <limits>
+#include <string>
 
 #include "claims/model.h"
 #include "core/continuum_record.h"
@@ -25,5 +27,35 @@ void add_lfo(const core::LfoRecord& r, Sd& sd);
 void add_continuum(const core::ContinuumRecord& r, Sd& sd);
 // FIT.h5 of a family: each fit's value with its error, the fit's dof and its Birge ratio.
 Fit fit_of(const core::FitRecord& r);
+
+// ---- inputs that the records do not carry yet ---------------------------------------------------
+// Each is a plain struct that the reader fills from the fields of its file once they exist
+// (docs/FORMATS.md); until then the S_d keeps its NaN values and the claims that need them say
+// so (inconclusive).
+
+// The totals over the first and the second half of every seed's window (coarsegrain): each a
+// core::Quantity as FIELDS.h5's totals are (the larger of the seed and the blocked error), and
+// optionally the second-minus-first change paired by seed.
+struct HalvesInput {
+  core::Quantity I_d_first, I_d_second, T_tot_first, T_tot_second;
+  bool has_change = false;  // the paired changes below are recorded
+  core::Quantity I_d_change, T_tot_change;
+  std::size_t n_seeds = 0;
+  int blocks = 0;  // the profile blocks over all seeds (the halves' blocked errors: half each)
+};
+void add_halves(const HalvesInput& h, Sd& sd);
+
+// The frequency's theory per S_d (coarsegrain from phi(z)): values and standard errors, with
+// the degrees of freedom of those errors (the seeds less one for a seed error).
+struct FrequencyTheoryInput {
+  core::ValueErr sqrt_g_rho_over_m, spring;
+  double dof = std::numeric_limits<double>::quiet_NaN();
+  std::string split;  // the gas/bed split, as text
+};
+void add_frequency_theory(const FrequencyTheoryInput& t, Sd& sd);
+
+// omega_0 of lfo's joint oscillator fit over all the seeds' periodograms, with the degrees of
+// freedom of its error.
+void add_joint_omega(const core::ValueErr& omega_0, double dof, Sd& sd);
 
 }  // namespace claims

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "analysis/powerlaw_fit.h"
 #include "analysis/statistics.h"
@@ -51,24 +52,22 @@ Trend trend(const std::vector<Point>& p, int sign, const Criteria& crit) {
     t.text = std::to_string(p.size()) + " diameters, need 3";
     return t;
   }
-  std::vector<double> d, q, e;
-  for (const auto& x : p) {
-    if (!(x.value > 0) || !(x.err > 0)) {
-      t.text = "a value or error not > 0 at d = " + fmt(x.d);
-      return t;
-    }
-    d.push_back(x.d), q.push_back(x.value), e.push_back(x.err);
+  const LogFit f = log_fit(p);
+  if (!f.ok) {
+    t.text = f.why;
+    return t;
   }
-  const auto f = analysis::fit_power_law(d, q, e);
-  t.slope = f.beta, t.slope_err = f.beta_err, t.chi2_dof = f.chi2_dof;
-  const double k = tolerance(crit, f.dof);
+  t.slope = f.slope, t.slope_err = f.slope_err, t.chi2_dof = f.chi2_dof;
+  // version 4: the degrees of freedom of the errors that set the slope's (fit_error_dof);
+  // earlier versions: n - 2
+  const double k = tolerance(crit, crit.fit_dof ? f.dof : f.n - 2);
   // Rising towards small d is a negative exponent: x = -sign b > 0 along the trend, and it
   // counts only when significant.
-  const double x = -sign * f.beta;
-  const Verdict by_slope = !std::isfinite(k) || !std::isfinite(f.beta_err) ? Verdict::inconclusive
-                           : x > k * f.beta_err                            ? Verdict::supported
-                           : x < -k * f.beta_err                           ? Verdict::not_supported
-                                                                           : Verdict::inconclusive;
+  const double x = -sign * f.slope;
+  const Verdict by_slope = !std::isfinite(k) || !std::isfinite(f.slope_err) ? Verdict::inconclusive
+                           : x > k * f.slope_err                            ? Verdict::supported
+                           : x < -k * f.slope_err                           ? Verdict::not_supported
+                                                                            : Verdict::inconclusive;
   double worst = std::numeric_limits<double>::infinity();
   bool step_against = false;
   for (std::size_t i = 0; i + 1 < p.size(); ++i) {
@@ -82,7 +81,7 @@ Trend trend(const std::vector<Point>& p, int sign, const Criteria& crit) {
                " sigma along the trend";
     }
   }
-  t.text = "log-log slope " + pm(f.beta, f.beta_err, 3) + " (chi2/dof " + fmt(f.chi2_dof, 3) +
+  t.text = "log-log slope " + pm(f.slope, f.slope_err, 3) + " (chi2/dof " + fmt(f.chi2_dof, 3) +
            "); " + t.text;
   if (step_against || by_slope == Verdict::not_supported)
     t.verdict = Verdict::not_supported;
@@ -135,6 +134,121 @@ Estimate local_slope(const Point& a, const Point& b) {
 std::string interval_text(const Estimate& s, int digits) {
   return pm(s.value, s.err, digits) + " [" + fmt(s.value - s.t95 * s.err, digits) + ", " +
          fmt(s.value + s.t95 * s.err, digits) + "]";
+}
+
+LogFit log_fit(const std::vector<Point>& p) {
+  LogFit out;
+  out.n = static_cast<int>(p.size());
+  std::vector<double> d, q, e;
+  for (const auto& x : p) {
+    if (!(x.value > 0) || !(x.err > 0)) {
+      out.why = "a value or error not > 0 at d = " + fmt(x.d);
+      return out;
+    }
+    d.push_back(x.d), q.push_back(x.value), e.push_back(x.err);
+  }
+  try {
+    const auto f = analysis::fit_power_law(d, q, e);
+    out.ok = true;
+    out.slope = f.beta, out.slope_err = f.beta_err, out.chi2_dof = f.chi2_dof;
+    out.err_scale = f.err_scale;
+  } catch (const std::invalid_argument& ex) {
+    out.why = ex.what();
+    return out;
+  }
+  out.dof = fit_error_dof(p);
+  return out;
+}
+
+double fit_error_dof(const std::vector<Point>& p) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::size_t n = p.size();
+  std::vector<double> d(n), q(n), e(n), x(n), s(n), w(n), dof(n);
+  double sw = 0, swx = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(p[i].value > 0) || !(p[i].err > 0) || !(p[i].d > 0)) return nan;
+    d[i] = p[i].d, q[i] = p[i].value, e[i] = p[i].err, dof[i] = p[i].dof;
+    x[i] = std::log(p[i].d);
+    s[i] = p[i].err / p[i].value;
+    w[i] = 1 / (s[i] * s[i]);
+    sw += w[i], swx += w[i] * x[i];
+  }
+  double chi2_dof = nan;
+  try {
+    chi2_dof = analysis::fit_power_law(d, q, e).chi2_dof;  // NaN with n = 2
+  } catch (const std::invalid_argument&) {
+    return nan;
+  }
+  // The scatter about the fit sets its error: n - 2 independent residuals.
+  if (chi2_dof > 1) return static_cast<double>(n) - 2;
+  // The points' errors set it: Welch-Satterthwaite over the contributions |c_i| s_i.
+  const double xbar = swx / sw;
+  double sxx = 0;
+  for (std::size_t i = 0; i < n; ++i) sxx += w[i] * (x[i] - xbar) * (x[i] - xbar);
+  std::vector<double> contrib(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(dof[i] >= 1)) return nan;
+    contrib[i] = std::abs(w[i] * (x[i] - xbar) / sxx) * s[i];
+  }
+  return analysis::combined_dof(contrib, dof);
+}
+
+LogFit scatter_fit(const std::vector<Point>& p) {
+  LogFit out;
+  if (p.size() < 3) {
+    out.n = static_cast<int>(p.size());
+    out.why = std::to_string(p.size()) + " diameters, need 3";
+    return out;
+  }
+  // a relative error 1 for every point: equal weights in log space
+  std::vector<Point> unit;
+  for (const auto& x : p)
+    unit.push_back({x.d, x.value, x.value, std::numeric_limits<double>::infinity()});
+  out = log_fit(unit);
+  if (!out.ok) return out;
+  // the error from the scatter: the unit-weight error times sqrt(chi2/dof), whatever its size
+  out.slope_err *= std::sqrt(out.chi2_dof) / out.err_scale;
+  out.err_scale = std::sqrt(out.chi2_dof);
+  out.dof = out.n - 2;
+  return out;
+}
+
+Point rms_deviation(const std::vector<Point>& p) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Point out{0, nan, nan, nan};
+  const std::size_t n = p.size();
+  if (n < 2) return out;
+  double m = 0;
+  for (const auto& x : p) m += x.value;
+  m /= static_cast<double>(n);
+  if (!(m > 0)) return out;
+  double ss = 0;
+  for (const auto& x : p) ss += (x.value - m) * (x.value - m);
+  const double sd = std::sqrt(ss / static_cast<double>(n - 1));
+  out.value = sd / m;
+  // d(s/m)/dy_i = (y_i - m) / ((n - 1) s m) - s / (n m^2); zero spread: no first-order error
+  if (!(sd > 0)) return out;
+  std::vector<double> contrib(n), dof(n);
+  double var = 0;
+  bool have_dof = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double g = (p[i].value - m) / (static_cast<double>(n - 1) * sd * m) -
+                     sd / (static_cast<double>(n) * m * m);
+    contrib[i] = std::abs(g) * p[i].err;
+    var += contrib[i] * contrib[i];
+    dof[i] = p[i].dof;
+    have_dof = have_dof && p[i].dof >= 1;
+  }
+  out.err = std::sqrt(var);
+  out.dof = have_dof ? analysis::combined_dof(contrib, dof) : nan;
+  return out;
+}
+
+double range_over_mean(const std::vector<Point>& p) {
+  if (p.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  double m = 0, lo = p.front().value, hi = lo;
+  for (const auto& x : p) m += x.value, lo = std::min(lo, x.value), hi = std::max(hi, x.value);
+  return (hi - lo) / (m / static_cast<double>(p.size()));
 }
 
 }  // namespace claims

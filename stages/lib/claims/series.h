@@ -65,4 +65,39 @@ Estimate local_slope(const Point& a, const Point& b);
 // "x ± err [lo, hi]" with the t95 interval in brackets
 std::string interval_text(const Estimate& s, int digits = 3);
 
+// ---- version 4 ---------------------------------------------------------------------------------
+
+// The weighted log-log fit q = C d^b over points with value > 0 and err > 0 (analysis::
+// fit_power_law: relative errors, Birge-scaled), with the degrees of freedom of its slope's error
+// by the rule of version 4 (fit_error_dof).
+struct LogFit {
+  bool ok = false;
+  std::string why;  // when not ok
+  double slope = std::numeric_limits<double>::quiet_NaN(), slope_err = slope, chi2_dof = slope;
+  double err_scale = 1;  // the Birge ratio included in slope_err
+  double dof = slope;    // of slope_err
+  int n = 0;
+};
+LogFit log_fit(const std::vector<Point>& p);
+
+// The degrees of freedom of a weighted log-log fit's slope error (docs/CLAIMS.md, version 4):
+// while chi2/dof <= 1 (Birge ratio 1) those of the points' errors, combined by Welch-
+// Satterthwaite with the fit's weights: the slope is sum_i c_i ln q_i with c_i = w_i (x_i -
+// xbar) / S_xx (x = ln d, w = 1 / s^2, s the relative error), so nu = (sum c_i^2 s_i^2)^2 /
+// sum (c_i^2 s_i^2)^2 / nu_i; once chi2/dof > 1, n - 2. NaN when a point has no degree of
+// freedom (dof < 1) while its error sets the fit's, or when the fit cannot be made.
+double fit_error_dof(const std::vector<Point>& p);
+
+// The slope of ln q against ln d from an unweighted fit whose error is the scatter about it
+// (dof n - 2; the points' own errors are not used), for a quantity whose variation over d is its
+// uncertainty (the continuum's model error). Needs 3 points with values > 0.
+LogFit scatter_fit(const std::vector<Point>& p);
+
+// The relative standard deviation s / mean over the points (s with n - 1), its error to first
+// order from the points' errors and its Welch-Satterthwaite degrees of freedom (value NaN with
+// fewer than 2 points or a mean that is not > 0).
+Point rms_deviation(const std::vector<Point>& p);
+// (max - min) / mean over the points, without errors (a measure beside a verdict).
+double range_over_mean(const std::vector<Point>& p);
+
 }  // namespace claims

@@ -46,14 +46,42 @@ Verdict inside(double x, double err, double lo, double hi, double k) {
   return gap > e ? Verdict::not_supported : Verdict::inconclusive;
 }
 
+Verdict equivalence_verdict(double x, double err, double k, double bound) {
+  if (!std::isfinite(x) || !std::isfinite(err) || !std::isfinite(k)) return Verdict::inconclusive;
+  if (std::abs(x) + k * err <= bound) return Verdict::supported;
+  return std::abs(x) - k * err > bound ? Verdict::not_supported : Verdict::inconclusive;
+}
+
+Verdict interval_verdict(double x, double err, double lo, double hi, double k) {
+  if (!std::isfinite(x) || !std::isfinite(err) || !std::isfinite(k)) return Verdict::inconclusive;
+  const double a = x - k * std::abs(err), b = x + k * std::abs(err);
+  if (a >= lo && b <= hi) return Verdict::supported;
+  return b < lo || a > hi ? Verdict::not_supported : Verdict::inconclusive;
+}
+
+Verdict band_verdict(const Criteria& c, double x, double err, double k, double bound) {
+  if (c.equivalence) return equivalence_verdict(x, err, k, bound);
+  return c.bounded ? bounded_verdict(x, err, k, bound) : consistent_with(x, err, 0.0, k);
+}
+
+Verdict range_verdict(const Criteria& c, double x, double err, double lo, double hi, double k) {
+  return c.equivalence ? interval_verdict(x, err, lo, hi, k) : inside(x, err, lo, hi, k);
+}
+
 std::string sign_criterion(const std::string& x, int sign, const Criteria& c) {
+  if (c.equivalence)
+    return x + (sign > 0 ? " > 0" : " < 0") + " by more than " + tolerance_text(c) +
+           " (supported), " + (sign > 0 ? "< 0" : "> 0") + " by more than " + tolerance_text(c) +
+           " (not supported), otherwise inconclusive";
   return x + (sign > 0 ? " > 0 (supported), < 0" : " < 0 (supported), > 0") + " by more than " +
          tolerance_text(c) + " (not supported)";
 }
 
-Verdict sign_verdict(double x, double err, int sign, double k) {
+Verdict sign_verdict(const Criteria& c, double x, double err, int sign, double k) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   if (x == 0) return Verdict::inconclusive;
+  if (c.equivalence)
+    return sign > 0 ? interval_verdict(x, err, 0, inf, k) : interval_verdict(x, err, -inf, 0, k);
   return sign > 0 ? inside(x, err, 0, inf, k) : inside(x, err, -inf, 0, k);
 }
 
