@@ -116,13 +116,22 @@ inline std::string section_fig2(const Study& s, const Figure& f, const std::vect
   return o + t.str();
 }
 
+// The floor's restitution of each family (claims::floor_restitution).
+inline std::string floor_restitutions(const Study& s) {
+  std::string o;
+  for (const auto& fam : s.families)
+    o += (o.empty() ? "" : "; ") + family_label(fam.name) + ": " + floor_restitution(fam);
+  return o;
+}
+
 inline std::string section_fig3(const Study& s, const Figure& f, const std::vector<Claim>& claims) {
   std::string o = "## Fig. 3: dissipation, temperature and their ratio\n\n";
   o += image("fig3", "Fig. 3") + data_files(f);
   o += "(a) I_d/d, the energy lost in pair collisions per unit time and base area divided by d; "
        "(b) T*_tot; (c) I_d/(d T*_tot); error bars are one standard error. I_d/d variation: " +
        verdicts_for(claims, "I_d_over_d_variation") +
-       ". Energy closure: " + verdicts_for(claims, "energy_closure") + ".\n\n";
+       ". Energy closure (a pipeline check): " + verdicts_for(claims, "energy_closure") +
+       ". The floor's restitution: " + floor_restitutions(s) + ".\n\n";
   Table t({"family", "d [d_1]", "I_d/d [m_1 g^(3/2) d_1^(-3/2)]", "J_in/d", "T*_tot [g d_1]",
            "I_d/(d T*_tot)", "|J_in - I_d|/I_d"});
   for (const auto& fam : s.families)
@@ -280,11 +289,6 @@ inline std::string section_continuum(const Study& s, const std::vector<Claim>& c
   return o + t.str();
 }
 
-// What the current criteria count as checks of the pipeline, not claims of the paper (true by
-// construction or by bookkeeping: docs/CLAIMS.md, version 4), with what the earlier versions,
-// which counted them as claims, said.
-inline std::string section_checks(const std::vector<Claim>& claims);
-
 // The verdicts of a claim under the current version and, beside, under each earlier one (the
 // newest first): the claims table's and the checks table's last columns.
 inline std::vector<std::string> version_columns(const std::vector<Claim>& claims) {
@@ -296,6 +300,34 @@ inline std::vector<std::string> version_columns(const std::vector<Claim>& claims
 inline void add_earlier(std::vector<std::string>& row, const Claim& c) {
   for (std::size_t v = c.earlier.size(); v-- > 0;)
     row.push_back(verdict_name(c.earlier[v].verdict));
+}
+
+// What the current criteria count as checks of the pipeline, not claims of the paper (true by
+// construction or by bookkeeping: docs/CLAIMS.md, version 4), with what the earlier versions,
+// which counted them as claims, said.
+inline std::string section_checks(const std::vector<Claim>& claims) {
+  std::string o = "### Pipeline checks\n\n";
+  o += "True by construction (the S_d scaling fixes N/l^2 = N_1 / (25 d^3)) or by bookkeeping "
+       "(the energy balance of a steady run): they test the pipeline, not the paper, and are "
+       "not counted among its claims. A check passes, fails or cannot tell by the criterion "
+       "shown; the verdicts of the earlier versions, which counted them as claims, beside.\n\n";
+  std::vector<std::string> head = {"check (paper's words)", "family", "criterion", "measured",
+                                   "result"};
+  for (auto& h : version_columns(claims)) head.push_back(h);
+  Table t(head);
+  int n = 0;
+  for (const auto& c : claims) {
+    if (!c.check) continue;
+    std::vector<std::string> row = {c.sentence, c.family.empty() ? "both" : family_label(c.family),
+                                    c.criterion, c.measured,
+                                    c.verdict == Verdict::supported       ? "passes"
+                                    : c.verdict == Verdict::not_supported ? "fails"
+                                                                          : "cannot tell"};
+    add_earlier(row, c);
+    t.row(row);
+    ++n;
+  }
+  return n == 0 ? "" : o + t.str();
 }
 
 inline std::string section_claims(const std::vector<Claim>& claims) {
@@ -338,31 +370,6 @@ inline std::string section_claims(const std::vector<Claim>& claims) {
     t.row(row);
   }
   return o + t.str() + section_checks(claims);
-}
-
-inline std::string section_checks(const std::vector<Claim>& claims) {
-  std::string o = "### Pipeline checks\n\n";
-  o += "True by construction (the S_d scaling fixes N/l^2 = N_1 / (25 d^3)) or by bookkeeping "
-       "(the energy balance of a steady run): they test the pipeline, not the paper, and are "
-       "not counted among its claims. A check passes, fails or cannot tell by the criterion "
-       "shown; the verdicts of the earlier versions, which counted them as claims, beside.\n\n";
-  std::vector<std::string> head = {"check (paper's words)", "family", "criterion", "measured",
-                                   "result"};
-  for (auto& h : version_columns(claims)) head.push_back(h);
-  Table t(head);
-  int n = 0;
-  for (const auto& c : claims) {
-    if (!c.check) continue;
-    std::vector<std::string> row = {c.sentence, c.family.empty() ? "both" : family_label(c.family),
-                                    c.criterion, c.measured,
-                                    c.verdict == Verdict::supported       ? "passes"
-                                    : c.verdict == Verdict::not_supported ? "fails"
-                                                                          : "cannot tell"};
-    add_earlier(row, c);
-    t.row(row);
-    ++n;
-  }
-  return n == 0 ? "" : o + t.str();
 }
 
 inline std::string section_summary(const std::vector<Claim>& all) {
@@ -480,8 +487,9 @@ inline std::pair<std::string, double> run_window(const core::RunRecord& r) {
 }
 
 // Each S_d's steadiness, judged alone by the current criterion of the steady_state claim (the
-// mean drift over seeds, in a_0, inside the band kDriftBound at t95), beside its window and,
-// where a relaxation rule chose it, tau(d) and t_eq / tau.
+// mean drift over seeds, in a_0, inside the band kDriftBound and the halves' changes of I_d and
+// T*_tot inside kHalvesBound, at t95; claims/steadiness.h), with version 3's verdict, beside its
+// window and, where a relaxation rule chose it, tau(d) and t_eq / tau.
 inline std::string section_steadiness(const Study& s) {
   std::string o = "## Steadiness of each S_d\n\n";
   o += "The drift is the mean z_cm of the window's last quarter minus its first quarter's, in a_0, "

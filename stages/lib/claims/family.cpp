@@ -191,6 +191,15 @@ const char* omega_0_v4_source() {
              : "the mean over converged per-seed oscillator fits";
 }
 
+std::string floor_restitution(const Family& f) {
+  if (f.sds.empty()) return "no S_d";
+  bool equal = true;
+  for (const auto& sd : f.sds) equal = equal && sd.r_wall == sd.r;
+  const Sd& big = f.sds.front();
+  return std::string(equal ? "r_w = r_d at every d" : "r_w differs from r_d") +
+         " (d = " + fmt(big.d) + ": r = " + fmt(big.r) + ", r_w = " + fmt(big.r_wall) + ")";
+}
+
 const Family* find_family(const std::vector<Family>& families, const std::string& name) {
   for (const auto& f : families)
     if (f.name == name) return &f;

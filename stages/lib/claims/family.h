@@ -97,6 +97,10 @@ Family within(const Family& f, double d_min, double d_max);
 const Value& omega_0_v4(const Sd& sd);
 const char* omega_0_v4_source();
 
+// "r_w = r_d at every d (d = 2: r = 0.4899, r_w = 0.4899)": the floor's restitution against the
+// pairs', at the family's largest d (where the floor's free volume, ~ d, matters most).
+std::string floor_restitution(const Family& f);
+
 // The family of that name, or nullptr.
 const Family* find_family(const std::vector<Family>& families, const std::string& name);
 

@@ -18,7 +18,7 @@ namespace claims {
 Value value_of(const core::Quantity& q, std::size_t n_seeds, int blocks);
 Value value_of(const core::ValueErr& v, double dof);
 
-// FIELDS.h5 into sd: l, N, the profiles and the totals.
+// FIELDS.h5 into sd: l, N, the restitutions, the profiles and the totals.
 void add_fields(const core::FieldsRecord& f, Sd& sd);
 // LFO.h5 into sd: a_0, the oscillator's means over converged fits, the Welch peak, the drift
 // and the spectrum.

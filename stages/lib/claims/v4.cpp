@@ -198,13 +198,7 @@ void judge_id_rms(Claim& c, const Family& f, double lo, double hi, const Criteri
     c.measured += "; without d = 2: s/mean " + fmt(100 * rms_deviation(without2).value, 3) +
                   " %, (max - min)/mean " + fmt(100 * range_over_mean(without2), 3) + " %";
   // the floor's restitution, stated where the claim is judged
-  bool equal = !f.sds.empty();
-  for (const auto& sd : f.sds) equal = equal && sd.r_wall == sd.r;
-  if (!f.sds.empty())
-    c.measured += std::string("; floor restitution ") +
-                  (equal ? "r_w = r_d at every d" : "r_w differs from r_d") +
-                  " (d = " + fmt(f.sds.front().d) + ": r = " + fmt(f.sds.front().r) +
-                  ", r_w = " + fmt(f.sds.front().r_wall) + ")";
+  c.measured += "; floor restitution " + floor_restitution(f);
 }
 
 void judge_plateau(Claim& c, const Family& f, const Criteria& crit) {
