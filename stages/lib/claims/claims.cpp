@@ -1,178 +1,142 @@
-// From the study's numbers to the convergence distances and the claims' verdicts (criteria in
-// render/claims.h). No I/O.
-#pragma once
+#include "claims/claims.h"
+
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
-#include <map>
-#include <stdexcept>
-#include <string>
-#include <vector>
 
-#include "analysis/powerlaw_fit.h"
-#include "render/claims.h"
-#include "render/study.h"
+#include "analysis/statistics.h"
+#include "claims/family.h"
+#include "claims/series.h"
+#include "claims/steadiness.h"
+#include "claims/text.h"
+#include "claims/v4.h"
 
-namespace render {
+namespace claims {
 
-struct SdDistance {
-  double d = 0;
-  Distance phi, T;
-};
+namespace {
 
-// Distances of every S_d but the smallest from the smallest d's profiles (decreasing d).
-inline std::vector<SdDistance> convergence(const Family& f) {
-  std::vector<SdDistance> out;
-  if (f.sds.size() < 2) return out;
-  const Sd& ref = f.sds.back();
-  for (std::size_t i = 0; i + 1 < f.sds.size(); ++i) {
-    const Sd& s = f.sds[i];
-    const auto mask = dense_mask(s.phi, ref.phi);
-    out.push_back({s.d, profile_distance(s.phi, ref.phi), profile_distance(s.T, ref.T, &mask)});
+// A version-2 claim about the oscillator is inconclusive when the fit of some run did not
+// converge.
+void require_converged_fits(Claim& c, const Family& f) {
+  if (const auto u = converged_counts(f); !u.empty()) {
+    c.measured += "; oscillator fits not converged (converged / seeds): " + u;
+    c.verdict = Verdict::inconclusive;
   }
-  return out;
 }
 
-// The family without its S_d smaller than d_min.
-inline Family down_to(const Family& f, double d_min) {
-  Family out = f;
-  std::erase_if(out.sds, [&](const Sd& s) { return s.d < d_min; });
-  return out;
-}
-
-// The family without its S_d larger than d_max.
-inline Family down_to_max(const Family& f, double d_max) {
-  Family out = f;
-  std::erase_if(out.sds, [&](const Sd& s) { return s.d > d_max * (1 + 1e-12); });
-  return out;
-}
-
-// Each S_d's distance from its own continuum solution (CONTINUUM.h5), per converged mode.
-struct ContinuumDistance {
-  double d = 0;
-  std::string mode;
-  double T_floor = 0;
-  Distance phi, T;
-};
-inline std::vector<ContinuumDistance> continuum_distances(const Family& f) {
-  std::vector<ContinuumDistance> out;
-  for (const auto& s : f.sds)
-    for (const auto& m : s.continuum) {
-      if (!m.converged) continue;
-      const auto mask = dense_mask(s.phi, m.phi);
-      out.push_back({s.d, m.name, m.T_floor, profile_distance(s.phi, m.phi),
-                     profile_distance(s.T, m.T, &mask)});
-    }
-  return out;
-}
-
-// a_0 = C d^beta over the small diameters, as the fit stage wrote it in FIT.h5.
-inline const SmallDFit& small_d_fit(const Family& f) {
-  return f.fit.small_d;
-}
-
-// The small-d fit over d <= d_max: FIT.h5's when it is over that range; otherwise (the earlier
-// criteria's range, for the report's comparison) the same weighted fit of the S_d's a_0
-// (analysis::fit_power_law, as the fit stage does it).
-inline SmallDFit small_d_fit(const Family& f, double d_max) {
-  if (std::abs(f.fit.small_d.max - d_max) <= 1e-12 * d_max) return f.fit.small_d;
-  SmallDFit s;
-  s.max = d_max;
-  std::vector<double> a, e;
+// A version-3 claim about the oscillator is inconclusive where an S_d has no mean over
+// converged fits (fewer than two converged: lfo's min_converged_fits); the S_d's counts are in
+// the measured text wherever a fit did not converge.
+void require_oscillator_means(Claim& c, const Family& f) {
+  const std::string u = converged_counts(f);
+  std::string none;
   for (const auto& sd : f.sds)
-    if (sd.d <= d_max * (1 + 1e-12))
-      s.d.push_back(sd.d), a.push_back(sd.a_0.v), e.push_back(sd.a_0.err);
-  try {
-    const auto fit = analysis::fit_power_law(s.d, a, e);
-    s.ok = true;
-    s.C = fit.C;
-    s.beta = {fit.beta, fit.beta_err, static_cast<double>(fit.dof), fit.err_scale};
-  } catch (const std::invalid_argument& ex) {
-    s.why = ex.what();
+    if (!std::isfinite(sd.omega_0.v)) none += (none.empty() ? "" : ", ") + fmt(sd.d);
+  if (!u.empty()) c.measured += "; means over the converged fits (converged / seeds): " + u;
+  if (!none.empty()) {
+    c.measured += "; no mean at d = " + none;
+    c.verdict = Verdict::inconclusive;
   }
-  return s;
 }
 
-// The S_d of a family whose LFO peak was not resolved in every seed ("" if none).
-inline std::string unresolved_peaks(const Family& f) {
-  std::string s;
+// A version-1 claim about the LFO peaks is inconclusive when lfo did not resolve the peak of
+// every run.
+void require_resolved_peaks(Claim& c, const Family& f) {
+  if (const auto u = unresolved_peaks(f); !u.empty()) {
+    c.measured += "; peaks not resolved (runs resolved / seeds): " + u;
+    c.verdict = Verdict::inconclusive;
+  }
+}
+
+// A claim on how a quantity changes as d -> 0 (sign +1: rises, -1: falls): version 2 tests the
+// trend over every d (trend), version 1 the sign of (value at the smallest d) - (value at the
+// largest d).
+void judge_change(Claim& c, const std::vector<Point>& p, int sign, const Criteria& crit) {
+  if (crit.trends) {
+    const Trend t = trend(p, sign, crit);
+    c.value = t.slope;
+    c.verdict = t.verdict;
+    c.measured += (c.measured.empty() ? "" : "; ") + t.text;
+    return;
+  }
+  const auto ch = change_to_small_d(p);
+  c.value = ch.value;
+  c.verdict = sign_verdict(crit, ch.value, ch.err, sign, kSigmasV1);
+}
+
+std::string change_criterion(const std::string& q, int sign, const Criteria& crit) {
+  if (crit.trends)
+    return std::string(sign > 0 ? "rises" : "falls") + " as d -> 0: the log-log slope of " + q +
+           (sign > 0 ? " < 0" : " > 0") + " beyond " + tolerance_text(crit) +
+           (crit.fit_dof ? " (nu: the points' Welch-Satterthwaite dof while chi2/dof <= 1, else "
+                           "n - 2)"
+                         : " (nu = n - 2)") +
+           " and no step to a smaller d against the trend beyond " + tolerance_text(crit) +
+           " (supported); the slope beyond it the other way or such a "
+           "step (not supported); otherwise, or fewer than 3 diameters, inconclusive";
+  return sign_criterion(q + " at the smallest d minus " + q + " at the largest d", sign, crit);
+}
+
+// A claim that compares diameters cannot be judged in a family of one S_d (nor a claim across
+// the two families when one of them has one): inconclusive, saying why. The claims on each S_d
+// alone, the energy closure and steadiness, stand; so does the reason of a claim across
+// families in a study without both.
+void one_diameter_inconclusive(std::vector<Claim>& claims, const std::vector<Family>& families) {
+  const bool both = find_family(families, "dissipative") && find_family(families, "quasi_elastic");
+  for (auto& c : claims) {
+    if (c.id == "energy_closure" || c.id == "steady_state" || (c.family.empty() && !both)) continue;
+    std::string why;
+    for (const auto& f : families)
+      if (f.sds.size() < 2 && (c.family.empty() || c.family == f.name))
+        why += (why.empty() ? "" : "; ") + family_label(f.name) + " has " +
+               std::to_string(f.sds.size()) + " diameter" +
+               (f.sds.empty() ? "s" : " (d = " + fmt(f.sds.front().d) + ")");
+    if (why.empty()) continue;
+    c.measured = "needs at least two diameters: " + why;
+    c.value = std::numeric_limits<double>::quiet_NaN();
+    c.verdict = Verdict::inconclusive;
+  }
+}
+
+// The degrees of freedom of the small-d beta's error by version 4's rule: FIT.h5's where it
+// records them, else from the points of the fit (fit_error_dof).
+double beta_error_dof(const Family& f, const SmallDFit& s) {
+  if (std::isfinite(s.err_dof)) return s.err_dof;
+  std::vector<Point> p;
   for (const auto& sd : f.sds)
-    if (sd.peaks_resolved < sd.lfo_seeds)
-      s += (s.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
-           std::to_string(sd.peaks_resolved) + "/" + std::to_string(sd.lfo_seeds) + ")";
-  return s;
+    if (sd.d <= s.max * (1 + 1e-12)) p.push_back({sd.d, sd.a_0.v, sd.a_0.err, sd.a_0.dof});
+  return fit_error_dof(p);
 }
 
-inline std::string family_label(const std::string& f) {
-  return f == "quasi_elastic" ? "quasi-elastic" : f;
-}
+}  // namespace
 
-inline std::vector<Point> points(const Family& f, Value Sd::*q) {
-  std::vector<Point> p;
-  for (const auto& s : f.sds) p.push_back({s.d, (s.*q).v, (s.*q).err, (s.*q).dof});
-  return p;
-}
-
-inline std::string d_list(const Family& f) {
-  std::string s;
-  for (const auto& sd : f.sds) s += (s.empty() ? "" : ", ") + fmt(sd.d);
-  return s;
-}
-
-// ---- each claim ------------------------------------------------------------------------------
-// Every claim is make_claim(id, title, family, the paper's words, the criterion) plus its range
-// and the measurement: the text `measured`, the tested `value` and the `verdict`, all under one
-// version of the criteria (docs/CLAIMS.md).
-
-// The error a criterion uses: a fit's with its Birge ratio (version 2) or without (version 1).
-inline double err_of(const Value& v, const Criteria& c) {
-  return c.birge ? v.err : v.err / v.err_scale;
-}
-
-inline std::string all_d(const Family& f) {
-  return "all d (" + d_list(f) + ")";
-}
-
-// The degrees of freedom of a profile's errors: the seeds coarsegrain reduced, less one.
-inline double profile_dof(const Sd& s) {
-  return static_cast<double>(s.fields_seeds) - 1;
-}
-
-// Distances of every S_d of the range from the range's smallest d (decreasing d); each
-// distance's dof is that of the fewer seeds of the two profiles.
-inline std::vector<Point> distance_points(const Family& f, bool of_phi) {
-  std::vector<Point> p;
-  if (f.sds.empty()) return p;
-  const double ref_dof = profile_dof(f.sds.back());
-  for (const auto& x : convergence(f)) {
-    const auto& sd =
-        *std::find_if(f.sds.begin(), f.sds.end(), [&](const Sd& s) { return s.d == x.d; });
-    const Distance& dist = of_phi ? x.phi : x.T;
-    p.push_back({x.d, dist.l2, dist.l2_err, std::min(ref_dof, profile_dof(sd))});
-  }
-  return p;
-}
-
-inline std::string distance_text(const std::vector<Point>& p) {
-  std::string m;
-  for (const auto& x : p) m += " " + pm(x.value, x.err, 3) + " (d=" + fmt(x.d) + ")";
-  return m;
-}
-
-inline Claim claim_convergence(const Family& whole, const Criteria& crit) {
+Claim claim_convergence(const Family& whole, const Criteria& crit) {
   const Family f = std::isfinite(crit.converge_d) ? down_to_max(whole, crit.converge_d) : whole;
   Claim c = make_claim(
       "profiles_converge", "profiles converge as d -> 0", whole.name,
       "\"Macroscopic fields are seen to converge in the limit d -> 0\" (Fig. 2; conclusions: "
       "\"seen to converge to a limit macroscopic state as d -> 0\"; \"only for small d the "
       "conserved fields converge\")",
-      "noise-corrected relative L2 distance of <phi(z)> and of <T*(z)> (where phi >= " +
-          fmt(kPhiMinForT) + ") from the smallest d's profile never grows by more than " +
-          tolerance_text(crit) +
-          " of the step's combined error from one d to the next smaller one (needs >= 3 "
-          "diameters)");
+      crit.successive
+          ? "the noise-corrected relative L2 distances D between neighbouring S_d of <phi(z)> "
+            "and of <T*(z)> (where phi >= " +
+                fmt(kPhiMinForT) +
+                "): their rate p of D ~ d^p > 0 beyond t95(nu) err in both fields (supported: "
+                "the distances shrink geometrically, the profiles have a limit); < 0 beyond it "
+                "in either (not supported); otherwise, fewer than two pairs or a distance within "
+                "the noise, inconclusive"
+          : "noise-corrected relative L2 distance of <phi(z)> and of <T*(z)> (where phi >= " +
+                fmt(kPhiMinForT) + ") from the smallest d's profile never grows by more than " +
+                tolerance_text(crit) +
+                " of the step's combined error from one d to the next smaller one (needs >= 3 "
+                "diameters)");
   c.range = std::isfinite(crit.converge_d) ? "d <= " + fmt(crit.converge_d) + " (" + d_list(f) + ")"
                                            : all_d(f);
+  if (crit.successive) {
+    judge_successive(c, f, crit);
+    return c;
+  }
   const auto pp = distance_points(f, true), pt = distance_points(f, false);
   std::string wp, wt;
   const Verdict vp = converges(pp, crit, &wp), vt = converges(pt, crit, &wt);
@@ -190,28 +154,30 @@ inline Claim claim_convergence(const Family& whole, const Criteria& crit) {
   return c;
 }
 
-// The common reference of the two families: the larger of their smallest d, if both have it.
-inline double shared_reference(const Family* diss, const Family* qe) {
-  if (!diss || !qe || diss->sds.empty() || qe->sds.empty()) return 0;
-  const double ref = std::max(diss->sds.back().d, qe->sds.back().d);
-  const auto has = [&](const Family* f) {
-    return std::any_of(f->sds.begin(), f->sds.end(), [&](const Sd& s) { return s.d == ref; });
-  };
-  return has(diss) && has(qe) ? ref : 0;
-}
-
-inline Claim claim_qe_faster(const Family* diss, const Family* qe, const Criteria& crit) {
+Claim claim_qe_faster(const Family* diss, const Family* qe, const Criteria& crit) {
   Claim c = make_claim(
       "quasi_elastic_converges_faster",
       "quasi-elastic profiles converge faster than dissipative ones", "",
       "\"quasi-elastic systems show a much higher agreement as d is varied\"; \"the convergence "
       "considerably faster for lower energy dissipation\"",
-      "at every d the two families share, both measured from the smallest d they share (same "
-      "reference d), the quasi-elastic (noise-corrected) relative L2 distances of phi and T* are "
-      "below the dissipative ones (supported); above them by more than " +
-          tolerance_text(crit) +
-          " of the combined error at some d (not supported); otherwise inconclusive");
+      crit.successive
+          ? "the path length of each family's profiles over the d both share (the sum of the "
+            "noise-corrected distances between neighbouring S_d), for phi and T*: dissipative "
+            "minus quasi-elastic > 0 beyond t95(nu) err in both fields (supported); < 0 beyond "
+            "it in either (not supported); otherwise inconclusive"
+          : "at every d the two families share, both measured from the smallest d they share "
+            "(same reference d), the quasi-elastic (noise-corrected) relative L2 distances of "
+            "phi and T* are below the dissipative ones (supported); above them by more than " +
+                tolerance_text(crit) +
+                " of the combined error at some d (not supported); otherwise inconclusive");
   c.range = "every d both families share";
+  if (crit.successive) {
+    if (diss && qe)
+      judge_path_length(c, *diss, *qe, crit);
+    else
+      c.measured = "needs both families";
+    return c;
+  }
   const double ref = shared_reference(diss, qe);
   if (ref == 0) {
     c.measured = "needs a smallest d that both families share";
@@ -252,7 +218,7 @@ inline Claim claim_qe_faster(const Family* diss, const Family* qe, const Criteri
   return c;
 }
 
-inline Claim claim_id_variation(const Family& f, bool dissipative, const Criteria& crit) {
+Claim claim_id_variation(const Family& f, bool dissipative, const Criteria& crit) {
   const double lo = dissipative ? kIdVariationDissLo : kIdVariationQeLo;
   const double hi = dissipative ? kIdVariationDissHi : kIdVariationQeHi;
   Claim c = make_claim(
@@ -261,9 +227,22 @@ inline Claim claim_id_variation(const Family& f, bool dissipative, const Criteri
       dissipative
           ? "\"In dissipative systems deviations are of the order of ~20%\" (I_d/d, Fig. 3a)"
           : "\"while in quasi-elastic systems it is only ~5%\" (I_d/d, Fig. 3a)",
-      "(max - min) / mean of I_d/d in [" + fmt(100 * lo) + " %, " + fmt(100 * hi) +
-          " %] (supported), outside by more than " + tolerance_text(crit) + " (not supported)");
+      crit.rms_variation
+          ? "the deviation of I_d/d from d-invariance, s / mean over d (the rms deviation): its "
+            "t95 interval " +
+                (lo > 0 ? "in [" + fmt(100 * lo) + " %, " + fmt(100 * hi) + " %]"
+                        : "at most " + fmt(100 * hi) + " %") +
+                " (supported), wholly outside (not supported), otherwise inconclusive; beside: "
+                "(max - min) / mean, and both without d = 2; the floor's restitution r_w = r_d"
+          : "(max - min) / mean of I_d/d in [" + fmt(100 * lo) + " %, " + fmt(100 * hi) +
+                " %] (supported), outside by more than " + tolerance_text(crit) +
+                " (not supported)");
   c.range = all_d(f);
+  if (crit.rms_variation) {
+    // "at most": a spread cannot be negative, its lower bound 0 is not tested
+    judge_id_rms(c, f, lo > 0 ? lo : -std::numeric_limits<double>::infinity(), hi, crit);
+    return c;
+  }
   const auto v = variation(points(f, &Sd::I_d_over_d));
   c.value = v.value;
   c.measured = pm(100 * v.value, 100 * v.err, 3) + " % (max at d = " + fmt(v.d_max) +
@@ -272,36 +251,51 @@ inline Claim claim_id_variation(const Family& f, bool dissipative, const Criteri
   return c;
 }
 
-inline Claim claim_variation_order(const Family* diss, const Family* qe, const Criteria& crit) {
-  Claim c =
-      make_claim("I_d_over_d_variation_smaller_quasi_elastic",
-                 "I_d/d varies less in the quasi-elastic family", "",
-                 "\"The improvement for higher r suggests that the deviations stem from neglecting "
-                 "higher order epsilon dependencies\" (I_d/d varies less for quasi-elastic)",
-                 sign_criterion("variation(dissipative) - variation(quasi-elastic)", +1, crit));
+Claim claim_variation_order(const Family* diss, const Family* qe, const Criteria& crit) {
+  Claim c = make_claim(
+      "I_d_over_d_variation_smaller_quasi_elastic", "I_d/d varies less in the quasi-elastic family",
+      "",
+      "\"The improvement for higher r suggests that the deviations stem from neglecting "
+      "higher order epsilon dependencies\" (I_d/d varies less for quasi-elastic)",
+      sign_criterion(crit.rms_variation ? "s/mean(dissipative) - s/mean(quasi-elastic) of I_d/d"
+                                        : "variation(dissipative) - variation(quasi-elastic)",
+                     +1, crit));
   c.range = "all d of each family";
   if (!diss || !qe) {
     c.measured = "needs both families";
     return c;
   }
-  const auto a = variation(points(*diss, &Sd::I_d_over_d));
-  const auto b = variation(points(*qe, &Sd::I_d_over_d));
+  // version 4: the rms deviations s / mean; earlier: (max - min) / mean
+  const auto statistic = [&](const Family& f) -> Point {
+    const auto p = points(f, &Sd::I_d_over_d);
+    if (crit.rms_variation) return rms_deviation(p);
+    const Variation v = variation(p);
+    return {0, v.value, v.err, v.dof};
+  };
+  const Point a = statistic(*diss), b = statistic(*qe);
   c.value = a.value - b.value;
-  c.measured = "dissipative " + pm(100 * a.value, 100 * a.err, 3) + " %, quasi-elastic " +
+  c.measured = std::string(crit.rms_variation ? "s/mean: " : "") + "dissipative " +
+               pm(100 * a.value, 100 * a.err, 3) + " %, quasi-elastic " +
                pm(100 * b.value, 100 * b.err, 3) + " %";
   const double e[2] = {a.err, b.err}, n[2] = {a.dof, b.dof};
   const double k = a.dof >= 1 && b.dof >= 1 ? tolerance(crit, analysis::combined_dof(e, n))
                                             : tolerance(crit, NAN);
-  c.verdict = sign_verdict(c.value, std::hypot(a.err, b.err), +1, k);
+  c.verdict = sign_verdict(crit, c.value, std::hypot(a.err, b.err), +1, k);
   return c;
 }
 
-inline Claim claim_beta(const Family& f, const Criteria& crit) {
+Claim claim_beta(const Family& f, const Criteria& crit) {
   Claim c = make_claim(
       "a0_sqrt_d", "a_0 ~ d^(1/2) at small d", f.name,
       "\"a_0 ... is seen to be proportional to d^(1/2)\"; \"for d small enough, the "
       "behaviour of a_0(d) is consistent with a sqrt(N) law\" (Fig. 4a)",
-      crit.bounded
+      crit.equivalence
+          ? "free fit a_0 = C d^beta (Birge-scaled error; nu: the a_0 errors' Welch-"
+            "Satterthwaite dof while chi2/dof <= 1, else n - 2): the t95 interval beta +- "
+            "t95(nu) beta_err inside " +
+                fmt(kBetaExpected) + " +- " + fmt(kBetaBound) +
+                " (supported); wholly outside it (not supported); otherwise inconclusive"
+      : crit.bounded
           ? "free fit a_0 = C d^beta (Birge-scaled error, nu = n - 2): the t95 interval beta +- "
             "t95(nu) beta_err inside " +
                 fmt(kBetaExpected) + " +- " + fmt(kBetaBound) +
@@ -322,74 +316,27 @@ inline Claim claim_beta(const Family& f, const Criteria& crit) {
   c.measured += " (" + fmt((s.beta.v - kBetaExpected) / err, 2) + " sigma from 1/2; chi2/dof " +
                 fmt(s.beta.err_scale * s.beta.err_scale, 3) +
                 " or less); all d: beta = " + pm(f.fit.beta.v, err_of(f.fit.beta, crit), 3);
-  const double k = tolerance(crit, s.beta.dof);
-  c.verdict = crit.bounded ? bounded_verdict(s.beta.v - kBetaExpected, err, k, kBetaBound)
+  const double dof = crit.fit_dof ? beta_error_dof(f, s) : s.beta.dof;
+  const double k = tolerance(crit, dof);
+  c.verdict = crit.bounded ? band_verdict(crit, s.beta.v - kBetaExpected, err, k, kBetaBound)
                            : consistent_with(s.beta.v, err, kBetaExpected, k);
+  if (crit.fit_dof) c.measured += "; nu = " + fmt(dof, 3);
   if (crit.bounded) c.measured += "; t95 interval +- " + fmt(k * err, 3);
   return c;
 }
 
-// The log-log slope of the Welch peak's omega_peak against d (Birge-scaled, dof n - 2); NaN when
-// it cannot be fitted.
-inline Value peak_slope(const Family& f) {
-  std::vector<double> d, w, e;
-  for (const auto& s : f.sds)
-    d.push_back(s.d), w.push_back(s.omega_peak.v), e.push_back(s.omega_peak.err);
-  try {
-    const auto fit = analysis::fit_power_law(d, w, e);
-    return {fit.beta, fit.beta_err, static_cast<double>(fit.dof), fit.err_scale};
-  } catch (const std::invalid_argument&) {
-    return {NAN, NAN, NAN, 1};
-  }
-}
-
-// A version-2 claim about the oscillator is inconclusive when the fit of some run did not
-// converge.
-inline void require_converged_fits(Claim& c, const Family& f) {
-  std::string u;
-  for (const auto& sd : f.sds)
-    if (sd.fits_converged < sd.lfo_seeds)
-      u += (u.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
-           std::to_string(sd.fits_converged) + "/" + std::to_string(sd.lfo_seeds) + ")";
-  if (!u.empty()) {
-    c.measured += "; oscillator fits not converged (converged / seeds): " + u;
-    c.verdict = Verdict::inconclusive;
-  }
-}
-
-// A version-3 claim about the oscillator is inconclusive where an S_d has no mean over
-// converged fits (fewer than two converged: lfo's min_converged_fits); the S_d's counts are in
-// the measured text wherever a fit did not converge.
-inline void require_oscillator_means(Claim& c, const Family& f) {
-  std::string u, none;
-  for (const auto& sd : f.sds) {
-    if (sd.fits_converged < sd.lfo_seeds)
-      u += (u.empty() ? "" : ", ") + std::string("d = ") + fmt(sd.d) + " (" +
-           std::to_string(sd.fits_converged) + "/" + std::to_string(sd.lfo_seeds) + ")";
-    if (!std::isfinite(sd.omega_0.v)) none += (none.empty() ? "" : ", ") + fmt(sd.d);
-  }
-  if (!u.empty()) c.measured += "; means over the converged fits (converged / seeds): " + u;
-  if (!none.empty()) {
-    c.measured += "; no mean at d = " + none;
-    c.verdict = Verdict::inconclusive;
-  }
-}
-
-// A version-1 claim about the LFO peaks is inconclusive when lfo did not resolve the peak of
-// every run.
-inline void require_resolved_peaks(Claim& c, const Family& f) {
-  if (const auto u = unresolved_peaks(f); !u.empty()) {
-    c.measured += "; peaks not resolved (runs resolved / seeds): " + u;
-    c.verdict = Verdict::inconclusive;
-  }
-}
-
-inline Claim claim_omega(const Family& f, const Criteria& crit) {
+Claim claim_omega(const Family& f, const Criteria& crit) {
   Claim c = make_claim(
       "omega0_constant", "omega_0 independent of d", f.name,
       "\"the characteristic frequency omega_0 ... shows a roughly constant behaviour with "
       "d\" (Fig. 4b)",
-      crit.bounded
+      crit.omega_band
+          ? "every S_d of the paper's range: ln(omega_0 / omega_bar) (omega_bar the geometric "
+            "mean over them) with its t95 interval inside +-" +
+                fmt(kOmegaLevelBound, 3) +
+                " (supported, every S_d); some S_d wholly outside (not supported); otherwise, or "
+                "an S_d without omega_0, inconclusive; chi2/dof about the weighted mean beside"
+      : crit.bounded
           ? "log-log slope of omega_0 (the means over converged oscillator fits) vs d: "
             "its t95 interval inside +-" +
                 fmt(kOmegaSlopeBound) +
@@ -400,6 +347,10 @@ inline Claim claim_omega(const Family& f, const Criteria& crit) {
                                  : "; inconclusive when lfo did not resolve the LFO peak "
                                    "of every run"));
   c.range = all_d(f);
+  if (crit.omega_band) {
+    judge_omega_band(c, f, crit);
+    return c;
+  }
   // Version 2: the oscillator's omega_0 (FIT.h5); version 1: the Welch peak's, fitted here as
   // the fit stage fits omega_0.
   const Value slope = crit.oscillator ? f.fit.omega_slope : peak_slope(f);
@@ -428,17 +379,23 @@ inline Claim claim_omega(const Family& f, const Criteria& crit) {
   return c;
 }
 
-inline Claim claim_decades(const Family& f, const Criteria& crit) {
+Claim claim_decades(const Family& f, const Criteria& crit) {
   Claim c = make_claim(
       "N_per_area_four_decades", "N/l^2 spans more than four decades", f.name,
       "\"equivalent systems with a difference of more than four orders of magnitude in "
       "N/l^2\"",
       "log10(max N/l^2 / min N/l^2) over the family's S_d > " + fmt(kDecadesNl2) +
-          (crit.bounded ? " (supported); at most that while the scaling N/l^2 ~ d^-3 over the "
-                          "study's diameters, 3 log10(d_max / d_min), reaches it (not supported); "
-                          "inconclusive when the study's diameters cannot reach it by construction"
-                        : ""));
+          (crit.pipeline_checks
+               ? " (passes); at most that while the scaling N/l^2 ~ d^-3 over the study's "
+                 "diameters, 3 log10(d_max / d_min), reaches it (fails); cannot tell when the "
+                 "study's diameters cannot reach it by construction"
+           : crit.bounded
+               ? " (supported); at most that while the scaling N/l^2 ~ d^-3 over the "
+                 "study's diameters, 3 log10(d_max / d_min), reaches it (not supported); "
+                 "inconclusive when the study's diameters cannot reach it by construction"
+               : ""));
   c.range = all_d(f);
+  c.check = crit.pipeline_checks;  // true by construction (version 4)
   double lo = 1e300, hi = 0;
   for (const auto& s : f.sds) {
     lo = std::min(lo, s.n_per_area());
@@ -457,11 +414,20 @@ inline Claim claim_decades(const Family& f, const Criteria& crit) {
   return c;
 }
 
-inline Claim claim_steady(const Family& f, const Criteria& crit) {
+Claim claim_steady(const Family& f, const Criteria& crit) {
   Claim c = make_claim(
       "steady_state", "runs are steady (no z_cm drift)", f.name,
       "\"In steady states ...\" (every profile and LFO of the paper is of a steady state)",
-      crit.bounded
+      crit.halves
+          ? "for every S_d: (a) the drift (mean z_cm of the window's last quarter minus its "
+            "first quarter's, over seeds, in a_0) with its t95 interval inside +-" +
+                fmt(kDriftBound) +
+                " a_0, (b) the change of I_d and of T*_tot between the window's halves, "
+                "relative, with its t95 interval inside +-" +
+                fmt(100 * kHalvesBound) +
+                " % (supported: (a) and (b) at every S_d); some part wholly outside its band at "
+                "some S_d (not supported); otherwise, or without the halves, inconclusive"
+      : crit.bounded
           ? "for every S_d, the drift (mean z_cm of the window's last quarter minus its first "
             "quarter's, over seeds, in a_0): the upper end |drift| + t95(nu) err of its "
             "interval below " +
@@ -472,6 +438,10 @@ inline Claim claim_steady(const Family& f, const Criteria& crit) {
             "quarter's, over seeds, in a_0) is within " +
                 fmt(kDriftMax) + " a_0 of zero or within " + tolerance_text(crit) + " of it");
   c.range = all_d(f);
+  if (crit.halves) {
+    judge_steady_halves(c, f, crit);
+    return c;
+  }
   const Sd* worst = nullptr;
   bool all = true, any_drift = false;
   double top = 0;  // the largest upper end of an interval (version 3)
@@ -505,15 +475,26 @@ inline Claim claim_steady(const Family& f, const Criteria& crit) {
 
 // Beyond the paper: the phi distance of each S_d from its continuum solution
 // (floor-temperature mode) keeps falling as d -> 0 (the test of the Fig. 6 convergence claims).
-inline Claim claim_approaches_continuum(const Family& f, const Criteria& crit) {
-  Claim c =
-      make_claim("approaches_continuum", "profiles approach the continuum solution", f.name,
-                 "(beyond the paper) the profiles tend to the solution of the hydrodynamic "
-                 "equations (the paper's eqs. 3) as d -> 0",
-                 "the L2 distance of <phi(z)> from the continuum solution (measured floor T) does "
-                 "not grow by more than " +
-                     tolerance_text(crit) + " at any step towards smaller d");
+Claim claim_approaches_continuum(const Family& f, const Criteria& crit) {
+  Claim c = make_claim(
+      "approaches_continuum", "profiles approach the continuum solution", f.name,
+      "(beyond the paper) the profiles tend to the solution of the hydrodynamic "
+      "equations (the paper's eqs. 3) as d -> 0",
+      crit.plateau ? "the model error: the L2 distance D of <phi(z)> from the continuum "
+                     "solution (measured floor T), its level and spread over d, and the slope "
+                     "of ln D vs ln d with the scatter's error (nu = n - 2): > 0 beyond t95 "
+                     "err (supported); < 0 beyond it, or its t95 interval inside +-" +
+                         fmt(kPlateauSlopeBound) +
+                         " (a plateau) (not supported); otherwise, or fewer than 3 d, "
+                         "inconclusive"
+                   : "the L2 distance of <phi(z)> from the continuum solution (measured floor "
+                     "T) does not grow by more than " +
+                         tolerance_text(crit) + " at any step towards smaller d");
   c.range = "all d with a converged continuum solution";
+  if (crit.plateau) {
+    judge_plateau(c, f, crit);
+    return c;
+  }
   std::vector<Point> p;
   for (const auto& x : continuum_distances(f)) {
     if (x.mode != "floor_T") continue;
@@ -533,14 +514,19 @@ inline Claim claim_approaches_continuum(const Family& f, const Criteria& crit) {
   return c;
 }
 
-inline Claim claim_closure(const Family& f, const Criteria& crit) {
-  Claim c =
-      make_claim("energy_closure", "energy closure J_in = I_d", f.name,
-                 "\"In steady states the injected energy is equal to the total dissipated energy\" "
-                 "(eq. 7: J_in = I_d)",
-                 "largest |J_in - I_d| / I_d over the S_d <= " + fmt(100 * kClosureMax) +
-                     " % (not supported when above by more than " + tolerance_text(crit) + ")");
+Claim claim_closure(const Family& f, const Criteria& crit) {
+  Claim c = make_claim(
+      "energy_closure", "energy closure J_in = I_d", f.name,
+      "\"In steady states the injected energy is equal to the total dissipated energy\" "
+      "(eq. 7: J_in = I_d)",
+      crit.equivalence
+          ? "|J_in - I_d| / I_d of every S_d with its t95 interval at most " +
+                fmt(100 * kClosureMax) +
+                " % (passes); some S_d's wholly above (fails); otherwise inconclusive"
+          : "largest |J_in - I_d| / I_d over the S_d <= " + fmt(100 * kClosureMax) +
+                " % (not supported when above by more than " + tolerance_text(crit) + ")");
   c.range = all_d(f);
+  c.check = crit.pipeline_checks;  // the energy bookkeeping of a steady run (version 4)
   const Sd* worst = nullptr;
   for (const auto& s : f.sds)
     if (!worst || s.closure.v > worst->closure.v) worst = &s;
@@ -548,39 +534,21 @@ inline Claim claim_closure(const Family& f, const Criteria& crit) {
   c.value = worst->closure.v;
   c.measured =
       pm(100 * worst->closure.v, 100 * worst->closure.err, 3) + " % at d = " + fmt(worst->d);
+  if (crit.equivalence) {  // every S_d's interval at most kClosureMax (a closure is >= 0)
+    std::vector<Verdict> v;
+    for (const auto& s : f.sds)
+      v.push_back(interval_verdict(s.closure.v, s.closure.err,
+                                   -std::numeric_limits<double>::infinity(), kClosureMax,
+                                   tolerance(crit, s.closure.dof)));
+    c.verdict = all_of(v);
+    return c;
+  }
   c.verdict = inside(worst->closure.v, worst->closure.err, 0, kClosureMax,
                      tolerance(crit, worst->closure.dof));
   return c;
 }
 
-// A claim on how a quantity changes as d -> 0 (sign +1: rises, -1: falls): version 2 tests the
-// trend over every d (trend), version 1 the sign of (value at the smallest d) - (value at the
-// largest d).
-inline void judge_change(Claim& c, const std::vector<Point>& p, int sign, const Criteria& crit) {
-  if (crit.trends) {
-    const Trend t = trend(p, sign, crit);
-    c.value = t.slope;
-    c.verdict = t.verdict;
-    c.measured += (c.measured.empty() ? "" : "; ") + t.text;
-    return;
-  }
-  const auto ch = change_to_small_d(p);
-  c.value = ch.value;
-  c.verdict = sign_verdict(ch.value, ch.err, sign, kSigmasV1);
-}
-
-inline std::string change_criterion(const std::string& q, int sign, const Criteria& crit) {
-  if (crit.trends)
-    return std::string(sign > 0 ? "rises" : "falls") + " as d -> 0: the log-log slope of " + q +
-           (sign > 0 ? " < 0" : " > 0") + " beyond " + tolerance_text(crit) +
-           " (nu = n - 2) and no step to a smaller d against the trend beyond " +
-           tolerance_text(crit) +
-           " (supported); the slope beyond it the other way or such a "
-           "step (not supported); otherwise, or fewer than 3 diameters, inconclusive";
-  return sign_criterion(q + " at the smallest d minus " + q + " at the largest d", sign, crit);
-}
-
-inline Claim claim_peaks_sharpen(const Family& f, const Criteria& crit) {
+Claim claim_peaks_sharpen(const Family& f, const Criteria& crit) {
   Claim c =
       make_claim("lfo_peaks_sharpen", "LFO peaks sharpen as d -> 0", f.name,
                  "\"z_cm(t) is seen to become ... closer to a harmonic oscillation with a clearly "
@@ -602,7 +570,7 @@ inline Claim claim_peaks_sharpen(const Family& f, const Criteria& crit) {
   return c;
 }
 
-inline Claim claim_T_rises(const Family& f, const Criteria& crit) {
+Claim claim_T_rises(const Family& f, const Criteria& crit) {
   Claim c =
       make_claim("T_tot_rises", "T*_tot rises as d -> 0", f.name,
                  "\"<T*(z)> presents a twofold increase accompanied by a rising total temperature "
@@ -616,7 +584,7 @@ inline Claim claim_T_rises(const Family& f, const Criteria& crit) {
   return c;
 }
 
-inline Claim claim_phi_max_decreases(const Family& f, const Criteria& crit) {
+Claim claim_phi_max_decreases(const Family& f, const Criteria& crit) {
   Claim c = make_claim("phi_max_decreases", "max phi decreases as d -> 0", f.name,
                        "\"the maximum of <phi(z)> also decreases slightly as d -> 0\" (Fig. 2)",
                        change_criterion("max phi", -1, crit));
@@ -632,73 +600,46 @@ inline Claim claim_phi_max_decreases(const Family& f, const Criteria& crit) {
   return c;
 }
 
-inline const Family* find_family(const Study& s, const std::string& name) {
-  for (const auto& f : s.families)
-    if (f.name == name) return &f;
-  return nullptr;
-}
-
-// A claim that compares diameters cannot be judged in a family of one S_d (nor a claim across
-// the two families when one of them has one): inconclusive, saying why. The claims on each S_d
-// alone, the energy closure and steadiness, stand; so does the reason of a claim across
-// families in a study without both.
-inline void one_diameter_inconclusive(std::vector<Claim>& claims, const Study& s) {
-  const bool both = find_family(s, "dissipative") && find_family(s, "quasi_elastic");
-  for (auto& c : claims) {
-    if (c.id == "energy_closure" || c.id == "steady_state" || (c.family.empty() && !both)) continue;
-    std::string why;
-    for (const auto& f : s.families)
-      if (f.sds.size() < 2 && (c.family.empty() || c.family == f.name))
-        why += (why.empty() ? "" : "; ") + family_label(f.name) + " has " +
-               std::to_string(f.sds.size()) + " diameter" +
-               (f.sds.empty() ? "s" : " (d = " + fmt(f.sds.front().d) + ")");
-    if (why.empty()) continue;
-    c.measured = "needs at least two diameters: " + why;
-    c.value = std::numeric_limits<double>::quiet_NaN();
-    c.verdict = Verdict::inconclusive;
-  }
-}
-
 // Every claim under one version of the criteria, in the order of the report. Families other
 // than the two of the paper get the per-family claims with the quasi-elastic band for I_d/d
 // only when named quasi_elastic.
-inline std::vector<Claim> evaluate_claims(const Study& s, const Criteria& crit) {
+std::vector<Claim> evaluate_claims(const std::vector<Family>& families, const Criteria& crit) {
   std::vector<Claim> out;
-  const Family* diss = find_family(s, "dissipative");
-  const Family* qe = find_family(s, "quasi_elastic");
-  for (const auto& f : s.families) out.push_back(claim_convergence(f, crit));
+  const Family* diss = find_family(families, "dissipative");
+  const Family* qe = find_family(families, "quasi_elastic");
+  for (const auto& f : families) out.push_back(claim_convergence(f, crit));
   out.push_back(claim_qe_faster(diss, qe, crit));
-  for (const auto& f : s.families)
+  for (const auto& f : families)
     if (f.name == "dissipative" || f.name == "quasi_elastic")
       out.push_back(claim_id_variation(f, f.name == "dissipative", crit));
   out.push_back(claim_variation_order(diss, qe, crit));
   if (diss) out.push_back(claim_T_rises(*diss, crit));
   if (diss) out.push_back(claim_phi_max_decreases(*diss, crit));
-  for (const auto& f : s.families) out.push_back(claim_beta(f, crit));
-  for (const auto& f : s.families) out.push_back(claim_omega(f, crit));
-  for (const auto& f : s.families) out.push_back(claim_peaks_sharpen(f, crit));
-  for (const auto& f : s.families) out.push_back(claim_decades(f, crit));
-  for (const auto& f : s.families) out.push_back(claim_closure(f, crit));
-  for (const auto& f : s.families) out.push_back(claim_steady(f, crit));
-  for (const auto& f : s.families)  // only where the study ran the continuum stage
+  for (const auto& f : families) out.push_back(claim_beta(f, crit));
+  for (const auto& f : families) out.push_back(claim_omega(f, crit));
+  for (const auto& f : families) out.push_back(claim_peaks_sharpen(f, crit));
+  for (const auto& f : families) out.push_back(claim_decades(f, crit));
+  for (const auto& f : families) out.push_back(claim_closure(f, crit));
+  for (const auto& f : families) out.push_back(claim_steady(f, crit));
+  for (const auto& f : families)  // only where the study ran the continuum stage
     if (std::any_of(f.sds.begin(), f.sds.end(), [](const Sd& x) { return !x.continuum.empty(); }))
       out.push_back(claim_approaches_continuum(f, crit));
-  one_diameter_inconclusive(out, s);
+  one_diameter_inconclusive(out, families);
   return out;
 }
 
 // The claims under the current criteria (the last of kCriteria), each with the verdicts of the
 // earlier versions beside (Claim::earlier).
-inline std::vector<Claim> evaluate_claims(const Study& s) {
+std::vector<Claim> evaluate_claims(const std::vector<Family>& families) {
   constexpr std::size_t n = std::size(kCriteria);
   static_assert(kCriteria[n - 1].version == kCurrentVersion);
-  auto now = evaluate_claims(s, kCriteria[n - 1]);
+  auto now = evaluate_claims(families, kCriteria[n - 1]);
   for (std::size_t v = 0; v + 1 < n; ++v) {
-    const auto before = evaluate_claims(s, kCriteria[v]);
+    const auto before = evaluate_claims(families, kCriteria[v]);
     for (std::size_t i = 0; i < now.size(); ++i)
       now[i].earlier.push_back({before[i].verdict, before[i].value});
   }
   return now;
 }
 
-}  // namespace render
+}  // namespace claims
