@@ -61,6 +61,65 @@ struct FieldTotals {
   int blocks = 0;  // profile blocks over all seeds
 };
 
+// The totals I_d, J_in and T*_tot over the first and the second half of each seed's measurement
+// window (analysis/fields.h; docs/PHYSICS.md section 4, "Steadiness by halves"). first and
+// second follow the whole window's rule (pooled over the seeds' halves, err = max(err_seeds,
+// err_blocks)); change = second - first, with the same rule applied to the per-seed changes
+// and to a blocked jackknife of the difference. change_dof: the degrees of freedom of
+// change.err (seeds - 1 when err_seeds sets it, else the number of jackknife bins - 1 at the
+// binning level that set err_blocks). In FIELDS.h5: attributes totals/<X>_first, <X>_second,
+// <X>_change (each with _err, _err_seeds, _err_blocks) and <X>_change_dof, X = I_d, J_in, T_tot.
+struct HalvesTotal {
+  Quantity first, second, change;  // units of the whole-window total
+  double change_dof = 0;
+};
+
+struct FieldHalves {
+  bool present = false;  // false: read from a FIELDS.h5 written before the halves existed
+  HalvesTotal I_d;       // [m_1 g d_1 / (d_1^2 sqrt(d_1/g))], as FieldTotals::I_d
+  HalvesTotal J_in;      // as FieldTotals::J_in
+  HalvesTotal T_tot;     // [g d_1], as FieldTotals::T_tot (halves by profile block)
+};
+
+// The LFO frequency's theory from the measured profile, for one gas/bed split rule
+// (analysis/frequency_theory.h; docs/PHYSICS.md section 4, "The frequency's theory"). The gas is
+// the material below the split height z_b, the bed (the paper's solid region) everything above
+// it; the gas layer's height is h = z_b (above the floor's mean height z = 0). Every Quantity
+// follows the error rule of the profiles (per-seed evaluation and a blocked jackknife). In
+// FIELDS.h5: group frequency_theory, one entry per rule in each dataset named as the member
+// (with _err, _err_seeds, _err_blocks twins), attribute rules (the names).
+struct SplitTheory {
+  std::string rule;     // "phi_half", "phi_three_quarters" or "steepest_rise"
+  double fraction = 0;  // threshold / phi_max for the threshold rules, 0 for steepest_rise
+  int found = 0;        // 1 if the pooled profile has such a split; else the values are NaN
+  // [d_1] the split height, = the gas layer's height h
+  Quantity z_b;
+  // [m_1 / d_1^2] gas mass per base area, rho_p int_{z < z_b} phi dz
+  Quantity M_g;
+  // [m_1 / d_1^3] the gas density M_g / h
+  Quantity rho_g;
+  // [m_1 / d_1^2] bed mass per base area: above z_b, with the particles above the column
+  Quantity m_s;
+  // [m_1 g / d_1^2] (1/h) int_gas p(phi, T*) dz, the mean Enskog pressure of the gas
+  Quantity p_gas;
+  // [sqrt(g / d_1)] sqrt(g rho_g / m_s): the paper's omega_0^t read as a squared frequency
+  Quantity omega_paper;
+  // [sqrt(g / d_1)] sqrt(int_gas phi dp/dphi|_T* dz / (h^2 m_s)): the bed on the dense gas's
+  // isothermal compressibility (Enskog-Carnahan-Starling p)
+  Quantity omega_spring;
+  // [sqrt(g / d_1)] the same spring with the ideal gas p = rho_p phi T*
+  Quantity omega_spring_ideal;
+};
+
+struct FrequencyTheory {
+  bool present = false;    // false: read from a FIELDS.h5 written before the theory existed
+  double smoothing = 0;    // [d_1] width of the running mean that finds z_b and phi_max
+  double restitution = 0;  // [1] e of the equation of state (the runs' system.r)
+  Quantity phi_max;        // [1] maximum of the smoothed phi(z)
+  Quantity z_max;          // [d_1] its height
+  std::vector<SplitTheory> splits;
+};
+
 // FIELDS.h5: the fields with the system they belong to. The system's restitutions and floor
 // drive are those of the runs' RUN.json, so the continuum stage needs no RUN.json.
 struct FieldsRecord {
@@ -73,6 +132,8 @@ struct FieldsRecord {
   FieldProfiles profiles;
   HydrostaticCheck hydrostatic;
   FieldTotals totals;
+  FieldHalves halves;         // steadiness: the totals by halves of the window
+  FrequencyTheory frequency;  // the LFO frequency's theory from phi(z), T*(z)
 };
 
 }  // namespace core
