@@ -3,11 +3,12 @@
 //   coarsegrain --out DIR/FIELDS.h5 [--dz X] RUN.h5 [RUN.h5 ...]
 // --dz: output slab height, a multiple of the runs' dz whose merged slabs tile the column
 // (default: the runs' dz). The reductions and the error rule are in analysis/fields.h; FIELDS.h5
-// and the CSVs beside it in DIR/fields/ (profiles.csv, hydrostatic.csv, totals.csv) are written
-// by io/fields_h5.h and described in docs/FORMATS.md. FIELDS.h5 also carries the system's
-// restitutions and floor drive (from the runs' RUN.json), which the continuum stage needs.
-// Bad input (a missing, truncated or corrupt RUN.h5, another scene, runs of different S_d, a dz
-// that does not tile the column) exits 2 with a message naming the file; nothing is written.
+// and the CSVs beside it in DIR/fields/ (profiles.csv, hydrostatic.csv, totals.csv,
+// frequency_theory.csv) are written by io/fields_h5.h and described in docs/FORMATS.md. FIELDS.h5
+// also carries the system's restitutions and floor drive (from the runs' RUN.json), which the
+// continuum stage needs. Bad input (a missing, truncated or corrupt RUN.h5, another scene, runs of
+// different S_d, a dz that does not tile the column) exits 2 with a message naming the file;
+// nothing is written.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -74,6 +75,19 @@ int merge_factor(const core::RunRecord& r, const std::string& file, double dz, b
   return merge;
 }
 
+// The particles' restitution r of the runs' RUN.json (the frequency theory's equation of state);
+// InputError when the seeds disagree.
+double restitution(const std::vector<core::RunRecord>& runs,
+                   const std::vector<std::string>& inputs) {
+  const double r = io::run_file_of(runs[0], inputs[0]).params.system.r;
+  for (std::size_t i = 1; i < runs.size(); ++i)
+    if (const double ri = io::run_file_of(runs[i], inputs[i]).params.system.r; ri != r)
+      throw io::InputError(inputs[i] + ": system.r = " + core::number_text(ri, 17) +
+                           " differs from " + core::number_text(r, 17) + " in " + inputs[0] +
+                           " (all inputs must be seeds of one S_d)");
+  return r;
+}
+
 // The FIELDS.h5 record: the reduction with the system of the runs (seeds of one S_d).
 core::FieldsRecord fields_record(const std::vector<core::RunRecord>& runs,
                                  const std::vector<std::string>& inputs,
@@ -97,10 +111,13 @@ core::FieldsRecord fields_record(const std::vector<core::RunRecord>& runs,
   f.profiles = std::move(res.profiles);
   f.hydrostatic = std::move(res.hydrostatic);
   f.totals = res.totals;
+  f.halves = res.halves;
+  f.frequency = std::move(res.frequency);
   return f;
 }
 
-// The stdout summary: the totals with their errors and the checks.
+// The stdout summary: the totals with their errors, the checks, the changes between the
+// window's halves and the frequency theory's two estimates per split rule.
 nlohmann::json summary(const core::FieldsRecord& f, const std::string& out) {
   const auto& t = f.totals;
   const auto& h = f.hydrostatic;
@@ -122,6 +139,17 @@ nlohmann::json summary(const core::FieldsRecord& f, const std::string& out) {
   s["hydrostatic_n_checked"] = h.n_checked;
   s["hydrostatic_max_pull"] = h.max_pull;
   s["hydrostatic_max_rel"] = h.max_rel;
+  for (const auto& [name, x] :
+       {std::pair<const char*, const core::HalvesTotal*>{"I_d", &f.halves.I_d},
+        {"J_in", &f.halves.J_in},
+        {"T_tot", &f.halves.T_tot}}) {
+    s[std::string(name) + "_change"] = x->change.value;
+    s[std::string(name) + "_change_err"] = x->change.err;
+  }
+  for (const auto& sp : f.frequency.splits) {  // NaN (a split not found) prints as null
+    s["omega_paper_" + sp.rule] = sp.omega_paper.value;
+    s["omega_spring_" + sp.rule] = sp.omega_spring.value;
+  }
   return s;
 }
 
@@ -140,11 +168,12 @@ int main(int argc, char** argv) {
     const auto runs = read_inputs(inputs);
     const int merge = merge_factor(runs[0], inputs[0], dz, app.count("--dz") > 0);
     io::require_not_an_input(out, inputs);
+    const double r_pair = restitution(runs, inputs);
     std::vector<const core::RunRecord*> ptrs;
     for (const auto& r : runs) ptrs.push_back(&r);
     analysis::FieldsResult res;
     try {
-      res = analysis::reduce_fields(ptrs, merge);
+      res = analysis::reduce_fields(ptrs, merge, r_pair);
     } catch (const std::invalid_argument& e) {
       throw io::RunError(std::string("reduce_fields: ") + e.what());
     }

@@ -104,7 +104,7 @@ TEST(Fields, SyntheticSamplesExact) {
   s.add_sample(pos, vel2);
   s.close_block(20, 10, pb);
   const auto rec = make_record(pb, d, l, 9, 20, 10, 0.25, 0.5);
-  const auto res = analysis::reduce_fields({&rec}, 1);
+  const auto res = analysis::reduce_fields({&rec}, 1, 1.0);
   const auto& p = res.profiles;
   ASSERT_EQ(p.n_slabs, 202);
   // pooled over both samples, layer A: <v> = (0, 0, 0.5) [(0 + 1)/2], <v^2> = (9 + 13 + 13... )
@@ -127,7 +127,7 @@ TEST(Fields, SyntheticSamplesExact) {
     }
   }
   // slabs merged by 4 (dz = 0.2): phi from the caps over the merged slab
-  const auto res4 = analysis::reduce_fields({&rec}, 2);
+  const auto res4 = analysis::reduce_fields({&rec}, 2, 1.0);
   for (int k = 0; k < res4.profiles.n_slabs; ++k) {
     const double a = z_lo + k * 0.1, b = a + 0.1;
     ASSERT_NEAR(res4.profiles.phi.value[k],
@@ -208,7 +208,7 @@ TEST(Fields, MaxwellianTemperature) {
       s, N, blocks, per_block, l, rng, [&] { return rng.uniform(0.5, 9.5); },
       [&](int c) { return u[c] + std::sqrt(T0) * rng.normal(); });
   const auto rec = make_record(pb, d, l, N, 0, blocks, 1, 1);
-  const auto res = analysis::reduce_fields({&rec}, 1);
+  const auto res = analysis::reduce_fields({&rec}, 1, 1.0);
   const auto& T = res.totals.T_tot;
   const double n = static_cast<double>(N) * blocks * per_block;
   const double err_theory = T0 * std::sqrt(2.0 / (3.0 * n));
@@ -311,7 +311,7 @@ TEST(Fields, HydrostaticIdealAtmosphere) {
       [&](int) { return std::sqrt(T0 / mass) * rng.normal(); });
   auto rec = make_record(pb, d, l, N, 0, blocks, 1, 1);
   rec.mass = mass;
-  const auto res = analysis::reduce_fields({&rec}, 1);
+  const auto res = analysis::reduce_fields({&rec}, 1, 1.0);
   const auto& h = res.hydrostatic;
   EXPECT_GT(h.n_checked, 150);  // edges up to ~ H ln(100) = 9.2
   double chi2 = 0;
@@ -344,7 +344,7 @@ TEST(Fields, HydrostaticStaticStack) {
     s.close_block(2.0 * b, 2.0, pb);
   }
   const auto rec = make_record(pb, d, l, 2, 0, 20);
-  const auto res = analysis::reduce_fields({&rec}, 1);
+  const auto res = analysis::reduce_fields({&rec}, 1, 1.0);
   const auto& h = res.hydrostatic;
   for (std::size_t e = 0; e < h.z_edge.size(); ++e) {
     const double z = h.z_edge[e];
@@ -390,7 +390,7 @@ TEST(Fields, ChecksRejectBadRecords) {
   EXPECT_EQ(analysis::check_merge(pb, 2), "");  // 122 slabs
   EXPECT_NE(analysis::check_merge(pb, 3), "");  // 122 % 3 != 0
   EXPECT_NE(analysis::check_merge(pb, 500).find("higher"), std::string::npos);
-  EXPECT_THROW(analysis::reduce_fields({&good, &other}, 1), std::invalid_argument);
+  EXPECT_THROW(analysis::reduce_fields({&good, &other}, 1, 1.0), std::invalid_argument);
 }
 
 // Several seeds: the seed error is the standard error of the per-seed values.
@@ -404,13 +404,13 @@ TEST(Fields, SeedErrorOfTotals) {
     s.close_block(0, 1, pb);
     recs.push_back(make_record(pb, 1, 5, 1, 0, 1, rates[r], rates[r]));
   }
-  const auto res = analysis::reduce_fields({&recs[0], &recs[1], &recs[2]}, 1);
+  const auto res = analysis::reduce_fields({&recs[0], &recs[1], &recs[2]}, 1, 1.0);
   // I_d per seed = rate / 25: mean 1.2/25, standard error 0.2 / sqrt(3) / 25
   EXPECT_NEAR(res.totals.I_d.value, 1.2 / 25, 1e-12);
   EXPECT_NEAR(res.totals.I_d.err_seeds, 0.2 / std::sqrt(3.0) / 25, 1e-12);
   EXPECT_GE(res.totals.I_d.err, res.totals.I_d.err_seeds);
   // one seed alone: D(t) linear, so every chunk has the same rate and err_blocks = 0
-  const auto one = analysis::reduce_fields({&recs[1]}, 1);
+  const auto one = analysis::reduce_fields({&recs[1]}, 1, 1.0);
   EXPECT_NEAR(one.totals.I_d.value, 1.2 / 25, 1e-12);
   EXPECT_NEAR(one.totals.I_d.err_blocks, 0.0, 1e-12);
   EXPECT_EQ(one.totals.I_d.err_seeds, 0.0);

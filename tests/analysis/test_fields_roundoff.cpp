@@ -39,7 +39,7 @@ TEST(Fields, SingleSampleSlabTemperatureIsNotNegative) {
   for (int k = 0; k < 64; ++k) {
     const std::vector<double> vel = {0.1 + k / 3.0, -0.7 + k / 7.0, 1.0 / (k + 3.0)};
     const auto rec = one_sample_record(vel);
-    const auto res = analysis::reduce_fields({&rec}, 1);
+    const auto res = analysis::reduce_fields({&rec}, 1, 1.0);
     const auto& p = res.profiles;
     for (int j = 0; j < p.n_slabs; ++j) {
       if (p.phi.value[static_cast<std::size_t>(j)] <= 0) continue;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "analysis/frequency_theory.h"
 #include "core/number_text.h"
 
 namespace analysis {
@@ -38,25 +39,37 @@ std::vector<double> seed_errors(const std::vector<std::vector<double>>& per_seed
   return out;
 }
 
+// A blocked jackknife with, per output, the number of bins of the level that set its error.
+struct Jackknife {
+  std::vector<Estimate> est;
+  std::vector<std::size_t> bins;
+};
+Jackknife jackknife(const std::vector<std::vector<double>>& rows, const Estimator& est);
+
 // Both errors of a pooled estimator: rows of all seeds (seed_of[b] says whose), est as above.
+// dof: the degrees of freedom of err (seeds - 1 when err_seeds sets it, else bins - 1).
 struct Errors {
-  std::vector<double> value, err, err_seeds, err_blocks;
+  std::vector<double> value, err, err_seeds, err_blocks, dof;
 };
 Errors estimate_with_errors(const std::vector<std::vector<double>>& rows,
                             const std::vector<int>& seed_of, int n_seeds, const Estimator& est) {
   Errors e;
-  const auto jk = blocked_jackknife(rows, est);
+  const auto jk = jackknife(rows, est);
   std::vector<std::vector<double>> seed_sums(static_cast<std::size_t>(n_seeds));
   for (std::size_t b = 0; b < rows.size(); ++b)
     add_into(seed_sums[static_cast<std::size_t>(seed_of[b])], rows[b]);
   std::vector<std::vector<double>> per_seed;
   for (auto& s : seed_sums) per_seed.push_back(est(s));
   const auto es = seed_errors(per_seed);
-  for (std::size_t j = 0; j < jk.size(); ++j) {
-    e.value.push_back(jk[j].value);
-    e.err_blocks.push_back(jk[j].err);
+  for (std::size_t j = 0; j < jk.est.size(); ++j) {
+    const double eb = jk.est[j].err;
+    e.value.push_back(jk.est[j].value);
+    e.err_blocks.push_back(eb);
     e.err_seeds.push_back(es[j]);
-    e.err.push_back(std::max(jk[j].err, es[j]));
+    // NaN (an output undefined in some seed or sample) stays NaN: its error is unknown
+    e.err.push_back(std::isnan(eb) || std::isnan(es[j]) ? NAN : std::max(eb, es[j]));
+    const bool by_seeds = n_seeds >= 2 && es[j] >= eb;
+    e.dof.push_back(by_seeds ? n_seeds - 1.0 : static_cast<double>(jk.bins[j]) - 1.0);
   }
   return e;
 }
@@ -92,14 +105,17 @@ std::pair<std::size_t, std::size_t> window(const core::RunRecord& r) {
 
 }  // namespace
 
-std::vector<Estimate> blocked_jackknife(const std::vector<std::vector<double>>& rows,
-                                        const Estimator& est) {
+namespace {
+
+Jackknife jackknife(const std::vector<std::vector<double>>& rows, const Estimator& est) {
   std::vector<double> total;
   for (const auto& r : rows) add_into(total, r);
   if (rows.empty()) return {};
   const auto theta = est(total);
-  std::vector<Estimate> out(theta.size());
-  for (std::size_t j = 0; j < theta.size(); ++j) out[j].value = theta[j];
+  Jackknife out;
+  out.est.resize(theta.size());
+  out.bins.assign(theta.size(), rows.size());
+  for (std::size_t j = 0; j < theta.size(); ++j) out.est[j].value = theta[j];
   const std::size_t B = rows.size();
   if (B < 2) return out;
   for (std::size_t s = 1;; s *= 2) {
@@ -123,11 +139,24 @@ std::vector<Estimate> blocked_jackknife(const std::vector<std::vector<double>>& 
       double v = 0;
       for (const auto& l : loo) v += (l[j] - m) * (l[j] - m);
       const double err = std::sqrt((n - 1) / n * v);
-      out[j].err = std::max(out[j].err, err);
+      auto& o = out.est[j];
+      if (std::isnan(err) || std::isnan(o.err)) {
+        o.err = NAN;
+      } else if (s == 1 || err > o.err) {
+        o.err = err;
+        out.bins[j] = nb;
+      }
     }
     if (nb < 16) break;  // the next level would have fewer than 8 bins
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<Estimate> blocked_jackknife(const std::vector<std::vector<double>>& rows,
+                                        const Estimator& est) {
+  return jackknife(rows, est).est;
 }
 
 std::string check_run(const core::RunRecord& r) {
@@ -235,9 +264,10 @@ struct Grid {
 };
 
 // Per profile block of every seed: prow [samples, then per merged slab: vol, vx, vy, vz, v2] and
-// trow, the same sums over the whole column [samples, vol, vx, vy, vz, v2].
+// trow, the same sums over the whole column [samples, vol, vx, vy, vz, v2]; pfirst: whether the
+// block's centre lies in the first half of its seed's measurement window.
 void block_rows(const Runs& runs, const Grid& G, Rows& prow, Rows& trow, std::vector<int>& pseed,
-                std::int64_t& samples_total, std::int64_t& above_total) {
+                std::vector<bool>& pfirst, std::int64_t& samples_total, std::int64_t& above_total) {
   const int K = G.K, KM = G.KM, merge = G.merge;
   for (std::size_t ir = 0; ir < runs.size(); ++ir) {
     const auto& p = runs[ir]->profiles;
@@ -262,61 +292,174 @@ void block_rows(const Runs& runs, const Grid& G, Rows& prow, Rows& trow, std::ve
       prow.push_back(std::move(row));
       trow.push_back(std::move(tot));
       pseed.push_back(static_cast<int>(ir));
+      const double centre = p.block_t0[ub] + 0.5 * p.block_duration[ub];
+      pfirst.push_back(centre < runs[ir]->t_eq + 0.5 * runs[ir]->t_meas);
     }
   }
 }
 
-FieldProfiles profiles_of(const Rows& prow, const std::vector<int>& pseed, int R, const Grid& G) {
-  const int KM = G.KM;
-  const auto est_profiles = [&](const std::vector<double>& s) {
-    std::vector<double> o(3 * static_cast<std::size_t>(KM), 0.0);
-    const double ns = s[0];
-    for (std::size_t k = 0; k < static_cast<std::size_t>(KM); ++k) {
-      const double* q = &s[1 + 5 * k];
-      o[k] = ns > 0 ? q[0] / (G.area * G.dzm * ns) : 0.0;
-      if (q[0] > 0) {
-        const double m2 = (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / (q[0] * q[0]);
-        // A variance: (<v^2> - |<v>|^2) / 3 >= 0 exactly, but in a slab of one sample the two
-        // terms are equal and their difference is round-off of either sign; chained starts
-        // refuse T < 0 in the profile they start from.
-        o[KM + k] = std::max(0.0, (q[4] / q[0] - m2) / 3.0);
-        o[2 * KM + k] = q[3] / q[0];
-      }
+// The profiles from summed prow entries: phi, T, u_z per merged slab (3 KM values).
+std::vector<double> profile_values(const std::vector<double>& s, const Grid& G) {
+  const auto KM = static_cast<std::size_t>(G.KM);
+  std::vector<double> o(3 * KM, 0.0);
+  const double ns = s[0];
+  for (std::size_t k = 0; k < KM; ++k) {
+    const double* q = &s[1 + 5 * k];
+    o[k] = ns > 0 ? q[0] / (G.area * G.dzm * ns) : 0.0;
+    if (q[0] > 0) {
+      const double m2 = (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / (q[0] * q[0]);
+      // A variance: (<v^2> - |<v>|^2) / 3 >= 0 exactly, but in a slab of one sample the two
+      // terms are equal and their difference is round-off of either sign; chained starts
+      // refuse T < 0 in the profile they start from.
+      o[KM + k] = std::max(0.0, (q[4] / q[0] - m2) / 3.0);
+      o[2 * KM + k] = q[3] / q[0];
     }
-    return o;
-  };
-  const auto pe = estimate_with_errors(prow, pseed, R, est_profiles);
-  FieldProfiles pr;
-  pr.z_lo = G.z_lo;
-  pr.dz = G.dzm;
-  pr.n_slabs = KM;
-  pr.merge = G.merge;
-  for (int k = 0; k < KM; ++k) pr.z.push_back(G.z_lo + (k + 0.5) * G.dzm);
-  pr.phi = column(pe, 0, static_cast<std::size_t>(KM));
-  pr.T = column(pe, static_cast<std::size_t>(KM), static_cast<std::size_t>(KM));
-  pr.u_z = column(pe, 2 * static_cast<std::size_t>(KM), static_cast<std::size_t>(KM));
-  return pr;
+  }
+  return o;
 }
 
-// T*_tot and N recovered from the column sums.
-void column_totals(const Rows& trow, const std::vector<int>& pseed, int R, const Grid& G,
-                   FieldTotals& tt) {
-  const auto est_tot = [&](const std::vector<double>& s) {
-    std::vector<double> o(2, 0.0);
-    if (s[1] > 0)
-      o[0] = (s[5] / s[1] - (s[2] * s[2] + s[3] * s[3] + s[4] * s[4]) / (s[1] * s[1])) / 3.0;
-    if (s[0] > 0) o[1] = s[1] / (G.vp * s[0]);
+// The frequency theory's inputs besides the profile.
+struct TheoryInputs {
+  double g = 1, rho_p = 0, restitution = 1, d = 1, mass_above = 0;
+  std::vector<SplitRule> rules;
+};
+
+constexpr std::size_t kSplitValues = 8;  // per rule: z_b, M_g, rho_g, m_s, p_gas and 3 omegas
+
+// The theory of one profile (phi, T = the first 2 KM profile values) as a flat vector:
+// phi_max, z_max, then kSplitValues per rule (NaN where a split is not found).
+std::vector<double> theory_values(const std::vector<double>& prof, const Grid& G,
+                                  const TheoryInputs& in) {
+  const auto KM = static_cast<std::size_t>(G.KM);
+  ColumnProfile c;
+  c.z_lo = G.z_lo;
+  c.dz = G.dzm;
+  c.phi = std::span<const double>(prof.data(), KM);
+  c.T = std::span<const double>(prof.data() + KM, KM);
+  c.g = in.g;
+  c.rho_p = in.rho_p;
+  c.restitution = in.restitution;
+  c.d = in.d;
+  c.split_smoothing = std::max(in.d, kSplitSmoothing);
+  c.mass_above = in.mass_above;
+  const auto t = frequency_theory(c, in.rules);
+  std::vector<double> o = {t.phi_max, t.z_max};
+  for (const auto& v : t.splits)
+    o.insert(o.end(), {v.z_b, v.M_g, v.rho_g, v.m_s, v.p_gas, v.omega_paper, v.omega_spring,
+                       v.omega_spring_ideal});
+  return o;
+}
+
+FrequencyTheory theory_of(const Errors& e, std::size_t offset, const TheoryInputs& in) {
+  FrequencyTheory f;
+  f.present = true;
+  f.restitution = in.restitution;
+  f.smoothing = std::max(in.d, kSplitSmoothing);
+  f.phi_max = quantity(e, offset);
+  f.z_max = quantity(e, offset + 1);
+  for (std::size_t r = 0; r < in.rules.size(); ++r) {
+    const std::size_t o = offset + 2 + kSplitValues * r;
+    core::SplitTheory s;
+    s.rule = in.rules[r].name;
+    s.fraction = in.rules[r].kind == SplitRule::Kind::threshold ? in.rules[r].fraction : 0.0;
+    s.found = std::isnan(e.value[o]) ? 0 : 1;
+    for (auto [q, j] : {std::pair{&s.z_b, 0},
+                        {&s.M_g, 1},
+                        {&s.rho_g, 2},
+                        {&s.m_s, 3},
+                        {&s.p_gas, 4},
+                        {&s.omega_paper, 5},
+                        {&s.omega_spring, 6},
+                        {&s.omega_spring_ideal, 7}})
+      *q = quantity(e, o + static_cast<std::size_t>(j));
+    f.splits.push_back(std::move(s));
+  }
+  return f;
+}
+
+// The profiles and, from the same estimator (so with the same error rule), the frequency theory.
+void profiles_of(const Rows& prow, const std::vector<int>& pseed, int R, const Grid& G,
+                 const TheoryInputs& in, FieldProfiles& pr, FrequencyTheory& theory) {
+  const auto KM = static_cast<std::size_t>(G.KM);
+  const auto est = [&](const std::vector<double>& s) {
+    auto o = profile_values(s, G);
+    const auto t = theory_values(o, G, in);
+    o.insert(o.end(), t.begin(), t.end());
     return o;
+  };
+  const auto pe = estimate_with_errors(prow, pseed, R, est);
+  pr.z_lo = G.z_lo;
+  pr.dz = G.dzm;
+  pr.n_slabs = G.KM;
+  pr.merge = G.merge;
+  for (int k = 0; k < G.KM; ++k) pr.z.push_back(G.z_lo + (k + 0.5) * G.dzm);
+  pr.phi = column(pe, 0, KM);
+  pr.T = column(pe, KM, KM);
+  pr.u_z = column(pe, 2 * KM, KM);
+  theory = theory_of(pe, 3 * KM, in);
+}
+
+// Rows of two halves side by side: row b's values go to the first or the second half's columns.
+Rows split_rows(const Rows& rows, const std::vector<bool>& first) {
+  Rows out;
+  for (std::size_t b = 0; b < rows.size(); ++b) {
+    std::vector<double> r(2 * rows[b].size(), 0.0);
+    std::copy(rows[b].begin(), rows[b].end(),
+              r.begin() + (first[b] ? 0 : 1) * static_cast<std::ptrdiff_t>(rows[b].size()));
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// The halves of total j of a halves estimator whose outputs are [first..., second..., change...]
+// with n totals each.
+core::HalvesTotal halves_of(const Errors& e, std::size_t j, std::size_t n) {
+  return {quantity(e, j), quantity(e, n + j), quantity(e, 2 * n + j), e.dof[2 * n + j]};
+}
+
+// An estimator of the halves: est on each half's columns, then second - first.
+Estimator halves_estimator(std::size_t width, Estimator est) {
+  return [width, est = std::move(est)](const std::vector<double>& s) {
+    const auto a =
+        est(std::vector<double>(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(width)));
+    const auto b =
+        est(std::vector<double>(s.begin() + static_cast<std::ptrdiff_t>(width), s.end()));
+    std::vector<double> o(a);
+    o.insert(o.end(), b.begin(), b.end());
+    for (std::size_t j = 0; j < a.size(); ++j) o.push_back(b[j] - a[j]);
+    return o;
+  };
+}
+
+// T*_tot of summed column sums [samples, vol, vx, vy, vz, v2].
+double column_temperature(const std::vector<double>& s) {
+  if (!(s[1] > 0)) return 0.0;
+  return (s[5] / s[1] - (s[2] * s[2] + s[3] * s[3] + s[4] * s[4]) / (s[1] * s[1])) / 3.0;
+}
+
+// T*_tot and N recovered from the column sums; T*_tot by halves of the window.
+void column_totals(const Rows& trow, const std::vector<int>& pseed, const std::vector<bool>& pfirst,
+                   int R, const Grid& G, FieldTotals& tt, FieldHalves& halves) {
+  const auto est_tot = [&](const std::vector<double>& s) {
+    return std::vector<double>{column_temperature(s), s[0] > 0 ? s[1] / (G.vp * s[0]) : 0.0};
   };
   const auto te = estimate_with_errors(trow, pseed, R, est_tot);
   tt.T_tot = quantity(te, 0);
   tt.N_recovered = quantity(te, 1);
+  const auto he =
+      estimate_with_errors(split_rows(trow, pfirst), pseed, R,
+                           halves_estimator(trow[0].size(), [](const std::vector<double>& s) {
+                             return std::vector<double>{column_temperature(s)};
+                           }));
+  halves.T_tot = halves_of(he, 0, 1);
 }
 
-// I_d, J_in and J_in - I_d from the time series: 64 chunks per seed [dD, dW, dt].
-void energy_totals(const Runs& runs, const Grid& G, FieldTotals& tt) {
+// I_d, J_in and J_in - I_d from the time series: 64 chunks per seed [dD, dW, dt]; I_d and J_in
+// by halves of the window (chunks 0 .. M/2 - 1 and M/2 .. M - 1).
+void energy_totals(const Runs& runs, const Grid& G, FieldTotals& tt, FieldHalves& halves) {
   std::vector<std::vector<double>> erow;
   std::vector<int> eseed;
+  std::vector<bool> efirst;
   for (std::size_t ir = 0; ir < runs.size(); ++ir) {
     const auto& r = *runs[ir];
     const auto [i0, i1] = window(r);
@@ -329,16 +472,26 @@ void energy_totals(const Runs& runs, const Grid& G, FieldTotals& tt) {
                       r.series.floor_work[b] - r.series.floor_work[a],
                       r.series.time[b] - r.series.time[a]});
       eseed.push_back(static_cast<int>(ir));
+      efirst.push_back(2 * c < M);
     }
   }
   const auto est_energy = [&](const std::vector<double>& s) {
     const double den = G.area * s[2];
     return std::vector<double>{s[0] / den, s[1] / den, (s[1] - s[0]) / den};
   };
-  const auto ee = estimate_with_errors(erow, eseed, static_cast<int>(runs.size()), est_energy);
+  const int R = static_cast<int>(runs.size());
+  const auto ee = estimate_with_errors(erow, eseed, R, est_energy);
   tt.I_d = quantity(ee, 0);
   tt.J_in = quantity(ee, 1);
   tt.J_minus_I = quantity(ee, 2);
+  const auto he = estimate_with_errors(split_rows(erow, efirst), eseed, R,
+                                       halves_estimator(3, [&](const std::vector<double>& s) {
+                                         const double den = G.area * s[2];
+                                         return std::vector<double>{s[0] / den, s[1] / den};
+                                       }));
+  halves.I_d = halves_of(he, 0, 2);
+  halves.J_in = halves_of(he, 1, 2);
+  halves.present = true;
 }
 
 // I_d / d, I_d / (d T*_tot) and the energy closure, with errors propagated to first order.
@@ -447,13 +600,17 @@ HydrostaticCheck hydrostatic_check(const Runs& runs, const std::vector<int>& pse
 
 }  // namespace
 
-FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int merge) {
+FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int merge,
+                           double restitution) {
   if (runs.empty()) throw std::invalid_argument("reduce_fields: no runs");
   for (const auto* r : runs) {
     if (auto m = check_run(*r); !m.empty()) throw std::invalid_argument(m);
     if (auto m = check_same_system(*runs[0], *r); !m.empty()) throw std::invalid_argument(m);
   }
   if (auto m = check_merge(runs[0]->profiles, merge); !m.empty()) throw std::invalid_argument(m);
+  if (!(restitution > 0 && restitution <= 1))
+    throw std::invalid_argument("restitution r = " + core::number_text(restitution, 12) +
+                                ": must be in (0, 1]");
 
   const auto& r0 = *runs[0];
   Grid G;
@@ -469,17 +626,25 @@ FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int 
   FieldsResult out;
   Rows prow, trow;
   std::vector<int> pseed;
+  std::vector<bool> pfirst;
   std::int64_t samples_total = 0, above_total = 0;
-  block_rows(runs, G, prow, trow, pseed, samples_total, above_total);
-  out.profiles = profiles_of(prow, pseed, R, G);
+  block_rows(runs, G, prow, trow, pseed, pfirst, samples_total, above_total);
   auto& tt = out.totals;
-  column_totals(trow, pseed, R, G, tt);
   tt.N = static_cast<double>(r0.N);
   tt.N_above_top = static_cast<double>(above_total) / static_cast<double>(samples_total);
+  // The mass above the column enters the bed's mass as a constant (its pooled value).
+  const TheoryInputs theory{r0.g,
+                            r0.mass / G.vp,
+                            restitution,
+                            r0.d,
+                            r0.mass * tt.N_above_top / G.area,
+                            default_split_rules()};
+  profiles_of(prow, pseed, R, G, theory, out.profiles, out.frequency);
+  column_totals(trow, pseed, pfirst, R, G, tt, out.halves);
   tt.N_rel_error = std::abs(tt.N_recovered.value + tt.N_above_top - tt.N) / tt.N;
   tt.runs = R;
   tt.blocks = static_cast<int>(prow.size());
-  energy_totals(runs, G, tt);
+  energy_totals(runs, G, tt, out.halves);
   derived_totals(r0.d, tt);
   out.hydrostatic = hydrostatic_check(runs, pseed, G, tt);
   return out;

@@ -1,7 +1,10 @@
 // Profiles and totals of one S_d from the RUN records of its seeds (docs/PHYSICS.md section 4):
 // <phi(z)>_t, <T*(z)>_t, <u_z(z)>_t on slabs of height merge * dz_run; the totals I_d, J_in,
 // I_d / d, T*_tot, I_d / (d T*_tot), the energy closure |J_in - I_d| / I_d; and two checks, the
-// particle count recovered from phi(z) and the hydrostatic balance of the paper's eq. 3a.
+// particle count recovered from phi(z) and the hydrostatic balance of the paper's eq. 3a; the
+// totals I_d, J_in and T*_tot over the first and second halves of each seed's window and their
+// change (steadiness); and the LFO frequency's theory from phi(z) and T*(z)
+// (analysis/frequency_theory.h), each split rule's values with errors by the same rule.
 //
 // Error rule (every Quantity and profile column): err = max(err_seeds, err_blocks), the larger
 // (more honest) of
@@ -32,8 +35,10 @@
 namespace analysis {
 
 // The result types live in core/fields_record.h (they are the content of FIELDS.h5).
+using core::FieldHalves;
 using core::FieldProfiles;
 using core::FieldTotals;
+using core::FrequencyTheory;
 using core::HydrostaticCheck;
 using core::ProfileColumn;
 using core::Quantity;
@@ -42,7 +47,14 @@ struct FieldsResult {
   FieldProfiles profiles;
   HydrostaticCheck hydrostatic;
   FieldTotals totals;
+  FieldHalves halves;
+  FrequencyTheory frequency;
 };
+
+// The smoothing width of the frequency theory's split rules: max(d, kSplitSmoothing) [d_1]. The
+// bed's lower flank is a few d_1 wide in every S_d, so a width of one reference diameter keeps
+// it while averaging out slab noise and, at d >= 1, the layering of period d.
+inline constexpr double kSplitSmoothing = 1.0;
 
 // What is wrong with one record for this reduction ("" if nothing): not the leidenfrost scene,
 // no or inconsistent profile blocks, a time series that does not cover [t_eq, t_eq + t_meas].
@@ -54,14 +66,17 @@ std::string check_same_system(const core::RunRecord& a, const core::RunRecord& b
 // "" if merge run slabs of the grid make whole slabs of the column, else what is wrong.
 std::string check_merge(const core::ProfileBlocks& p, int merge);
 
-// Reduces the seeds of one S_d (records already checked). merge: run slabs per output slab.
-// Throws std::invalid_argument if the records fail the checks above.
-FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int merge);
+// Reduces the seeds of one S_d (records already checked). merge: run slabs per output slab;
+// restitution: the particles' r (RUN.json system.r), the e of the frequency theory's equation of
+// state. Throws std::invalid_argument if the records fail the checks above or r is not in (0, 1].
+FieldsResult reduce_fields(const std::vector<const core::RunRecord*>& runs, int merge,
+                           double restitution);
 
 // Blocked jackknife of a pooled estimator: rows[b] holds additive sums of block b (all rows of
 // one length), est maps summed rows to outputs. Returns, per output, the estimate of the sums of
 // all rows and the largest jackknife error over binning levels (bins of 1, 2, 4, ... rows while
-// >= 8 bins remain; with 2..7 rows only single rows). err = 0 for fewer than 2 rows.
+// >= 8 bins remain; with 2..7 rows only single rows). err = 0 for fewer than 2 rows; NaN when an
+// output is NaN in some leave-one-out sample (its error is then unknown).
 using Estimator = std::function<std::vector<double>(const std::vector<double>&)>;
 std::vector<Estimate> blocked_jackknife(const std::vector<std::vector<double>>& rows,
                                         const Estimator& est);

@@ -35,8 +35,53 @@ const NamedQuantity kTotals[] = {
     {"energy_closure", "1", &core::FieldTotals::energy_closure},
     {"N_recovered", "1", &core::FieldTotals::N_recovered}};
 
+// The totals by halves of the window (core::FieldHalves), units as their whole-window twins.
+struct NamedHalves {
+  const char* name;
+  const char* unit;
+  core::HalvesTotal core::FieldHalves::*h;
+};
+const NamedHalves kHalves[] = {{"I_d", "m_1 g^(3/2) d_1^(-1/2)", &core::FieldHalves::I_d},
+                               {"J_in", "m_1 g^(3/2) d_1^(-1/2)", &core::FieldHalves::J_in},
+                               {"T_tot", "g d_1", &core::FieldHalves::T_tot}};
+struct NamedPart {
+  const char* name;
+  core::Quantity core::HalvesTotal::*q;
+};
+const NamedPart kHalfParts[] = {{"first", &core::HalvesTotal::first},
+                                {"second", &core::HalvesTotal::second},
+                                {"change", &core::HalvesTotal::change}};
+
+// The frequency theory's values per split rule (core::SplitTheory), in the order of the files.
+struct NamedSplitValue {
+  const char* name;
+  const char* unit;
+  core::Quantity core::SplitTheory::*q;
+  bool always;  // finite whenever the split is found (p_gas and omega_spring may be NaN)
+};
+const NamedSplitValue kSplitValues[] = {
+    {"z_b", "d_1", &core::SplitTheory::z_b, true},
+    {"M_g", "m_1 d_1^-2", &core::SplitTheory::M_g, true},
+    {"rho_g", "m_1 d_1^-3", &core::SplitTheory::rho_g, true},
+    {"m_s", "m_1 d_1^-2", &core::SplitTheory::m_s, true},
+    {"p_gas", "m_1 g d_1^-2", &core::SplitTheory::p_gas, false},
+    {"omega_paper", "sqrt(g/d_1)", &core::SplitTheory::omega_paper, true},
+    {"omega_spring", "sqrt(g/d_1)", &core::SplitTheory::omega_spring, false},
+    {"omega_spring_ideal", "sqrt(g/d_1)", &core::SplitTheory::omega_spring_ideal, true}};
+constexpr const char* kTheory = "frequency_theory";
+
 std::string num(double x) {
   return core::number_text(x, 12);
+}
+
+// The four numbers of a Quantity under `object` as name, name_err, name_err_seeds,
+// name_err_blocks.
+void write_quantity(H5Writer& w, const std::string& object, const std::string& name,
+                    const core::Quantity& v) {
+  w.attr(object, name, v.value);
+  w.attr(object, name + "_err", v.err);
+  w.attr(object, name + "_err_seeds", v.err_seeds);
+  w.attr(object, name + "_err_blocks", v.err_blocks);
 }
 
 std::vector<std::string> csv_comment(const core::FieldsRecord& r) {
@@ -47,6 +92,36 @@ std::vector<std::string> csv_comment(const core::FieldsRecord& r) {
       std::string("errors: ") + r.error_rule};
   for (const auto& f : r.inputs) comment.push_back("input: " + f);
   return comment;
+}
+
+// frequency_theory.csv: one row per split rule (the rules' names in the comment).
+void write_frequency_csv(const fs::path& dir, const core::FieldsRecord& r,
+                         std::vector<std::string> comment) {
+  const auto& f = r.frequency;
+  std::string names = "rules (row = rule index):";
+  for (std::size_t i = 0; i < f.splits.size(); ++i)
+    names += " " + std::to_string(i) + " " + f.splits[i].rule;
+  comment.push_back(names);
+  comment.push_back("split rules smoothed over " + num(f.smoothing) +
+                    " d_1; equation of state with e = " + num(f.restitution));
+  std::vector<std::string> th = {"rule [1]",    "fraction [1]",    "found [1]",
+                                 "phi_max [1]", "phi_max_err [1]", "z_max [d_1]"};
+  for (const auto& q : kSplitValues) {
+    th.push_back(std::string(q.name) + " [" + q.unit + "]");
+    th.push_back(std::string(q.name) + "_err [" + q.unit + "]");
+  }
+  std::vector<std::vector<double>> tc(th.size());
+  for (std::size_t i = 0; i < f.splits.size(); ++i) {
+    const auto& sp = f.splits[i];
+    std::vector<double> row = {static_cast<double>(i), sp.fraction,   static_cast<double>(sp.found),
+                               f.phi_max.value,        f.phi_max.err, f.z_max.value};
+    for (const auto& q : kSplitValues) {
+      row.push_back((sp.*q.q).value);
+      row.push_back((sp.*q.q).err);
+    }
+    for (std::size_t c = 0; c < row.size(); ++c) tc[c].push_back(row[c]);
+  }
+  write_csv((dir / "frequency_theory.csv").string(), th, tc, comment);
 }
 
 void write_fields_csvs(const fs::path& dir, const core::FieldsRecord& r) {
@@ -76,7 +151,20 @@ void write_fields_csvs(const fs::path& dir, const core::FieldsRecord& r) {
   th.insert(th.end(), {"N [1]", "N_above_top [1]", "N_rel_error [1]", "hydrostatic_max_pull [1]",
                        "hydrostatic_max_rel [1]"});
   tc.insert(tc.end(), {{t.N}, {t.N_above_top}, {t.N_rel_error}, {h.max_pull}, {h.max_rel}});
+  for (const auto& x : kHalves) {
+    const core::HalvesTotal& v = r.halves.*x.h;
+    for (const auto& part : kHalfParts) {
+      const std::string n = std::string(x.name) + "_" + part.name;
+      th.push_back(n + " [" + x.unit + "]");
+      tc.push_back({(v.*part.q).value});
+      th.push_back(n + "_err [" + x.unit + "]");
+      tc.push_back({(v.*part.q).err});
+    }
+    th.push_back(std::string(x.name) + "_change_dof [1]");
+    tc.push_back({v.change_dof});
+  }
   write_csv((dir / "totals.csv").string(), th, tc, comment);
+  write_frequency_csv(dir, r, comment);
 }
 
 void write_root(H5Writer& w, const core::FieldsRecord& r) {
@@ -137,6 +225,53 @@ void write_profiles_and_checks(H5Writer& w, const core::FieldsRecord& r) {
   w.attr("totals", "N", r.totals.N);
   w.attr("totals", "N_above_top", r.totals.N_above_top);
   w.attr("totals", "N_rel_error", r.totals.N_rel_error);
+}
+
+void write_halves(H5Writer& w, const core::FieldHalves& halves) {
+  for (const auto& x : kHalves) {
+    const core::HalvesTotal& v = halves.*x.h;
+    for (const auto& part : kHalfParts) {
+      const std::string n = std::string(x.name) + "_" + part.name;
+      write_quantity(w, "totals", n, v.*part.q);
+      w.attr("totals", n + "_unit", x.unit);
+    }
+    w.attr("totals", std::string(x.name) + "_change_dof", v.change_dof);
+  }
+}
+
+void write_frequency(H5Writer& w, const core::FrequencyTheory& f) {
+  std::vector<std::string> rules;
+  std::vector<double> fraction;
+  std::vector<std::int64_t> found;
+  for (const auto& sp : f.splits) {
+    rules.push_back(sp.rule);
+    fraction.push_back(sp.fraction);
+    found.push_back(sp.found);
+  }
+  w.attr(kTheory, "rules", rules);
+  w.attr(kTheory, "smoothing", f.smoothing);
+  w.attr(kTheory, "restitution", f.restitution);
+  write_quantity(w, kTheory, "phi_max", f.phi_max);
+  write_quantity(w, kTheory, "z_max", f.z_max);
+  const std::string g = std::string(kTheory) + "/";
+  w.write(g + "fraction", fraction);
+  w.write(g + "found", found);
+  for (const auto& q : kSplitValues) {
+    const std::string n = g + q.name;
+    std::vector<double> cols[4];
+    for (const auto& sp : f.splits) {
+      const core::Quantity& v = sp.*q.q;
+      cols[0].push_back(v.value);
+      cols[1].push_back(v.err);
+      cols[2].push_back(v.err_seeds);
+      cols[3].push_back(v.err_blocks);
+    }
+    w.write(n, cols[0]);
+    w.write(n + "_err", cols[1]);
+    w.write(n + "_err_seeds", cols[2]);
+    w.write(n + "_err_blocks", cols[3]);
+    w.attr(n, "unit", q.unit);
+  }
 }
 
 // ---- reading
@@ -264,6 +399,100 @@ void read_totals(const H5Reader& h, core::FieldsRecord& r) {
   r.totals.t_meas = h.attr_double("/", "t_meas_total");
 }
 
+// A Quantity written by write_quantity: value and errors each NaN or finite, errors >= 0 (NaN:
+// undefined, e.g. a split not found); finite_value: the value must be finite.
+core::Quantity read_quantity(const H5Reader& h, const std::string& object, const std::string& name,
+                             bool finite_value) {
+  core::Quantity v;
+  v.value = h.attr_double(object, name);
+  v.err = h.attr_double(object, name + "_err");
+  v.err_seeds = h.attr_double(object, name + "_err_seeds");
+  v.err_blocks = h.attr_double(object, name + "_err_blocks");
+  const bool ok_value = finite_value ? std::isfinite(v.value) : !std::isinf(v.value);
+  for (const double e : {v.err, v.err_seeds, v.err_blocks})
+    if (!ok_value || std::isinf(e) || e < 0)
+      throw InputError(h.path() + ": attribute " + object + "/" + name + " = " + num(v.value) +
+                       " +- " + num(e) + ": need a " + (finite_value ? "finite" : "finite or NaN") +
+                       " value with standard errors >= 0 (or NaN)");
+  return v;
+}
+
+// The halves (FIELDS.h5 of an older code has none: halves.present stays false).
+void read_halves(const H5Reader& h, core::FieldHalves& halves) {
+  if (!h.has_attr("totals", "I_d_change")) return;
+  for (const auto& x : kHalves) {
+    core::HalvesTotal& v = halves.*x.h;
+    for (const auto& part : kHalfParts)
+      v.*part.q = read_quantity(h, "totals", std::string(x.name) + "_" + part.name, true);
+    const std::string dof = std::string(x.name) + "_change_dof";
+    v.change_dof = h.attr_double("totals", dof);
+    if (!(v.change_dof >= 0) || !std::isfinite(v.change_dof))
+      throw InputError(h.path() + ": attribute totals/" + dof + " = " + num(v.change_dof) +
+                       ": must be a finite number >= 0");
+  }
+  halves.present = true;
+}
+
+// One dataset of the theory group: a value per rule, each finite or (allow_nan) NaN.
+std::vector<double> theory_column(const H5Reader& h, const std::string& dataset, std::size_t n,
+                                  bool allow_nan) {
+  const auto v = h.doubles(dataset);
+  if (v.size() != n)
+    throw InputError(h.path() + ": dataset " + dataset + ": " + std::to_string(v.size()) +
+                     " values, attribute " + kTheory + "/rules has " + std::to_string(n));
+  for (std::size_t k = 0; k < n; ++k)
+    if (std::isinf(v[k]) || (!allow_nan && std::isnan(v[k])))
+      throw InputError(h.path() + ": dataset " + dataset + ": value " + num(v[k]) + " at index " +
+                       std::to_string(k) + ": must be finite" + (allow_nan ? " or NaN" : ""));
+  return v;
+}
+
+// The frequency theory (FIELDS.h5 of an older code has none: frequency.present stays false).
+// A found split has finite z_b, M_g, rho_g, m_s, omega_paper and omega_spring_ideal; an error is
+// NaN or >= 0.
+void read_frequency(const H5Reader& h, core::FrequencyTheory& f) {
+  if (!h.exists(kTheory)) return;
+  const auto rules = h.attr_strings(kTheory, "rules");
+  const std::size_t n = rules.size();
+  const std::string g = std::string(kTheory) + "/";
+  f.smoothing = h.attr_double(kTheory, "smoothing");
+  f.restitution = h.attr_double(kTheory, "restitution");
+  f.phi_max = read_quantity(h, kTheory, "phi_max", true);
+  f.z_max = read_quantity(h, kTheory, "z_max", true);
+  const auto fraction = theory_column(h, g + "fraction", n, false);
+  const auto found = h.int64s(g + "found");
+  if (found.size() != n)
+    throw InputError(h.path() + ": dataset " + g + "found: " + std::to_string(found.size()) +
+                     " values, attribute " + kTheory + "/rules has " + std::to_string(n));
+  f.splits.assign(n, {});
+  for (std::size_t k = 0; k < n; ++k) {
+    if (found[k] != 0 && found[k] != 1)
+      throw InputError(h.path() + ": dataset " + g + "found: value " + std::to_string(found[k]) +
+                       " at index " + std::to_string(k) + ": must be 0 or 1");
+    f.splits[k].rule = rules[k];
+    f.splits[k].fraction = fraction[k];
+    f.splits[k].found = static_cast<int>(found[k]);
+  }
+  for (const auto& q : kSplitValues) {
+    const std::string d = g + q.name;
+    const auto value = theory_column(h, d, n, true);
+    const auto err = theory_column(h, d + "_err", n, true);
+    const auto es = theory_column(h, d + "_err_seeds", n, true);
+    const auto eb = theory_column(h, d + "_err_blocks", n, true);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (f.splits[k].found == 1 && q.always && std::isnan(value[k]))
+        throw InputError(h.path() + ": dataset " + d + ": NaN at index " + std::to_string(k) +
+                         " of a found split (" + rules[k] + ")");
+      for (const double e : {err[k], es[k], eb[k]})
+        if (e < 0)
+          throw InputError(h.path() + ": dataset " + d + "_err*: value " + num(e) + " at index " +
+                           std::to_string(k) + ": must be >= 0 or NaN");
+      f.splits[k].*q.q = {value[k], err[k], es[k], eb[k]};
+    }
+  }
+  f.present = true;
+}
+
 }  // namespace
 
 void write_fields_h5(const std::string& path, const core::FieldsRecord& r) {
@@ -271,6 +500,8 @@ void write_fields_h5(const std::string& path, const core::FieldsRecord& r) {
   H5Writer w(path);  // committed after the CSVs
   write_root(w, r);
   write_profiles_and_checks(w, r);
+  if (r.halves.present) write_halves(w, r.halves);
+  if (r.frequency.present) write_frequency(w, r.frequency);
   write_fields_csvs(csv_dir, r);
   w.commit();
 }
@@ -280,7 +511,11 @@ core::FieldsRecord read_fields_h5(const std::string& path, FieldsParts parts) {
   core::FieldsRecord r;
   if (parts != FieldsParts::profiles) read_system(h, r);
   read_profiles(h, r.profiles);
-  if (parts == FieldsParts::all) read_totals(h, r);
+  if (parts == FieldsParts::all) {
+    read_totals(h, r);
+    read_halves(h, r.halves);
+    read_frequency(h, r.frequency);
+  }
   return r;
 }
 
