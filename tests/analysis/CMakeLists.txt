@@ -1,8 +1,10 @@
-# analysis: statistics, the profile sampler's reductions (fields), Welch spectra and peaks,
-# power-law fits, the oscillator model of the LFO.
+# analysis: statistics, the profile sampler's reductions (fields; their halves of the window),
+# the frequency theory, Welch spectra and peaks, power-law fits, the oscillator model of the LFO.
 add_test_suite(test_statistics test_statistics.cpp)
 add_test_suite(test_fields test_fields.cpp)
 add_test_suite(test_fields_roundoff test_fields_roundoff.cpp)
+add_test_suite(test_frequency_theory test_frequency_theory.cpp)
+add_test_suite(test_fields_halves test_fields_halves.cpp)
 add_test_suite(test_lfo_spectrum test_spectrum.cpp)
 add_test_suite(test_lfo_fit test_powerlaw_fit.cpp)
 add_test_suite(test_oscillator test_oscillator.cpp)

@@ -411,6 +411,44 @@ Rows split_rows(const Rows& rows, const std::vector<bool>& first) {
   return out;
 }
 
+// Per-seed estimates, then their mean over seeds (the halves' rule, core::FieldHalves):
+// err_seeds the seeds' standard error, err_blocks sqrt(sum_r err_r^2) / R from each seed's own
+// blocked jackknife (err_r), err the larger; dof R - 1 when err_seeds sets err, else the
+// Welch-Satterthwaite combination of the seeds' (bins - 1) (their sum when every err_r is 0).
+Errors per_seed_mean(const Rows& rows, const std::vector<int>& seed_of, int n_seeds,
+                     const Estimator& est) {
+  const auto R = static_cast<std::size_t>(n_seeds);
+  std::vector<Rows> by_seed(R);
+  for (std::size_t b = 0; b < rows.size(); ++b)
+    by_seed[static_cast<std::size_t>(seed_of[b])].push_back(rows[b]);
+  std::vector<Jackknife> jk;
+  for (const auto& r : by_seed) jk.push_back(jackknife(r, est));
+  Errors e;
+  const double n = static_cast<double>(R);
+  for (std::size_t j = 0; j < jk[0].est.size(); ++j) {
+    std::vector<double> v, err, dof;
+    for (const auto& k : jk) {
+      v.push_back(k.est[j].value);
+      err.push_back(k.est[j].err / n);
+      dof.push_back(static_cast<double>(k.bins[j]) - 1.0);
+    }
+    const auto m = mean_over_replicas(v);
+    double var = 0, dof_sum = 0;
+    for (std::size_t r = 0; r < R; ++r) {
+      var += err[r] * err[r];
+      dof_sum += dof[r];
+    }
+    const double eb = std::sqrt(var), es = R >= 2 ? m.err : 0.0;
+    e.value.push_back(m.value);
+    e.err_seeds.push_back(es);
+    e.err_blocks.push_back(eb);
+    e.err.push_back(std::isnan(eb) || std::isnan(es) ? NAN : std::max(eb, es));
+    const double dof_blocks = var > 0 ? combined_dof(err, dof) : dof_sum;
+    e.dof.push_back(R >= 2 && es >= eb ? n - 1 : dof_blocks);
+  }
+  return e;
+}
+
 // The halves of total j of a halves estimator whose outputs are [first..., second..., change...]
 // with n totals each.
 core::HalvesTotal halves_of(const Errors& e, std::size_t j, std::size_t n) {
@@ -484,11 +522,11 @@ void energy_totals(const Runs& runs, const Grid& G, FieldTotals& tt, FieldHalves
   tt.I_d = quantity(ee, 0);
   tt.J_in = quantity(ee, 1);
   tt.J_minus_I = quantity(ee, 2);
-  const auto he = estimate_with_errors(split_rows(erow, efirst), eseed, R,
-                                       halves_estimator(3, [&](const std::vector<double>& s) {
-                                         const double den = G.area * s[2];
-                                         return std::vector<double>{s[0] / den, s[1] / den};
-                                       }));
+  const auto he = per_seed_mean(split_rows(erow, efirst), eseed, R,
+                                halves_estimator(3, [&](const std::vector<double>& s) {
+                                  const double den = G.area * s[2];
+                                  return std::vector<double>{s[0] / den, s[1] / den};
+                                }));
   halves.I_d = halves_of(he, 0, 2);
   halves.J_in = halves_of(he, 1, 2);
   halves.present = true;

@@ -62,12 +62,13 @@ struct FieldTotals {
 };
 
 // The totals I_d, J_in and T*_tot over the first and the second half of each seed's measurement
-// window (analysis/fields.h; docs/PHYSICS.md section 4, "Steadiness by halves"). first and
-// second follow the whole window's rule (pooled over the seeds' halves, err = max(err_seeds,
-// err_blocks)); change = second - first, with the same rule applied to the per-seed changes
-// and to a blocked jackknife of the difference. change_dof: the degrees of freedom of
-// change.err (seeds - 1 when err_seeds sets it, else the number of jackknife bins - 1 at the
-// binning level that set err_blocks). In FIELDS.h5: attributes totals/<X>_first, <X>_second,
+// window (analysis/fields.h; docs/PHYSICS.md section 4, "Steadiness by halves"), and their
+// change = second - first. Each is computed per seed and then averaged over the seeds: err_seeds
+// is the seeds' standard error (0 for one seed), err_blocks = sqrt(sum_r err_r^2) / R from each
+// seed's blocked jackknife (64 chunks of the window for I_d and J_in, the profile blocks for
+// T*_tot), err = max(err_seeds, err_blocks) as for the whole window. change_dof: the degrees of
+// freedom of change.err, R - 1 when err_seeds sets it, else the Welch-Satterthwaite combination
+// of the seeds' (jackknife bins - 1). In FIELDS.h5: attributes totals/<X>_first, <X>_second,
 // <X>_change (each with _err, _err_seeds, _err_blocks) and <X>_change_dof, X = I_d, J_in, T_tot.
 struct HalvesTotal {
   Quantity first, second, change;  // units of the whole-window total
