@@ -100,7 +100,7 @@ TEST(FieldsHalves, SeedsSetTheErrorAndDegreesOfFreedom) {
 // Stationary records: 5 seeds whose dissipation arrives with white noise (the rate's noise per
 // 0.01 sample is 0.5 of its mean). Over 200 independent repetitions the change over the window
 // has mean 0 and its 95 % interval, t95(change_dof) err, covers 0 in at least 90 % (the error is
-// the larger of two estimates, so conservative: measured 99 %).
+// the larger of two estimates, so conservative: measured 98 %, mean pull^2 0.65).
 TEST(FieldsHalves, StationaryChangeIsConsistentWithZero) {
   test_support::Rng rng(4242);
   const int reps = 200;

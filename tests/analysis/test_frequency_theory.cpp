@@ -89,6 +89,8 @@ TEST(FrequencyTheory, TwoLayerColumnGivesTheAnalyticValues) {
     EXPECT_NEAR(s.m_s, m_s, 1e-12);
     EXPECT_NEAR(s.omega_paper, std::sqrt(kRho * t.phi_g / m_s), 1e-12);
     EXPECT_NEAR(s.p_gas, p, 1e-12);
+    // the load: the bed plus, on average over the layer, half the gas
+    EXPECT_NEAR(s.p_load, m_s + 0.5 * kRho * t.phi_g * t.h, 1e-12);
     EXPECT_NEAR(s.omega_spring_ideal, std::sqrt(kRho * t.phi_g * t.T_g / (t.h * m_s)), 1e-12);
     EXPECT_NEAR(s.omega_spring, std::sqrt(phi_p_phi / (t.h * m_s)), 1e-12);
   }

@@ -138,6 +138,28 @@ TEST_F(CoarsegrainStage, GoodSeedsGiveExactPhi) {
   EXPECT_EQ(f.totals.T_tot.err_blocks, h.attr_double("totals", "T_tot_err_blocks"));
   EXPECT_EQ(f.totals.T_tot.err, std::max(f.totals.T_tot.err_seeds, f.totals.T_tot.err_blocks));
   EXPECT_DOUBLE_EQ(f.totals.t_meas, h.attr_double("/", "t_meas_total"));
+  // the halves of the window: D(t) = t / 2 is linear, so both halves dissipate 0.5 / 25 and the
+  // change is 0; the velocities repeat in every block, so T*_tot does not change either
+  ASSERT_TRUE(f.halves.present);
+  EXPECT_NEAR(f.halves.I_d.first.value, 0.5 / 25, 1e-12);
+  EXPECT_NEAR(f.halves.I_d.second.value, 0.5 / 25, 1e-12);
+  EXPECT_NEAR(f.halves.I_d.change.value, 0.0, 1e-12);
+  EXPECT_NEAR(f.halves.T_tot.change.value, 0.0, 1e-12);
+  EXPECT_EQ(f.halves.I_d.change_dof, 1.0);  // two seeds, equal errors: the seeds' R - 1
+  for (const char* k : {"I_d_change", "I_d_change_err", "J_in_change", "T_tot_change",
+                        "omega_paper_phi_half", "omega_spring_steepest_rise"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  // the frequency theory: one row per rule, in FIELDS.h5 and in fields/frequency_theory.csv
+  ASSERT_TRUE(f.frequency.present);
+  ASSERT_EQ(f.frequency.splits.size(), 3u);
+  EXPECT_EQ(f.frequency.splits[0].rule, "phi_half");
+  EXPECT_EQ(f.frequency.restitution, 0.9);  // leidenfrost_short.json system.r
+  const auto ft = io::read_csv(p("out/fields/frequency_theory.csv"));
+  ASSERT_EQ(ft.columns.size(), 24u);
+  EXPECT_EQ(ft.columns[0].size(), 3u);
+  const auto totals = io::read_csv(p("out/fields/totals.csv"));
+  EXPECT_EQ(totals.header[0], "I_d [m_1 g^(3/2) d_1^(-1/2)]");  // the old columns first
+  EXPECT_EQ(totals.header.back(), "T_tot_change_dof [1]");
 }
 
 TEST_F(CoarsegrainStage, MissingFile) {

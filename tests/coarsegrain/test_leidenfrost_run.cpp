@@ -1,7 +1,9 @@
 // A real short Leidenfrost run (d = 1, N = 300, l = 5, r = r_wall = 0.9, A = 0.1, omega = 30,
 // tests/coarsegrain/leidenfrost_short.json) through build/bin/simulate and build/bin/coarsegrain:
 // the particle count recovered from phi(z) to 1e-9, the steady-state energy closure
-// J_in = I_d within its error, and the hydrostatic balance within its errors.
+// J_in = I_d within its error, the hydrostatic balance within its errors, the window's halves
+// (their mean is the whole window's I_d, their change consistent with 0 after 5 relaxation
+// times) and the frequency theory's mass bookkeeping (gas + bed = N m / l^2 for every split).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "analysis/statistics.h"
+#include "io/fields_h5.h"
 #include "io/h5_file.h"
 #include "io/params.h"
 #include "stage_runner.h"
@@ -77,6 +81,28 @@ TEST(LeidenfrostRun, CountEnergyClosureAndHydrostatics) {
   // average (largest 0.094, 10 of 24 above 0.06; an engine with neighbour lists, measured
   // beside it, gave 0.053, largest 0.094): 0.12 bounds the noise of one seed.
   EXPECT_LT(h.attr_double("hydrostatic", "max_rel"), 0.12);
+
+  // the halves: 64 chunks of equal length, so the mean of the halves' I_d is the window's
+  const auto f = io::read_fields_h5(fields);
+  ASSERT_TRUE(f.halves.present);
+  const auto& hI = f.halves.I_d;
+  EXPECT_NEAR(0.5 * (hI.first.value + hI.second.value), f.totals.I_d.value,
+              1e-12 * f.totals.I_d.value);
+  for (const auto* x : {&f.halves.I_d, &f.halves.J_in, &f.halves.T_tot}) {
+    std::printf("halves: %.5g -> %.5g, change %.3g +- %.2g (dof %.0f)\n", x->first.value,
+                x->second.value, x->change.value, x->change.err, x->change_dof);
+    EXPECT_LT(std::abs(x->change.value), analysis::student_t95(x->change_dof) * x->change.err);
+  }
+  // the frequency theory: every rule splits this Leidenfrost column, and gas + bed is all mass
+  ASSERT_TRUE(f.frequency.present);
+  for (const auto& sp : f.frequency.splits) {
+    std::printf("%s: z_b %.3f, omega_paper %.3f, omega_spring %.3f +- %.3f, p_gas / p_load %.2f\n",
+                sp.rule.c_str(), sp.z_b.value, sp.omega_paper.value, sp.omega_spring.value,
+                sp.omega_spring.err, sp.p_gas.value / sp.p_load.value);
+    ASSERT_EQ(sp.found, 1) << sp.rule;
+    EXPECT_NEAR(sp.M_g.value + sp.m_s.value, 300.0 / 25, 1e-9) << sp.rule;
+    EXPECT_GT(sp.omega_spring.err, 0);
+  }
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
-# io: JSON parameter files, the HDF5 and CSV layer, RUN.h5 (also read by MDAnalysis), CONTINUUM.h5.
+# io: JSON parameter files, the HDF5 and CSV layer, RUN.h5 (also read by MDAnalysis), CONTINUUM.h5,
+# FIELDS.h5's halves and frequency theory.
 add_test_suite(test_params test_params.cpp)
 add_test_suite(test_h5_file test_h5_file.cpp)
 add_test_suite(test_csv test_csv.cpp)
 add_test_suite(test_run_h5 test_run_h5.cpp)
 add_test_suite(test_continuum_h5 test_continuum_h5.cpp)
+add_test_suite(test_fields_h5 test_fields_h5.cpp)
 add_test_suite(test_mdanalysis test_mdanalysis.cpp)
 # The JSON Schemas of docs/schema/ against every params file and every RUN.json scale writes.
 add_test(NAME io_json_schemas

@@ -324,7 +324,7 @@ struct TheoryInputs {
   std::vector<SplitRule> rules;
 };
 
-constexpr std::size_t kSplitValues = 8;  // per rule: z_b, M_g, rho_g, m_s, p_gas and 3 omegas
+constexpr std::size_t kSplitValues = 9;  // per rule: z_b, M_g, rho_g, m_s, p_gas, p_load, 3 omegas
 
 // The theory of one profile (phi, T = the first 2 KM profile values) as a flat vector:
 // phi_max, z_max, then kSplitValues per rule (NaN where a split is not found).
@@ -345,8 +345,8 @@ std::vector<double> theory_values(const std::vector<double>& prof, const Grid& G
   const auto t = frequency_theory(c, in.rules);
   std::vector<double> o = {t.phi_max, t.z_max};
   for (const auto& v : t.splits)
-    o.insert(o.end(), {v.z_b, v.M_g, v.rho_g, v.m_s, v.p_gas, v.omega_paper, v.omega_spring,
-                       v.omega_spring_ideal});
+    o.insert(o.end(), {v.z_b, v.M_g, v.rho_g, v.m_s, v.p_gas, v.p_load, v.omega_paper,
+                       v.omega_spring, v.omega_spring_ideal});
   return o;
 }
 
@@ -368,9 +368,10 @@ FrequencyTheory theory_of(const Errors& e, std::size_t offset, const TheoryInput
                         {&s.rho_g, 2},
                         {&s.m_s, 3},
                         {&s.p_gas, 4},
-                        {&s.omega_paper, 5},
-                        {&s.omega_spring, 6},
-                        {&s.omega_spring_ideal, 7}})
+                        {&s.p_load, 5},
+                        {&s.omega_paper, 6},
+                        {&s.omega_spring, 7},
+                        {&s.omega_spring_ideal, 8}})
       *q = quantity(e, o + static_cast<std::size_t>(j));
     f.splits.push_back(std::move(s));
   }

@@ -79,7 +79,7 @@ double steepest_rise_height(const Profile& p) {
 }
 
 SplitValues not_found() {
-  return {false, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
+  return {false, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
 }
 
 // The masses and the gas integrals for a split at z_b.
@@ -90,13 +90,18 @@ SplitValues evaluate_split(const Profile& p, double z_b) {
   cp.e = c.restitution;
   cp.d = c.d;
   cp.rho_p = c.rho_p;
-  double gas = 0, bed = 0, I_p = 0, I_k = 0, I_ideal = 0;
+  double gas = 0, bed = 0, I_p = 0, I_k = 0, I_ideal = 0, I_load = 0;
   bool eos_ok = true;
-  for (std::size_t k = 0; k < c.phi.size(); ++k) {
+  for (std::size_t k = c.phi.size(); k-- > 0;) {  // from the top: `bed + gas` is the phi above
     const double lo = c.z_lo + static_cast<double>(k) * c.dz;
     const double w = std::clamp(z_b - lo, 0.0, c.dz);  // the slab's part below z_b
-    gas += w * c.phi[k];
     bed += (c.dz - w) * c.phi[k];
+    // the load at the middle of the slab's gas part above the floor's mean height (midpoint
+    // rule): below it the floor is there half the time and the time-averaged load is not the
+    // load on the gas
+    const double w_load = std::max(0.0, std::min(z_b, lo + c.dz) - std::max(c.z_floor, lo));
+    I_load += w_load * (bed + gas + 0.5 * w_load * c.phi[k]);
+    gas += w * c.phi[k];
     const double phi = p.eos_phi[k], T = c.T[k];
     if (w <= 0 || !(phi > 0) || !(T > 0)) continue;  // no gas here: no pressure
     if (phi >= cp.phi_c) {
@@ -118,6 +123,7 @@ SplitValues evaluate_split(const Profile& p, double z_b) {
   v.rho_g = v.M_g / h;
   v.omega_paper = std::sqrt(c.g * v.rho_g / v.m_s);
   v.omega_spring_ideal = std::sqrt(I_ideal / (h * h * v.m_s));
+  v.p_load = c.g * (c.rho_p * I_load / h + c.mass_above);
   v.p_gas = eos_ok ? I_p / h : kNaN;
   v.omega_spring = eos_ok ? std::sqrt(I_k / (h * h * v.m_s)) : kNaN;
   return v;

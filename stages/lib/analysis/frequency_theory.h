@@ -10,6 +10,11 @@
 //                 p = rho_p phi T* (1 + 2 (1 + e) phi chi(phi)) (hydro/closures.h);
 //   omega_spring_ideal  the same with p = rho_p phi T* (k = (1/h^2) int_gas p dz; for a uniform
 //                 layer k = p / h, the isothermal piston).
+// Beside them the gas's mean Enskog pressure p_gas = (1/h) int_gas p dz and the mean load it
+// carries in hydrostatic balance, p_load = (g/h) int_{z_floor}^{z_b} (mass per base area above z)
+// dz: where
+// p_gas falls short of p_load, the isotropic pressure of the measured (phi, T*) does not carry
+// the bed (the vertical velocities of a driven gas are the larger ones).
 // The split rules (SplitRule) find z_b on the profile smoothed over `split_smoothing`: a threshold
 // crossing (the lowest height below the maximum where the smoothed phi reaches fraction x its
 // maximum) or the steepest rise of the smoothed phi between its half-maximum crossing and its
@@ -50,7 +55,7 @@ struct ColumnProfile {
 
 struct SplitValues {
   bool found = false;  // false: no such split (the other values are NaN)
-  double z_b = 0, M_g = 0, rho_g = 0, m_s = 0, p_gas = 0;
+  double z_b = 0, M_g = 0, rho_g = 0, m_s = 0, p_gas = 0, p_load = 0;
   double omega_paper = 0, omega_spring = 0, omega_spring_ideal = 0;
 };
 

@@ -103,6 +103,9 @@ struct SplitTheory {
   Quantity m_s;
   // [m_1 g / d_1^2] (1/h) int_gas p(phi, T*) dz, the mean Enskog pressure of the gas
   Quantity p_gas;
+  // [m_1 g / d_1^2] (g/h) int_0^{z_b} (mass per base area above z) dz, the mean load on the gas
+  // in hydrostatic balance: what p_gas would be if the isotropic Enskog pressure carried the bed
+  Quantity p_load;
   // [sqrt(g / d_1)] sqrt(g rho_g / m_s): the paper's omega_0^t read as a squared frequency
   Quantity omega_paper;
   // [sqrt(g / d_1)] sqrt(int_gas phi dp/dphi|_T* dz / (h^2 m_s)): the bed on the dense gas's

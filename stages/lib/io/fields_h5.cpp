@@ -65,6 +65,7 @@ const NamedSplitValue kSplitValues[] = {
     {"rho_g", "m_1 d_1^-3", &core::SplitTheory::rho_g, true},
     {"m_s", "m_1 d_1^-2", &core::SplitTheory::m_s, true},
     {"p_gas", "m_1 g d_1^-2", &core::SplitTheory::p_gas, false},
+    {"p_load", "m_1 g d_1^-2", &core::SplitTheory::p_load, true},
     {"omega_paper", "sqrt(g/d_1)", &core::SplitTheory::omega_paper, true},
     {"omega_spring", "sqrt(g/d_1)", &core::SplitTheory::omega_spring, false},
     {"omega_spring_ideal", "sqrt(g/d_1)", &core::SplitTheory::omega_spring_ideal, true}};
@@ -448,8 +449,8 @@ std::vector<double> theory_column(const H5Reader& h, const std::string& dataset,
 }
 
 // The frequency theory (FIELDS.h5 of an older code has none: frequency.present stays false).
-// A found split has finite z_b, M_g, rho_g, m_s, omega_paper and omega_spring_ideal; an error is
-// NaN or >= 0.
+// A found split has finite z_b, M_g, rho_g, m_s, p_load, omega_paper, omega_spring_ideal; an error
+// is NaN or >= 0.
 void read_frequency(const H5Reader& h, core::FrequencyTheory& f) {
   if (!h.exists(kTheory)) return;
   const auto rules = h.attr_strings(kTheory, "rules");
