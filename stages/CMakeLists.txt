@@ -2,7 +2,8 @@
 #   granular_core     the physics: scaling laws, the event-driven engine, sphere-slab volumes (no I/O)
 #   granular_analysis reductions of simulation data: profiles, spectra, fits (no I/O)
 #   granular_io       JSON parameter files, HDF5 run/field files, CSV, atomic output, exit codes
-#   granular_hydro    the steady 1D hydrodynamics of the column (no I/O; the continuum stage only)
+#   granular_hydro    the steady 1D hydrodynamics of the column (no I/O; the continuum stage, and
+#                     analysis for the equation of state of its frequency theory)
 add_subdirectory(lib/core)
 add_subdirectory(lib/analysis)
 add_subdirectory(lib/io)
