@@ -14,7 +14,7 @@ OUT=$(cd "$(dirname "$OUT")" && pwd)/$(basename "$OUT")
 "$BIN/scale" --reference "$SRC/params/reference/dissipative.json" \
   --study "$SRC/params/study/paper.json" --out "$WORK" > /dev/null
 cd "$WORK"
-RUN=dissipative/d1_16/seed1/RUN.json
+RUN=dissipative/d1_16/seed101/RUN.json  # the first seed of params/study/paper.json
 "$BIN/reliability_soak" --params "$RUN" --events "$EVENTS" --every "$EVERY" 2> soak.log \
   > "$OUT.tmp" || { tail -5 soak.log; cat "$OUT.tmp"; rm -f "$OUT.tmp"; exit 1; }
 mv "$OUT.tmp" "$OUT"

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "build.h"
@@ -39,12 +40,18 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
       {"d1_4", 0.25},       {"d1_8", 0.125}, {"d1_16", 0.0625}};
   for (const auto& [fam, r1, F1] : fams) {
     for (const auto& [tag, d] : ds) {
-      // seeds_by_d: 4 seeds at d = 1/8 and 1/16, but the quasi-elastic d = 1/16 (N = 12800)
-      // has seeds 1 and 2 only; 3 seeds elsewhere.
+      // seeds 101, 102, ... (never used before this plan, docs/PHYSICS.md section 2): 3 per
+      // S_d, and by seeds_by_d 5 at dissipative 1/4 and 1/16, 4 at dissipative 1/8; 5 at
+      // quasi-elastic 2, 4 at 1/2 and 1/8, 8 at 1/4, 2 at 1/16 (N = 12800).
       const bool quasi = fam == std::string("quasi_elastic");
-      const int seeds = d > 0.2 ? 3 : (quasi && d < 0.1) ? 2 : 4;
-      EXPECT_FALSE(fs::exists(out / fam / tag / ("seed" + std::to_string(seeds + 1))));
-      for (int seed = 1; seed <= seeds; ++seed) {
+      const std::map<double, int> diss = {{2, 3},    {1, 3},     {0.5, 3},
+                                          {0.25, 5}, {0.125, 4}, {0.0625, 5}};
+      const std::map<double, int> qe = {{2, 5},    {1, 3},     {0.5, 4},
+                                        {0.25, 8}, {0.125, 4}, {0.0625, 2}};
+      const int seeds = (quasi ? qe : diss).at(d);
+      EXPECT_FALSE(fs::exists(out / fam / tag / ("seed" + std::to_string(101 + seeds))));
+      EXPECT_FALSE(fs::exists(out / fam / tag / "seed1"));
+      for (int seed = 101; seed < 101 + seeds; ++seed) {
         const auto j = read_json(out / fam / tag / ("seed" + std::to_string(seed)) / "RUN.json");
         EXPECT_EQ(j["scene"], "leidenfrost");
         EXPECT_EQ(j["system"]["N"].get<long>(), std::lround(F1 * 25 / d));
@@ -62,9 +69,9 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
   }
   // Windows: the relaxation law tau = tau_d / d (3.7 and 35) with t_eq = 3 tau and t_meas = 3 tau
   // (dissipative) or 2 tau (quasi-elastic), at least the family's t_eq and 200, whole blocks of
-  // 5; the quasi-elastic d = 1/8 and 1/16 cut by windows_by_d.
+  // 5; the quasi-elastic d = 1/8 (1.25 tau each) and 1/16 cut by windows_by_d.
   const auto window = [&](const char* fam, const char* tag) {
-    const auto j = read_json(out / fam / tag / "seed1" / "RUN.json");
+    const auto j = read_json(out / fam / tag / "seed101" / "RUN.json");
     return std::tuple{j["run"]["t_eq"].get<double>(), j["run"]["t_meas"].get<double>(),
                       j["provenance"]["window"]["source"].get<std::string>()};
   };
@@ -72,22 +79,22 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
   EXPECT_EQ(window("dissipative", "d1_16"), std::tuple(180.0, 200.0, std::string("relaxation")));
   EXPECT_EQ(window("quasi_elastic", "d1_2"), std::tuple(210.0, 200.0, std::string("relaxation")));
   EXPECT_EQ(window("quasi_elastic", "d1_4"), std::tuple(420.0, 280.0, std::string("relaxation")));
-  EXPECT_EQ(window("quasi_elastic", "d1_8"), std::tuple(250.0, 250.0, std::string("windows_by_d")));
+  EXPECT_EQ(window("quasi_elastic", "d1_8"), std::tuple(350.0, 350.0, std::string("windows_by_d")));
   EXPECT_EQ(window("quasi_elastic", "d1_16"),
             std::tuple(100.0, 100.0, std::string("windows_by_d")));
   // Chained starts: each S_d but the largest starts from the FIELDS.h5 of the one before it.
-  EXPECT_FALSE(read_json(out / "dissipative" / "d2" / "seed1" / "RUN.json").contains("start"));
-  EXPECT_EQ(read_json(out / "dissipative" / "d1_16" / "seed2" / "RUN.json")["start"]["profile"],
+  EXPECT_FALSE(read_json(out / "dissipative" / "d2" / "seed101" / "RUN.json").contains("start"));
+  EXPECT_EQ(read_json(out / "dissipative" / "d1_16" / "seed102" / "RUN.json")["start"]["profile"],
             "../../d1_8/FIELDS.h5");
-  EXPECT_EQ(read_json(out / "quasi_elastic" / "d1" / "seed3" / "RUN.json")["start"]["profile"],
+  EXPECT_EQ(read_json(out / "quasi_elastic" / "d1" / "seed103" / "RUN.json")["start"]["profile"],
             "../../d2/FIELDS.h5");
   // The manifest the Makefile includes lists every run, and makes the parent a prerequisite.
   const std::string text = test_support::slurp(out / "dissipative" / "runs.mk");
-  EXPECT_NE(text.find("$(R)/dissipative/d1_16/seed1/RUN.h5: $(R)/dissipative/d1_8/FIELDS.h5\n"),
+  EXPECT_NE(text.find("$(R)/dissipative/d1_16/seed101/RUN.h5: $(R)/dissipative/d1_8/FIELDS.h5\n"),
             std::string::npos);
-  EXPECT_EQ(text.find("$(R)/dissipative/d2/seed1/RUN.h5:"), std::string::npos);
-  EXPECT_NE(text.find("dissipative/d1_16/seed4"), std::string::npos);
-  EXPECT_EQ(text.find("dissipative/d1_16/seed5"), std::string::npos);
+  EXPECT_EQ(text.find("$(R)/dissipative/d2/seed101/RUN.h5:"), std::string::npos);
+  EXPECT_NE(text.find("dissipative/d1_16/seed105"), std::string::npos);
+  EXPECT_EQ(text.find("dissipative/d1_16/seed106"), std::string::npos);
   EXPECT_NE(text.find("FIG1_DIRS := fig1/d1 fig1/d1_2 fig1/d1_4"), std::string::npos);
   // The Fig. 1 variant keeps the base at 5 d_1.
   const auto f = read_json(out / "fig1" / "d1_4" / "RUN.json");
