@@ -79,7 +79,7 @@ TEST(FieldsHalves, SeedsSetTheErrorAndDegreesOfFreedom) {
   std::vector<core::RunRecord> recs;
   for (int r = 0; r < 5; ++r)
     recs.push_back(
-        record([](int) { return 1.0; },
+        record([r](int) { return 1.0 + 0.1 * r; },
                [&, r](double t) { return rate[r] * t + delta[r] * std::max(0.0, t - 6); },
                [&, r](double t) { return rate[r] * t; }, static_cast<std::uint64_t>(r + 1)));
   const auto res =
@@ -94,7 +94,33 @@ TEST(FieldsHalves, SeedsSetTheErrorAndDegreesOfFreedom) {
   EXPECT_EQ(ch.err, ch.err_seeds);
   EXPECT_EQ(res.halves.I_d.change_dof, 4.0);
   EXPECT_NEAR(res.halves.J_in.change.value, 0.0, 1e-12);
+  // T* differs from seed to seed but not in time: every seed's change is 0, so is its error
+  // (a jackknife of the pooled halves would read the seeds' levels as noise of the change)
   EXPECT_NEAR(res.halves.T_tot.change.value, 0.0, 1e-12);
+  EXPECT_LT(res.halves.T_tot.change.err, 1e-12);
+  EXPECT_NEAR(res.halves.T_tot.first.value, (1.0 + 1.21 + 1.44 + 1.69 + 1.96) / 15, 1e-12);
+}
+
+// A window of one profile block and one time-series step cannot be halved: NaN, not 0.
+TEST(FieldsHalves, TooShortToHalveIsNaN) {
+  core::ProfileSampler s(1, 1, 0.05, -0.1, 4);
+  core::ProfileBlocks pb;
+  s.add_sample({1, 1, 1.2}, {1, 0, 0});
+  s.close_block(0, 0.01, pb);
+  auto r = test_support::leidenfrost_record(1, 5, 1, 0, 0.01);
+  r.profiles = pb;
+  r.series.time = {0, 0.01};
+  r.series.dissipated_energy = {0, 1};
+  r.series.floor_work = {0, 1};
+  const auto res = analysis::reduce_fields({&r}, 1, 0.9);
+  // the one chunk is the first half's (chunk c < M / 2 = 0.5), the one block the second's (its
+  // centre is the window's middle)
+  EXPECT_NEAR(res.halves.I_d.first.value, 1.0 / (kArea * 0.01), 1e-9);
+  EXPECT_TRUE(std::isnan(res.halves.I_d.second.value));
+  EXPECT_TRUE(std::isnan(res.halves.I_d.change.value));
+  EXPECT_TRUE(std::isnan(res.halves.T_tot.first.value));
+  EXPECT_TRUE(std::isnan(res.halves.T_tot.change.value));
+  EXPECT_NEAR(res.totals.I_d.value, 1.0 / (kArea * 0.01), 1e-9);  // the whole window is unaffected
 }
 
 // Stationary records: 5 seeds whose dissipation arrives with white noise (the rate's noise per

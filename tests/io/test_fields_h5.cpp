@@ -195,7 +195,7 @@ TEST(FieldsH5, BadHalvesOrTheoryAreRefused) {
   r.frequency.splits[1].omega_paper.value = INFINITY;
   expect_bad(r, "frequency_theory/omega_paper");
   r = record();
-  r.halves.I_d.change.value = NAN;
+  r.halves.I_d.change.value = INFINITY;
   expect_bad(r, "totals/I_d_change");
   r = record();
   r.halves.T_tot.change_dof = -1;

@@ -485,11 +485,12 @@ void column_totals(const Rows& trow, const std::vector<int>& pseed, const std::v
   const auto te = estimate_with_errors(trow, pseed, R, est_tot);
   tt.T_tot = quantity(te, 0);
   tt.N_recovered = quantity(te, 1);
+  // a half without samples (a seed of one block) has no temperature: NaN
   const auto he =
-      estimate_with_errors(split_rows(trow, pfirst), pseed, R,
-                           halves_estimator(trow[0].size(), [](const std::vector<double>& s) {
-                             return std::vector<double>{column_temperature(s)};
-                           }));
+      per_seed_mean(split_rows(trow, pfirst), pseed, R,
+                    halves_estimator(trow[0].size(), [](const std::vector<double>& s) {
+                      return std::vector<double>{s[1] > 0 ? column_temperature(s) : NAN};
+                    }));
   halves.T_tot = halves_of(he, 0, 1);
 }
 
@@ -525,7 +526,8 @@ void energy_totals(const Runs& runs, const Grid& G, FieldTotals& tt, FieldHalves
   tt.J_minus_I = quantity(ee, 2);
   const auto he = per_seed_mean(split_rows(erow, efirst), eseed, R,
                                 halves_estimator(3, [&](const std::vector<double>& s) {
-                                  const double den = G.area * s[2];
+                                  const double den = G.area * s[2];  // 0: an empty half
+                                  if (!(den > 0)) return std::vector<double>{NAN, NAN};
                                   return std::vector<double>{s[0] / den, s[1] / den};
                                 }));
   halves.I_d = halves_of(he, 0, 2);

@@ -68,7 +68,8 @@ struct FieldTotals {
 // seed's blocked jackknife (64 chunks of the window for I_d and J_in, the profile blocks for
 // T*_tot), err = max(err_seeds, err_blocks) as for the whole window. change_dof: the degrees of
 // freedom of change.err, R - 1 when err_seeds sets it, else the Welch-Satterthwaite combination
-// of the seeds' (jackknife bins - 1). In FIELDS.h5: attributes totals/<X>_first, <X>_second,
+// of the seeds' (jackknife bins - 1). NaN where a half has no data (a window too short to
+// halve). In FIELDS.h5: attributes totals/<X>_first, <X>_second,
 // <X>_change (each with _err, _err_seeds, _err_blocks) and <X>_change_dof, X = I_d, J_in, T_tot.
 struct HalvesTotal {
   Quantity first, second, change;  // units of the whole-window total

@@ -418,13 +418,14 @@ core::Quantity read_quantity(const H5Reader& h, const std::string& object, const
   return v;
 }
 
-// The halves (FIELDS.h5 of an older code has none: halves.present stays false).
+// The halves (FIELDS.h5 of an older code has none: halves.present stays false). NaN: a half
+// without data (a window too short to halve).
 void read_halves(const H5Reader& h, core::FieldHalves& halves) {
   if (!h.has_attr("totals", "I_d_change")) return;
   for (const auto& x : kHalves) {
     core::HalvesTotal& v = halves.*x.h;
     for (const auto& part : kHalfParts)
-      v.*part.q = read_quantity(h, "totals", std::string(x.name) + "_" + part.name, true);
+      v.*part.q = read_quantity(h, "totals", std::string(x.name) + "_" + part.name, false);
     const std::string dof = std::string(x.name) + "_change_dof";
     v.change_dof = h.attr_double("totals", dof);
     if (!(v.change_dof >= 0) || !std::isfinite(v.change_dof))
