@@ -69,8 +69,8 @@ struct FieldTotals {
 // T*_tot), err = max(err_seeds, err_blocks) as for the whole window. change_dof: the degrees of
 // freedom of change.err, R - 1 when err_seeds sets it, else the Welch-Satterthwaite combination
 // of the seeds' (jackknife bins - 1). NaN where a half has no data (a window too short to
-// halve). In FIELDS.h5: attributes totals/<X>_first, <X>_second,
-// <X>_change (each with _err, _err_seeds, _err_blocks) and <X>_change_dof, X = I_d, J_in, T_tot.
+// halve). In FIELDS.h5: attributes totals/<X>_first, <X>_second, <X>_change (each with _err,
+// _err_seeds, _err_blocks) and <X>_change_dof, X = I_d, J_in, T_tot.
 struct HalvesTotal {
   Quantity first, second, change;  // units of the whole-window total
   double change_dof = 0;
@@ -89,7 +89,8 @@ struct FieldHalves {
 // it; the gas layer's height is h = z_b (above the floor's mean height z = 0). Every Quantity
 // follows the error rule of the profiles (per-seed evaluation and a blocked jackknife). In
 // FIELDS.h5: group frequency_theory, one entry per rule in each dataset named as the member
-// (with _err, _err_seeds, _err_blocks twins), attribute rules (the names).
+// (with _err, _err_seeds, _err_blocks twins); attributes rules (the names), smoothing,
+// restitution, phi_max and z_max (with their error twins).
 struct SplitTheory {
   std::string rule;     // "phi_half", "phi_three_quarters" or "steepest_rise"
   double fraction = 0;  // threshold / phi_max for the threshold rules, 0 for steepest_rise
@@ -118,7 +119,7 @@ struct SplitTheory {
 
 struct FrequencyTheory {
   bool present = false;    // false: read from a FIELDS.h5 written before the theory existed
-  double smoothing = 0;    // [d_1] width of the running mean that finds z_b and phi_max
+  double smoothing = 0;    // [d_1] width of the smoothing that finds z_b and phi_max, max(d, 1)
   double restitution = 0;  // [1] e of the equation of state (the runs' system.r)
   Quantity phi_max;        // [1] maximum of the smoothed phi(z)
   Quantity z_max;          // [d_1] its height
