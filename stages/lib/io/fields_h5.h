@@ -25,9 +25,9 @@ enum class FieldsParts { profiles, system, all };
 // allowed range. The profiles: z finite, increasing and evenly spaced (>= 2 slabs); phi in
 // [0, 0.9069] (one hexagonal layer, core::kMaxSlabPhi); T finite and >= 0, a negative round-off
 // of at most 1e-9 max T read as 0; errors finite and >= 0. The halves: values finite or NaN,
-// errors >= 0 or NaN, change_dof >= 0. The frequency theory: found 0 or 1, a found split's z_b, M_g, rho_g,
-// m_s, p_load, omega_paper, omega_spring_ideal finite, every value finite or NaN, errors >= 0 or
-// NaN.
+// errors >= 0 or NaN, change_dof >= 0. The frequency theory: found 0 or 1, a found split's z_b,
+// M_g, rho_g, m_s, p_load, omega_paper, omega_spring_ideal finite, every value finite or NaN,
+// errors >= 0 or NaN.
 core::FieldsRecord read_fields_h5(const std::string& path, FieldsParts parts = FieldsParts::all);
 
 }  // namespace io
