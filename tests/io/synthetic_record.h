@@ -1,5 +1,5 @@
 // A synthetic core::RunRecord with awkward values (negative zero, subnormals, large and tiny
-// numbers, a seed above 2^63) for the RUN.h5 tests.
+// numbers, a seed above 2^63, images at the ends of the 32-bit range) for the RUN.h5 tests.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -15,6 +15,15 @@ inline std::vector<double> awkward(test_support::Rng& rng, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) v[i] = rng.uniform(-10.0, 10.0);
   const double specials[] = {-0.0, 4.9e-324, 1e-310, 1.7976931348623157e308, 0.1, 1.0 / 3.0};
   for (std::size_t i = 0; i < n && i < 6; ++i) v[i * 7 % n] = specials[i];
+  return v;
+}
+
+// Periodic images: small counts of either sign, and the extremes of the 32-bit range.
+inline std::vector<std::int32_t> awkward_images(test_support::Rng& rng, std::size_t n) {
+  std::vector<std::int32_t> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<std::int32_t>(rng.uniform(-5.0, 5.0));
+  if (n > 1) v[1] = 2147483647;
+  if (n > 2) v[n - 2] = -2147483647 - 1;
   return v;
 }
 
@@ -55,6 +64,7 @@ inline core::RunRecord synthetic_record(const std::string& scene, std::int64_t N
     s.step = static_cast<std::int64_t>(5000 * t + 3);
     s.position = awkward(rng, static_cast<std::size_t>(3 * N));
     s.velocity = awkward(rng, static_cast<std::size_t>(3 * N));
+    s.image = awkward_images(rng, static_cast<std::size_t>(3 * N));
     r.snapshots.push_back(s);
   }
   if (scene == "leidenfrost") {

@@ -69,6 +69,7 @@ void expect_same_record(const core::RunRecord& a, const core::RunRecord& b, bool
       EXPECT_EQ(a.snapshots[t].step, b.snapshots[t].step);
       expect_bits(a.snapshots[t].position, b.snapshots[t].position, "position");
       expect_bits(a.snapshots[t].velocity, b.snapshots[t].velocity, "velocity");
+      EXPECT_EQ(a.snapshots[t].image, b.snapshots[t].image) << "image of snapshot " << t;
     }
   }
   const auto &p = a.profiles, &q = b.profiles;
@@ -102,6 +103,15 @@ void datasets(const io::H5Reader& r, const std::string& group, std::vector<std::
   }
 }
 
+// The number of names (hard links) of the object at `path`.
+unsigned links_to(const std::string& file, const std::string& path) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  H5O_info_t info;
+  const herr_t got = H5Oget_info_by_name(f, path.c_str(), &info, H5P_DEFAULT);
+  H5Fclose(f);
+  return got < 0 ? 0 : info.rc;
+}
+
 // Opens `path` read-write and hands the file to `edit`.
 void edit_file(const fs::path& path, const std::function<void(hid_t)>& edit) {
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
@@ -110,15 +120,26 @@ void edit_file(const fs::path& path, const std::function<void(hid_t)>& edit) {
   H5Fclose(f);
 }
 
-void replace_doubles(hid_t f, const std::string& name, const std::vector<double>& v,
-                     const std::vector<hsize_t>& dims) {
+template <class T>
+void replace_dataset(hid_t f, const std::string& name, const std::vector<T>& v,
+                     const std::vector<hsize_t>& dims, hid_t file_type, hid_t memory_type) {
   H5Ldelete(f, name.c_str(), H5P_DEFAULT);
   const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
   const hid_t d =
-      H5Dcreate2(f, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+      H5Dcreate2(f, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(d, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
   H5Dclose(d);
   H5Sclose(space);
+}
+
+void replace_doubles(hid_t f, const std::string& name, const std::vector<double>& v,
+                     const std::vector<hsize_t>& dims) {
+  replace_dataset(f, name, v, dims, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
+}
+
+void replace_int64s(hid_t f, const std::string& name, const std::vector<std::int64_t>& v,
+                    const std::vector<hsize_t>& dims) {
+  replace_dataset(f, name, v, dims, H5T_STD_I64LE, H5T_NATIVE_INT64);
 }
 
 // Expects read_run_h5 (and read_run_h5_series) of `path` to throw InputError naming `path`
@@ -178,19 +199,31 @@ TEST(RunH5, H5mdLayout) {
   EXPECT_EQ(r.attr_strings("/particles/all/box", "boundary"),
             (std::vector<std::string>{"periodic", "periodic", "none"}));
   std::vector<std::uint64_t> shape;
+  // A cuboid box: edges [T][3], H5MD's vector form.
   const auto edges = r.doubles("/particles/all/box/edges/value", &shape);
-  EXPECT_EQ(shape, (std::vector<std::uint64_t>{4, 3, 3}));
-  EXPECT_EQ(edges[0], rec.l);
-  EXPECT_EQ(edges[4], rec.l);
-  EXPECT_EQ(edges[8], rec.z_top);
-  EXPECT_EQ(edges[1], 0.0);
+  EXPECT_EQ(shape, (std::vector<std::uint64_t>{4, 3}));
+  EXPECT_EQ(edges, (std::vector<double>{rec.l, rec.l, rec.z_top, rec.l, rec.l, rec.z_top, rec.l,
+                                        rec.l, rec.z_top, rec.l, rec.l, rec.z_top}));
   r.doubles("/particles/all/position/value", &shape);
   EXPECT_EQ(shape, (std::vector<std::uint64_t>{4, 5, 3}));
+  const auto image = r.int64s("/particles/all/image/value", &shape);
+  EXPECT_EQ(shape, (std::vector<std::uint64_t>{4, 5, 3}));
+  EXPECT_EQ(image[15 + 4], rec.snapshots[1].image[4]);
+  EXPECT_FALSE(r.has_attr("/particles/all/image/value", "unit"));
+  // One step and one time for position, velocity, image and box/edges: four names each.
+  for (const char* element : {"position", "velocity", "image", "box/edges"})
+    for (const char* axis : {"step", "time"}) {
+      const std::string name = std::string("/particles/all/") + element + "/" + axis;
+      EXPECT_EQ(links_to(path, name), 4u) << name;
+    }
   EXPECT_EQ(r.int64s("/particles/all/velocity/step").size(), 4u);
   for (const char* o : {"z_cm", "kinetic_energy", "potential_energy", "dissipated_energy",
                         "floor_work", "floor_z"}) {
-    EXPECT_EQ(r.doubles(std::string("/observables/") + o + "/value").size(), 13u) << o;
-    EXPECT_EQ(r.int64s(std::string("/observables/") + o + "/step"), rec.series.step) << o;
+    const std::string element = std::string("/observables/") + o;
+    EXPECT_EQ(r.doubles(element + "/value").size(), 13u) << o;
+    EXPECT_EQ(r.int64s(element + "/step"), rec.series.step) << o;
+    EXPECT_EQ(links_to(path, element + "/step"), 6u) << o;  // the six observables share them
+    EXPECT_EQ(links_to(path, element + "/time"), 6u) << o;
   }
   r.doubles("/profiles/volume_v", &shape);
   EXPECT_EQ(shape, (std::vector<std::uint64_t>{3, 7, 3}));
@@ -206,8 +239,16 @@ TEST(RunH5, H5mdLayout) {
   io::H5Reader b((dir / "box.h5").string());
   EXPECT_EQ(b.attr_strings("/particles/all/box", "boundary"),
             (std::vector<std::string>{"periodic", "periodic", "periodic"}));
-  EXPECT_EQ(b.doubles("/particles/all/box/edges/value")[8], 9.75);
+  EXPECT_EQ(b.doubles("/particles/all/box/edges/value"),
+            (std::vector<double>{9.75, 9.75, 9.75, 9.75, 9.75, 9.75}));
   EXPECT_FALSE(b.exists("/profiles"));
+  // A record without images (another writer's, or a synthetic one): no image element, and
+  // read back without images.
+  auto plain = synthetic_record("box", 5, 2, 3, 0, 0);
+  for (auto& snap : plain.snapshots) snap.image.clear();
+  io::write_run_h5((dir / "plain.h5").string(), plain);
+  EXPECT_FALSE(io::H5Reader((dir / "plain.h5").string()).exists("/particles/all/image"));
+  expect_same_record(io::read_run_h5((dir / "plain.h5").string()), plain, true);
 }
 
 // The H5MD units module and unit strings, and the time-independent particle elements.
@@ -252,6 +293,11 @@ TEST(RunXdmf, GridsAndViewsBesideRunH5) {
     ++grids;
   EXPECT_EQ(grids, 4u);
   EXPECT_NE(xdmf.find(">RUN.xdmf.h5:/position/3</DataItem>"), std::string::npos);
+  // The positions once more as an attribute of every grid (meshio reads those per step).
+  EXPECT_NE(xdmf.find("<Attribute Name=\"position\" AttributeType=\"Vector\" Center=\"Node\">"
+                      "<DataItem Dimensions=\"5 3\" NumberType=\"Float\" Precision=\"8\" "
+                      "Format=\"HDF\">RUN.xdmf.h5:/position/3</DataItem></Attribute>"),
+            std::string::npos);
   EXPECT_NE(xdmf.find(">RUN.h5:/particles/all/diameter</DataItem>"), std::string::npos);
   io::H5Reader views((dir / "RUN.xdmf.h5").string());
   for (std::size_t t = 0; t < 4; ++t) {
@@ -355,9 +401,29 @@ TEST(RunH5, DamagedFilesAreInputErrorsNamingTheDataset) {
   });
   check("t_meas", [](hid_t f) { H5Adelete(f, "t_meas"); });
   check("/particles/all/box/edges/value", [&](hid_t f) {
+    replace_doubles(f, "/particles/all/box/edges/value", std::vector<double>(4 * 3, 3.0), {4, 3});
+  });
+  // The triclinic form of the same box is not what this file holds.
+  check("/particles/all/box/edges/value", [&](hid_t f) {
     std::vector<double> v(4 * 9, 0.0);
-    for (int t = 0; t < 4; ++t) v[t * 9] = v[t * 9 + 4] = v[t * 9 + 8] = 3.0;
+    for (int t = 0; t < 4; ++t) v[t * 9] = v[t * 9 + 4] = rec.l, v[t * 9 + 8] = rec.z_top;
     replace_doubles(f, "/particles/all/box/edges/value", v, {4, 3, 3});
+  });
+  check("/particles/all/image/value", [&](hid_t f) {
+    replace_int64s(f, "/particles/all/image/value", std::vector<std::int64_t>(4 * 4 * 3, 0),
+                   {4, 4, 3});
+  });
+  check(
+      "/particles/all/image/value",
+      [&](hid_t f) {
+        std::vector<std::int64_t> v(4 * 5 * 3, 0);
+        v[20] = std::int64_t{1} << 31;
+        replace_int64s(f, "/particles/all/image/value", v, {4, 5, 3});
+      },
+      false);  // the series reader does not read the image values
+  check("/particles/all/velocity/step", [&](hid_t f) {
+    // An unlinked copy that differs from position's step.
+    replace_int64s(f, "/particles/all/velocity/step", {3, 5003, 10003, 15004}, {4});
   });
   check("/h5md", [](hid_t f) { H5Ldelete(f, "/h5md", H5P_DEFAULT); });
 }
@@ -415,6 +481,12 @@ TEST(RunH5, FailedWritesLeaveNothingBehind) {
   EXPECT_THROW(io::write_run_h5((dir / "RUN.h5").string(), broken), io::RunError);
   broken = rec;
   broken.profiles.volume_v.pop_back();
+  EXPECT_THROW(io::write_run_h5((dir / "RUN.h5").string(), broken), io::RunError);
+  broken = rec;
+  broken.snapshots[1].image.clear();  // images in some snapshots only
+  EXPECT_THROW(io::write_run_h5((dir / "RUN.h5").string(), broken), io::RunError);
+  broken = rec;
+  broken.snapshots[0].image.pop_back();
   EXPECT_THROW(io::write_run_h5((dir / "RUN.h5").string(), broken), io::RunError);
   broken = rec;
   broken.scene = "slab";

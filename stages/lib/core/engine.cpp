@@ -54,6 +54,7 @@ Engine::Engine(const EngineConfig& config, const std::vector<Particle>& particle
   t_cell_.assign(N, kNever);
   if (cfg_.has_floor) t_floor_.assign(N, kNever);
   if (cfg_.t_c > 0) t_last_.assign(N, 0.0);
+  image_.resize(N);
   id_.resize(N);
   slot_.resize(N);
   axis_.assign(N, 0);
@@ -71,6 +72,7 @@ Engine::Engine(const EngineConfig& config, const std::vector<Particle>& particle
     s_[k].t = p.t;
     if (cfg_.t_c > 0) t_last_[k] = p.t_last;
     s_[k].counter = p.counter;
+    image_[k] = p.image;
     id_[k] = slot_[k] = k;
   }
   queue_.reset(N + 1);
@@ -111,6 +113,7 @@ Particle Engine::particle(int id) const {
   if (cfg_.t_c > 0) p.t_last = t_last_[k];
   p.counter = s_[k].counter;
   p.cell = s_[k].cell;
+  p.image = image_[k];
   return p;
 }
 
@@ -551,6 +554,7 @@ void Engine::process_cell(int k) {
   if (axis == 0) s_[k].x += shift;
   if (axis == 1) s_[k].y += shift;
   if (axis == 2) s_[k].z += shift;
+  if (shift != 0) image_[k][axis] += side;  // a wrap: the particle left through face `side`
   grid_.remove(k, s_[k].cell);
   grid_.insert(k, to);
   s_[k].cell = to;
@@ -606,17 +610,20 @@ void Engine::rebase(double shift, double t_epoch) {
   // bound and lose precision (5e-8 after 1e5 time units, tests/core/engine/test_long_runs.cpp):
   // reduce them into [0, L) here. fmod is exact and the reduction is idempotent, so a restored
   // checkpoint (re-based by 0) keeps its state bit for bit.
-  const auto reduce = [](double& x, double L) {
+  // The whole periods removed go to the particle's image, so the unwrapped position is kept.
+  const auto reduce = [](double& x, double L, std::int32_t& image) {
+    const double before = x;
     x = std::fmod(x, L);
     if (x < 0) x += L;
     if (x >= L) x -= L;
+    image += static_cast<std::int32_t>(std::lround((before - x) / L));
   };
   for (int k = 0; k < size(); ++k) {
     s_[k].t -= shift;
     if (cfg_.t_c > 0) t_last_[k] -= shift;
     if (!cfg_.pairs && cfg_.box.x > 0 && cfg_.box.y > 0) {
-      reduce(s_[k].x, cfg_.box.x);
-      reduce(s_[k].y, cfg_.box.y);
+      reduce(s_[k].x, cfg_.box.x, image_[k][0]);
+      reduce(s_[k].y, cfg_.box.y, image_[k][1]);
     }
   }
   now_ -= shift;
@@ -642,6 +649,7 @@ void Engine::sort_slots() {
   for (int id = 0; id < N; ++id) from[start[s_[slot_[id]].cell]++] = slot_[id];
   permute(s_, from);
   if (cfg_.t_c > 0) permute(t_last_, from);
+  permute(image_, from);
   permute(id_, from);
   for (int k = 0; k < N; ++k) slot_[id_[k]] = k;
 }
@@ -668,8 +676,8 @@ double Engine::bytes_per_particle() const {
   if (size() == 0) return 0;
   const auto vec = [](const auto& v) { return static_cast<double>(v.capacity() * sizeof(v[0])); };
   const double total =
-      vec(s_) + vec(t_last_) + vec(id_) + vec(slot_) + vec(t_cell_) + vec(t_floor_) + vec(axis_) +
-      vec(side_) + vec(pairs_) + vec(truncated_) + static_cast<double>(grid_.bytes()) +
+      vec(s_) + vec(t_last_) + vec(image_) + vec(id_) + vec(slot_) + vec(t_cell_) + vec(t_floor_) +
+      vec(axis_) + vec(side_) + vec(pairs_) + vec(truncated_) + static_cast<double>(grid_.bytes()) +
       static_cast<double>(cand_.slot.capacity() * (2 * sizeof(int) + 1 + 3 * sizeof(double))) +
       static_cast<double>(queue_.bytes());
   return total / size();

@@ -21,6 +21,7 @@
 //
 // Times here are local: the caller re-bases them at every tick (rebase) so they stay small.
 #pragma once
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -58,6 +59,10 @@ struct Particle {
   double t_last = -1e300;     // time of the last collision (TC model)
   std::uint32_t counter = 0;  // number of velocity changes, for stale-event detection
   int cell = 0;
+  // Periodic images: net wraps across each periodic face (+1 leaving through the upper face),
+  // so that r + image * box is the unwrapped position. Bookkeeping only, never read by the
+  // dynamics; 0 along an axis that is not periodic.
+  std::array<std::int32_t, 3> image{};
 };
 
 enum class EventKind : std::uint8_t { none, pair, cell, floor };
@@ -127,6 +132,7 @@ class Engine {
 
   Vec3 position_at(int id, double t) const;
   Vec3 velocity_at(int id, double t) const;
+  const std::array<std::int32_t, 3>& image(int id) const { return image_[slot_[id]]; }
   Particle particle(int id) const;
   std::vector<Particle> particles() const;  // in id order
 
@@ -228,8 +234,11 @@ class Engine {
                     const double* shift4, int n, Passed out);  // shift4: image_shifts4
   };
   std::vector<double> t_last_;  // with the TC model only (t_c > 0)
-  std::vector<int> id_;         // id_[k]: the particle in slot k
-  std::vector<int> slot_;       // slot_[id]: the slot of particle id
+  // Particle::image per slot: written only when a crossing wraps (process_cell) or a tick
+  // reduces a coordinate (rebase), outside the 64-byte records the searches read.
+  std::vector<std::array<std::int32_t, 3>> image_;
+  std::vector<int> id_;    // id_[k]: the particle in slot k
+  std::vector<int> slot_;  // slot_[id]: the slot of particle id
   // Slot arrays: events.
   std::vector<double> t_cell_, t_floor_;  // t_floor_ with a floor only
   std::vector<std::int8_t> axis_, side_;

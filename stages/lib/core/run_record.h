@@ -21,12 +21,16 @@ struct TimeSeries {
   std::vector<double> floor_z;            // z_w(t)
 };
 
-// A full configuration: positions and velocities, N x 3, row-major (x, y, z per particle).
+// A full configuration: positions, velocities and periodic images, N x 3, row-major (x, y, z
+// per particle). position + image * (box edges) is the unwrapped position, continuous in time
+// (H5MD's image element); image is 0 along an axis that is not periodic, and empty for a record
+// made without images (io::write_run_h5 then writes no image element).
 struct Snapshot {
   double time = 0;
   std::int64_t step = 0;
   std::vector<double> position;  // x in [0, l), y in [0, l), z above the floor
   std::vector<double> velocity;
+  std::vector<std::int32_t> image;
 };
 
 // Profile sums over the measurement window, stored per block of dt_block
@@ -88,8 +92,9 @@ struct RunRecord {
   }
   RunOrigin origin;
   TimeSeries series;
-  std::vector<Snapshot> snapshots;  // every dt_snap, and the final state last
-  ProfileBlocks profiles;           // empty outside the leidenfrost scene
+  // The initial state (t = 0) first, then every dt_snap, and the final state last.
+  std::vector<Snapshot> snapshots;
+  ProfileBlocks profiles;  // empty outside the leidenfrost scene
 };
 
 }  // namespace core

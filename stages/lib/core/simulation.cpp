@@ -12,8 +12,9 @@ namespace core {
 
 namespace {
 
-constexpr std::uint64_t kCheckpointMagic = 0x32304B43504C4752ULL;  // "RGLPCK02"
-constexpr std::uint64_t kFinalMagic = 0x31305346504C4752ULL;       // "RGLPFS01"
+// Version 03/02: particles and snapshots carry their periodic images.
+constexpr std::uint64_t kCheckpointMagic = 0x33304B43504C4752ULL;  // "RGLPCK03"
+constexpr std::uint64_t kFinalMagic = 0x32305346504C4752ULL;       // "RGLPFS02"
 
 // n such that x = n * unit within 1e-9 relative; throws otherwise.
 long ticks_in(double x, double unit, const char* what) {
@@ -58,6 +59,11 @@ double wrap(double x, double L) {
   if (L <= 0) return x;
   x = std::fmod(x, L);
   return x < 0 ? x + L : x;
+}
+
+// The whole periods wrap(x, L) removes from x.
+std::int32_t wraps(double x, double L) {
+  return L <= 0 ? 0 : static_cast<std::int32_t>(std::lround((x - wrap(x, L)) / L));
 }
 
 }  // namespace
@@ -105,6 +111,7 @@ Simulation::Simulation(const RunParams& params, std::string run_json, std::vecto
   e0_ = kinetic(0) + potential(0);
   engine_->predict_all(dt_tick_);
   if (eq_ticks_ == 0) attach_measurement();
+  take_snapshot(0);  // the initial state: the first frame of the run's timeline
 }
 
 void Simulation::attach_measurement() {
@@ -161,9 +168,22 @@ void Simulation::sample_profile(double) {
   sampler_->add_sample(pos_, vel_);
 }
 
+// The state at t with each particle's periodic image: the engine's count of wraps plus the
+// wrap synced_state applies, so that position + image * box is the unwrapped position.
 void Simulation::take_snapshot(double t) {
-  synced_state(engine_->now());
-  record_.snapshots.push_back({t, engine_->counts().total(), pos_, vel_});
+  const double local = engine_->now();
+  synced_state(local);
+  const auto& box = engine_->config().box;
+  std::vector<std::int32_t> image(pos_.size());
+  for (int i = 0; i < engine_->size(); ++i) {
+    const Vec3 r = engine_->position_at(i, local);
+    const auto& n = engine_->image(i);
+    const std::size_t k = 3 * static_cast<std::size_t>(i);
+    image[k] = n[0] + wraps(r.x, box.x);
+    image[k + 1] = n[1] + wraps(r.y, box.y);
+    image[k + 2] = engine_->config().periodic_z ? n[2] + wraps(r.z, box.z) : 0;
+  }
+  record_.snapshots.push_back({t, engine_->counts().total(), pos_, vel_, std::move(image)});
 }
 
 bool Simulation::run(const Hooks& hooks) {
@@ -294,7 +314,8 @@ void Simulation::record_fields(Archive& ar) {
   auto n_snap = static_cast<std::uint64_t>(record_.snapshots.size());
   ar(n_snap);
   if constexpr (Archive::reading) record_.snapshots.assign(n_snap, {});
-  for (auto& snap : record_.snapshots) ar(snap.time, snap.step, snap.position, snap.velocity);
+  for (auto& snap : record_.snapshots)
+    ar(snap.time, snap.step, snap.position, snap.velocity, snap.image);
   auto& p = record_.profiles;
   ar(p.z_lo, p.dz, p.n_slabs, p.block_t0, p.block_duration, p.block_samples, p.volume, p.volume_v,
      p.volume_v2, p.centre_mass, p.kinetic_flux, p.collision_flux, p.samples_above_top);

@@ -1,8 +1,8 @@
 // One run of a scene: the engine plus its schedule (docs/PHYSICS.md sections 3, 4 and 6).
 //
 // The schedule lives in the engine's caller slot: time-series samples every dt_ts, profile
-// samples every dt_prof in the measurement window, snapshots every dt_snap, and ticks every
-// dt_tick. At a tick all particles are synchronised, local times re-based and every event
+// samples every dt_prof in the measurement window, snapshots at t = 0 and every dt_snap, and ticks
+// every dt_tick. At a tick all particles are synchronised, local times re-based and every event
 // predicted anew; blocks close and checkpoints are taken only at ticks, so a run restored from
 // a checkpoint repeats the arithmetic of an uninterrupted run bit for bit. The end is a tick
 // like the others: the state after it (final_state()) is where a run with a longer window would

@@ -357,6 +357,21 @@ void H5Writer::write_view(const std::string& dataset, const std::string& source_
   if (!dset.ok()) fail("cannot create view " + name);
 }
 
+void H5Writer::hard_link(const std::string& target, const std::string& link) {
+  require_open();
+  const std::string name = absolute(link);
+  const auto parts = split_path(link);
+  if (parts.empty()) fail("empty link name");
+  std::string parent;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) parent += "/" + parts[i];
+  Handle grp(group(parent.empty() ? "/" : parent), H5Gclose);
+  if (H5Lexists(grp.get(), parts.back().c_str(), H5P_DEFAULT) > 0)
+    fail("link " + name + " already exists");
+  if (H5Lcreate_hard(file_, absolute(target).c_str(), grp.get(), parts.back().c_str(), H5P_DEFAULT,
+                     H5P_DEFAULT) < 0)
+    fail("cannot link " + name + " to " + absolute(target));
+}
+
 void H5Writer::put_attr(const std::string& object, const std::string& name, std::int64_t file_type,
                         std::int64_t mem_type, const void* data,
                         const std::vector<std::uint64_t>& dims_in) {

@@ -50,6 +50,10 @@ class H5Writer {
   void write_view(const std::string& dataset, const std::string& source_file,
                   const std::string& source, const std::vector<std::uint64_t>& source_shape,
                   std::uint64_t index);
+  // A second name `link` for the existing dataset or group `target` (an HDF5 hard link: one
+  // object, two paths; H5MD's way of sharing step and time between elements sampled together).
+  // Intermediate groups of `link` are created; an existing `link` is an error.
+  void hard_link(const std::string& target, const std::string& link);
 
   // Attributes on `object` ("/" = root). A missing group is created; an existing attribute of
   // the same name is replaced. Strings are fixed-length UTF-8 scalars; vectors are 1-D.

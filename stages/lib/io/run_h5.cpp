@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "core/number_text.h"
 #include "io/atomic_file.h"
@@ -128,13 +129,34 @@ void require_size(const std::string& path, const std::string& what, std::size_t 
                    " values, expected " + std::to_string(want));
 }
 
+// Whether the snapshots carry images: all of them (3N each) or none; a mix is a bug.
+bool has_images(const std::string& path, const core::RunRecord& r) {
+  std::size_t with = 0;
+  for (std::size_t t = 0; t < r.snapshots.size(); ++t) {
+    const auto& image = r.snapshots[t].image;
+    if (image.empty()) continue;
+    require_size(path, "snapshot " + std::to_string(t) + " image", image.size(),
+                 3 * static_cast<std::size_t>(r.N));
+    ++with;
+  }
+  if (with != 0 && with != r.snapshots.size())
+    throw RunError("write_run_h5 " + path + ": " + std::to_string(with) + " of " +
+                   std::to_string(r.snapshots.size()) + " snapshots carry images");
+  return with == r.snapshots.size();
+}
+
+// position (its step and time the trajectory's), and sampled at the same steps velocity,
+// image and the box edges, whose step and time are hard links to position's (H5MD requires it
+// of box and image). The box is a cuboid: edges [T][3], H5MD's vector form.
 void write_trajectory(H5Writer& w, const core::RunRecord& r) {
   const std::size_t T = r.snapshots.size();
   const auto N = static_cast<std::size_t>(r.N);
-  std::vector<std::int64_t> step(T);
-  std::vector<double> time(T), position, velocity, edges(T * 9, 0.0);
+  const bool images = has_images(w.path(), r);
+  std::vector<std::int64_t> step(T), image;
+  std::vector<double> time(T), position, velocity, edges;
   position.reserve(T * N * 3);
   velocity.reserve(T * N * 3);
+  if (images) image.reserve(T * N * 3);
   const auto e = box_edges(r);
   for (std::size_t t = 0; t < T; ++t) {
     const auto& s = r.snapshots[t];
@@ -144,25 +166,28 @@ void write_trajectory(H5Writer& w, const core::RunRecord& r) {
     time[t] = s.time;
     position.insert(position.end(), s.position.begin(), s.position.end());
     velocity.insert(velocity.end(), s.velocity.begin(), s.velocity.end());
-    for (int k = 0; k < 3; ++k) edges[t * 9 + static_cast<std::size_t>(4 * k)] = e[k];
+    image.insert(image.end(), s.image.begin(), s.image.end());
+    edges.insert(edges.end(), e.begin(), e.end());
   }
-  const std::string box = std::string(kParticles) + "/box";
+  const std::string p = kParticles, box = p + "/box";
   w.attr(box, "dimension", 3);
   w.attr(box, "boundary", box_boundary(r.scene));
-  const std::array<std::pair<std::string, const char*>, 3> elements{{
-      {box + "/edges", kLength},
-      {std::string(kParticles) + "/position", kLength},
-      {std::string(kParticles) + "/velocity", kVelocity},
-  }};
-  for (const auto& [element, unit] : elements) {
-    w.write(element + "/step", step);
-    w.write(element + "/time", time);
-    w.attr(element + "/time", "unit", kTime);
+  w.write(p + "/position/step", step);
+  w.write(p + "/position/time", time);
+  w.attr(p + "/position/time", "unit", kTime);
+  std::vector<std::string> elements{box + "/edges", p + "/velocity"};
+  if (images) elements.push_back(p + "/image");
+  for (const auto& element : elements) {
+    w.hard_link(p + "/position/step", element + "/step");
+    w.hard_link(p + "/position/time", element + "/time");
   }
-  w.write(box + "/edges/value", edges, {T, 3, 3});
-  w.write(std::string(kParticles) + "/position/value", position, {T, N, 3});
-  w.write(std::string(kParticles) + "/velocity/value", velocity, {T, N, 3});
-  for (const auto& [element, unit] : elements) w.attr(element + "/value", "unit", unit);
+  w.write(box + "/edges/value", edges, {T, 3});
+  w.write(p + "/position/value", position, {T, N, 3});
+  w.write(p + "/velocity/value", velocity, {T, N, 3});
+  w.attr(box + "/edges/value", "unit", kLength);
+  w.attr(p + "/position/value", "unit", kLength);
+  w.attr(p + "/velocity/value", "unit", kVelocity);
+  if (images) w.write(p + "/image/value", image, {T, N, 3});  // counts: no unit
 }
 
 // The time-independent particle elements: one species (0) of diameter d and mass d^3, and the
@@ -195,17 +220,23 @@ void write_views(const std::string& path, const std::string& h5, const core::Run
   w.commit();
 }
 
+// The observables are sampled together: the first holds step and time, the others hard links.
 void write_observables(H5Writer& w, const core::TimeSeries& s) {
   const std::size_t S = s.time.size();
   require_size(w.path(), "series step", s.step.size(), S);
+  const std::string first = std::string("/observables/") + kObservables[0].name;
+  w.write(first + "/step", s.step);
+  w.write(first + "/time", s.time);
+  w.attr(first + "/time", "unit", kTime);
   for (const auto& o : kObservables) {
     const auto& v = s.*(o.member);
     require_size(w.path(), std::string("series ") + o.name, v.size(), S);
     const std::string element = std::string("/observables/") + o.name;
-    w.write(element + "/step", s.step);
-    w.write(element + "/time", s.time);
+    if (element != first) {
+      w.hard_link(first + "/step", element + "/step");
+      w.hard_link(first + "/time", element + "/time");
+    }
     w.write(element + "/value", v);
-    w.attr(element + "/time", "unit", kTime);
     w.attr(element + "/value", "unit", o.unit);
   }
 }
@@ -255,7 +286,10 @@ std::string data_item(const std::string& h5, const std::string& object, const st
          "\" Precision=\"8\" Format=\"HDF\">" + xml_escaped(h5) + ":" + object + "</DataItem>";
 }
 
-// The grid of snapshot t: its time, a vertex per particle, positions, velocity and diameter.
+// The grid of snapshot t: its time, a vertex per particle, its geometry (the positions, which
+// ParaView reads per grid), and the attributes position, velocity and diameter. The position
+// attribute repeats the geometry because meshio's time-series reader (a fixed mesh) takes the
+// geometry of the first grid only and the attributes of every grid.
 std::string xdmf_grid(const std::string& h5, const std::string& views, const core::RunRecord& r,
                       std::size_t t) {
   const std::string n = std::to_string(r.N), vec = n + " 3", p = kParticles;
@@ -266,24 +300,26 @@ std::string xdmf_grid(const std::string& h5, const std::string& views, const cor
   };
   const std::string topology =
       "TopologyType=\"Polyvertex\" NumberOfElements=\"" + n + "\" NodesPerElement=\"1\"";
+  const std::string position = data_item(views, view_path("position", t), vec, "Float");
   return "   <Grid Name=\"snapshot " + std::to_string(t) + "\" GridType=\"Uniform\">\n" +
          "    <Time Value=\"" + core::number_text(r.snapshots[t].time, 17) + "\"/>\n" +
          xml("Topology", topology, data_item(h5, p + "/id", n, "Int")) +
-         xml("Geometry", "GeometryType=\"XYZ\"",
-             data_item(views, view_path("position", t), vec, "Float")) +
+         xml("Geometry", "GeometryType=\"XYZ\"", position) +
+         attribute("position", "Vector", position) +
          attribute("velocity", "Vector", data_item(views, view_path("velocity", t), vec, "Float")) +
          attribute("diameter", "Scalar", data_item(h5, p + "/diameter", n, "Float")) +
          "   </Grid>\n";
 }
 
 std::string xdmf_text(const std::string& h5, const std::string& views, const core::RunRecord& r) {
-  std::string s = "<?xml version=\"1.0\" ?>\n<!-- The snapshots of " + xml_escaped(h5) +
-                  " (H5MD) as a time series of points, one per particle, with velocity and "
-                  "diameter; lengths in d_1, times in sqrt(d_1/g) (docs/FORMATS.md). ParaView: "
-                  "Point Gaussian with the scale array diameter. -->\n"
-                  "<Xdmf Version=\"3.0\">\n <Domain>\n"
-                  "  <Grid Name=\"particles\" GridType=\"Collection\" "
-                  "CollectionType=\"Temporal\">\n";
+  std::string s =
+      "<?xml version=\"1.0\" ?>\n<!-- The snapshots of " + xml_escaped(h5) +
+      " (H5MD) as a time series of points, one per particle, with position, "
+      "velocity and diameter; lengths in d_1, times in sqrt(d_1/g) (docs/FORMATS.md). ParaView: "
+      "Point Gaussian with the scale array diameter. -->\n"
+      "<Xdmf Version=\"3.0\">\n <Domain>\n"
+      "  <Grid Name=\"particles\" GridType=\"Collection\" "
+      "CollectionType=\"Temporal\">\n";
   for (std::size_t t = 0; t < r.snapshots.size(); ++t) s += xdmf_grid(h5, views, r, t);
   return s + "  </Grid>\n </Domain>\n</Xdmf>\n";
 }
@@ -373,23 +409,41 @@ void read_h5md(const H5Reader& r) {
   r.attr_string("/h5md/creator", "version");
 }
 
-// The box: dimension, boundary and edges (one frame per snapshot). Returns T.
-std::uint64_t read_box(const H5Reader& r, const core::RunRecord& rec) {
+// The box: dimension, boundary and the cuboid's edges [T][3], one row per snapshot.
+void read_box(const H5Reader& r, const core::RunRecord& rec, std::uint64_t T) {
   const std::string box = std::string(kParticles) + "/box";
   if (r.attr_int(box, "dimension") != 3) bad(r, box + " attribute dimension", "expected 3");
   if (r.attr_strings(box, "boundary") != box_boundary(rec.scene))
     bad(r, box + " attribute boundary", "does not match the scene " + rec.scene);
-  const std::uint64_t T = length(r, box + "/edges/step");
-  const auto edges = doubles(r, box + "/edges/value", {T, 3, 3});
+  const auto edges = doubles(r, box + "/edges/value", {T, 3});
   const auto e = box_edges(rec);
   for (std::uint64_t t = 0; t < T; ++t)
-    for (std::size_t i = 0; i < 9; ++i) {
-      const double want = (i % 4 == 0) ? e[i / 4] : 0.0;
-      if (edges[t * 9 + i] != want)
+    for (std::size_t k = 0; k < 3; ++k)
+      if (edges[t * 3 + k] != e[k])
         bad(r, box + "/edges/value",
             "frame " + std::to_string(t) + " differs from the box of the root attributes");
-    }
-  return T;
+}
+
+// The periodic images [T][N][3] (optional: files of other writers may have none) into the
+// snapshots, each within the 32-bit range the record keeps.
+void read_images(const H5Reader& r, core::RunRecord& rec, std::uint64_t T, bool snapshots) {
+  const std::string value = std::string(kParticles) + "/image/value";
+  if (!r.exists(std::string(kParticles) + "/image")) return;
+  const auto N = static_cast<std::uint64_t>(rec.N);
+  if (!snapshots) {
+    require_shape(r, value, r.shape(value), {T, N, 3});
+    return;
+  }
+  const auto v = int64s(r, value, {T, N, 3});
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (v[i] < std::numeric_limits<std::int32_t>::min() ||
+        v[i] > std::numeric_limits<std::int32_t>::max())
+      bad(r, value,
+          "value " + std::to_string(v[i]) + " at index " + std::to_string(i) +
+              " is out of range (allowed: 32-bit integers)");
+  for (std::uint64_t t = 0; t < T; ++t)
+    rec.snapshots[t].image.assign(v.begin() + static_cast<std::ptrdiff_t>(t * N * 3),
+                                  v.begin() + static_cast<std::ptrdiff_t>((t + 1) * N * 3));
 }
 
 // Reads the step [n] and time [n] of a time-dependent element: with `compare` they must equal
@@ -407,15 +461,21 @@ void read_step_time(const H5Reader& r, const std::string& element, std::uint64_t
   }
 }
 
+// The snapshots: position's step and time, the same in box/edges, velocity and image (hard
+// links in our files; equal copies are read as well).
 void read_trajectory(const H5Reader& r, core::RunRecord& rec, bool snapshots) {
-  const std::uint64_t T = read_box(r, rec);
+  const std::string p = kParticles;
+  const std::uint64_t T = length(r, p + "/position/step");
   const auto N = static_cast<std::uint64_t>(rec.N);
   std::vector<std::int64_t> step;
   std::vector<double> time;
-  read_step_time(r, std::string(kParticles) + "/box/edges", T, step, time, false);
+  read_step_time(r, p + "/position", T, step, time, false);
+  std::vector<std::string> linked{p + "/box/edges", p + "/velocity"};
+  if (r.exists(p + "/image")) linked.push_back(p + "/image");
+  for (const auto& element : linked) read_step_time(r, element, T, step, time, true);
+  read_box(r, rec, T);
   for (const char* name : {"position", "velocity"}) {
-    const std::string element = std::string(kParticles) + "/" + name;
-    read_step_time(r, element, T, step, time, true);
+    const std::string element = p + "/" + name;
     if (!snapshots) {
       require_shape(r, element + "/value", r.shape(element + "/value"), {T, N, 3});
       continue;
@@ -431,6 +491,7 @@ void read_trajectory(const H5Reader& r, core::RunRecord& rec, bool snapshots) {
                   v.begin() + static_cast<std::ptrdiff_t>((t + 1) * N * 3));
     }
   }
+  read_images(r, rec, T, snapshots);
 }
 
 void read_observables(const H5Reader& r, core::TimeSeries& s) {

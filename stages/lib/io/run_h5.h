@@ -1,7 +1,10 @@
-// RUN.h5: a core::RunRecord as HDF5 in the H5MD 1.1 layout (ARCHITECTURE.md, "RUN.h5").
-// The box edges are a time-dependent H5MD element /particles/all/box/edges/{step, time, value}
-// with value [T][3][3] = diag(edges) per snapshot: that is the form MDAnalysis's H5MDReader
-// reads (it needs box/edges/value[frame] to be the 3x3 matrix of box vectors).
+// RUN.h5: a core::RunRecord as HDF5 in the H5MD 1.1 layout (docs/FORMATS.md, "RUN.h5"). The
+// snapshots are the time-dependent elements position, velocity, image and box/edges of
+// /particles/all, whose step and time are one pair of datasets (those of position, hard-linked
+// into the others, as H5MD asks of elements sampled together); the box is a cuboid, its edges
+// [T][3] (H5MD's vector form; the [T][3][3] matrix form is for triclinic boxes); image holds
+// the periodic images, so that position + image * edges is the unwrapped position. The
+// observables share one step and time the same way.
 #pragma once
 #include <string>
 
