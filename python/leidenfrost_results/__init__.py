@@ -15,6 +15,7 @@ from .loaders import (Continuum, Fields, Fit, Lfo, Run, load_continuum, load_fie
                       load_lfo, load_run)
 from .study import Study, list_runs
 from .units import unit
+from . import mda  # noqa: F401  registers MDAnalysis's format RUNH5 (when it is installed)
 
 __all__ = ["WrongFileKind", "file_kind", "load_run", "load_fields", "load_lfo", "load_fit",
            "load_continuum", "Run", "Fields", "Lfo", "Fit", "Continuum", "Study", "list_runs",

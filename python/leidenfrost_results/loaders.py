@@ -61,7 +61,9 @@ class _Loaded:
 class Run(_Loaded):
     """A simulation (simulate). run: the RUN.json it ran (dict); events: {kind: count};
     observables: time, step and every series sampled every dt_ts; time, step [T], position,
-    velocity [T][N][3] and box [T][3][3]: the snapshots (None with snapshots=False);
+    velocity [T][N][3], image [T][N][3] (periodic images: position + image * box[:, None] is
+    the unwrapped position; None for files without) and box [T][3] (the cuboid's edges): the
+    snapshots (None with snapshots=False);
     boundary: the box's boundary per axis; particles: diameter, mass, species and id [N] as a
     DataFrame (None for files written before RUN.h5 carried them); profiles: the per-block
     profile sums as {name: array} and profile_attrs (leidenfrost scene only, else None); h5md:
@@ -73,6 +75,7 @@ class Run(_Loaded):
     step: np.ndarray = None
     position: np.ndarray = None
     velocity: np.ndarray = None
+    image: np.ndarray = None
     box: np.ndarray = None
     boundary: list = None
     particles: pd.DataFrame = None
@@ -117,6 +120,8 @@ def load_run(path, snapshots=True):
         if snapshots:
             r.position = p["position/value"][()]
             r.velocity = p["velocity/value"][()]
+            r.image = p["image/value"][()] if "image" in p else None
+            r.units["image"] = _units.ONE
         for name in ("time", "step", "position", "velocity", "box"):
             r.units[name] = _units.unit("RUN", name)
         table = [n for n in ("diameter", "mass", "species", "id") if n in p]

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Independent reader check of a RUN.h5: MDAnalysis's H5MDReader must read every frame.
 
-It reads through tools/view/mda_run.py's RunReader, H5MDReader with the reduced units of RUN.h5
-left unconverted (MDAnalysis 2.4 refuses unit strings outside its table).
+It reads through python/leidenfrost_results/mda.py's RunReader, H5MDReader with the reduced
+units of RUN.h5 left unconverted (MDAnalysis 2.4 refuses unit strings outside its table) and
+the cuboid box read as the vector of its edges.
 
 usage: mdanalysis_check.py RUN.h5 expected.json
 
@@ -30,8 +31,8 @@ def main(argv):
         import h5py
         import numpy as np
         sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
-                                        "tools", "view"))
-        from mda_run import RunReader
+                                        "python"))
+        from leidenfrost_results.mda import RunReader
     except ImportError as error:
         print(f"mdanalysis_check: cannot import MDAnalysis/h5py: {error}", file=sys.stderr)
         return 3

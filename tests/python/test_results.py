@@ -203,6 +203,7 @@ class Loaders(unittest.TestCase):
             pos = h5["particles/all/position/value"][()]
             np.testing.assert_array_equal(r.position, pos)
             np.testing.assert_array_equal(r.velocity, h5["particles/all/velocity/value"][()])
+            np.testing.assert_array_equal(r.image, h5["particles/all/image/value"][()])
             np.testing.assert_array_equal(r.time, h5["particles/all/position/time"][()])
             for n in h5["observables"].keys():
                 np.testing.assert_array_equal(r.observables[n].to_numpy(),
@@ -213,10 +214,11 @@ class Loaders(unittest.TestCase):
             np.testing.assert_array_equal(r.profiles["volume"], h5["profiles/volume"][()])
             self.assertEqual(r.run, json.loads(h5.attrs["run_json"]))
         self.assertEqual(r.position.shape, (len(r.time), N, 3))
-        self.assertEqual(r.box.shape, (len(r.time), 3, 3))
-        self.assertEqual(r.box[0, 0, 0], r.attrs["l"])
+        self.assertEqual(r.box.shape, (len(r.time), 3))
+        self.assertEqual(list(r.box[0]), [r.attrs["l"], r.attrs["l"], r.attrs["z_top"]])
         self.assertEqual(r.boundary, ["periodic", "periodic", "none"])
-        # snapshots every dt_snap = 20 over the window and the final state
+        # the initial state, snapshots every dt_snap = 20 over the window and the final state
+        self.assertEqual(r.time[0], 0.0)
         self.assertEqual(r.time[-1], r.attrs["t_end"])
         self.assertEqual(r.run["system"]["N"], N)
         self.assertEqual(r.attrs["scene"], "leidenfrost")

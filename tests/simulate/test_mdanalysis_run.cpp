@@ -64,7 +64,7 @@ TEST(MdanalysisReadsEngineRunH5, LeidenfrostAndBox) {
         test_support::run_stage("simulate", "--quiet --params " + params + " --out " + h5.string());
     ASSERT_EQ(made.code, 0) << made.err;
     const auto rec = io::read_run_h5(h5.string());
-    ASSERT_EQ(rec.snapshots.size(), 5u);
+    ASSERT_EQ(rec.snapshots.size(), 6u);  // the initial state, then every dt_snap to the end
     // The file holds exactly what the engine produced (the same run in this process).
     const auto file = io::read_run_file(params);
     core::Simulation sim(file.params, "{}");
@@ -76,6 +76,7 @@ TEST(MdanalysisReadsEngineRunH5, LeidenfrostAndBox) {
       EXPECT_EQ(mine[t].step, rec.snapshots[t].step);
       EXPECT_EQ(mine[t].position, rec.snapshots[t].position) << "frame " << t;
       EXPECT_EQ(mine[t].velocity, rec.snapshots[t].velocity) << "frame " << t;
+      EXPECT_EQ(mine[t].image, rec.snapshots[t].image) << "frame " << t;
     }
     // MDAnalysis reads the same frames; and it would notice positions off by 0.01.
     std::ofstream(dir / "expected.json") << expected_json(rec, 0);

@@ -2,19 +2,32 @@
 """The views of a run (tools/view/, RUN.xdmf), checked against RUN.h5 as h5py reads it.
 
 usage: view_check.py CHECK SIMULATE SCRATCH
-  CHECK: h5md | xdmf | extxyz | mdanalysis | movie; SIMULATE: the simulate binary;
-  SCRATCH: an empty folder of this check.
-simulate runs tests/simulate/mda_leidenfrost.json (60 particles, 5 snapshots) into SCRATCH, then
+  CHECK: h5md | xdmf | extxyz | gsd | lammpsdump | mdanalysis | movie; SIMULATE: the simulate
+  binary; SCRATCH: an empty folder of this check.
+simulate runs tests/simulate/mda_leidenfrost.json (60 particles, 6 snapshots: t = 0, every 2 and
+the end) into SCRATCH, then
   h5md        the H5MD additions of RUN.h5: units module and unit strings, diameter, mass,
               species, id per particle; RUN.xdmf.h5's per-snapshot views equal to their rows
-              of RUN.h5, which holds no global heap
-  xdmf        meshio reads RUN.xdmf beside RUN.h5: every snapshot's points, velocity, diameter
-              and time exactly equal to h5py's
+              of RUN.h5, which holds no global heap (the rules of H5MD itself:
+              tests/simulate/h5md_check.py)
+  xdmf        meshio's time-series reader reads RUN.xdmf beside RUN.h5: every snapshot's
+              positions (they change with the step), velocity, diameter and time exactly equal
+              to h5py's; and the geometry of every grid, which ParaView reads
   extxyz      tools/view/run_extxyz.py writes an extended XYZ that parses back to exactly the
               positions, velocities, radii, box, pbc, time and step of every snapshot; MDAnalysis's
               XYZ reader reads the same positions; bad --frames exits 2 without output
-  mdanalysis  the one Universe(...) call of docs/HOWTO.md gives every frame's positions,
-              velocities, box and time (MDAnalysis keeps float32: relative 1e-6)
+  gsd         tools/view/run_gsd.py writes a GSD that gsd.hoomd reads back: per frame the step,
+              the time, the box, positions inside it that are RUN.h5's less the box centre,
+              images that unwrap as RUN.h5's do, velocities, diameters, masses (single
+              precision); bad input exits 2 without output
+  lammpsdump  tools/view/run_lammpsdump.py writes a dump that MDAnalysis's LAMMPSDUMP reader
+              reads back: box, step, positions (shifted by the lower bounds, as it reads them),
+              unwrapped positions with unwrap_images=True, velocities; bad input exits 2
+  mdanalysis  the Universe(...) call of docs/HOWTO.md after `import leidenfrost_results` gives
+              every frame's positions, velocities, box and time (MDAnalysis keeps float32:
+              relative 1e-6), the unwrapped positions with unwrap_images=True, and the
+              observables of the frame's time (z_cm the mean height of its positions); the
+              package still imports without MDAnalysis
   movie       tools/view/movie.py makes frames, movie.mp4 and movie.gif of a dense run (snapshots
               every 0.1 from t_eq = 0.5 to 1.5: 11 frames), counted by ffprobe; with --study
               it finds S_d in a manifest, makes a dense run of its own from the study's sparse
@@ -30,6 +43,8 @@ import warnings
 
 SOURCE = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 TOOLS = os.path.join(SOURCE, "tools", "view")
+PYTHON = os.path.join(SOURCE, "python")
+CHECKS = ("h5md", "xdmf", "extxyz", "gsd", "lammpsdump", "mdanalysis", "movie")
 PARAMS = os.path.join(SOURCE, "tests", "simulate", "mda_leidenfrost.json")
 failures = []
 
@@ -52,10 +67,15 @@ def read_h5(h5):
     import h5py
     with h5py.File(h5, "r") as f:
         p = f["particles/all"]
-        return {"time": p["position/time"][()], "step": p["position/step"][()],
-                "position": p["position/value"][()], "velocity": p["velocity/value"][()],
-                "edges": p["box/edges/value"][()], "diameter": p["diameter"][()],
-                "d": float(f.attrs["d"]), "N": int(f.attrs["N"])}
+        run = {"time": p["position/time"][()], "step": p["position/step"][()],
+               "position": p["position/value"][()], "velocity": p["velocity/value"][()],
+               "image": p["image/value"][()], "edges": p["box/edges/value"][()],
+               "diameter": p["diameter"][()], "mass": p["mass"][()],
+               "z_cm": p.file["observables/z_cm/value"][()],
+               "series_time": p.file["observables/z_cm/time"][()],
+               "d": float(f.attrs["d"]), "N": int(f.attrs["N"]), "z_top": float(f.attrs["z_top"])}
+    run["unwrapped"] = run["position"] + run["image"] * run["edges"][:, None, :]
+    return run
 
 
 def text(value):
@@ -104,8 +124,8 @@ def check_xdmf(h5, run):
     xdmf = os.path.splitext(h5)[0] + ".xdmf"
     expect(os.path.isfile(xdmf), f"{xdmf} not written beside {h5}")
     frames = len(run["time"])
-    expect(frames == 5 and not np.array_equal(run["position"][0], run["position"][-1]),
-           "the run should have 5 distinct snapshots")
+    expect(frames == 6 and not np.array_equal(run["position"][0], run["position"][-1]),
+           "the run should have 6 distinct snapshots")
     with TimeSeriesReader(xdmf) as reader:
         expect(reader.num_steps == frames, f"{reader.num_steps} steps, expected {frames}")
         points, cells = reader.read_points_cells()
@@ -115,6 +135,9 @@ def check_xdmf(h5, run):
         for k in range(reader.num_steps):
             t, point_data, _ = reader.read_data(k)
             expect(t == run["time"][k], f"snapshot {k}: time {t}, expected {run['time'][k]}")
+            # The positions of step k as meshio gives them: a point attribute of every step.
+            expect(np.array_equal(point_data.get("position"), run["position"][k]),
+                   f"snapshot {k}: meshio's positions are not snapshot {k}'s")
             expect(np.array_equal(point_data["velocity"], run["velocity"][k]),
                    f"snapshot {k}: velocity differs")
             expect(np.array_equal(point_data["diameter"], run["diameter"]),
@@ -154,7 +177,7 @@ def check_extxyz(h5, run, folder):
         expect(h["Properties"] == "species:S:1:pos:R:3:radius:R:1:velo:R:3", "Properties")
         expect(h["pbc"] == "T T F", f"pbc {h['pbc']!r}")
         lattice = np.array([float(x) for x in h["Lattice"].split()]).reshape(3, 3)
-        expect(np.array_equal(lattice, run["edges"][t]), f"frame {t}: Lattice differs")
+        expect(np.array_equal(lattice, np.diag(run["edges"][t])), f"frame {t}: Lattice differs")
         expect(float(h["Time"]) == run["time"][t] and int(h["Step"]) == run["step"][t],
                f"frame {t}: Time or Step differs")
         v = np.array(frame["values"])
@@ -168,35 +191,143 @@ def check_extxyz(h5, run, folder):
     for ts in u.trajectory:
         expect(np.allclose(ts.positions, run["position"][ts.frame], rtol=1e-6, atol=1e-6),
                f"MDAnalysis XYZ frame {ts.frame}: positions differ")
-    bad = os.path.join(folder, "bad.xyz")
-    done = subprocess.run([sys.executable, os.path.join(TOOLS, "run_extxyz.py"), h5, "--out", bad,
-                           "--frames", "7"], capture_output=True, text=True)
-    expect(done.returncode == 2 and "out of range" in done.stderr and not os.path.exists(bad),
-           f"--frames 7 of 5: exit {done.returncode}, {done.stderr!r}")
+    expect_refused("run_extxyz.py", h5, os.path.join(folder, "bad.xyz"))
+
+
+def expect_refused(tool, h5, out):
+    """Bad input to a tools/view export: exit 2, a message naming it, no output left behind."""
+    with open(out + ".h5", "w", encoding="ascii") as handle:
+        handle.write("not HDF5\n")
+    for args, says in ((["--frames", "7"], "out of range"), ([], "cannot open as HDF5")):
+        source = h5 if args else out + ".h5"
+        done = subprocess.run([sys.executable, os.path.join(TOOLS, tool), source, "--out", out,
+                               *args], capture_output=True, text=True)
+        leftovers = [n for n in os.listdir(os.path.dirname(out))
+                     if n.startswith(os.path.basename(out)) and not n.endswith(".h5")]
+        expect(done.returncode == 2 and says in done.stderr and not leftovers,
+               f"{tool} {' '.join(args) or 'on a text file'}: exit {done.returncode}, "
+               f"{done.stderr!r}, left {leftovers}")
+
+
+def float32_close(got, want):
+    """Equal to single precision: within 4 ulp of float32 at the largest magnitude."""
+    import numpy as np
+    want = np.asarray(want, dtype=float)
+    scale = max(1.0, float(np.abs(want).max())) if want.size else 1.0
+    return got.shape == want.shape and np.abs(got - want).max() <= 4 * 2.0 ** -24 * scale
+
+
+def check_gsd(h5, run, folder):
+    import gsd
+    import gsd.hoomd
+    import numpy as np
+    out = os.path.join(folder, "run.gsd")
+    done = subprocess.run([sys.executable, os.path.join(TOOLS, "run_gsd.py"), h5, "--out", out],
+                          capture_output=True, text=True)
+    expect(done.returncode == 0, f"run_gsd failed: {done.stderr}")
+    z = run["position"][:, :, 2]
+    z_lo, z_hi = min(0.0, z.min() - run["d"] / 2), max(run["z_top"], z.max() + run["d"] / 2)
+    mode = "rb" if int(gsd.__version__.split(".")[0]) < 3 else "r"
+    with gsd.hoomd.open(out, mode) as trajectory:
+        expect(len(trajectory) == len(run["time"]), f"{len(trajectory)} GSD frames")
+        for k, frame in enumerate(trajectory):
+            lx, ly, _ = run["edges"][k]
+            box = np.array([lx, ly, z_hi - z_lo])
+            origin = np.array([lx / 2, ly / 2, (z_lo + z_hi) / 2])
+            expect(np.allclose(frame.configuration.box, [*box, 0, 0, 0], rtol=1e-7),
+                   f"GSD frame {k}: box {frame.configuration.box}")
+            expect(frame.configuration.step == run["step"][k], f"GSD frame {k}: step")
+            expect(np.array_equal(frame.log["run/time"], [run["time"][k]]) and
+                   np.allclose(frame.log["run/origin"], origin, rtol=1e-15),
+                   f"GSD frame {k}: log {frame.log}")
+            p, image = frame.particles.position, frame.particles.image
+            expect(np.all(p >= -box / 2) and np.all(p < box / 2),
+                   f"GSD frame {k}: positions outside HOOMD's box [-L/2, L/2)")
+            expect(float32_close(p + image * box + origin, run["unwrapped"][k]),
+                   f"GSD frame {k}: position + image * L differs from RUN.h5's unwrapped")
+            wrapped = p + origin + (image - run["image"][k]) * box
+            expect(float32_close(wrapped, run["position"][k]),
+                   f"GSD frame {k}: positions differ from RUN.h5's")
+            expect(float32_close(frame.particles.velocity, run["velocity"][k]),
+                   f"GSD frame {k}: velocities differ")
+            expect(np.array_equal(frame.particles.diameter, run["diameter"].astype(np.float32))
+                   and np.array_equal(frame.particles.mass, run["mass"].astype(np.float32)),
+                   f"GSD frame {k}: diameters or masses differ")
+    expect(np.count_nonzero(run["image"]) > 0, "no particle wrapped: images not tested")
+    expect_refused("run_gsd.py", h5, os.path.join(folder, "bad.gsd"))
+
+
+def check_lammpsdump(h5, run, folder):
+    import MDAnalysis as mda
+    import numpy as np
+    out = os.path.join(folder, "run.lammpstrj")
+    done = subprocess.run([sys.executable, os.path.join(TOOLS, "run_lammpsdump.py"), h5,
+                           "--out", out], capture_output=True, text=True)
+    expect(done.returncode == 0, f"run_lammpsdump failed: {done.stderr}")
+    z = run["position"][:, :, 2]
+    z_lo, z_hi = min(0.0, z.min() - run["d"] / 2), max(run["z_top"], z.max() + run["d"] / 2)
+    lower = np.array([0.0, 0.0, z_lo])  # MDAnalysis moves the lower bounds to the origin
+    for unwrap, want in ((False, "position"), (True, "unwrapped")):
+        u = mda.Universe(out, format="LAMMPSDUMP", topology_format="LAMMPSDUMP",
+                         unwrap_images=unwrap)
+        expect(len(u.atoms) == run["N"] and u.trajectory.n_frames == len(run["time"]),
+               f"LAMMPSDUMP: {len(u.atoms)} atoms, {u.trajectory.n_frames} frames")
+        for ts in u.trajectory:
+            k = ts.frame
+            lx, ly, _ = run["edges"][k]
+            expect(np.allclose(ts.dimensions, [lx, ly, z_hi - z_lo, 90, 90, 90], rtol=1e-6),
+                   f"LAMMPSDUMP frame {k}: box {ts.dimensions}")
+            expect(ts.data["step"] == run["step"][k], f"LAMMPSDUMP frame {k}: step")
+            # unwrap_images adds image * (box length): along z that is z_hi - z_lo, iz = 0
+            expect(float32_close(ts.positions, run[want][k] - lower),
+                   f"LAMMPSDUMP frame {k} (unwrap_images={unwrap}): positions differ")
+            expect(float32_close(ts.velocities, run["velocity"][k]),
+                   f"LAMMPSDUMP frame {k}: velocities differ")
+    expect(np.count_nonzero(run["image"]) > 0, "no particle wrapped: images not tested")
+    expect_refused("run_lammpsdump.py", h5, os.path.join(folder, "bad.lammpstrj"))
 
 
 def check_mdanalysis(h5, run):
     import numpy as np
-    sys.path.insert(0, TOOLS)
+    sys.path.insert(0, PYTHON)
     import MDAnalysis as mda
-    import mda_run
+    import leidenfrost_results  # noqa: F401  registers the format, as docs/HOWTO.md shows
     u = mda.Universe(h5, format="RUNH5")  # the call of docs/HOWTO.md
     expect(len(u.atoms) == run["N"], f"{len(u.atoms)} atoms, expected {run['N']}")
     expect(u.trajectory.n_frames == len(run["time"]), "frame count")
     expect(np.array_equal(u.atoms.radii, run["diameter"] / 2), "radii are not d/2")
     expect(np.allclose(u.atoms.masses, run["d"] ** 3, rtol=1e-12), "masses are not d^3")
+    matched = 0
     for ts in u.trajectory:
         k = ts.frame
         expect(np.allclose(ts.positions, run["position"][k], rtol=1e-6, atol=1e-6),
                f"frame {k}: positions differ")
         expect(np.allclose(ts.velocities, run["velocity"][k], rtol=1e-6, atol=1e-6),
                f"frame {k}: velocities differ")
-        box = np.diag(run["edges"][k])
-        expect(np.allclose(ts.dimensions, [*box, 90, 90, 90], rtol=1e-6), f"frame {k}: box")
+        expect(np.allclose(ts.dimensions, [*run["edges"][k], 90, 90, 90], rtol=1e-6),
+               f"frame {k}: box")
         expect(np.isclose(ts.time, run["time"][k], rtol=1e-6), f"frame {k}: time {ts.time}")
+        expect(np.array_equal(ts.data["image"], run["image"][k]), f"frame {k}: images")
+        # The observables of the frame's own time: z_cm is the mean height of its positions.
+        if np.any(np.isclose(run["series_time"], run["time"][k], rtol=0, atol=1e-9)):
+            matched += 1
+            expect(abs(ts.data["z_cm"] - run["position"][k][:, 2].mean()) < 1e-12,
+                   f"frame {k}: z_cm {ts.data['z_cm']} is not the mean height of its positions")
+    expect(matched == len(run["time"]), f"observables found for {matched} frames")
     u.trajectory[-1]  # the final state, as docs/HOWTO.md shows
     expect(np.allclose(u.atoms.positions, run["position"][-1], rtol=1e-6, atol=1e-6),
            "u.trajectory[-1]: positions of the last snapshot")
+    unwrapped = mda.Universe(h5, format="RUNH5", unwrap_images=True)
+    for ts in unwrapped.trajectory:
+        expect(float32_close(ts.positions, run["unwrapped"][ts.frame]),
+               f"unwrap_images frame {ts.frame}: not position + image * edges")
+    expect(np.count_nonzero(run["image"]) > 0, "no particle wrapped: images not tested")
+    # Without MDAnalysis the package imports all the same (and registers nothing).
+    done = subprocess.run([sys.executable, "-c", "import sys; sys.modules['MDAnalysis'] = None; "
+                           "import leidenfrost_results as lr; print(hasattr(lr.mda, 'RunReader'))"],
+                          capture_output=True, text=True, env=dict(os.environ, PYTHONPATH=PYTHON))
+    expect(done.returncode == 0 and done.stdout.strip() == "False",
+           f"import without MDAnalysis: exit {done.returncode}, {done.stdout!r} {done.stderr!r}")
 
 
 def ffprobe_frames(path):
@@ -266,7 +397,7 @@ def check_movie_of_study(binary, folder, params):
 
 
 def main(argv):
-    if len(argv) != 4 or argv[1] not in ("h5md", "xdmf", "extxyz", "mdanalysis", "movie"):
+    if len(argv) != 4 or argv[1] not in CHECKS:
         print(__doc__, file=sys.stderr)
         return 2
     check, binary, folder = argv[1:]
@@ -276,10 +407,13 @@ def main(argv):
         import numpy  # noqa: F401
         if check == "xdmf":
             import meshio  # noqa: F401
-        if check in ("extxyz", "mdanalysis"):
+        if check in ("extxyz", "lammpsdump", "mdanalysis"):
             import MDAnalysis  # noqa: F401
+        if check == "gsd":
+            import gsd.hoomd  # noqa: F401
     except ImportError as error:
-        print(f"view_check: {error} (Debian: python3-h5py python3-meshio python3-mdanalysis)")
+        print(f"view_check: {error} (Debian: python3-h5py python3-meshio python3-mdanalysis "
+              "python3-gsd)")
         return 77
     os.makedirs(folder, exist_ok=True)
     if check == "movie":
@@ -289,6 +423,8 @@ def main(argv):
         run = read_h5(h5)
         {"h5md": lambda: check_h5md(h5, run), "xdmf": lambda: check_xdmf(h5, run),
          "extxyz": lambda: check_extxyz(h5, run, folder),
+         "gsd": lambda: check_gsd(h5, run, folder),
+         "lammpsdump": lambda: check_lammpsdump(h5, run, folder),
          "mdanalysis": lambda: check_mdanalysis(h5, run)}[check]()
     for failure in failures:
         print(f"view_check {check}: {failure}", file=sys.stderr)

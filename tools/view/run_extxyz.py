@@ -19,54 +19,17 @@ import argparse
 import os
 import sys
 
+from run_frames import frame_list, read_run, write_atomic
+
+TOOL = "run_extxyz"
 FIELDS = "species:S:1:pos:R:3:radius:R:1:velo:R:3"
-
-
-def fail(message):
-    print(f"run_extxyz: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-def frame_list(spec, count):
-    if spec == "all":
-        return list(range(count))
-    if spec == "last":
-        return [count - 1]
-    try:
-        frames = [int(x) for x in spec.split(",")]
-    except ValueError:
-        fail(f"--frames {spec!r}: expected all, last or comma-separated snapshot indices")
-    for i in frames:
-        if not 0 <= i < count:
-            fail(f"--frames: snapshot {i} out of range (the run has {count}: 0 .. {count - 1})")
-    return frames
-
-
-def read_run(path):
-    """Snapshots, box and diameters of a RUN.h5, as numpy arrays."""
-    import h5py
-    try:
-        f = h5py.File(path, "r")
-    except OSError as error:
-        fail(f"{path}: cannot open as HDF5 ({error})")
-    with f:
-        particles = f.get("particles/all")
-        if particles is None or "position" not in particles or "diameter" not in particles:
-            fail(f"{path}: no /particles/all/position and /particles/all/diameter "
-                 "(not a RUN.h5 of this code version or later)")
-        box = particles["box"]
-        boundary = [b.decode() if isinstance(b, bytes) else str(b) for b in box.attrs["boundary"]]
-        return {"time": particles["position/time"][()], "step": particles["position/step"][()],
-                "position": particles["position/value"][()],
-                "velocity": particles["velocity/value"][()],
-                "edges": box["edges/value"][()], "boundary": boundary,
-                "diameter": particles["diameter"][()]}
 
 
 def frame_text(run, t):
     position, velocity = run["position"][t], run["velocity"][t]
     radius = run["diameter"] / 2
-    lattice = " ".join(repr(float(x)) for x in run["edges"][t].reshape(-1))
+    lx, ly, lz = (repr(float(x)) for x in run["edges"][t])
+    lattice = f"{lx} 0.0 0.0 0.0 {ly} 0.0 0.0 0.0 {lz}"
     pbc = " ".join("T" if b == "periodic" else "F" for b in run["boundary"])
     lines = [str(len(position)),
              f'Lattice="{lattice}" Properties={FIELDS} pbc="{pbc}" '
@@ -82,20 +45,16 @@ def main(argv):
     parser.add_argument("--out", help="output .xyz (default: beside RUN.h5)")
     parser.add_argument("--frames", default="all", help="all (default), last or I,J,...")
     args = parser.parse_args(argv[1:])
-    run = read_run(args.run)
-    frames = frame_list(args.frames, len(run["time"]))
+    run = read_run(TOOL, args.run)
+    frames = frame_list(TOOL, args.frames, len(run["time"]))
     out = args.out or os.path.splitext(args.run)[0] + ".xyz"
-    temporary = f"{out}.tmp{os.getpid()}"
-    try:
-        with open(temporary, "w", encoding="ascii") as handle:
+
+    def write(path):
+        with open(path, "w", encoding="ascii") as handle:
             for t in frames:
                 handle.write(frame_text(run, t))
-        os.replace(temporary, out)
-    except OSError as error:
-        if os.path.exists(temporary):
-            os.remove(temporary)
-        fail(f"{out}: cannot write ({error})")
-    print(f"run_extxyz: {out}: {len(frames)} frames of {len(run['diameter'])} particles")
+    write_atomic(TOOL, out, write)
+    print(f"{TOOL}: {out}: {len(frames)} frames of {len(run['diameter'])} particles")
     return 0
 
 

@@ -86,7 +86,7 @@ TEST(HardCaseLongRun, ElasticBouncingBallsAtT1e5) {
   core::Simulation sim(p, "{}");
   const auto start = sim.engine().particles();
   ASSERT_TRUE(sim.run({}));
-  ASSERT_EQ(sim.record().snapshots.size(), 10u);
+  ASSERT_EQ(sim.record().snapshots.size(), 11u);  // the initial state and ten more
   double worst_z = 0, worst_v = 0, worst_x = 0;
   long bounces = 0;
   for (int i = 0; i < n; ++i) {
@@ -98,7 +98,8 @@ TEST(HardCaseLongRun, ElasticBouncingBallsAtT1e5) {
     ASSERT_NE(start[i].v.x, 0);
     for (const auto& snap : sim.record().snapshots) {
       const Q t = snap.time;
-      const Q tau = fmodq(t - t1, T);
+      Q tau = fmodq(t - t1, T);
+      if (tau < 0) tau += T;  // before the first impact (t = 0): the flight that ends at t1
       worst_z = std::max(worst_z, std::abs(snap.position[3 * i + 2] -
                                            static_cast<double>(R + V * tau - tau * tau / 2)));
       worst_v =
