@@ -54,7 +54,7 @@ def main():
             die(f"{a.run_h5}: no snapshots (particles/all/position): run it with dt_snap > 0")
         pos = f["/particles/all/position/value"]
         times = f["/particles/all/position/time"][:]
-        L = f["/particles/all/box/edges/value"][0].diagonal()
+        L = f["/particles/all/box/edges/value"][0]  # a cuboid's edges [3]
         d = float(f.attrs["d"])
         rate = float(f.attrs["events_pair"]) / float(f.attrs["t_end"])
         start = int(np.searchsorted(times, float(f.attrs["t_eq"])))

@@ -330,15 +330,13 @@ def h5_write(out, text, p, c, ts, prof, snaps, wall_s, version):
         T = len(snaps)
         st = np.array([s[0] for s in snaps], dtype=np.int64)
         tt = np.array([s[1] for s in snaps], dtype=np.float64)
-        edges = np.zeros((T, 3, 3))
-        edges[:, 0, 0] = p["l"]
-        edges[:, 1, 1] = p["l"]
-        edges[:, 2, 2] = p["z_top"]
-        for name, val in (("box/edges", edges), ("position", np.array([s[2] for s in snaps])),
-                          ("velocity", np.array([s[3] for s in snaps]))):
+        edges = np.tile([p["l"], p["l"], p["z_top"]], (T, 1))  # a cuboid: H5MD's vector form
+        for name, val in (("position", np.array([s[2] for s in snaps])),
+                          ("velocity", np.array([s[3] for s in snaps])), ("box/edges", edges)):
             g = f.create_group("particles/all/" + name) if name != "box/edges" else box.create_group("edges")
-            g["step"] = st
-            g["time"] = tt
+            # one step and time, position's, hard-linked into the others (H5MD)
+            g["step"] = st if name == "position" else f["particles/all/position/step"]
+            g["time"] = tt if name == "position" else f["particles/all/position/time"]
             g["value"] = val
         for name, val in ts["values"].items():
             g = f.create_group("observables/" + name)

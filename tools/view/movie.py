@@ -106,10 +106,11 @@ def movie_run(args, run_json_path):
     run["run"]["dt_snap"] = args.dt
     run["run"]["dt_block"] = min(run["run"]["dt_block"], args.length)
     run.setdefault("provenance", {})["movie_of"] = run_json_path
-    # simulate keeps every snapshot in memory, and about twice more while writing RUN.h5 and
-    # its checkpoints: refuse what would not fit a workstation.
-    snapshots = (run["run"]["t_eq"] + args.length) / args.dt
-    gigabytes = 3 * 48 * run["system"]["N"] * snapshots / 1e9
+    # simulate keeps every snapshot in memory (60 bytes a particle: position and velocity in
+    # double, image in int32), and about twice more while writing RUN.h5 and its checkpoints:
+    # refuse what would not fit a workstation.
+    snapshots = (run["run"]["t_eq"] + args.length) / args.dt + 1
+    gigabytes = 3 * 60 * run["system"]["N"] * snapshots / 1e9
     if gigabytes > MAX_GB:
         raise BadInput(f"{snapshots:.0f} snapshots of {run['system']['N']} particles need about "
                        f"{gigabytes:.1f} GB (limit {MAX_GB}): shorten --t-eq or --length, or "

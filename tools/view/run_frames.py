@@ -23,7 +23,8 @@ def frame_list(tool, spec, count):
         fail(tool, f"--frames {spec!r}: expected all, last or comma-separated snapshot indices")
     for i in frames:
         if not 0 <= i < count:
-            fail(tool, f"--frames: snapshot {i} out of range (the run has {count}: 0 .. {count - 1})")
+            fail(tool, f"--frames: snapshot {i} out of range "
+                 f"(the run has {count}: 0 .. {count - 1})")
     return frames
 
 
