@@ -165,7 +165,7 @@ TEST(StartFromState, KeepsTheStateAndTheHeightsAboveTheFloor) {
   source.system.d = 1;
   source.system.l = 5;
   source.system.floor = {0.1, 30, 0.25};
-  core::Snapshot final_state{10, 0, {1, 2, 0.6, 3, 4, 2.5}, {0.5, -0.5, 1, 0, 0, -2}};
+  core::Snapshot final_state{10, 0, {1, 2, 0.6, 3, 4, 2.5}, {0.5, -0.5, 1, 0, 0, -2}, {}};
   const double t_end = 10;
   auto branch = source;
   branch.system.floor.phase = 1.0;  // the floor starts higher or lower than it ended

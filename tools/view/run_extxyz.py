@@ -15,11 +15,9 @@ Numbers are written with 17 significant digits, so the file holds RUN.h5's value
 The output (default: RUN.h5 with the extension .xyz) is written to a temporary and renamed.
 Exit 0 on success, 2 on bad input (a message names the file and the dataset).
 """
-import argparse
-import os
 import sys
 
-from run_frames import frame_list, read_run, write_atomic
+from run_frames import arguments, write_atomic
 
 TOOL = "run_extxyz"
 FIELDS = "species:S:1:pos:R:3:radius:R:1:velo:R:3"
@@ -40,14 +38,7 @@ def frame_text(run, t):
 
 
 def main(argv):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("run", help="RUN.h5 written by simulate")
-    parser.add_argument("--out", help="output .xyz (default: beside RUN.h5)")
-    parser.add_argument("--frames", default="all", help="all (default), last or I,J,...")
-    args = parser.parse_args(argv[1:])
-    run = read_run(TOOL, args.run)
-    frames = frame_list(TOOL, args.frames, len(run["time"]))
-    out = args.out or os.path.splitext(args.run)[0] + ".xyz"
+    run, frames, out = arguments(TOOL, argv, __doc__, ".xyz")
 
     def write(path):
         with open(path, "w", encoding="ascii") as handle:

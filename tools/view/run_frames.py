@@ -2,6 +2,7 @@
 snapshots of a RUN.h5 as numpy arrays, the choice of frames, the closed box that formats without
 open boundaries need, and the atomic write. Bad input ends the tool with exit 2 and a message
 naming the file; nothing is left half written."""
+import argparse
 import os
 import sys
 
@@ -26,6 +27,19 @@ def frame_list(tool, spec, count):
             fail(tool, f"--frames: snapshot {i} out of range "
                  f"(the run has {count}: 0 .. {count - 1})")
     return frames
+
+
+def arguments(tool, argv, doc, extension):
+    """The command line of every export, RUN.h5 [--out FILE] [--frames all|last|I,J,...]: the
+    run read, the frames chosen and the output (default: RUN.h5 with `extension`)."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
+    parser.add_argument("run", help="RUN.h5 written by simulate")
+    parser.add_argument("--out", help=f"output {extension} (default: beside RUN.h5)")
+    parser.add_argument("--frames", default="all", help="all (default), last or I,J,...")
+    args = parser.parse_args(argv[1:])
+    run = read_run(tool, args.run)
+    out = args.out or os.path.splitext(args.run)[0] + extension
+    return run, frame_list(tool, args.frames, len(run["time"])), out
 
 
 def text(value):

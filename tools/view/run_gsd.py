@@ -1,6 +1,5 @@
 #!/usr/bin/python3
-"""RUN.h5 -> GSD (HOOMD-blue's trajectory format; OVITO and MDAnalysis read it): one frame per
-snapshot of the run.
+"""RUN.h5 -> GSD (HOOMD-blue's format, read by OVITO and MDAnalysis): one frame per snapshot.
 
 usage: run_gsd.py RUN.h5 [--out RUN.gsd] [--frames all|last|I,J,...]
 
@@ -23,11 +22,9 @@ image raised by one, so that every position lies in HOOMD's box.
 The output (default: RUN.h5 with the extension .gsd) is written to a temporary and renamed.
 Exit 0 on success, 2 on bad input (a message names the file and the dataset).
 """
-import argparse
-import os
 import sys
 
-from run_frames import closed_z, fail, frame_list, read_run, write_atomic
+from run_frames import arguments, closed_z, fail, write_atomic
 
 TOOL = "run_gsd"
 
@@ -88,15 +85,8 @@ def frame(gsd, run, t, lengths, origin):
 
 
 def main(argv):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("run", help="RUN.h5 written by simulate")
-    parser.add_argument("--out", help="output .gsd (default: beside RUN.h5)")
-    parser.add_argument("--frames", default="all", help="all (default), last or I,J,...")
-    args = parser.parse_args(argv[1:])
+    run, frames, out = arguments(TOOL, argv, __doc__, ".gsd")
     gsd = gsd_module()
-    run = read_run(TOOL, args.run)
-    frames = frame_list(TOOL, args.frames, len(run["time"]))
-    out = args.out or os.path.splitext(args.run)[0] + ".gsd"
     lengths, origin = box_of(run, frames)
     mode = "wb" if int(gsd.__version__.split(".")[0]) < 3 else "w"
 

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""RUN.h5 -> LAMMPS dump (the text format of LAMMPS' `dump atom/custom`; OVITO, VMD and
-MDAnalysis read it): one frame per snapshot of the run.
+"""RUN.h5 -> LAMMPS dump (text, read by OVITO, VMD and MDAnalysis): one frame per snapshot.
+
+The format is that of LAMMPS' `dump custom` with the columns below.
 
 usage: run_lammpsdump.py RUN.h5 [--out RUN.lammpstrj] [--frames all|last|I,J,...]
 
@@ -26,11 +27,9 @@ Numbers are written with 17 significant digits, so the file holds RUN.h5's value
 The output (default: RUN.h5 with the extension .lammpstrj) is written to a temporary and renamed.
 Exit 0 on success, 2 on bad input (a message names the file and the dataset).
 """
-import argparse
-import os
 import sys
 
-from run_frames import closed_z, frame_list, read_run, write_atomic
+from run_frames import arguments, closed_z, write_atomic
 
 TOOL = "run_lammpsdump"
 
@@ -55,14 +54,7 @@ def frame_text(run, t, z_bounds):
 
 
 def main(argv):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("run", help="RUN.h5 written by simulate")
-    parser.add_argument("--out", help="output dump (default: beside RUN.h5, .lammpstrj)")
-    parser.add_argument("--frames", default="all", help="all (default), last or I,J,...")
-    args = parser.parse_args(argv[1:])
-    run = read_run(TOOL, args.run)
-    frames = frame_list(TOOL, args.frames, len(run["time"]))
-    out = args.out or os.path.splitext(args.run)[0] + ".lammpstrj"
+    run, frames, out = arguments(TOOL, argv, __doc__, ".lammpstrj")
     z_bounds = closed_z(run, frames)
 
     def write(path):
