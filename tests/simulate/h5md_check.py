@@ -9,7 +9,8 @@ Each rule is one function below, named after the part of the specification it re
   elements        every time-dependent element (a group with value and step, in particles/*
                   and observables): step Integer, explicit [n] or fixed []; time (optional)
                   Float or Integer of step's shape; explicit step and time monotonically
-                  increasing; value's first dimension n
+                  increasing (non-decreasing: RUN.h5's step counts events, and two samples with
+                  no event between them share one); value's first dimension n
   box             particles/<group>/box: dimension Integer[] = D, boundary String[D] of
                   "periodic" | "none"; edges present unless every boundary is none, as a dataset
                   [D] (cuboid) or [D][D] (triclinic), or an element whose value is [n][D] or
@@ -26,7 +27,8 @@ and the rules of this project (docs/FORMATS.md) where H5MD allows more than one 
                   H5MD's "may", read here as "must")
   cuboid_box      a box whose edges matrix is diagonal is a cuboid: stored as the vector
   images          a group with a periodic boundary and positions has an image element
-  timeline        the positions' first time is 0 (the initial state)
+  timeline        the positions' first time is 0 (the initial state); every time dataset
+                  strictly increasing (the time, not the step, tells samples apart)
   unit_presence   every Float value and time dataset of an element carries a unit, no step or
                   Integer count does
 Where RUN.h5 departs from the units module on purpose (fixed-length strings where it asks for
@@ -137,7 +139,7 @@ class Checker:
                         f"shape {value.shape}, expected [{n}][...] (the length of step)")
             for series in [step] + ([g["time"]] if "time" in g and g["time"].ndim == 1 else []):
                 v = series[()]
-                self.expect(np.all(np.diff(v) > 0), "elements", series.name,
+                self.expect(np.all(np.diff(v) >= 0), "elements", series.name,
                             "not monotonically increasing")
 
     def box(self):
@@ -304,6 +306,10 @@ class Checker:
             if time is not None and time.ndim == 1 and time.shape[0]:
                 self.expect(time[0] == 0, "timeline", time.name,
                             f"starts at {time[0]}, not at the initial state t = 0")
+        for g in self.time_dependent_elements().values():
+            if "time" in g and g["time"].ndim == 1:
+                self.expect(np.all(np.diff(g["time"][()]) > 0), "timeline", g["time"].name,
+                            "two samples at one time")
 
     def unit_presence(self):
         if "h5md/modules/units" not in self.f:

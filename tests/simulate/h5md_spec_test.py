@@ -5,7 +5,7 @@ usage: h5md_spec_test.py CHECK SIMULATE SCRATCH
   CHECK: spec | images; SIMULATE: the simulate binary; SCRATCH: an empty folder of this check.
   spec    h5md_check.py (the rules of H5MD 1.1, its units module and this project) finds nothing
           in the RUN.h5 of a Leidenfrost and of a box run; and every rule can fail: each of
-          17 damaged copies (an unlinked step, a triclinic form of the cuboid box, images as
+          18 damaged copies (an unlinked step, a triclinic form of the cuboid box, images as
           floats, a unit of an undeclared symbol, ...) is reported under the rule it breaks.
   images  the image element makes the unwrapped positions position + image * edges continuous
           physical trajectories: in a periodic box (g = 0, inelastic pairs) the unwrapped centre
@@ -109,6 +109,8 @@ def damages():
          lambda f: f[f"{p}/velocity/value"].attrs.__delitem__("unit")),
         ("timeline", "no initial frame", lambda f: f[f"{p}/position/time"].__setitem__(
             0, 0.5 * f[f"{p}/position/time"][1])),
+        ("timeline", "two samples at one time", lambda f: f["observables/z_cm/time"].__setitem__(
+            1, 0.0)),
     ]
 
 
