@@ -1,16 +1,22 @@
 // scale: the run files of one family of a study (docs/PHYSICS.md sections 2 and 8).
 //   scale --reference params/reference/dissipative.json --study params/study/ci.json --out
-//   results/ci
+//   results/ci [--force]
 // writes DIR/<family>/<d>/seed<k>/RUN.json for every diameter and seed, the Fig. 1 variant
 // DIR/fig1/<d>/RUN.json when the study's fig1 names this family, and DIR/<family>/runs.mk and
-// manifest.json listing them. Everything is validated before the first file is written.
+// manifest.json listing them (with the hash of every RUN.json written). Everything is validated
+// before the first file is written. A RUN.json that differs both from what scale writes now and
+// from what it last wrote there (its hash in manifest.json) was edited by hand, or never written
+// by scale: it is not replaced, and scale exits 2 naming every such file and the keys that
+// differ, unless --force.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 #include "core/scaling.h"
 #include "io/atomic_file.h"
 #include "io/errors.h"
+#include "io/json_diff.h"
 #include "io/manifest.h"
 #include "io/params.h"
 #include "io/stage_main.h"
@@ -18,45 +24,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-
-nlohmann::json derived_json(const core::ScaledSystem& s) {
-  return {{"d", s.d},
-          {"N", s.N},
-          {"l", s.l},
-          {"F", s.F},
-          {"eps", s.eps},
-          {"r", s.r},
-          {"eps_wall", s.eps_wall},
-          {"r_wall", s.r_wall},
-          {"A", s.A},
-          {"omega", s.omega},
-          {"t_c", s.t_c},
-          {"u_b", s.u_b},
-          {"S_f", s.S_f},
-          {"Gamma", s.Gamma},
-          {"N_per_area", s.N_per_area},
-          {"period", s.period},
-          {"mass", s.mass}};
-}
-
-io::RunFile make_run(const core::Reference& ref, const core::ScaledSystem& s,
-                     core::RunSettings settings, const std::string& study,
-                     const std::string& variant) {
-  io::RunFile run;
-  auto& p = run.params;
-  p.scene = core::Scene::leidenfrost;
-  p.system = {s.d, s.N, s.r, s.r_wall, s.t_c, s.g, s.l, 0, {s.A, s.omega, 0.0}};
-  settings.z_top = ref.z_top;
-  p.run = settings;
-  run.provenance = {{"family", ref.family},
-                    {"study", study},
-                    {"variant", variant},
-                    {"reference", io::to_json(ref)},
-                    {"derived", derived_json(s)}};
-  // No code version here: RUN.json must change only when the run's parameters change, or every
-  // commit would rerun every simulation (simulate records its own code version in RUN.h5).
-  return run;
-}
 
 // Where the run's t_eq and t_meas come from: the family's relaxation rule (with tau(d) and the
 // windows in units of it), a `windows_by_d` entry (a cut), or the fixed windows.
@@ -83,11 +50,9 @@ core::ScaledSystem scale_checked(const core::Reference& ref, double d, double ba
   }
 }
 
-bool same_content(const fs::path& path, const std::string& text) {
+std::string file_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  const std::string old((std::istreambuf_iterator<char>(in)), {});
-  return old == text;
+  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 // Every family of the study must have its reference beside this one, and the study must list
@@ -111,16 +76,24 @@ void check_family(const core::Reference& ref, const io::Study& study, const std:
                            "starts from the one before it)");
 }
 
+// One RUN.json scale writes: its folder relative to the study folder (the manifest's dir) and
+// its content.
+struct RunJson {
+  std::string dir;
+  nlohmann::json json;
+  std::string text() const { return json.dump(2) + "\n"; }
+};
+
 // Everything scale writes, built before anything is written so that bad input writes nothing.
 struct Outputs {
-  std::vector<std::pair<fs::path, nlohmann::json>> files;  // the RUN.json files
+  std::vector<RunJson> files;
   io::Manifest manifest;
   std::string mk;  // runs.mk
 };
 
 // The runs of the family's S_d: one RUN.json per seed, their manifest entries and runs.mk lines.
 void add_scaled_runs(const core::Reference& ref, const io::Study& study,
-                     const std::string& study_file, const std::string& out_dir, Outputs& o) {
+                     const std::string& study_file, Outputs& o) {
   std::string sd_list, run_list, start_deps;
   const auto& ds = study.diameters.at(ref.family);
   const bool chained = study.start == "chained";
@@ -136,7 +109,7 @@ void add_scaled_runs(const core::Reference& ref, const io::Study& study,
       auto settings = window;
       settings.seed = seed;
       const auto rel = fs::path(ref.family) / tag / ("seed" + std::to_string(seed));
-      auto run = make_run(ref, s, settings, study.name, "scaled");
+      auto run = io::scaled_run_file(ref, s, settings, study.name, "scaled");
       run.provenance["window"] = window_provenance(study, ref.family, i, ds[i], window);
       if (chained && i > 0) {
         // The parent's coarse-grained profile: a prerequisite of this run in runs.mk.
@@ -145,8 +118,8 @@ void add_scaled_runs(const core::Reference& ref, const io::Study& study,
             (fs::path("..") / ".." / io::diameter_tag(ds[i - 1]) / "FIELDS.h5").string();
         start_deps += "$(R)/" + rel.string() + "/RUN.h5: $(R)/" + parent.string() + "\n";
       }
-      o.files.emplace_back(fs::path(out_dir) / rel / "RUN.json", io::to_json(run));
-      o.manifest.runs.push_back({s.d, tag, seed, static_cast<std::int64_t>(s.N), rel.string()});
+      o.files.push_back({rel.string(), io::to_json(run)});
+      o.manifest.runs.push_back({s.d, tag, seed, static_cast<std::int64_t>(s.N), rel.string(), ""});
       run_list += " " + rel.string();
       seeds += " " + rel.string();
     }
@@ -161,7 +134,7 @@ void add_scaled_runs(const core::Reference& ref, const io::Study& study,
 
 // The paper's Fig. 1 runs (base not scaled), when the study has them for this family.
 void add_fig1_runs(const core::Reference& ref, const io::Study& study,
-                   const std::string& study_file, const std::string& out_dir, Outputs& o) {
+                   const std::string& study_file, Outputs& o) {
   if (!study.has_fig1 || study.fig1_family != ref.family) return;
   std::string fig1_list;
   for (std::size_t i = 0; i < study.fig1_diameters.size(); ++i) {
@@ -176,24 +149,78 @@ void add_fig1_runs(const core::Reference& ref, const io::Study& study,
     settings.dt_prof = std::min(settings.dt_prof, settings.dt_block);
     settings.dt_snap = 0;
     const auto rel = fs::path("fig1") / io::diameter_tag(d);
-    o.files.emplace_back(fs::path(out_dir) / rel / "RUN.json",
-                         io::to_json(make_run(ref, s, settings, study.name, "fig1_unscaled_base")));
-    o.manifest.fig1.push_back({d, static_cast<std::int64_t>(s.N), rel.string()});
+    o.files.push_back({rel.string(), io::to_json(io::scaled_run_file(ref, s, settings, study.name,
+                                                                     "fig1_unscaled_base"))});
+    o.manifest.fig1.push_back({d, static_cast<std::int64_t>(s.N), rel.string(), ""});
     fig1_list += " " + rel.string();
   }
   o.mk += "FIG1_DIRS :=" + fig1_list + "\n";
 }
 
-// The RUN.json files (an unchanged run keeps its file and time stamp, so make reruns only what
-// changed), then manifest.json and runs.mk; returns the family's folder.
-fs::path write_outputs(const Outputs& o, const std::string& out_dir, const std::string& family) {
-  for (auto& [path, json] : o.files) io::parse_run_json(json, path.string());  // round trip
-  for (auto& [path, json] : o.files) {
-    io::require_writable_parent(path);
-    const auto text = json.dump(2) + "\n";
-    if (!same_content(path, text)) io::write_text_atomic(path, text);
+// The hash of every RUN.json the last scale of this family wrote, by its folder (none for a
+// manifest that is missing, unreadable or older than the hashes: it vouches for no file).
+std::map<std::string, std::string> written_hashes(const fs::path& manifest) {
+  std::map<std::string, std::string> out;
+  if (!fs::exists(manifest)) return out;
+  try {
+    const auto m = io::read_manifest(manifest.string());
+    for (const auto& r : m.runs) out[r.dir] = r.run_json_hash;
+    for (const auto& f : m.fig1) out[f.dir] = f.run_json_hash;
+  } catch (const io::InputError&) {
+    out.clear();
   }
+  return out;
+}
+
+// The RUN.json files on disk that differ from what scale writes now and that scale did not
+// write as they are (edited by hand, or never written by scale), each with the keys that differ.
+std::string edited_files(const Outputs& o, const fs::path& out_dir,
+                         const std::map<std::string, std::string>& written) {
+  std::string report;
+  for (const auto& f : o.files) {
+    const auto path = out_dir / f.dir / "RUN.json";
+    if (!fs::exists(path)) continue;
+    const auto old = file_text(path);
+    const auto hash = written.find(f.dir);
+    if (old == f.text() || (hash != written.end() && hash->second == io::content_hash(old)))
+      continue;  // unchanged, or scale's own earlier file (the study or reference changed)
+    report += path.string() +
+              (hash == written.end() || hash->second.empty()
+                   ? ": not written by scale (manifest.json has no hash of it)"
+                   : ": edited since scale wrote it (manifest.json has another hash)") +
+              " and not what scale writes now:\n";
+    const auto j = nlohmann::json::parse(old, nullptr, false);
+    report += j.is_discarded() ? "  (the file is not valid JSON)\n"
+                               : io::diff_lines(io::json_diff(j, f.json), "the file",
+                                                "what scale writes");
+  }
+  return report;
+}
+
+// The RUN.json files (an unchanged run keeps its file and time stamp, so make reruns only what
+// changed), then manifest.json (with their hashes) and runs.mk; returns the family's folder.
+// Files edited by hand are refused unless `force`, before anything is written.
+fs::path write_outputs(Outputs& o, const std::string& out_dir, const std::string& family,
+                       bool force, const std::string& inputs) {
+  for (auto& f : o.files) io::parse_run_json(f.json, f.dir + "/RUN.json");  // round trip
   const auto fam_dir = fs::path(out_dir) / family;
+  if (const auto edited = edited_files(o, out_dir, written_hashes(fam_dir / "manifest.json"));
+      !edited.empty()) {
+    if (!force)
+      throw io::InputError(edited + "Nothing was written. Put the change into " + inputs +
+                           ", or rerun scale with --force (make: FORCE=1) to replace these files");
+    std::cerr << "scale: --force: replacing\n" << edited;
+  }
+  std::map<std::string, std::string> hashes;
+  for (const auto& f : o.files) {
+    const auto path = fs::path(out_dir) / f.dir / "RUN.json";
+    io::require_writable_parent(path);
+    const auto text = f.text();
+    hashes[f.dir] = io::content_hash(text);
+    if (!fs::exists(path) || file_text(path) != text) io::write_text_atomic(path, text);
+  }
+  for (auto& r : o.manifest.runs) r.run_json_hash = hashes.at(r.dir);
+  for (auto& r : o.manifest.fig1) r.run_json_hash = hashes.at(r.dir);
   io::write_text_atomic(fam_dir / "manifest.json", io::manifest_text(o.manifest));
   io::write_text_atomic(fam_dir / "runs.mk", o.mk);
   return fam_dir;
@@ -204,10 +231,13 @@ fs::path write_outputs(const Outputs& o, const std::string& out_dir, const std::
 int main(int argc, char** argv) {
   CLI::App app{"scale: write the RUN.json files of one family of a study"};
   std::string ref_file, study_file, out_dir;
+  bool force = false;
   app.add_option("--reference", ref_file, "reference system S_1 (params/reference/<family>.json)")
       ->required();
   app.add_option("--study", study_file, "study definition (params/study/<name>.json)")->required();
   app.add_option("--out", out_dir, "output folder (results/<study>)")->required();
+  app.add_flag("--force", force,
+               "replace RUN.json files edited by hand (or not written by scale), naming them");
   return io::parse_and_run("scale", app, argc, argv, [&] {
     const auto ref = io::read_reference(ref_file);
     const auto study = io::read_study(study_file);
@@ -216,9 +246,10 @@ int main(int argc, char** argv) {
     o.manifest.study = study.name;
     o.manifest.family = ref.family;
     o.mk = "# Generated by scale from " + study_file + " and " + ref_file + "; do not edit.\n";
-    add_scaled_runs(ref, study, study_file, out_dir, o);
-    add_fig1_runs(ref, study, study_file, out_dir, o);
-    const auto fam_dir = write_outputs(o, out_dir, ref.family);
+    add_scaled_runs(ref, study, study_file, o);
+    add_fig1_runs(ref, study, study_file, o);
+    const auto fam_dir =
+        write_outputs(o, out_dir, ref.family, force, study_file + " or " + ref_file);
     std::cout << nlohmann::json{{"family", ref.family},
                                 {"study", study.name},
                                 {"runs", o.manifest.runs.size()},

@@ -182,6 +182,31 @@ void extend_simulation(core::Simulation& sim, const simulate::DoneRun& done,
            core::number_text(done.run.params.run.t_meas, 6) + " done)");
 }
 
+// The RUN.json's departures from its family's scaling (io::scaling_departures): said on stderr
+// and in the log, kept in the summary and in RUN.h5 (origin.departures). A hand edit runs (it
+// may be meant), but not without a word; a provenance too damaged to check is said too.
+void note_departures(const io::RunFile& run, const std::string& params_file, RunLog& log,
+                     nlohmann::json& summary, core::RunOrigin& origin) {
+  std::vector<io::Departure> found;
+  origin.departures.clear();
+  try {
+    found = io::scaling_departures(run, params_file);
+  } catch (const io::InputError& e) {
+    log.line(std::string("cannot check the run against its family's scaling: ") + e.what());
+    return;
+  }
+  if (found.empty()) return;
+  const auto j = io::to_json(found);
+  origin.departures = j.dump();
+  summary["departures"] = j;
+  const auto family = run.provenance.value("family", nlohmann::json());
+  std::string text = params_file + " departs from the scaling of its family" +
+                     (family.is_string() ? " " + family.get<std::string>() : "") + ":";
+  for (const auto& d : found)
+    text += " " + d.key + " = " + d.value.dump() + " (the scaling gives " + d.scaled.dump() + ")";
+  log.line(text + "; running it as written");
+}
+
 // The stdout summary of a finished run: event counts, speed and the energy balance.
 nlohmann::json run_summary(core::Simulation& sim, const std::string& out_file, double wall,
                            std::int64_t events0) {
@@ -234,6 +259,7 @@ int main(int argc, char** argv) {
     const auto make = simulation_maker(input, params_file, validate, extend, summary, origin);
     RunLog log(out_file);
     log.line("started from " + params_file + " (code " + io::code_version() + ")", !quiet);
+    note_departures(run, params_file, log, summary, origin);
     auto sim = start_simulation(make, resume ? ckpt : fs::path(), log);
     if (done && sim->time() == 0) extend_simulation(*sim, *done, out_file, log);
     if (done) {

@@ -64,6 +64,9 @@ struct RunOrigin {
   double start_from_t_end = 0;
   double extended_from_t_meas = 0;  // > 0 when continued from that window
   std::string extended_from_code_version;
+  // The RUN.json's departures from its family's scaling, as JSON {"system.N": {"value": 151,
+  // "scaled": 150}, ...} (io::scaling_departures); empty when it has none.
+  std::string departures;
 };
 
 struct RunRecord {

@@ -13,6 +13,8 @@ add_library(granular_io STATIC
   fit_h5.cpp
   continuum_h5.cpp
   start_profile.cpp
+  file_kind.cpp
+  json_diff.cpp
 )
 add_dependencies(granular_io code_version)
 target_include_directories(granular_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${HDF5_INCLUDE_DIRS})

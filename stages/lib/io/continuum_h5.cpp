@@ -6,6 +6,7 @@
 #include "core/number_text.h"
 #include "io/code_version.h"
 #include "io/errors.h"
+#include "io/file_kind.h"
 #include "io/h5_file.h"
 
 namespace io {
@@ -99,7 +100,7 @@ void write_continuum_h5(const std::string& path, const core::ContinuumRecord& r)
   w.commit();
 }
 
-core::ContinuumRecord read_continuum_h5(const std::string& path) {
+core::ContinuumRecord read_continuum_h5(const std::string& path) try {
   const H5Reader h(path);
   core::ContinuumRecord r;
   r.code_version = h.attr_string("/", "code_version");
@@ -113,6 +114,8 @@ core::ContinuumRecord read_continuum_h5(const std::string& path) {
   if (r.modes.empty())
     throw InputError(path + ": neither group wall_input nor floor_T: no solution to read");
   return r;
+} catch (const InputError& e) {
+  rethrow_for_kind(e, path, FileKind::continuum_h5);  // another stage's file says what it is
 }
 
 }  // namespace io

@@ -10,6 +10,7 @@
 #include "io/code_version.h"
 #include "io/csv.h"
 #include "io/errors.h"
+#include "io/file_kind.h"
 #include "io/h5_file.h"
 
 namespace io {
@@ -275,13 +276,15 @@ void write_fields_h5(const std::string& path, const core::FieldsRecord& r) {
   w.commit();
 }
 
-core::FieldsRecord read_fields_h5(const std::string& path, FieldsParts parts) {
+core::FieldsRecord read_fields_h5(const std::string& path, FieldsParts parts) try {
   const H5Reader h(path);
   core::FieldsRecord r;
   if (parts != FieldsParts::profiles) read_system(h, r);
   read_profiles(h, r.profiles);
   if (parts == FieldsParts::all) read_totals(h, r);
   return r;
+} catch (const InputError& e) {
+  rethrow_for_kind(e, path, FileKind::fields_h5);  // another stage's file says what it is
 }
 
 }  // namespace io

@@ -7,6 +7,7 @@
 #include "io/code_version.h"
 #include "io/csv.h"
 #include "io/errors.h"
+#include "io/file_kind.h"
 #include "io/h5_file.h"
 #include "io/lfo_h5.h"
 
@@ -177,7 +178,7 @@ void write_fit_h5(const std::string& path, const core::FitRecord& r) {
   h5.commit();
 }
 
-core::FitRecord read_fit_h5(const std::string& path) {
+core::FitRecord read_fit_h5(const std::string& path) try {
   const H5Reader h(path);
   core::FitRecord r;
   r.family = h.attr_string("/", "family");
@@ -218,6 +219,8 @@ core::FitRecord read_fit_h5(const std::string& path) {
   for (std::size_t i = 0; i < D; ++i)
     if (in_small[i]) r.small_d_diameters.push_back(r.d[i]);
   return r;
+} catch (const InputError& e) {
+  rethrow_for_kind(e, path, FileKind::fit_h5);  // another stage's file says what it is
 }
 
 }  // namespace io

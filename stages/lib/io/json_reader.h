@@ -1,14 +1,21 @@
 // Strict reading of JSON parameter files. Every accessor validates type and range and throws
 // InputError naming the file, the key (as a path like "system.floor.A"), the value and the
 // allowed range; finish() rejects keys that were never read (typos are errors, not defaults).
+// A reader that gives the root object its Keys (the keys every object of the file may hold) has
+// the whole file checked first: every unknown key of every object is named in one message, each
+// with the closest known key, before a missing or wrong value can stop the reader (a typo of a
+// required key would otherwise be reported as that key missing).
 #pragma once
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace io {
@@ -32,9 +39,44 @@ std::optional<double> parse_fraction(const std::string& s);
 // Parses a whole file; a syntax error names the file and the byte where it happened.
 nlohmann::json parse_json_file(const std::string& file);
 
+// The keys a JSON value may hold: a leaf (any value, or a free-form object such as provenance:
+// not checked), an object of known keys (each with the Keys of its value), or an object whose
+// members have any name (a study's families) and each the same Keys. The Keys of an object also
+// apply to each object in an array value (the runs of a manifest).
+class Keys {
+ public:
+  Keys() = default;
+  Keys(std::initializer_list<std::pair<const std::string, Keys>> known);
+  static Keys each(Keys member);
+  // The Keys of an object's member `key`, nullptr when the object has no such key; a leaf knows
+  // every key (nothing below it is checked).
+  const Keys* find(const std::string& key) const;
+  bool checked() const { return known_ || each_; }
+  std::vector<std::string> names() const;  // the known keys, sorted ({} for each() and leaves)
+  // This object's keys and those of `more` (`more`'s Keys where both have a key).
+  Keys with(const Keys& more) const;
+
+ private:
+  std::shared_ptr<const std::map<std::string, Keys>> known_;
+  std::shared_ptr<const Keys> each_;
+};
+
+// Every key in `value` (and in its objects, as deep as `keys` describes them) that `keys` does
+// not know, each as "key a.b.c: unknown key (did you mean \"d\"?)" below `path`.
+std::vector<std::string> unknown_keys(const nlohmann::json& value, const Keys& keys,
+                                      const std::string& path = "");
+
+// The known key closest to `key` by edit distance (letters swapped, inserted, deleted or
+// replaced; case ignored), when close enough to be a typo of it; "" otherwise.
+std::string closest_key(const std::string& key, const std::vector<std::string>& known);
+
 class JsonObject {
  public:
-  JsonObject(const nlohmann::json& value, std::string file, std::string path = "");
+  // The root object of `file` with the Keys of the whole file: InputError naming every unknown
+  // key of it at once (see unknown_keys). Without Keys (or with a leaf) no key is checked ahead.
+  JsonObject(const nlohmann::json& value, std::string file, const Keys& keys);
+  JsonObject(const nlohmann::json& value, std::string file, std::string path = "",
+             Keys keys = Keys());
 
   bool has(const std::string& key) const;
   double number(const std::string& key, Range range) const;
@@ -49,10 +91,12 @@ class JsonObject {
   std::vector<std::int64_t> integers(const std::string& key, std::int64_t lo,
                                      std::int64_t hi) const;
   JsonObject object(const std::string& key) const;
+  // A non-empty array of objects (as "key[i]"), each checked by the same Keys.
+  std::vector<JsonObject> objects(const std::string& key) const;
   const nlohmann::json& raw(const std::string& key) const;  // any value, marked as read
   std::vector<std::string> keys() const;
 
-  // Throws for every key present in the object that no accessor asked for.
+  // Throws for the keys present in the object that no accessor asked for, all in one message.
   void finish() const;
 
   const std::string& file() const { return file_; }
@@ -61,10 +105,13 @@ class JsonObject {
 
  private:
   const nlohmann::json& get(const std::string& key) const;
+  void require_listed(const std::string& key) const;
   std::vector<double> number_list(const std::string& key, Range range, bool fractions) const;
+  std::string sub(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   const nlohmann::json& value_;
   std::string file_;
   std::string path_;
+  Keys keys_;  // what this object may hold (a leaf: not checked ahead)
   std::shared_ptr<std::set<std::string>> used_;
 };
 

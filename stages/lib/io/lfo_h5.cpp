@@ -9,6 +9,7 @@
 #include "io/code_version.h"
 #include "io/csv.h"
 #include "io/errors.h"
+#include "io/file_kind.h"
 #include "io/h5_file.h"
 
 namespace io {
@@ -254,7 +255,7 @@ void write_lfo_h5(const std::string& path, const core::LfoRecord& r) {
   h5.commit();
 }
 
-core::LfoRecord read_lfo_h5(const std::string& path) {
+core::LfoRecord read_lfo_h5(const std::string& path) try {
   const H5Reader h(path);
   core::LfoRecord r;
   r.d = positive_attr(h, "/", "d");
@@ -303,6 +304,8 @@ core::LfoRecord read_lfo_h5(const std::string& path) {
   read_lfo_spectrum(h, r);
   read_lfo_runs(h, r);
   return r;
+} catch (const InputError& e) {
+  rethrow_for_kind(e, path, FileKind::lfo_h5);  // another stage's file says what it is
 }
 
 }  // namespace io

@@ -1,13 +1,22 @@
 #include "io/manifest.h"
 
-#include <filesystem>
-#include <fstream>
+#include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 
-#include "core/number_text.h"
 #include "io/errors.h"
+#include "io/file_kind.h"
+#include "io/json_reader.h"
 
 namespace io {
+
+std::string content_hash(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ull;  // the FNV-1a 64 offset basis and prime
+  for (const unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
 
 std::string manifest_text(const Manifest& m) {
   nlohmann::json j = {{"study", m.study},
@@ -15,64 +24,62 @@ std::string manifest_text(const Manifest& m) {
                       {"runs", nlohmann::json::array()},
                       {"fig1", nlohmann::json::array()}};
   for (const auto& r : m.runs)
-    j["runs"].push_back({{"d", r.d}, {"tag", r.tag}, {"seed", r.seed}, {"N", r.N}, {"dir", r.dir}});
-  for (const auto& f : m.fig1) j["fig1"].push_back({{"d", f.d}, {"N", f.N}, {"dir", f.dir}});
+    j["runs"].push_back({{"d", r.d},
+                         {"tag", r.tag},
+                         {"seed", r.seed},
+                         {"N", r.N},
+                         {"dir", r.dir},
+                         {"run_json_hash", r.run_json_hash}});
+  for (const auto& f : m.fig1)
+    j["fig1"].push_back(
+        {{"d", f.d}, {"N", f.N}, {"dir", f.dir}, {"run_json_hash", f.run_json_hash}});
   return j.dump(2) + "\n";
 }
 
 namespace {
 
-template <class T>
-T json_get(const nlohmann::json& j, const char* key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(where + ": missing key " + key);
-  try {
-    return j.at(key).get<T>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(where + ": key " + key + ": " + e.what());
-  }
+const Keys& manifest_keys() {
+  static const Keys k = {
+      {"study", {}},
+      {"family", {}},
+      {"runs",
+       {{"d", {}}, {"tag", {}}, {"seed", {}}, {"N", {}}, {"dir", {}}, {"run_json_hash", {}}}},
+      {"fig1", {{"d", {}}, {"N", {}}, {"dir", {}}, {"run_json_hash", {}}}}};
+  return k;
 }
 
-nlohmann::json parse_file(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no such file");
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot be read");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": not valid JSON (" + e.what() + ")");
-  }
+constexpr std::int64_t kMaxInt = std::numeric_limits<std::int64_t>::max();
+
+std::string hash_of(const JsonObject& o) {
+  return o.has("run_json_hash") ? o.string("run_json_hash") : "";
 }
 
 }  // namespace
 
-Manifest read_manifest(const std::string& path) {
-  const auto j = parse_file(path);
-  const auto runs = json_get<nlohmann::json>(j, "runs", path);
-  if (!runs.is_array() || runs.empty())
-    throw InputError(path + ": key runs: must be a non-empty array");
+Manifest read_manifest(const std::string& path) try {
+  const auto j = parse_json_file(path);
+  const JsonObject o(j, path, manifest_keys());
   Manifest m;
-  if (j.contains("study") && j["study"].is_string()) m.study = j["study"].get<std::string>();
-  if (j.contains("family") && j["family"].is_string()) m.family = j["family"].get<std::string>();
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const std::string where = path + ": runs[" + std::to_string(i) + "]";
-    ManifestRun r;
-    r.tag = json_get<std::string>(runs[i], "tag", where);
-    r.d = json_get<double>(runs[i], "d", where);
-    r.dir = json_get<std::string>(runs[i], "dir", where);
-    if (!(r.d > 0))
-      throw InputError(where + ": key d = " + core::number_text(r.d, 4) + ": must be > 0");
-    m.runs.push_back(r);
+  m.study = o.string("study");
+  m.family = o.string("family");
+  const auto runs = o.objects("runs");
+  if (runs.empty()) o.fail("runs", "must be a non-empty array");
+  for (const auto& r : runs) {
+    m.runs.push_back({r.number("d", Range::positive()), r.string("tag"),
+                      static_cast<std::uint64_t>(r.integer("seed", 0, kMaxInt)),
+                      r.integer("N", 1, kMaxInt), r.string("dir"), hash_of(r)});
+    r.finish();
   }
-  if (j.contains("fig1")) {
-    const auto f1 = j["fig1"];
-    if (!f1.is_array()) throw InputError(path + ": key fig1: must be an array");
-    for (std::size_t i = 0; i < f1.size(); ++i) {
-      const std::string where = path + ": fig1[" + std::to_string(i) + "]";
-      m.fig1.push_back(
-          {json_get<double>(f1[i], "d", where), 0, json_get<std::string>(f1[i], "dir", where)});
+  if (o.has("fig1"))
+    for (const auto& f : o.objects("fig1")) {
+      m.fig1.push_back({f.number("d", Range::positive()), f.integer("N", 1, kMaxInt),
+                        f.string("dir"), hash_of(f)});
+      f.finish();
     }
-  }
+  o.finish();
   return m;
+} catch (const InputError& e) {
+  rethrow_for_kind(e, path, FileKind::manifest_json);
 }
 
 }  // namespace io

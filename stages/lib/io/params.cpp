@@ -6,6 +6,7 @@
 
 #include "core/number_text.h"
 #include "io/errors.h"
+#include "io/file_kind.h"
 #include "io/json_reader.h"
 
 namespace io {
@@ -14,6 +15,63 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const std::vector<std::string> kScenes = {"leidenfrost", "box", "ball"};
+
+// The keys of each file (json_reader.h: every unknown key is named before a value is read).
+const Keys& settings_keys(bool with_seed) {
+  static const Keys study = {{"T0", {}},     {"t_eq", {}},     {"t_meas", {}}, {"dt_ts", {}},
+                             {"dt_prof", {}}, {"dt_snap", {}},  {"dz", {}},     {"dt_block", {}},
+                             {"z_top", {}},   {"dt_tick", {}}};
+  static const Keys run = study.with({{"seed", {}}});
+  return with_seed ? run : study;
+}
+
+const Keys& reference_keys() {
+  static const Keys k = {{"family", {}}, {"d", {}}, {"l", {}},   {"A", {}},
+                         {"omega", {}},  {"r", {}}, {"r_wall", {}}, {"F", {}},
+                         {"t_c", {}},    {"g", {}}, {"z_top", {}}};
+  return k;
+}
+
+const Keys& study_keys() {
+  static const Keys family = {
+      {"diameters", {}},
+      {"t_eq", {}},
+      {"t_meas", {}},
+      {"seeds_by_d", {}},
+      {"relaxation", {{"tau_d", {}}, {"t_eq_tau", {}}, {"t_meas_tau", {}}}},
+      {"windows_by_d", Keys::each({{"t_eq", {}}, {"t_meas", {}}})}};
+  static const Keys k = {
+      {"name", {}},
+      {"seeds", {}},
+      {"run", settings_keys(false)},
+      {"lfo_segment", {}},
+      {"start", {}},
+      {"families", Keys::each(family)},
+      {"fig1",
+       {{"family", {}}, {"diameters", {}}, {"base", {}}, {"seed", {}}, {"t_eq", {}}, {"t_meas", {}}}}};
+  return k;
+}
+
+// Every scene's keys (finish() names those of another scene as not used).
+const Keys& run_file_keys() {
+  static const Keys floor = {{"A", {}}, {"omega", {}}, {"phase", {}}, {"model", {}}};
+  static const Keys k = {{"scene", {}},
+                         {"system",
+                          {{"d", {}},
+                           {"N", {}},
+                           {"r", {}},
+                           {"r_wall", {}},
+                           {"t_c", {}},
+                           {"g", {}},
+                           {"l", {}},
+                           {"L", {}},
+                           {"floor", floor}}},
+                         {"run", settings_keys(true)},
+                         {"start", {{"profile", {}}}},
+                         {"start_from", {}},
+                         {"provenance", {}}};
+  return k;
+}
 
 core::Scene scene_from(const std::string& s) {
   if (s == "box") return core::Scene::box;
@@ -89,9 +147,8 @@ core::RunSettings Study::settings_for(const std::string& family, std::size_t i, 
   return r;
 }
 
-core::Reference read_reference(const std::string& file) {
-  const auto j = parse_json_file(file);
-  JsonObject o(j, file);
+core::Reference parse_reference(const nlohmann::json& j, const std::string& file) {
+  JsonObject o(j, file, reference_keys());
   core::Reference ref;
   ref.family = o.string("family");
   if (o.number("d", Range{1, 1, false, false}) != 1) o.fail("d", "must be 1");
@@ -109,15 +166,21 @@ core::Reference read_reference(const std::string& file) {
   return ref;
 }
 
+core::Reference read_reference(const std::string& file) try {
+  return parse_reference(parse_json_file(file), file);
+} catch (const InputError& e) {
+  rethrow_for_kind(e, file, FileKind::reference_json);
+}
+
 nlohmann::json to_json(const core::Reference& ref) {
   return {{"family", ref.family}, {"d", 1.0},   {"l", ref.l},           {"A", ref.A},
           {"omega", ref.omega},   {"r", ref.r}, {"r_wall", ref.r_wall}, {"F", ref.F},
           {"t_c", ref.t_c},       {"g", ref.g}, {"z_top", ref.z_top}};
 }
 
-Study read_study(const std::string& file) {
+Study read_study(const std::string& file) try {
   const auto j = parse_json_file(file);
-  JsonObject o(j, file);
+  JsonObject o(j, file, study_keys());
   Study s;
   s.name = o.string("name");
   for (auto seed : o.integers("seeds", 0, std::numeric_limits<std::int64_t>::max()))
@@ -181,10 +244,12 @@ Study read_study(const std::string& file) {
   }
   o.finish();
   return s;
+} catch (const InputError& e) {
+  rethrow_for_kind(e, file, FileKind::study_json);
 }
 
 RunFile parse_run_json(const nlohmann::json& j, const std::string& file) {
-  JsonObject o(j, file);
+  JsonObject o(j, file, run_file_keys());
   RunFile out;
   auto& p = out.params;
   p.scene = scene_from(o.string("scene", kScenes));
@@ -230,8 +295,10 @@ RunFile parse_run_json(const nlohmann::json& j, const std::string& file) {
   return out;
 }
 
-RunFile read_run_file(const std::string& file) {
+RunFile read_run_file(const std::string& file) try {
   return parse_run_json(parse_json_file(file), file);
+} catch (const InputError& e) {
+  rethrow_for_kind(e, file, FileKind::run_json);
 }
 
 void validate_run(const core::RunParams& p, const std::string& file) {
@@ -281,6 +348,91 @@ nlohmann::json to_json(const RunFile& run) {
                       {"provenance", run.provenance}};
   if (!run.start_profile.empty()) j["start"] = {{"profile", run.start_profile}};
   if (!run.start_from.empty()) j["start_from"] = run.start_from;
+  return j;
+}
+
+namespace {
+
+nlohmann::json derived_json(const core::ScaledSystem& s) {
+  return {{"d", s.d},
+          {"N", s.N},
+          {"l", s.l},
+          {"F", s.F},
+          {"eps", s.eps},
+          {"r", s.r},
+          {"eps_wall", s.eps_wall},
+          {"r_wall", s.r_wall},
+          {"A", s.A},
+          {"omega", s.omega},
+          {"t_c", s.t_c},
+          {"u_b", s.u_b},
+          {"S_f", s.S_f},
+          {"Gamma", s.Gamma},
+          {"N_per_area", s.N_per_area},
+          {"period", s.period},
+          {"mass", s.mass}};
+}
+
+const std::string kFig1Variant = "fig1_unscaled_base";
+
+}  // namespace
+
+RunFile scaled_run_file(const core::Reference& ref, const core::ScaledSystem& s,
+                        core::RunSettings settings, const std::string& study,
+                        const std::string& variant) {
+  RunFile run;
+  auto& p = run.params;
+  p.scene = core::Scene::leidenfrost;
+  p.system = {s.d, s.N, s.r, s.r_wall, s.t_c, s.g, s.l, 0, {s.A, s.omega, 0.0}};
+  settings.z_top = ref.z_top;
+  p.run = settings;
+  run.provenance = {{"family", ref.family},
+                    {"study", study},
+                    {"variant", variant},
+                    {"reference", to_json(ref)},
+                    {"derived", derived_json(s)}};
+  // No code version here: RUN.json must change only when the run's parameters change, or every
+  // commit would rerun every simulation (simulate records its own code version in RUN.h5).
+  return run;
+}
+
+std::vector<Departure> scaling_departures(const RunFile& run, const std::string& file) {
+  const auto& prov = run.provenance;
+  if (!prov.is_object() || !prov.contains("reference") || !prov.contains("derived")) return {};
+  const auto ref = parse_reference(prov.at("reference"), file + " (provenance.reference)");
+  const JsonObject derived(prov.at("derived"), file, "provenance.derived");
+  const double d = derived.number("d", Range::positive());
+  const bool fig1 = prov.contains("variant") && prov.at("variant") == kFig1Variant;
+  core::ScaledSystem s;
+  try {
+    s = core::scale_system(ref, d, fig1 ? derived.number("l", Range::positive()) : 0);
+  } catch (const core::ParameterError& e) {
+    derived.fail("d", e.what());
+  }
+  std::vector<Departure> out;
+  const auto& p = run.params;
+  if (p.scene != core::Scene::leidenfrost)
+    return {{"scene", core::scene_name(p.scene), core::scene_name(core::Scene::leidenfrost)}};
+  const auto compare = [&](const char* key, double value, double scaled) {
+    if (!(std::abs(value - scaled) <= 1e-9 * std::abs(scaled))) out.push_back({key, value, scaled});
+  };
+  const auto& y = p.system;
+  compare("system.d", y.d, s.d);
+  if (y.N != s.N) out.push_back({"system.N", y.N, s.N});
+  compare("system.r", y.r, s.r);
+  compare("system.r_wall", y.r_wall, s.r_wall);
+  compare("system.t_c", y.t_c, s.t_c);
+  compare("system.g", y.g, s.g);
+  compare("system.l", y.l, s.l);
+  compare("system.floor.A", y.floor.A, s.A);
+  compare("system.floor.omega", y.floor.omega, s.omega);
+  compare("run.z_top", p.run.z_top, ref.z_top);
+  return out;
+}
+
+nlohmann::json to_json(const std::vector<Departure>& departures) {
+  auto j = nlohmann::json::object();
+  for (const auto& d : departures) j[d.key] = {{"value", d.value}, {"scaled", d.scaled}};
   return j;
 }
 

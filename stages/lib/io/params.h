@@ -13,8 +13,10 @@
 
 namespace io {
 
-// params/reference/<family>.json
+// params/reference/<family>.json (parse_reference: the same from JSON already parsed, e.g. a
+// RUN.json's provenance.reference, `file` naming it in messages)
 core::Reference read_reference(const std::string& file);
+core::Reference parse_reference(const nlohmann::json& j, const std::string& file);
 nlohmann::json to_json(const core::Reference& ref);
 
 // params/study/<name>.json
@@ -84,6 +86,32 @@ nlohmann::json to_json(const RunFile& run);
 
 // Checks the physical consistency of a run (ranges that depend on several fields).
 void validate_run(const core::RunParams& p, const std::string& file);
+
+// The RUN.json of one member S_d of a family as scale writes it: the leidenfrost scene of the
+// scaled system `s` (floor phase 0, the reference's z_top) run with `settings`, and the
+// provenance that scaling_departures reads: family, study, variant ("scaled", or
+// "fig1_unscaled_base" for a base fixed at s.l), the reference system and every derived number
+// of docs/PHYSICS.md section 2 (provenance.derived).
+RunFile scaled_run_file(const core::Reference& ref, const core::ScaledSystem& s,
+                        core::RunSettings settings, const std::string& study,
+                        const std::string& variant);
+
+// A value of a RUN.json that is not what its family's scaling gives (a hand edit).
+struct Departure {
+  std::string key;        // as "system.N"
+  nlohmann::json value;   // in the RUN.json
+  nlohmann::json scaled;  // what the scaling gives
+};
+// The departures of a RUN.json from the scaling its provenance records: the scaled system
+// computed anew (core::scale_system) from provenance.reference, provenance.derived.d and, for the
+// Fig. 1 variant, the base provenance.derived.l, compared with the scene (leidenfrost), system
+// d, N, r, r_wall, t_c, g, l, floor A and omega, and run.z_top (numbers within 1e-9 relative:
+// a value typed with fewer digits is no departure). Empty for a RUN.json whose provenance has no
+// reference and derived numbers (not written by scale); InputError naming the key when they are
+// there but cannot be read.
+std::vector<Departure> scaling_departures(const RunFile& run, const std::string& file);
+// {"system.N": {"value": 151, "scaled": 150}, ...}
+nlohmann::json to_json(const std::vector<Departure>& departures);
 
 // "d1", "d2", "d1_2", "d1_16": the folder name of a diameter.
 std::string diameter_tag(double d);

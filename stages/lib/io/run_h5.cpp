@@ -7,6 +7,7 @@
 #include "core/number_text.h"
 #include "io/atomic_file.h"
 #include "io/errors.h"
+#include "io/file_kind.h"
 #include "io/h5_file.h"
 
 namespace io {
@@ -82,11 +83,12 @@ const std::string kEventPrefix = "events_";
 
 // The provenance root attributes (core::RunOrigin): strings written when non-empty, numbers
 // when positive; a file without them is a run started from its RUN.json alone.
-constexpr std::array<Named<core::RunOrigin, std::string>, 4> kOriginStrings{{
+constexpr std::array<Named<core::RunOrigin, std::string>, 5> kOriginStrings{{
     {"start_from", &core::RunOrigin::start_from},
     {"start_from_run_json", &core::RunOrigin::start_from_run_json},
     {"start_from_code_version", &core::RunOrigin::start_from_code_version},
     {"extended_from_code_version", &core::RunOrigin::extended_from_code_version},
+    {"departures", &core::RunOrigin::departures},
 }};
 constexpr std::array<Named<core::RunOrigin, double>, 2> kOriginDoubles{{
     {"start_from_t_end", &core::RunOrigin::start_from_t_end},
@@ -474,7 +476,7 @@ void read_profiles(const H5Reader& r, core::RunRecord& rec) {
 
 enum class Parts { attributes, series, all };
 
-core::RunRecord read(const std::string& path, Parts parts) {
+core::RunRecord read(const std::string& path, Parts parts) try {
   const H5Reader r(path);
   core::RunRecord rec;
   read_h5md(r);
@@ -484,6 +486,8 @@ core::RunRecord read(const std::string& path, Parts parts) {
   read_observables(r, rec.series);
   read_profiles(r, rec);
   return rec;
+} catch (const InputError& e) {
+  rethrow_for_kind(e, path, FileKind::run_h5);  // another stage's file says what it is
 }
 
 }  // namespace
