@@ -190,9 +190,9 @@ std::string edited_files(const Outputs& o, const fs::path& out_dir,
                    : ": edited since scale wrote it (manifest.json has another hash)") +
               " and not what scale writes now:\n";
     const auto j = nlohmann::json::parse(old, nullptr, false);
-    report += j.is_discarded() ? "  (the file is not valid JSON)\n"
-                               : io::diff_lines(io::json_diff(j, f.json), "the file",
-                                                "what scale writes");
+    report += j.is_discarded()
+                  ? "  (the file is not valid JSON)\n"
+                  : io::diff_lines(io::json_diff(j, f.json), "the file", "what scale writes");
   }
   return report;
 }

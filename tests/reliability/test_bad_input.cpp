@@ -52,6 +52,7 @@ struct Case {
   std::function<void(const fs::path& F, const fs::path& C)> make;
   std::string prior_from, prior_to;  // copy @F/<prior_from> to @O/<prior_to> first
   std::string skip;                  // "needs fix: ..." when the stage is wrong today
+  std::vector<std::string> absent;   // fragments the message must not hold (a misleading one)
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
@@ -205,14 +206,186 @@ const std::string kRender = "--gnuplot-dir " + kRoot +
                             "/stages/render/gnuplot --families dissipative --out @O/report "
                             "--study @C/study";
 
+using Add = std::function<void(std::string, std::string, std::string, int, std::vector<std::string>,
+                               std::function<void(const fs::path&, const fs::path&)>)>;
+
+// Unknown keys: every one of a file named in one message with the closest known key, before
+// (and instead of) the missing key or the default they leave behind.
+void add_unknown_key_cases(const Add& add, std::vector<Case>& v) {
+  // A typo of a required key is named as such, not reported as that key missing.
+  add("simulate_typo_of_a_required_key", "simulate", kSim, 2,
+      {"@C/RUN.json: key run.t_mesa: unknown key (did you mean \"t_meas\", which is absent?)"},
+      run_variant([](Json& j) {
+        j["run"]["t_mesa"] = j["run"]["t_meas"];
+        j["run"].erase("t_meas");
+      }));
+  v.back().absent = {"missing (required)"};
+  add("simulate_three_unknown_keys_in_one_message", "simulate", kSim, 2,
+      {"key run.t_mesa: unknown key (did you mean \"t_meas\", which is absent?); ",
+       "key system.floor.omgea: unknown key (did you mean \"omega\", which is absent?)",
+       "key provenence: unknown key (did you mean \"provenance\", which is absent?)"},
+      run_variant([](Json& j) {
+        j["run"]["t_mesa"] = j["run"]["t_meas"];
+        j["run"].erase("t_meas");
+        j["system"]["floor"]["omgea"] = 30;
+        j["system"]["floor"].erase("omega");
+        j["provenence"] = j["provenance"];
+        j.erase("provenance");
+      }));
+  v.back().absent = {"missing (required)"};
+  add("simulate_unknown_key_without_a_close_one", "simulate", kSim, 2,
+      {"@C/RUN.json: key system.colour: unknown key"}, run_variant(set("/system/colour", "red")));
+  v.back().absent = {"did you mean"};
+  add("simulate_key_of_another_scene", "simulate", kSim, 2,
+      {"@C/RUN.json: key system.L: not used here (it belongs to another scene or variant)"},
+      run_variant(set("/system/L", 6)));
+  // The typo left the default lfo_segment = 100 above t_meas = 60: named, not the default.
+  add("scale_study_typo_of_an_optional_key", "scale", study_args("@C/study.json"), 2,
+      {"@C/study.json: key lfo_segmnet: unknown key (did you mean \"lfo_segment\", which is "
+       "absent?)"},
+      json_variant("params/study/ci.json", "study.json", [](Json& j) {
+        j["run"]["t_meas"] = 60;
+        j["lfo_segmnet"] = 50;
+        j.erase("lfo_segment");
+      }));
+  v.back().absent = {"must not exceed"};
+  add("scale_study_unknown_keys_of_a_family", "scale", study_args("@C/study.json"), 2,
+      {"@C/study.json: key families.dissipative.diameter: unknown key (did you mean "
+       "\"diameters\", which is absent?); key families.quasi_elastic.t_eqq: unknown key (did you "
+       "mean \"t_eq\"?)"},
+      json_variant("params/study/ci.json", "study.json", [](Json& j) {
+        auto& d = j["families"]["dissipative"];
+        d["diameter"] = d["diameters"];
+        d.erase("diameters");
+        j["families"]["quasi_elastic"]["t_eqq"] = 10;
+      }));
+  v.back().absent = {"missing (required)"};
+  add("scale_reference_typo_of_a_required_key", "scale", kRefArgs, 2,
+      {"@C/dissipative.json: key omgea: unknown key (did you mean \"omega\", which is absent?)"},
+      ref_variant([](Json& j) {
+        j["omgea"] = j["omega"];
+        j.erase("omega");
+      }));
+  v.back().absent = {"missing (required)"};
+  // The bench's study (params/bench/) is read by the same reader.
+  add("scale_bench_study_unknown_key", "scale", study_args("@C/study.json"), 2,
+      {"@C/study.json: key seed: unknown key (did you mean \"seeds\", which is absent?)"},
+      json_variant("params/bench/leidenfrost_d1_8.json", "study.json", [](Json& j) {
+        j["seed"] = j["seeds"];
+        j.erase("seeds");
+      }));
+  add("simulate_bench_run_unknown_key", "simulate", kSim, 2,
+      {"@C/RUN.json: key run.dt_tik: unknown key (did you mean \"dt_tick\"?)"},
+      json_variant("params/bench/box_phi030.json", "RUN.json", set("/run/dt_tik", 1)));
+}
+
+// Each kind of pipeline file, a file of it in the fixture and how a reader names it.
+struct Kind {
+  std::string name, file, text;
+};
+const std::vector<Kind>& kinds() {
+  static const std::vector<Kind> k = {
+      {"RUN_h5", kD1s1, "a RUN.h5 (written by simulate)"},
+      {"FIELDS_h5", kFieldsD1, "a FIELDS.h5 (written by coarsegrain)"},
+      {"LFO_h5", kLfoD1, "an LFO.h5 (written by lfo)"},
+      {"FIT_h5", "@F/study/dissipative/FIT.h5", "a FIT.h5 (written by fit)"},
+      {"CONTINUUM_h5", "@F/kinds/CONTINUUM.h5", "a CONTINUUM.h5 (written by continuum)"},
+      {"RUN_json", "@F/kinds/RUN.json", "a RUN.json (written by scale, or by hand)"},
+      {"study_json", "@F/kinds/study.json", "a study file (params/study/<name>.json)"},
+      {"reference_json", "@F/kinds/reference.json",
+       "a reference system file (params/reference/<family>.json)"}};
+  return k;
+}
+
+// A RUN.json whose `key` (start.profile or start_from) names `file` (absolute).
+auto run_naming(std::string ptr, std::string file) {
+  return [=](const fs::path& F, const fs::path& C) {
+    auto j = read_json(kRoot + "/" + kLeid);
+    j[Ptr(ptr)] = at(F, file).string();
+    write_file(C / "RUN.json", j.dump(2) + "\n");
+  };
+}
+
+// Every stage given every kind of file but its own where it reads one: the message says what the
+// file is and what the stage reads there (the reader's own first complaint would not).
+void add_wrong_kind_cases(const Add& add) {
+  struct Slot {
+    std::string name, stage, expected;  // `expected`: the Kind the stage reads there
+    std::function<std::string(const std::string& file)> args;
+    std::string where;  // the file as the message names it ("" = the file itself)
+    std::function<std::function<void(const fs::path&, const fs::path&)>(const Kind&)> make;
+    std::string prefix;  // what the message puts before "<file> is ..."
+  };
+  const auto none = [](const Kind&) {
+    return std::function<void(const fs::path&, const fs::path&)>();
+  };
+  const std::string kStudy = kRoot + "/params/study/ci.json";
+  const std::vector<Slot> slots = {
+      {"scale_reference", "scale", "reference_json",
+       [&](const std::string& f) {
+         return "--reference " + f + " --study " + kStudy + " --out @O/results";
+       },
+       "", none, ""},
+      {"scale_study", "scale", "study_json", [](const std::string& f) { return study_args(f); }, "",
+       none, ""},
+      {"simulate_params", "simulate", "RUN_json",
+       [](const std::string& f) { return "--params " + f + " --out @O/RUN.h5"; }, "", none, ""},
+      {"simulate_start_profile", "simulate", "FIELDS_h5", [](const std::string&) { return kSim; },
+       "", [](const Kind& k) { return run_naming("/start/profile", k.file); },
+       "@C/RUN.json: key start.profile: "},
+      {"simulate_start_from", "simulate", "RUN_h5", [](const std::string&) { return kSim; }, "",
+       [](const Kind& k) { return run_naming("/start_from", k.file); },
+       "@C/RUN.json: key start_from: "},
+      {"coarsegrain", "coarsegrain", "RUN_h5", [](const std::string& f) { return kCg + f; }, "",
+       none, ""},
+      {"lfo", "lfo", "RUN_h5", [](const std::string& f) { return kLfo + f; }, "", none, ""},
+      {"fit", "fit", "LFO_h5", [](const std::string& f) { return kFit + kLfoD2 + " " + f; }, "",
+       none, ""},
+      {"continuum", "continuum", "FIELDS_h5",
+       [](const std::string& f) { return "--fields " + f + " --out @O/CONTINUUM.h5"; }, "", none,
+       ""},
+      {"render", "render", "FIELDS_h5", [](const std::string&) { return kRender; },
+       "@C/study/dissipative/d2/FIELDS.h5",
+       [](const Kind& k) {
+         return both(study_copy(nullptr), [k](const fs::path& F, const fs::path& C) {
+           fs::copy_file(at(F, k.file), C / "study/dissipative/d2/FIELDS.h5",
+                         fs::copy_options::overwrite_existing);
+         });
+       },
+       ""},
+  };
+  const auto text_of = [](const std::string& name) {
+    for (const auto& k : kinds())
+      if (k.name == name) return k.text;
+    throw std::logic_error("no kind " + name);
+  };
+  for (const auto& slot : slots)
+    for (const auto& k : kinds()) {
+      if (k.name == slot.expected) continue;
+      const auto file = slot.where.empty() ? k.file : slot.where;
+      add(slot.name + "_given_" + k.name, slot.stage, slot.args(k.file), 2,
+          {slot.prefix + file + " is " + k.text + "; " + slot.stage + " reads " +
+           text_of(slot.expected) + " here"},
+          slot.make(k));
+    }
+}
+
 std::vector<Case> cases() {
   std::vector<Case> v;
   auto add = [&](std::string name, std::string stage, std::string args, int code,
                  std::vector<std::string> fragments,
                  std::function<void(const fs::path&, const fs::path&)> make,
                  std::string prior_from = "", std::string prior_to = "", std::string skip = "") {
-    v.push_back(Case{std::move(name), std::move(stage), std::move(args), code, std::move(fragments),
-                     std::move(make), std::move(prior_from), std::move(prior_to), std::move(skip)});
+    v.push_back(Case{std::move(name),
+                     std::move(stage),
+                     std::move(args),
+                     code,
+                     std::move(fragments),
+                     std::move(make),
+                     std::move(prior_from),
+                     std::move(prior_to),
+                     std::move(skip),
+                     {}});
   };
 
   // ---- scale: the reference system file
@@ -400,7 +573,6 @@ std::vector<Case> cases() {
   add("coarsegrain_missing_attribute", "coarsegrain", kCg + kD1s1 + " @C/RUN.h5", 2,
       {"@C/RUN.h5", "attribute", "mass"},
       h5_copy(kD1s2, "RUN.h5", h5_edit([](H5Edit& e) { e.remove_attr("/", "mass"); })));
-  add("coarsegrain_lfo_file_as_input", "coarsegrain", kCg + kLfoD1, 2, {kLfoD1}, nullptr);
   add("coarsegrain_dz_not_a_multiple", "coarsegrain", kCg + "--dz 0.07 " + kD1s1, 2,
       {"--dz 0.07", "not a multiple of the run slab height dz = 0.05", kD1s1}, nullptr);
   add("coarsegrain_dz_nan", "coarsegrain", kCg + "--dz nan " + kD1s1, 2, {"--dz"}, nullptr);
@@ -418,6 +590,10 @@ std::vector<Case> cases() {
   add("lfo_truncated_file", "lfo", kLfo + kD1s1 + " @C/RUN.h5", 2,
       {"@C/RUN.h5", "truncated or corrupt"}, truncated(kD1s2, "RUN.h5"));
   add("lfo_not_hdf5", "lfo", kLfo + "@C/RUN.h5", 2, {"@C/RUN.h5", "not an HDF5 file"},
+      text_file("RUN.h5", "scene = leidenfrost\n"));
+  // JSON named .h5: what it is, not only what it is not.
+  add("lfo_json_named_h5", "lfo", kLfo + "@C/RUN.h5", 2,
+      {"@C/RUN.h5 is a RUN.json (written by scale, or by hand); lfo reads a RUN.h5"},
       text_file("RUN.h5", "{\"scene\": \"leidenfrost\"}\n"));
   add("lfo_unchecksummed_damaged_file", "lfo", kLfo + kD1s1 + " @C/RUN.h5", 2,
       {"@C/RUN.h5", "superblock version 0 has no metadata checksums"}, old_format_damaged());
@@ -459,7 +635,6 @@ std::vector<Case> cases() {
                 e.set_attr("/", "run_json", j.dump());
               })));
   add("lfo_box_scene", "lfo", kLfo + "@C/RUN.h5", 2, {"@C/RUN.h5", "leidenfrost"}, make_box_run);
-  add("lfo_fields_file_as_input", "lfo", kLfo + kFieldsD1, 2, {kFieldsD1}, nullptr);
   add("lfo_output_below_a_file", "lfo", "--segment 50 --out @C/file/LFO.h5 " + kD1s1, 2,
       {"@C/file/LFO.h5", "cannot be created or written"}, blocker());
   add("lfo_prior_output_kept", "lfo", kLfo + kD2s1 + " " + kD1s2, 2, {kD1s2, "one S_d"}, nullptr,
@@ -470,7 +645,6 @@ std::vector<Case> cases() {
       {kLfoQeD1, "family \"quasi_elastic\" differs from " + kLfoD2, "give one family"}, nullptr);
   add("fit_same_diameter_twice", "fit", kFit + kLfoD2 + " @C/LFO.h5", 2,
       {"@C/LFO.h5", "d = 2 repeats " + kLfoD2}, h5_copy(kLfoD2, "LFO.h5", nullptr));
-  add("fit_run_file_as_input", "fit", kFit + kLfoD2 + " " + kD1s1, 2, {kD1s1, "n_seeds"}, nullptr);
   add("fit_truncated_file", "fit", kFit + kLfoD2 + " @C/LFO.h5", 2,
       {"@C/LFO.h5", "truncated or corrupt"}, truncated(kLfoD1, "LFO.h5"));
   add("fit_nan_amplitude", "fit", kFit + kLfoD2 + " @C/LFO.h5", 2,
@@ -510,7 +684,7 @@ std::vector<Case> cases() {
         e.set_attr("/", "power_laws_ok", 0.0);
       }));
   add("render_manifest_malformed", "render", kRender, 2,
-      {"@C/study/dissipative/manifest.json", "not valid JSON"}, study_copy([](const fs::path& s) {
+      {"@C/study/dissipative/manifest.json", "malformed JSON"}, study_copy([](const fs::path& s) {
         write_file(s / "dissipative/manifest.json", "{\"runs\": [");
       }));
   add("render_manifest_missing_runs", "render", kRender, 2,
@@ -557,6 +731,17 @@ std::vector<Case> cases() {
       {"@C/study/dissipative/FIT.h5", "no such file"},
       study_copy([](const fs::path& s) { fs::remove(s / "dissipative/FIT.h5"); }),
       "study/timing.log", "report/REPORT.md");
+  add("render_manifest_unknown_key", "render", kRender, 2,
+      {"@C/study/dissipative/manifest.json",
+       "key runs[1].tga: unknown key (did you mean \"tag\", which is absent?)"},
+      study_copy([](const fs::path& s) {
+        auto j = read_json(s / "dissipative/manifest.json");
+        j["runs"][1]["tga"] = j["runs"][1]["tag"];
+        j["runs"][1].erase("tag");
+        write_file(s / "dissipative/manifest.json", j.dump(2));
+      }));
+  add_unknown_key_cases(add, v);
+  add_wrong_kind_cases(add);
   return v;
 }
 
@@ -575,7 +760,7 @@ std::string expand(std::string s, const fs::path& F, const fs::path& C, const fs
 // The binaries the fixture was made with (a rebuild makes a new fixture).
 std::string fixture_stamp() {
   std::string s;
-  for (const char* b : {"coarsegrain", "lfo", "fit"}) {
+  for (const char* b : {"coarsegrain", "lfo", "fit", "continuum"}) {
     const fs::path p = kBin + "/" + b;
     s += std::string(b) + " " + std::to_string(fs::file_size(p)) + " " +
          std::to_string(fs::last_write_time(p).time_since_epoch().count()) + "\n";
@@ -584,6 +769,21 @@ std::string fixture_stamp() {
   s += std::to_string(fs::file_size(self)) + " " +
        std::to_string(fs::last_write_time(self).time_since_epoch().count()) + "\n";
   return s;
+}
+
+// The kinds of file not in the study: a CONTINUUM.h5 (by the real continuum) and the JSON files.
+std::string build_kinds(const fs::path& F) {
+  fs::create_directories(F / "kinds");
+  std::string err;
+  if (test_support::run_stage("continuum",
+                              "--fields " + at(F, kFieldsD1).string() + " --out " +
+                                  (F / "kinds" / "CONTINUUM.h5").string(),
+                              nullptr, &err) != 0)
+    return "continuum: " + err;
+  fs::copy_file(kRoot + "/" + kLeid, F / "kinds" / "RUN.json");
+  fs::copy_file(kRoot + "/params/study/ci.json", F / "kinds" / "study.json");
+  fs::copy_file(kRoot + "/params/reference/dissipative.json", F / "kinds" / "reference.json");
+  return "";
 }
 
 std::string build_fixture(const fs::path& F) {
@@ -606,6 +806,7 @@ std::string build_fixture(const fs::path& F) {
   for (const char* fam : {"dissipative", "quasi_elastic"})
     fs::copy_file(kRoot + "/params/reference/" + fam + ".json",
                   F / "ref" / (fam + std::string(".json")));
+  if (auto m = build_kinds(F); !m.empty()) return m;
   for (const auto& c : cases()) {
     const fs::path C = F / "cases" / c.name;
     fs::create_directories(C);
@@ -653,6 +854,8 @@ TEST_P(BadInput, ExitCodeMessageAndNothingWritten) {
     const auto want = expand(f, F, C, O);
     EXPECT_NE(r.err.find(want), std::string::npos) << "expected \"" << want << "\" in: " << r.err;
   }
+  for (const auto& f : c.absent)
+    EXPECT_EQ(r.err.find(f), std::string::npos) << "did not expect \"" << f << "\" in: " << r.err;
   EXPECT_EQ(r.out, "") << "no summary line on stdout after a failure";
   EXPECT_EQ(reliability::tree_diff(out_before, reliability::snapshot(O)), "")
       << "the output folder changed";

@@ -12,16 +12,26 @@ namespace io {
 
 std::string kind_text(FileKind kind) {
   switch (kind) {
-    case FileKind::run_h5: return "a RUN.h5 (written by simulate)";
-    case FileKind::fields_h5: return "a FIELDS.h5 (written by coarsegrain)";
-    case FileKind::lfo_h5: return "an LFO.h5 (written by lfo)";
-    case FileKind::fit_h5: return "a FIT.h5 (written by fit)";
-    case FileKind::continuum_h5: return "a CONTINUUM.h5 (written by continuum)";
-    case FileKind::run_json: return "a RUN.json (written by scale, or by hand)";
-    case FileKind::study_json: return "a study file (params/study/<name>.json)";
-    case FileKind::reference_json: return "a reference system file (params/reference/<family>.json)";
-    case FileKind::manifest_json: return "a manifest.json (written by scale)";
-    case FileKind::unknown: break;
+    case FileKind::run_h5:
+      return "a RUN.h5 (written by simulate)";
+    case FileKind::fields_h5:
+      return "a FIELDS.h5 (written by coarsegrain)";
+    case FileKind::lfo_h5:
+      return "an LFO.h5 (written by lfo)";
+    case FileKind::fit_h5:
+      return "a FIT.h5 (written by fit)";
+    case FileKind::continuum_h5:
+      return "a CONTINUUM.h5 (written by continuum)";
+    case FileKind::run_json:
+      return "a RUN.json (written by scale, or by hand)";
+    case FileKind::study_json:
+      return "a study file (params/study/<name>.json)";
+    case FileKind::reference_json:
+      return "a reference system file (params/reference/<family>.json)";
+    case FileKind::manifest_json:
+      return "a manifest.json (written by scale)";
+    case FileKind::unknown:
+      break;
   }
   return "a file of no kind known here";
 }

@@ -8,8 +8,8 @@
 namespace io {
 
 struct JsonDifference {
-  std::string key;       // as "system.floor.A" ("" for the whole document)
-  nlohmann::json a, b;   // the two values (null where that side has no such key)
+  std::string key;      // as "system.floor.A" ("" for the whole document)
+  nlohmann::json a, b;  // the two values (null where that side has no such key)
   bool in_a = true, in_b = true;
 };
 

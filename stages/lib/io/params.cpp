@@ -18,37 +18,40 @@ const std::vector<std::string> kScenes = {"leidenfrost", "box", "ball"};
 
 // The keys of each file (json_reader.h: every unknown key is named before a value is read).
 const Keys& settings_keys(bool with_seed) {
-  static const Keys study = {{"T0", {}},     {"t_eq", {}},     {"t_meas", {}}, {"dt_ts", {}},
-                             {"dt_prof", {}}, {"dt_snap", {}},  {"dz", {}},     {"dt_block", {}},
+  static const Keys study = {{"T0", {}},      {"t_eq", {}},    {"t_meas", {}}, {"dt_ts", {}},
+                             {"dt_prof", {}}, {"dt_snap", {}}, {"dz", {}},     {"dt_block", {}},
                              {"z_top", {}},   {"dt_tick", {}}};
   static const Keys run = study.with({{"seed", {}}});
   return with_seed ? run : study;
 }
 
 const Keys& reference_keys() {
-  static const Keys k = {{"family", {}}, {"d", {}}, {"l", {}},   {"A", {}},
+  static const Keys k = {{"family", {}}, {"d", {}}, {"l", {}},      {"A", {}},
                          {"omega", {}},  {"r", {}}, {"r_wall", {}}, {"F", {}},
                          {"t_c", {}},    {"g", {}}, {"z_top", {}}};
   return k;
 }
 
 const Keys& study_keys() {
-  static const Keys family = {
-      {"diameters", {}},
-      {"t_eq", {}},
-      {"t_meas", {}},
-      {"seeds_by_d", {}},
-      {"relaxation", {{"tau_d", {}}, {"t_eq_tau", {}}, {"t_meas_tau", {}}}},
-      {"windows_by_d", Keys::each({{"t_eq", {}}, {"t_meas", {}}})}};
-  static const Keys k = {
-      {"name", {}},
-      {"seeds", {}},
-      {"run", settings_keys(false)},
-      {"lfo_segment", {}},
-      {"start", {}},
-      {"families", Keys::each(family)},
-      {"fig1",
-       {{"family", {}}, {"diameters", {}}, {"base", {}}, {"seed", {}}, {"t_eq", {}}, {"t_meas", {}}}}};
+  static const Keys family = {{"diameters", {}},
+                              {"t_eq", {}},
+                              {"t_meas", {}},
+                              {"seeds_by_d", {}},
+                              {"relaxation", {{"tau_d", {}}, {"t_eq_tau", {}}, {"t_meas_tau", {}}}},
+                              {"windows_by_d", Keys::each({{"t_eq", {}}, {"t_meas", {}}})}};
+  static const Keys k = {{"name", {}},
+                         {"seeds", {}},
+                         {"run", settings_keys(false)},
+                         {"lfo_segment", {}},
+                         {"start", {}},
+                         {"families", Keys::each(family)},
+                         {"fig1",
+                          {{"family", {}},
+                           {"diameters", {}},
+                           {"base", {}},
+                           {"seed", {}},
+                           {"t_eq", {}},
+                           {"t_meas", {}}}}};
   return k;
 }
 
