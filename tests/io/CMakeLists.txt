@@ -10,3 +10,6 @@ add_test(NAME io_json_schemas
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema_check.py ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:scale>)
 set_tests_properties(io_json_schemas PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+# The strict JSON reader (unknown keys, did-you-mean, diffs) and the kinds of pipeline file.
+add_test_suite(test_json_reader test_json_reader.cpp)
+add_test_suite(test_file_kind test_file_kind.cpp)

@@ -1,12 +1,15 @@
 // Parameter files: round trips and strict validation.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "build.h"
+#include "core/scaling.h"
 #include "files.h"
 #include "io/errors.h"
+#include "io/manifest.h"
 #include "io/params.h"
 
 namespace fs = std::filesystem;
@@ -195,6 +198,92 @@ TEST(Params, StudyWindowsFromTheRelaxationLaw) {
   for (const char* bad : {R"(, "windows_by_d": {"1/8": {"t_eq": 1}})",
                           R"(, "windows_by_d": {"1/16": {"t_eqq": 1}})"}) {
     EXPECT_THROW(io::read_study(study(bad)), io::InputError) << bad;
+  }
+}
+
+// A RUN.json as scale writes it departs in nothing from its family's scaling; hand edits are
+// found key by key with both values (the scaled ones by the formulas of docs/PHYSICS.md section
+// 2, not by the code under test); a value typed with 12 digits is no departure.
+TEST(Params, DeparturesFromTheScalingOfTheFamily) {
+  const auto ref = io::read_reference(kRoot + "/params/reference/dissipative.json");
+  core::RunSettings settings;
+  settings.seed = 4;
+  const auto run = io::scaled_run_file(ref, core::scale_system(ref, 2), settings, "s", "scaled");
+  EXPECT_TRUE(io::scaling_departures(run, "RUN.json").empty());
+  const auto departures = [](const nlohmann::json& j) {
+    return io::to_json(io::scaling_departures(io::parse_run_json(j, "RUN.json"), "RUN.json"));
+  };
+  auto j = io::to_json(run);
+  EXPECT_EQ(departures(j), nlohmann::json::object());
+  j["system"]["N"] = 151;
+  j["system"]["r"] = 0.85;
+  j["system"]["floor"]["omega"] = 30.0;
+  const double r2 = std::sqrt(1 - (1 - ref.r * ref.r) * 4);  // r_d = sqrt(1 - (1 - r_1^2) d^2)
+  EXPECT_EQ(departures(j),
+            nlohmann::json({{"system.N", {{"value", 151}, {"scaled", ref.F * ref.l * ref.l / 2}}},
+                            {"system.r", {{"value", 0.85}, {"scaled", r2}}},
+                            {"system.floor.omega",
+                             {{"value", 30.0}, {"scaled", ref.omega / std::sqrt(2.0)}}}}));
+  EXPECT_EQ(departures(j)["system.N"]["scaled"], 150);
+  // Twelve significant digits: the same number for this check.
+  j = io::to_json(run);
+  j["system"]["floor"]["omega"] = 21.2132034356;  // 30 / sqrt(2) = 21.21320343559642...
+  EXPECT_EQ(departures(j), nlohmann::json::object());
+  j["run"]["z_top"] = 50;
+  EXPECT_EQ(departures(j), nlohmann::json({{"run.z_top", {{"value", 50.0}, {"scaled", 60.0}}}}));
+  // The Fig. 1 variant keeps its base: none for it, and its base changed is one.
+  const auto fig1 = io::scaled_run_file(ref, core::scale_system(ref, 0.5, 5), settings, "s",
+                                        "fig1_unscaled_base");
+  j = io::to_json(fig1);
+  EXPECT_EQ(departures(j), nlohmann::json::object());
+  j["system"]["l"] = 6.0;
+  EXPECT_EQ(departures(j), nlohmann::json({{"system.l", {{"value", 6.0}, {"scaled", 5.0}}}}));
+  // A RUN.json written by hand (no reference in its provenance) has no scaling to depart from.
+  EXPECT_TRUE(
+      io::scaling_departures(io::parse_run_json(sample_run(), "RUN.json"), "RUN.json").empty());
+  // A provenance that names a reference it does not hold whole cannot be checked: InputError.
+  j = io::to_json(run);
+  j["provenance"]["reference"].erase("F");
+  try {
+    io::scaling_departures(io::parse_run_json(j, "RUN.json"), "RUN.json");
+    ADD_FAILURE() << "a reference without F was accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "RUN.json (provenance.reference): key F: missing (required)");
+  }
+}
+
+// manifest.json: written and read back with the hashes; unknown keys named; old manifests
+// (no hashes) still read.
+TEST(Manifest, RoundTripHashesAndStrictReading) {
+  const test_support::ScratchDir dir("manifest");
+  io::Manifest m;
+  m.study = "ci";
+  m.family = "dissipative";
+  m.runs.push_back({2, "d2", 1, 150, "dissipative/d2/seed1", io::content_hash("{}\n")});
+  m.fig1.push_back({0.5, 2400, "fig1/d1_2", io::content_hash("")});
+  const auto path = dir / "manifest.json";
+  test_support::write_file(path, io::manifest_text(m));
+  const auto back = io::read_manifest(path.string());
+  EXPECT_EQ(io::manifest_text(back), io::manifest_text(m));
+  // FNV-1a 64 of "" is its offset basis; of "a", the published test vector.
+  EXPECT_EQ(io::content_hash(""), "cbf29ce484222325");
+  EXPECT_EQ(io::content_hash("a"), "af63dc4c8601ec8c");
+  auto j = nlohmann::json::parse(io::manifest_text(m));
+  j["runs"][0].erase("run_json_hash");
+  test_support::write_file(path, j.dump());
+  EXPECT_EQ(io::read_manifest(path.string()).runs.at(0).run_json_hash, "");
+  j["runs"][0]["sed"] = 1;
+  j["runs"][0].erase("seed");
+  j["fig1"][0]["dri"] = "x";
+  test_support::write_file(path, j.dump());
+  try {
+    io::read_manifest(path.string());
+    ADD_FAILURE() << "unknown keys accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path.string() +
+                                         ": key fig1[0].dri: unknown key (did you mean \"dir\"?); "
+                                         "key runs[0].sed: unknown key (did you mean \"seed\", "
+                                         "which is absent?)");
   }
 }
 

@@ -1,10 +1,13 @@
 // The scale stage end to end: the paper study's run files and every bad-input case.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "build.h"
@@ -171,6 +174,154 @@ TEST(ScaleStage, BadInputExitsTwoNamesTheProblemAndWritesNothing) {
     EXPECT_NE(text.find(named.filename().string()), std::string::npos) << c.what << ": " << text;
     EXPECT_FALSE(fs::exists(out)) << c.what << ": output written despite bad input";
   }
+}
+
+// ---- RUN.json files edited by hand ------------------------------------------------------------
+
+// Every entry below `root` (or only its RUN.json files): inode, modification time and a hash of
+// the content (a rewrite changes one of them).
+std::map<std::string, std::string> tree(const fs::path& root, bool run_json_only = false) {
+  std::map<std::string, std::string> t;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (run_json_only && e.path().filename() != "RUN.json") continue;
+    struct stat st {};
+    ::stat(e.path().c_str(), &st);
+    t[fs::relative(e.path(), root).string()] =
+        std::to_string(st.st_ino) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
+        std::to_string(st.st_mtim.tv_nsec) + " " +
+        (e.is_regular_file()
+             ? std::to_string(std::hash<std::string>()(test_support::slurp(e.path())))
+             : "");
+  }
+  return t;
+}
+
+struct Scaled {
+  const ScratchDir dir{"scale_edits"};
+  fs::path out = dir / "results";
+  fs::path study = dir / "study.json";
+  Scaled() { fs::copy_file(kSourceDir + "/params/study/ci.json", study); }
+  test_support::Outcome scale(const std::string& extra = "") const {
+    return test_support::run_stage("scale", "--reference " + kSourceDir +
+                                                "/params/reference/dissipative.json --study " +
+                                                study.string() + " --out " + out.string() + extra);
+  }
+  fs::path run_json(const std::string& rel) const { return out / rel / "RUN.json"; }
+  void edit(const std::string& rel, const std::function<void(nlohmann::json&)>& f) const {
+    auto j = read_json(run_json(rel));
+    f(j);
+    std::ofstream(run_json(rel)) << j.dump(2) << "\n";
+  }
+};
+
+// A hand edit (r = 0.85) is not reverted when scale runs again (the study touched, or changed):
+// exit 2 naming the file and every key that differs with both values, and nothing written;
+// --force replaces it (saying so), and the next scale is content with it.
+TEST(ScaleStage, AHandEditedRunJsonIsNotReplacedWithoutForce) {
+  const Scaled s;
+  ASSERT_EQ(s.scale().code, 0);
+  const std::string rel = "dissipative/d1/seed1";
+  const auto scaled = read_json(s.run_json(rel));
+  s.edit(rel, [](nlohmann::json& j) { j["system"]["r"] = 0.85; });
+  const auto before = tree(s.out);
+  auto r = s.scale();
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find(s.run_json(rel).string() + ": edited since scale wrote it"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("  system.r: 0.85 in the file, " + scaled["system"]["r"].dump() +
+                       " in what scale writes\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("--force (make: FORCE=1)"), std::string::npos) << r.err;
+  EXPECT_EQ(tree(s.out), before) << "scale changed files it refused to replace";
+  // The study changed too (t_meas): still refused, and the diff shows both keys.
+  auto study = read_json(s.study);
+  study["run"]["t_meas"] = 120;
+  std::ofstream(s.study) << study.dump(2);
+  r = s.scale();
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("  run.t_meas: 100.0 in the file, 120.0 in what scale writes\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("  system.r: 0.85 in the file"), std::string::npos) << r.err;
+  // Only the edited file is refused: the other files scale wrote would be replaced.
+  EXPECT_EQ(r.err.find("seed2/RUN.json"), std::string::npos) << r.err;
+  EXPECT_EQ(tree(s.out), before);
+  r = s.scale(" --force");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("scale: --force: replacing\n" + s.run_json(rel).string()), std::string::npos)
+      << r.err;
+  EXPECT_EQ(read_json(s.run_json(rel))["system"]["r"], scaled["system"]["r"]);
+  EXPECT_EQ(read_json(s.run_json(rel))["run"]["t_meas"], 120.0);
+  const auto after = tree(s.out, true);
+  r = s.scale();
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(tree(s.out, true), after);
+}
+
+// The files scale wrote itself are replaced when the study changes, and only those that change;
+// an unchanged RUN.json keeps its inode and time (make reruns nothing for it).
+TEST(ScaleStage, ItsOwnFilesFollowTheStudyAndUnchangedOnesStay) {
+  const Scaled s;
+  ASSERT_EQ(s.scale().code, 0);
+  const auto before = tree(s.out, true);
+  ASSERT_EQ(s.scale().code, 0);
+  auto after = tree(s.out, true);
+  EXPECT_EQ(after, before) << "unchanged RUN.json files rewritten";
+  auto study = read_json(s.study);
+  study["families"]["dissipative"]["t_eq"] = 60;
+  std::ofstream(s.study) << study.dump(2);
+  const auto r = s.scale();
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_json(s.run_json("dissipative/d1/seed1"))["run"]["t_eq"], 60.0);
+  after = tree(s.out, true);
+  EXPECT_EQ(after.at("fig1/d1/RUN.json"), before.at("fig1/d1/RUN.json"));  // its own t_eq
+  EXPECT_NE(after.at("dissipative/d1/seed1/RUN.json"), before.at("dissipative/d1/seed1/RUN.json"));
+  // The manifest holds the hash of what is on disk now.
+  const auto m = read_json(s.out / "dissipative" / "manifest.json");
+  for (const auto& run : m["runs"]) EXPECT_EQ(run["run_json_hash"].get<std::string>().size(), 16u);
+}
+
+// A RUN.json scale never wrote (no manifest, or a manifest without its hash) that differs is
+// refused the same way; a hand edit that scale would write anyway (or one undone) is accepted;
+// a file that is no longer JSON is refused as such.
+TEST(ScaleStage, FilesScaleNeverWroteAndBrokenOnesAreRefused) {
+  const Scaled s;
+  ASSERT_EQ(s.scale().code, 0);
+  const std::string rel = "dissipative/d2/seed2";
+  const auto manifest = s.out / "dissipative" / "manifest.json";
+  auto m = read_json(manifest);
+  for (auto& run : m["runs"]) run.erase("run_json_hash");  // as an older scale wrote it
+  std::ofstream(manifest) << m.dump(2);
+  ASSERT_EQ(s.scale().code, 0) << "files equal to what scale writes need no hash";
+  std::ofstream(manifest) << m.dump(2);
+  s.edit(rel, [](nlohmann::json& j) { j["system"]["N"] = 151; });
+  auto r = s.scale();
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(s.run_json(rel).string() +
+                       ": not written by scale (manifest.json has no hash of it)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("  system.N: 151 in the file, 150 in what scale writes\n"),
+            std::string::npos)
+      << r.err;
+  fs::remove(manifest);
+  r = s.scale();
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_FALSE(fs::exists(manifest)) << "nothing is written when a file is refused";
+  s.edit(rel, [](nlohmann::json& j) { j["system"]["N"] = 150; });  // undone by hand
+  r = s.scale();
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::ofstream(s.run_json(rel)) << "{\"system\": ";
+  r = s.scale();
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(s.run_json(rel).string() + ": edited since scale wrote it"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("(the file is not valid JSON)"), std::string::npos) << r.err;
 }
 
 }  // namespace
