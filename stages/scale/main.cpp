@@ -109,7 +109,7 @@ void add_scaled_runs(const core::Reference& ref, const io::Study& study,
       auto settings = window;
       settings.seed = seed;
       const auto rel = fs::path(ref.family) / tag / ("seed" + std::to_string(seed));
-      auto run = io::scaled_run_file(ref, s, settings, study.name, "scaled");
+      auto run = io::scaled_run_file(ref, s, settings, study.name, io::kScaledVariant);
       run.provenance["window"] = window_provenance(study, ref.family, i, ds[i], window);
       if (chained && i > 0) {
         // The parent's coarse-grained profile: a prerequisite of this run in runs.mk.
@@ -150,7 +150,7 @@ void add_fig1_runs(const core::Reference& ref, const io::Study& study,
     settings.dt_snap = 0;
     const auto rel = fs::path("fig1") / io::diameter_tag(d);
     o.files.push_back({rel.string(), io::to_json(io::scaled_run_file(ref, s, settings, study.name,
-                                                                     "fig1_unscaled_base"))});
+                                                                     io::kFig1Variant))});
     o.manifest.fig1.push_back({d, static_cast<std::int64_t>(s.N), rel.string(), ""});
     fig1_list += " " + rel.string();
   }

@@ -202,8 +202,9 @@ void note_departures(const io::RunFile& run, const std::string& params_file, Run
   const auto family = run.provenance.value("family", nlohmann::json());
   std::string text = params_file + " departs from the scaling of its family" +
                      (family.is_string() ? " " + family.get<std::string>() : "") + ":";
-  for (const auto& d : found)
-    text += " " + d.key + " = " + d.value.dump() + " (the scaling gives " + d.scaled.dump() + ")";
+  for (std::size_t i = 0; i < found.size(); ++i)
+    text += (i ? ", " : " ") + found[i].key + " = " + found[i].value.dump() +
+            " (the scaling gives " + found[i].scaled.dump() + ")";
   log.line(text + "; running it as written");
 }
 

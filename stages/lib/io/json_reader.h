@@ -36,7 +36,8 @@ struct Range {
 // "p/q" with p, q positive integers (no sign, no spaces) as p / q; nullopt for anything else.
 std::optional<double> parse_fraction(const std::string& s);
 
-// Parses a whole file; a syntax error names the file and the byte where it happened.
+// Parses a whole file; a syntax error names the file and the byte where it happened, or says
+// what the file is when it is a pipeline file that is no JSON (a RUN.h5: file_kind.h).
 nlohmann::json parse_json_file(const std::string& file);
 
 // The keys a JSON value may hold: a leaf (any value, or a free-form object such as provenance:
@@ -91,7 +92,7 @@ class JsonObject {
   std::vector<std::int64_t> integers(const std::string& key, std::int64_t lo,
                                      std::int64_t hi) const;
   JsonObject object(const std::string& key) const;
-  // A non-empty array of objects (as "key[i]"), each checked by the same Keys.
+  // An array of objects (each as "key[i]", with the Keys of `key`).
   std::vector<JsonObject> objects(const std::string& key) const;
   const nlohmann::json& raw(const std::string& key) const;  // any value, marked as read
   std::vector<std::string> keys() const;

@@ -376,8 +376,6 @@ nlohmann::json derived_json(const core::ScaledSystem& s) {
           {"mass", s.mass}};
 }
 
-const std::string kFig1Variant = "fig1_unscaled_base";
-
 }  // namespace
 
 RunFile scaled_run_file(const core::Reference& ref, const core::ScaledSystem& s,
@@ -402,6 +400,9 @@ RunFile scaled_run_file(const core::Reference& ref, const core::ScaledSystem& s,
 std::vector<Departure> scaling_departures(const RunFile& run, const std::string& file) {
   const auto& prov = run.provenance;
   if (!prov.is_object() || !prov.contains("reference") || !prov.contains("derived")) return {};
+  const auto& p = run.params;
+  if (p.scene != core::Scene::leidenfrost)  // every scaled run is one
+    return {{"scene", core::scene_name(p.scene), core::scene_name(core::Scene::leidenfrost)}};
   const auto ref = parse_reference(prov.at("reference"), file + " (provenance.reference)");
   const JsonObject derived(prov.at("derived"), file, "provenance.derived");
   const double d = derived.number("d", Range::positive());
@@ -413,9 +414,6 @@ std::vector<Departure> scaling_departures(const RunFile& run, const std::string&
     derived.fail("d", e.what());
   }
   std::vector<Departure> out;
-  const auto& p = run.params;
-  if (p.scene != core::Scene::leidenfrost)
-    return {{"scene", core::scene_name(p.scene), core::scene_name(core::Scene::leidenfrost)}};
   const auto compare = [&](const char* key, double value, double scaled) {
     if (!(std::abs(value - scaled) <= 1e-9 * std::abs(scaled))) out.push_back({key, value, scaled});
   };

@@ -95,6 +95,7 @@ void validate_run(const core::RunParams& p, const std::string& file);
 RunFile scaled_run_file(const core::Reference& ref, const core::ScaledSystem& s,
                         core::RunSettings settings, const std::string& study,
                         const std::string& variant);
+inline const std::string kScaledVariant = "scaled", kFig1Variant = "fig1_unscaled_base";
 
 // A value of a RUN.json that is not what its family's scaling gives (a hand edit).
 struct Departure {
