@@ -1,5 +1,5 @@
 # The simulate stage binary: determinism and resume, RUN.h5 read by MDAnalysis, chained starts,
-# continue (--extend) and branch (start_from).
+# continue (--extend) and branch (start_from), departures from the scaling.
 add_test_suite(test_engine_determinism test_determinism.cpp)
 add_dependencies(test_engine_determinism simulate)
 add_test_suite(test_engine_mdanalysis test_mdanalysis_run.cpp)
@@ -16,3 +16,5 @@ foreach(check spec images)
                    $<TARGET_FILE:simulate> ${CMAKE_CURRENT_BINARY_DIR}/h5md_${check})
   set_tests_properties(simulate_h5md_${check} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
+add_test_suite(test_simulate_departure test_simulate_departure.cpp)
+add_dependencies(test_simulate_departure simulate)
