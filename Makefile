@@ -180,7 +180,7 @@ drive: ## [JOBS LAUNCH V] the drive's time scale against the downturn (report/dr
 	/usr/bin/python3 tools/analysis/drive.py --study results/drive --paper report/figures --out report/drive
 # timings: report/TIMINGS.md, what the committed studies cost, from their reports' provenance
 # and the dated elapsed times of whole make targets in report/make_times.csv.
-timings: ## report/TIMINGS.md from the committed reports' provenance and report/make_times.csv
+timings: ## report/TIMINGS.md: what the studies cost (reports, report/make_times.csv)
 	/usr/bin/python3 tools/analysis/timings.py --out report/TIMINGS.md --make-times report/make_times.csv \
 	    report/REPORT.md report/extended/REPORT.md
 

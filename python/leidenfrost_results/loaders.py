@@ -29,7 +29,12 @@ ORDER = {
     ("FIELDS", "hydrostatic"): ["z_edge", "kinetic", "collisional", "weight", "residual",
                                 "residual_err", "applies"],
     ("FIELDS", "totals"): ["I_d", "J_in", "I_d_over_d", "T_tot", "I_d_over_dT", "J_minus_I",
-                           "energy_closure", "N_recovered"],
+                           "energy_closure", "N_recovered"]
+                          + [f"{x}_{part}" for x in ("I_d", "J_in", "T_tot")
+                             for part in ("first", "second", "change")],
+    ("FIELDS", "frequency_theory"): ["fraction", "found"] + [
+        q + e for q in ("z_b", "M_g", "rho_g", "m_s", "p_gas", "p_load", "omega_paper",
+                        "omega_spring", "omega_spring_ideal") for e in _ERRORS],
     ("LFO", "spectrum"): ["omega", "psd", "psd_err"],
     ("LFO", "runs"): ["seed", "a_0", "a_0_err_blocked", "z_mean", "t_window", "drift", "omega_0",
                       "omega_0_err", "gamma", "gamma_err", "nu", "Q", "Q_err", "s_osc",
@@ -210,6 +215,26 @@ class Fields(_Loaded):
     hydrostatic_checks: dict = None
     totals: pd.DataFrame = None
     counts: dict = None
+    # the LFO frequency's theory: one row per gas/bed split rule (fraction, found, z_b, M_g,
+    # rho_g, m_s, p_gas, p_load, omega_paper, omega_spring, omega_spring_ideal with their
+    # errors); None for a FIELDS.h5 written before it existed. theory_attrs: smoothing,
+    # restitution, phi_max, z_max (with errors).
+    frequency_theory: pd.DataFrame = None
+    theory_attrs: dict = None
+
+
+def _frequency_theory(h5, f):
+    """/frequency_theory (coarsegrain) into f, its units as the file states them."""
+    if "frequency_theory" not in h5:
+        return
+    g = h5["frequency_theory"]
+    f.theory_attrs = _attrs(g)
+    rules = f.theory_attrs.pop("rules")
+    f.frequency_theory = _frame("FIELDS", g, ("FIELDS", "frequency_theory"))
+    f.frequency_theory.index = pd.Index(list(rules), name="rule")
+    for name in g.keys():
+        f.units[name] = _file_unit("FIELDS", g[name], name) or _units.ONE
+    f.units.update(_attr_units("FIELDS", f.theory_attrs))
 
 
 def _totals(g):
@@ -243,6 +268,8 @@ def load_fields(path):
             f.units.update({n + sfx: u for sfx in ("", "_err", "_err_seeds", "_err_blocks")})
         f.units.update(_attr_units("FIELDS", f.counts))
         f.units.update(_attr_units("FIELDS", f.hydrostatic_checks))
+        f.units.update({k: _units.ONE for k in h5["totals"].attrs if k.endswith("_change_dof")})
+        _frequency_theory(h5, f)
     return f
 
 

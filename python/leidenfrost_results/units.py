@@ -48,6 +48,11 @@ _FIELDS = {
     "I_d": POWER_AREA, "J_in": POWER_AREA, "J_minus_I": POWER_AREA,
     "I_d_over_d": "m1 d1-1 tau-3", "T_tot": TEMPERATURE, "I_d_over_dT": "m1 d1-3 tau-1",
     "energy_closure": ONE, "N_recovered": ONE,
+    # the frequency's theory (its datasets state their own units; these are its attributes)
+    "smoothing": LENGTH, "restitution": ONE, "phi_max": ONE, "z_max": LENGTH,
+    "fraction": ONE, "found": ONE, "z_b": LENGTH, "M_g": "m1 d1-2", "rho_g": "m1 d1-3",
+    "m_s": "m1 d1-2", "p_gas": PRESSURE, "p_load": PRESSURE, "omega_paper": RATE,
+    "omega_spring": RATE, "omega_spring_ideal": RATE,
 }
 _LFO = {
     "d": LENGTH, "l": LENGTH, "N": ONE, "omega_d": RATE, "n_seeds": ONE, "segment": TIME,

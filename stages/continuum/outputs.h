@@ -52,7 +52,7 @@ inline void write_csv(const fs::path& csv_path, const core::FieldsRecord& f,
   const auto& a = modes[0].sample;
   const auto& b = modes[1].sample;
   const auto& p = f.profiles;
-  const std::string qu = " [m_1 g^(3/2) d_1^(-1/2)]";
+  const std::string qu = " [m_1 g^(3/2) d_1^(-3/2)]";
   io::write_csv(csv_path.string(),
                 {"z [d_1]", "phi_wall_input [1]", "T_wall_input [g d_1]", "q_wall_input" + qu,
                  "phi_floor_T [1]", "T_floor_T [g d_1]", "q_floor_T" + qu, "phi_sim [1]",

@@ -469,6 +469,44 @@ TEST(ClaimsV4, TheHalvesInputFillsTheSd) {
   EXPECT_NEAR(claims::halves_change(sd.I_d_halves).value, 0.1 / 10.05, 1e-12);
 }
 
+TEST(ClaimsV4, AFieldsRecordFillsTheHalvesAndTheTheory) {
+  core::FieldsRecord r;
+  r.seeds = {"1", "2", "3", "4", "5"};
+  r.totals.blocks = 100;
+  // without halves or theory: nothing filled, the claims say so
+  claims::Sd bare;
+  claims::add_fields(r, bare);
+  EXPECT_FALSE(bare.I_d_halves.present);
+  EXPECT_TRUE(std::isnan(bare.theory.spring.v));
+  r.halves.present = true;
+  r.halves.I_d = {{10, 0.1, 0.1, 0.05}, {10.2, 0.1, 0.1, 0.05}, {0.2, 0.05, 0.05, 0.02}, 4};
+  r.halves.T_tot = {{2, 0.01, 0.01, 0.005}, {2, 0.01, 0.01, 0.005}, {0, 0.004, 0.002, 0.004}, 37};
+  r.frequency.present = true;
+  core::SplitTheory half, edge;
+  half.rule = "phi_half", half.found = 1;
+  half.omega_spring = {9, 1, 1, 0.5};  // another rule: not the claim's
+  edge.rule = claims::kTheorySplit, edge.found = 1;
+  edge.z_b = {3.25, 0.1, 0.1, 0.05};
+  edge.omega_paper = {0.2, 0.01, 0.01, 0.005};
+  edge.omega_spring = {0.95, 0.02, 0.01, 0.02};  // the blocked error the larger
+  r.frequency.splits = {half, edge};
+  claims::Sd sd;
+  claims::add_fields(r, sd);
+  ASSERT_TRUE(sd.I_d_halves.present);
+  EXPECT_EQ(sd.I_d_halves.change.v, 0.2);
+  EXPECT_EQ(sd.I_d_halves.change.dof, 4);  // coarsegrain's, not the rule of thumb
+  EXPECT_EQ(sd.T_tot_halves.change.dof, 37);
+  EXPECT_EQ(sd.theory.spring.v, 0.95);
+  EXPECT_EQ(sd.theory.sqrt_g_rho_over_m.v, 0.2);
+  EXPECT_EQ(sd.theory.spring.dof, 4);  // the smaller: seeds - 1 for omega_paper
+  EXPECT_NE(sd.theory.split.find("3.25"), std::string::npos) << sd.theory.split;
+  // the claim's split not found: no estimate
+  r.frequency.splits[1].found = 0;
+  claims::Sd none;
+  claims::add_fields(r, none);
+  EXPECT_TRUE(std::isnan(none.theory.spring.v));
+}
+
 TEST(ClaimsV4, OurTestOfTheFrequencysTheory) {
   auto f = with_omega({1.0, 1.05, 0.97, 1.02, 0.99, 1.03});
   // no estimate recorded: inconclusive, saying so

@@ -158,7 +158,7 @@ TEST_F(CoarsegrainStage, GoodSeedsGiveExactPhi) {
   ASSERT_EQ(ft.columns.size(), 24u);
   EXPECT_EQ(ft.columns[0].size(), 3u);
   const auto totals = io::read_csv(p("out/fields/totals.csv"));
-  EXPECT_EQ(totals.header[0], "I_d [m_1 g^(3/2) d_1^(-1/2)]");  // the old columns first
+  EXPECT_EQ(totals.header[0], "I_d [m_1 g^(3/2) d_1^(-3/2)]");  // the old columns first
   EXPECT_EQ(totals.header.back(), "T_tot_change_dof [1]");
 }
 

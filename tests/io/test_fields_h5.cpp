@@ -137,8 +137,8 @@ TEST(FieldsH5, HalvesAndFrequencyTheoryRoundTrip) {
     ADD_FAILURE() << "no column " << name;
     return std::vector<double>{};
   };
-  EXPECT_EQ(column(totals, "I_d [m_1 g^(3/2) d_1^(-1/2)]")[0], 0.2);  // unchanged
-  EXPECT_EQ(column(totals, "I_d_change [m_1 g^(3/2) d_1^(-1/2)]")[0], 0.002);
+  EXPECT_EQ(column(totals, "I_d [m_1 g^(3/2) d_1^(-3/2)]")[0], 0.2);  // unchanged
+  EXPECT_EQ(column(totals, "I_d_change [m_1 g^(3/2) d_1^(-3/2)]")[0], 0.002);
   EXPECT_EQ(column(totals, "T_tot_second_err [g d_1]")[0], 0.006);
   EXPECT_EQ(column(totals, "J_in_change_dof [1]")[0], 37.5);
   const auto ft = io::read_csv((dir / "fields" / "frequency_theory.csv").string());

@@ -206,7 +206,7 @@ class Loaders(unittest.TestCase):
         self.assertEqual(list(f.hydrostatic.columns), csv_columns(d / "hydrostatic.csv"))
         self.assertEqual(list(f.totals.index),
                          [c for c in csv_columns(d / "totals.csv") if c in f.totals.index])
-        self.assertEqual(len(f.totals), 8)
+        self.assertEqual(len(f.totals), 8 + 9)  # the window's totals and I_d, J_in, T_tot by halves
         # phi is a packing fraction, the column holds particles: sum phi dz l^2 = N pi d^3 / 6
         a = f.attrs
         n = (f.profiles["phi"].sum() * a["dz"] * a["l"] ** 2) / (np.pi * a["d"] ** 3 / 6)
@@ -376,7 +376,8 @@ class Units(unittest.TestCase):
         with h5py.File(p, "r") as h5:
             h5.visititems(lambda where, obj: written.update(
                 {where: obj.attrs["unit"].decode()} if "unit" in obj.attrs else {}))
-        self.assertGreater(len(written), 15)
+        # each object once: the step/time datasets that H5MD links are one object each
+        self.assertGreater(len(written), 10)
         for where, u in written.items():
             parts = where.split("/")
             name = {"time": "time", "value": parts[-2]}.get(parts[-1], parts[-1])
@@ -395,12 +396,18 @@ class Units(unittest.TestCase):
                     ""):
             with self.assertRaisesRegex(ValueError, "not one of m1, d1, tau", msg=bad):
                 P(bad)
-        # FIELDS.h5 spells its totals' units otherwise ("g d_1"): units.py's are given instead
+        # the docs' notation ("g d_1") is not this one; FIELDS.h5 writes this one, and the loader
+        # returns what the file says, equal to units.py's table
         self.assertIsNone(lr.units.file_unit("g d_1"))
         self.assertEqual(lr.units.file_unit("d1+2 tau-2"), "d1+2 tau-2")
+        f = lr.load_fields(sd("d1") / "FIELDS.h5")
         with h5py.File(sd("d1") / "FIELDS.h5", "r") as h5:
-            self.assertEqual(h5["totals"].attrs["T_tot_unit"].decode(), "g d_1")
-        self.assertEqual(lr.load_fields(sd("d1") / "FIELDS.h5").units["T_tot"], "d1+2 tau-2")
+            for q in ("I_d", "J_in", "I_d_over_d", "T_tot", "I_d_over_dT", "J_minus_I", "I_d_first",
+                      "T_tot_change"):
+                written = h5["totals"].attrs[q + "_unit"].decode()
+                self.assertEqual(written, lr.unit("FIELDS", q.split("_first")[0]
+                                                  .split("_change")[0]), q)
+                self.assertEqual(f.units[q], written, q)
 
     def test_dimensions(self):
         """The units are physically right: each follows from the definition of its number and

@@ -4,7 +4,9 @@
 // constructed inputs imply (a family with beta = 1/2 against one with beta = 1, and so on), and
 // bad input exits 2 naming the file with nothing written.
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <algorithm>
 
 #include <cmath>
 #include <filesystem>
@@ -155,10 +157,12 @@ TEST_F(RenderStage, SyntheticStudyGivesFiguresReportAndTheConstructedVerdicts) {
   const auto f4 = io::read_csv((figs / "fig4.csv").string());
   ASSERT_EQ(f4.header.size(), 19u);
   EXPECT_EQ(f4.header[11], "in_small_d_fit [1]");
-  // the frequency's theory: 0 where FIELDS.h5 does not record it (the synthetic study does not)
+  // the frequency's theory from FIELDS.h5 (coarsegrain computes it for the synthetic study too):
+  // finite, 0 only where its split was not found, and found in some S_d
   EXPECT_EQ(f4.header[15], "omega_t_sqrt [sqrt(g/d_1)]");
   for (std::size_t k = 15; k < 19; ++k)
-    for (double x : f4.columns[k]) EXPECT_EQ(x, 0.0) << f4.header[k];
+    for (double x : f4.columns[k]) EXPECT_TRUE(std::isfinite(x) && x >= 0) << f4.header[k];
+  EXPECT_GT(*std::max_element(f4.columns[15].begin(), f4.columns[15].end()), 0.0);
   for (std::size_t i = 0; i < f4.columns[0].size(); ++i) {
     const bool quasi_elastic = f4.columns[0][i] == 1;
     EXPECT_EQ(f4.columns[11][i], quasi_elastic && f4.columns[1][i] <= 0.5 ? 1.0 : 0.0)

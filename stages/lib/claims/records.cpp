@@ -1,7 +1,11 @@
 #include "claims/records.h"
 
+#include <algorithm>
 #include <limits>
+#include <optional>
 #include <string>
+
+#include "claims/text.h"
 
 #include "analysis/powerlaw_fit.h"
 
@@ -36,6 +40,44 @@ void add_fields(const core::FieldsRecord& f, Sd& sd) {
   sd.I_d_over_dT = value_of(t.I_d_over_dT, n, t.blocks);
   sd.closure = value_of(t.energy_closure, n, t.blocks);
   sd.N_recovered = value_of(t.N_recovered, n, t.blocks);
+  if (f.halves.present) add_halves(halves_of(f), sd);
+  if (f.frequency.present) {
+    if (const auto th = theory_of(f)) add_frequency_theory(*th, sd);
+  }
+}
+
+HalvesInput halves_of(const core::FieldsRecord& f) {
+  HalvesInput h;
+  h.I_d_first = f.halves.I_d.first;
+  h.I_d_second = f.halves.I_d.second;
+  h.T_tot_first = f.halves.T_tot.first;
+  h.T_tot_second = f.halves.T_tot.second;
+  h.has_change = true;
+  h.I_d_change = f.halves.I_d.change;
+  h.T_tot_change = f.halves.T_tot.change;
+  h.I_d_change_dof = f.halves.I_d.change_dof;
+  h.T_tot_change_dof = f.halves.T_tot.change_dof;
+  h.n_seeds = f.seeds.size();
+  h.blocks = f.totals.blocks;
+  return h;
+}
+
+std::optional<FrequencyTheoryInput> theory_of(const core::FieldsRecord& f) {
+  for (const auto& s : f.frequency.splits) {
+    if (s.rule != kTheorySplit || !s.found) continue;
+    // Both estimates are evaluated per seed and blocked as the profiles are: the dof of the
+    // larger of the two errors, as for every coarsegrain quantity.
+    const Value paper = value_of(s.omega_paper, f.seeds.size(), f.totals.blocks);
+    const Value spring = value_of(s.omega_spring, f.seeds.size(), f.totals.blocks);
+    FrequencyTheoryInput t;
+    t.sqrt_g_rho_over_m = {paper.v, paper.err};
+    t.spring = {spring.v, spring.err};
+    t.dof = std::min(paper.dof, spring.dof);
+    t.split = "gas below the bed's lower edge (the steepest rise of the smoothed phi), z_b = " +
+              fmt(s.z_b.value, 3) + " d_1";
+    return t;
+  }
+  return std::nullopt;
 }
 
 void add_lfo(const core::LfoRecord& r, Sd& sd) {
@@ -135,6 +177,10 @@ void add_halves(const HalvesInput& h, Sd& sd) {
   };
   half(h.I_d_first, h.I_d_second, h.I_d_change, sd.I_d_halves);
   half(h.T_tot_first, h.T_tot_second, h.T_tot_change, sd.T_tot_halves);
+  // coarsegrain records the degrees of freedom of each change's error (paired by seed, or
+  // Welch-Satterthwaite over the blocks): they replace the rule of thumb above.
+  if (h.has_change && h.I_d_change_dof > 0) sd.I_d_halves.change.dof = h.I_d_change_dof;
+  if (h.has_change && h.T_tot_change_dof > 0) sd.T_tot_halves.change.dof = h.T_tot_change_dof;
 }
 
 void add_frequency_theory(const FrequencyTheoryInput& t, Sd& sd) {

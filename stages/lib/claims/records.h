@@ -4,6 +4,7 @@
 #pragma once
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "claims/model.h"
@@ -40,10 +41,13 @@ struct HalvesInput {
   core::Quantity I_d_first, I_d_second, T_tot_first, T_tot_second;
   bool has_change = false;  // the paired changes below are recorded
   core::Quantity I_d_change, T_tot_change;
+  double I_d_change_dof = 0, T_tot_change_dof = 0;  // 0: not recorded (the rule of value_of)
   std::size_t n_seeds = 0;
   int blocks = 0;  // the profile blocks over all seeds (the halves' blocked errors: half each)
 };
 void add_halves(const HalvesInput& h, Sd& sd);
+// The halves of a FIELDS.h5 that has them (FieldsRecord::halves.present).
+HalvesInput halves_of(const core::FieldsRecord& f);
 
 // The frequency's theory per S_d (coarsegrain from phi(z)): values and standard errors, with
 // the degrees of freedom of those errors (the seeds less one for a seed error).
@@ -53,6 +57,11 @@ struct FrequencyTheoryInput {
   std::string split;  // the gas/bed split, as text
 };
 void add_frequency_theory(const FrequencyTheoryInput& t, Sd& sd);
+// The split the claim uses (docs/CLAIMS.md, "The frequency of the oscillation against its
+// theory"): the bed's lower edge, the one rule without a free threshold.
+inline constexpr const char* kTheorySplit = "steepest_rise";
+// The two estimates of a FIELDS.h5 at that split; none when it has no theory or no such split.
+std::optional<FrequencyTheoryInput> theory_of(const core::FieldsRecord& f);
 
 // omega_0 of lfo's joint oscillator fit over all the seeds' periodograms, with the degrees of
 // freedom of its error.

@@ -78,7 +78,7 @@ struct ColumnSolution {
   std::string message;  // why not, when not converged
   FloorModel floor = FloorModel::wall_input;
   double p0 = 0, phi0 = 0, T0 = 0,
-         q0 = 0;               // floor values; q0 = energy input [m_1 g^(3/2) d_1^(-1/2)]
+         q0 = 0;               // floor values; q0 = energy input [m_1 g^(3/2) d_1^(-3/2)]
   double J_wall = 0;           // the wall model's flux at (phi0, T0) (both modes)
   double z_end = 0;            // where the integration of the final profile stopped
   std::string end_reason;      // "pressure" (p < p_stop p0), "z_max", "q<0", "T->0"

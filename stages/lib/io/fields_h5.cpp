@@ -19,32 +19,38 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Each value has two unit names: `unit` in the docs' notation for the CSV headers, and
+// `h5md` in the H5MD notation of RUN.h5 (d1, m1, tau = sqrt(d1/g)) for the HDF5 unit
+// attributes, the notation the Python loaders use too.
 struct NamedQuantity {
   const char* name;
   const char* unit;
+  const char* h5md;
   core::Quantity core::FieldTotals::*q;
 };
 
 // The totals with a value and errors, in the order of the files.
 const NamedQuantity kTotals[] = {
-    {"I_d", "m_1 g^(3/2) d_1^(-1/2)", &core::FieldTotals::I_d},
-    {"J_in", "m_1 g^(3/2) d_1^(-1/2)", &core::FieldTotals::J_in},
-    {"I_d_over_d", "m_1 g^(3/2) d_1^(-3/2)", &core::FieldTotals::I_d_over_d},
-    {"T_tot", "g d_1", &core::FieldTotals::T_tot},
-    {"I_d_over_dT", "m_1 g^(1/2) d_1^(-5/2)", &core::FieldTotals::I_d_over_dT},
-    {"J_minus_I", "m_1 g^(3/2) d_1^(-1/2)", &core::FieldTotals::J_minus_I},
-    {"energy_closure", "1", &core::FieldTotals::energy_closure},
-    {"N_recovered", "1", &core::FieldTotals::N_recovered}};
+    {"I_d", "m_1 g^(3/2) d_1^(-3/2)", "m1 tau-3", &core::FieldTotals::I_d},
+    {"J_in", "m_1 g^(3/2) d_1^(-3/2)", "m1 tau-3", &core::FieldTotals::J_in},
+    {"I_d_over_d", "m_1 g^(3/2) d_1^(-5/2)", "m1 d1-1 tau-3", &core::FieldTotals::I_d_over_d},
+    {"T_tot", "g d_1", "d1+2 tau-2", &core::FieldTotals::T_tot},
+    {"I_d_over_dT", "m_1 g^(1/2) d_1^(-7/2)", "m1 d1-3 tau-1", &core::FieldTotals::I_d_over_dT},
+    {"J_minus_I", "m_1 g^(3/2) d_1^(-3/2)", "m1 tau-3", &core::FieldTotals::J_minus_I},
+    {"energy_closure", "1", "1", &core::FieldTotals::energy_closure},
+    {"N_recovered", "1", "1", &core::FieldTotals::N_recovered}};
 
 // The totals by halves of the window (core::FieldHalves), units as their whole-window twins.
 struct NamedHalves {
   const char* name;
   const char* unit;
+  const char* h5md;
   core::HalvesTotal core::FieldHalves::*h;
 };
-const NamedHalves kHalves[] = {{"I_d", "m_1 g^(3/2) d_1^(-1/2)", &core::FieldHalves::I_d},
-                               {"J_in", "m_1 g^(3/2) d_1^(-1/2)", &core::FieldHalves::J_in},
-                               {"T_tot", "g d_1", &core::FieldHalves::T_tot}};
+const NamedHalves kHalves[] = {
+    {"I_d", "m_1 g^(3/2) d_1^(-3/2)", "m1 tau-3", &core::FieldHalves::I_d},
+    {"J_in", "m_1 g^(3/2) d_1^(-3/2)", "m1 tau-3", &core::FieldHalves::J_in},
+    {"T_tot", "g d_1", "d1+2 tau-2", &core::FieldHalves::T_tot}};
 struct NamedPart {
   const char* name;
   core::Quantity core::HalvesTotal::*q;
@@ -57,19 +63,20 @@ const NamedPart kHalfParts[] = {{"first", &core::HalvesTotal::first},
 struct NamedSplitValue {
   const char* name;
   const char* unit;
+  const char* h5md;
   core::Quantity core::SplitTheory::*q;
   bool always;  // finite whenever the split is found (p_gas and omega_spring may be NaN)
 };
 const NamedSplitValue kSplitValues[] = {
-    {"z_b", "d_1", &core::SplitTheory::z_b, true},
-    {"M_g", "m_1 d_1^-2", &core::SplitTheory::M_g, true},
-    {"rho_g", "m_1 d_1^-3", &core::SplitTheory::rho_g, true},
-    {"m_s", "m_1 d_1^-2", &core::SplitTheory::m_s, true},
-    {"p_gas", "m_1 g d_1^-2", &core::SplitTheory::p_gas, false},
-    {"p_load", "m_1 g d_1^-2", &core::SplitTheory::p_load, true},
-    {"omega_paper", "sqrt(g/d_1)", &core::SplitTheory::omega_paper, true},
-    {"omega_spring", "sqrt(g/d_1)", &core::SplitTheory::omega_spring, false},
-    {"omega_spring_ideal", "sqrt(g/d_1)", &core::SplitTheory::omega_spring_ideal, true}};
+    {"z_b", "d_1", "d1", &core::SplitTheory::z_b, true},
+    {"M_g", "m_1 d_1^-2", "m1 d1-2", &core::SplitTheory::M_g, true},
+    {"rho_g", "m_1 d_1^-3", "m1 d1-3", &core::SplitTheory::rho_g, true},
+    {"m_s", "m_1 d_1^-2", "m1 d1-2", &core::SplitTheory::m_s, true},
+    {"p_gas", "m_1 g d_1^-2", "m1 d1-1 tau-2", &core::SplitTheory::p_gas, false},
+    {"p_load", "m_1 g d_1^-2", "m1 d1-1 tau-2", &core::SplitTheory::p_load, true},
+    {"omega_paper", "sqrt(g/d_1)", "tau-1", &core::SplitTheory::omega_paper, true},
+    {"omega_spring", "sqrt(g/d_1)", "tau-1", &core::SplitTheory::omega_spring, false},
+    {"omega_spring_ideal", "sqrt(g/d_1)", "tau-1", &core::SplitTheory::omega_spring_ideal, true}};
 constexpr const char* kTheory = "frequency_theory";
 
 std::string num(double x) {
@@ -222,7 +229,7 @@ void write_profiles_and_checks(H5Writer& w, const core::FieldsRecord& r) {
     w.attr("totals", n + "_err", v.err);
     w.attr("totals", n + "_err_seeds", v.err_seeds);
     w.attr("totals", n + "_err_blocks", v.err_blocks);
-    w.attr("totals", n + "_unit", q.unit);
+    w.attr("totals", n + "_unit", q.h5md);
   }
   w.attr("totals", "N", r.totals.N);
   w.attr("totals", "N_above_top", r.totals.N_above_top);
@@ -235,7 +242,7 @@ void write_halves(H5Writer& w, const core::FieldHalves& halves) {
     for (const auto& part : kHalfParts) {
       const std::string n = std::string(x.name) + "_" + part.name;
       write_quantity(w, "totals", n, v.*part.q);
-      w.attr("totals", n + "_unit", x.unit);
+      w.attr("totals", n + "_unit", x.h5md);
     }
     w.attr("totals", std::string(x.name) + "_change_dof", v.change_dof);
   }
@@ -272,7 +279,7 @@ void write_frequency(H5Writer& w, const core::FrequencyTheory& f) {
     w.write(n + "_err", cols[1]);
     w.write(n + "_err_seeds", cols[2]);
     w.write(n + "_err_blocks", cols[3]);
-    w.attr(n, "unit", q.unit);
+    w.attr(n, "unit", q.h5md);
   }
 }
 
