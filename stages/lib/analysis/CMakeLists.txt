@@ -5,6 +5,7 @@ add_library(granular_analysis STATIC
   statistics.cpp
   lfo.cpp
   oscillator.cpp
+  whittle.cpp
 )
 target_include_directories(granular_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(granular_analysis PUBLIC granular_core Eigen3::Eigen PkgConfig::FFTW3
