@@ -18,49 +18,15 @@
 #include "analysis/lfo.h"
 #include "analysis/oscillator.h"
 #include "analysis/spectrum.h"
+#include "oscillator_series.h"
 #include "test_rng.h"
 
 namespace {
 
 constexpr double pi = std::numbers::pi;
-
-struct Truth {
-  double omega_0 = 1, gamma = 0.3, s = 1, dt = 0.05, T = 400;
-  std::size_t n() const { return static_cast<std::size_t>(std::llround(T / dt)); }
-};
-
-// x'' + gamma x' + omega_0^2 x = noise, sampled every dt from its stationary state: the state
-// (x, v) advances by its exact propagator exp(A dt) plus a Gaussian kick whose covariance is
-// Sigma - exp(A dt) Sigma exp(A dt)^T, Sigma = diag(s^2, omega_0^2 s^2). Underdamped only.
-std::vector<double> oscillator_series(const Truth& t, test_support::Rng& rng) {
-  const double w1 = std::sqrt(t.omega_0 * t.omega_0 - 0.25 * t.gamma * t.gamma);
-  const double e = std::exp(-0.5 * t.gamma * t.dt), c = std::cos(w1 * t.dt),
-               sn = std::sin(w1 * t.dt), b = t.gamma / (2 * w1);
-  Eigen::Matrix2d P;
-  P << e * (c + b * sn), e * sn / w1, -t.omega_0 * t.omega_0 * e * sn / w1, e * (c - b * sn);
-  Eigen::Matrix2d S = Eigen::Vector2d(t.s * t.s, t.omega_0 * t.omega_0 * t.s * t.s).asDiagonal();
-  const Eigen::Matrix2d L = Eigen::Matrix2d(S - P * S * P.transpose()).llt().matrixL();
-  Eigen::Vector2d y(t.s * rng.normal(), t.omega_0 * t.s * rng.normal());
-  std::vector<double> x(t.n());
-  for (auto& xi : x) {
-    xi = y(0);
-    y = P * y + L * Eigen::Vector2d(rng.normal(), rng.normal());
-  }
-  return x;
-}
-
-// An Ornstein-Uhlenbeck series of rate nu and variance s^2 (its exact AR(1) update).
-std::vector<double> ou_series(double nu, double s, double dt, std::size_t n,
-                              test_support::Rng& rng) {
-  const double a = std::exp(-nu * dt), k = s * std::sqrt(1 - a * a);
-  std::vector<double> y(n);
-  double v = s * rng.normal();
-  for (auto& yi : y) {
-    yi = v;
-    v = a * v + k * rng.normal();
-  }
-  return y;
-}
+using test_support::oscillator_series;
+using test_support::ou_series;
+using test_support::Truth;
 
 // The stage's way: starting values from the Welch peak of segments of 100 time units.
 analysis::OscillatorFit fit(const std::vector<double>& x, double dt, double omega_max = 5) {

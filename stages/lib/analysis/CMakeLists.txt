@@ -6,6 +6,7 @@ add_library(granular_analysis STATIC
   lfo.cpp
   oscillator.cpp
   whittle.cpp
+  joint_oscillator.cpp
 )
 target_include_directories(granular_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(granular_analysis PUBLIC granular_core Eigen3::Eigen PkgConfig::FFTW3

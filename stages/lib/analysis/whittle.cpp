@@ -23,8 +23,9 @@ std::string num(double x) {
 // e^a - 1 for a = x + i y from expm1(x) and exp(x), without the cancellation of exp(a) - 1 for
 // small |a| (the triangle sums divide by 1 - q with q close to 1 near a sharp resonance).
 cplx expm1c(double em1x, double ex, double y) {
-  const double s = std::sin(0.5 * y);
-  return {em1x * std::cos(y) - 2 * s * s, ex * std::sin(y)};
+  // one sine and cosine of y/2: cos y = 1 - 2 s^2, sin y = 2 s c
+  const double s = std::sin(0.5 * y), c = std::cos(0.5 * y), s2 = 2 * s * s;
+  return {em1x * (1 - s2) - s2, ex * 2 * s * c};
 }
 
 cplx expm1c(cplx a) {
@@ -318,45 +319,100 @@ bool covariance(const Data& d, const Model& model, const Eigen::VectorXd& t, con
 
 namespace {
 
-ResonanceUnits units_by_differences(
-    const std::function<void(double, double, std::span<double>)>& unit, double a, double b,
-    std::size_t bins, bool derivatives, bool two) {
-  constexpr double h = 1e-5;
-  const auto N = static_cast<Eigen::Index>(bins);
+// T and its derivative in the root r: with dq/dr = dt q, dw/dr = -dt q, du/dr = -n dt (1 - u),
+// dT/dr = (dt q / w^2) [2 - u - u/n - 2 q u / (n w)].
+void triangle_sum_d(const RootParts& p, double dt, std::size_t n, double phi, cplx& T, cplx& dT) {
+  const cplx w = -expm1c(p.em1x, p.ex, (p.r * dt - cplx(0, phi)).imag());
+  const cplx q = 1.0 - w;
+  const double nn = static_cast<double>(n);
+  T = 1.0 / w - q * p.u / (nn * w * w);
+  dT = dt * q / (w * w) * (2.0 - p.u - p.u / nn - 2.0 * q * p.u / (nn * w));
+}
+
+// The unit expectation and its derivatives in P parameters at every bin, d[p][j] holding
+// (dA_j, dr_j) of root j per unit change of parameter p.
+template <std::size_t J, std::size_t P>
+ResonanceUnits units_analytic(const std::array<Exponential, J>& terms,
+                              const std::array<std::array<Exponential, J>, P>& d, double dt,
+                              std::size_t n, std::span<const std::size_t> bins) {
+  std::array<RootParts, J> parts;
+  for (std::size_t j = 0; j < J; ++j) parts[j] = root_parts(terms[j], dt, n);
+  const auto N = static_cast<Eigen::Index>(bins.size());
   ResonanceUnits r;
   r.u.resize(N);
-  unit(a, b, {r.u.data(), bins});
-  if (!derivatives) return r;
-  const double eh = std::exp(h), emh = std::exp(-h);
-  Eigen::VectorXd p(N), m(N);
-  unit(a * eh, b, {p.data(), bins});
-  unit(a * emh, b, {m.data(), bins});
-  r.d_ln_omega = (p - m) / (2 * h);
-  if (!two) return r;
-  unit(a, b * eh, {p.data(), bins});
-  unit(a, b * emh, {m.data(), bins});
-  r.d_ln_gamma = (p - m) / (2 * h);
+  r.d_ln_omega.resize(N);
+  if (P > 1) r.d_ln_gamma.resize(N);
+  for (Eigen::Index i = 0; i < N; ++i) {
+    const double phi =
+        2 * pi * static_cast<double>(bins[static_cast<std::size_t>(i)]) / static_cast<double>(n);
+    cplx s = 0;
+    std::array<cplx, P> ds{};
+    for (std::size_t j = 0; j < J; ++j) {
+      cplx T, dT;
+      triangle_sum_d(parts[j], dt, n, phi, T, dT);
+      s += terms[j].A * T;
+      for (std::size_t k = 0; k < P; ++k) ds[k] += d[k][j].A * T + terms[j].A * dT * d[k][j].r;
+    }
+    r.u(i) = dt / pi * (2 * s.real() - 1.0);
+    r.d_ln_omega(i) = dt / pi * 2 * ds[0].real();
+    if constexpr (P > 1) r.d_ln_gamma(i) = dt / pi * 2 * ds[1].real();
+  }
   return r;
+}
+
+// Near critical damping (l -> 0) the two roots' weights grow as 1 / l and their derivatives as
+// 1 / l^3, cancelling in the sum: there the derivatives are central differences of step 1e-5.
+ResonanceUnits resonance_units_by_differences(double omega_0, double gamma, double dt,
+                                              std::size_t n, std::span<const std::size_t> bins) {
+  constexpr double h = 1e-5;
+  const auto N = static_cast<Eigen::Index>(bins.size());
+  const auto unit = [&](double w, double g) {
+    Eigen::VectorXd v(N);
+    expected_units(resonance_terms(w, g), dt, n, bins, {v.data(), bins.size()});
+    return v;
+  };
+  const double eh = std::exp(h), emh = std::exp(-h);
+  return {unit(omega_0, gamma), (unit(omega_0 * eh, gamma) - unit(omega_0 * emh, gamma)) / (2 * h),
+          (unit(omega_0, gamma * eh) - unit(omega_0, gamma * emh)) / (2 * h)};
 }
 
 }  // namespace
 
 ResonanceUnits resonance_units(double omega_0, double gamma, double dt, std::size_t n,
                                std::span<const std::size_t> bins, bool derivatives) {
-  return units_by_differences(
-      [&](double w, double g, std::span<double> out) {
-        expected_units(resonance_terms(w, g), dt, n, bins, out);
-      },
-      omega_0, gamma, bins.size(), derivatives, true);
+  const auto terms = resonance_terms(omega_0, gamma);
+  if (!derivatives) {
+    ResonanceUnits r;
+    r.u.resize(static_cast<Eigen::Index>(bins.size()));
+    expected_units(terms, dt, n, bins, {r.u.data(), bins.size()});
+    return r;
+  }
+  const cplx l = terms[0].r + 0.5 * gamma;
+  if (std::abs(l) < 1e-3 * omega_0)
+    return resonance_units_by_differences(omega_0, gamma, dt, n, bins);
+  // r = -gamma/2 +- l, A = (1 +- gamma / (2 l)) / 2, l = sqrt(gamma^2/4 - omega_0^2):
+  // d/d ln omega_0: dr = -+ omega_0^2 / l, dA = +- gamma omega_0^2 / (4 l^3);
+  // d/d ln gamma: dr = -gamma/2 +- gamma^2 / (4 l), dA = +- (gamma / (4 l) - gamma^3 / (16 l^3)).
+  const double w2 = omega_0 * omega_0, g = gamma;
+  const cplx l3 = l * l * l;
+  const cplx drw = -w2 / l, dAw = g * w2 / (4.0 * l3);
+  const cplx drg = g * g / (4.0 * l), dAg = g / (4.0 * l) - g * g * g / (16.0 * l3);
+  const std::array<std::array<Exponential, 2>, 2> d{
+      {{{{dAw, drw}, {-dAw, -drw}}}, {{{dAg, -0.5 * g + drg}, {-dAg, -0.5 * g - drg}}}}};
+  return units_analytic(terms, d, dt, n, bins);
 }
 
 ResonanceUnits ou_units(double nu, double dt, std::size_t n, std::span<const std::size_t> bins,
                         bool derivatives) {
-  return units_by_differences(
-      [&](double v, double, std::span<double> out) {
-        expected_units(ou_terms(v), dt, n, bins, out);
-      },
-      nu, 0, bins.size(), derivatives, false);
+  const auto terms = ou_terms(nu);
+  if (!derivatives) {
+    ResonanceUnits r;
+    r.u.resize(static_cast<Eigen::Index>(bins.size()));
+    expected_units(terms, dt, n, bins, {r.u.data(), bins.size()});
+    return r;
+  }
+  const std::array<std::array<Exponential, 1>, 1> d{{{{{0.0, -nu}}}}};
+  return units_analytic(terms, d, dt, n, bins);
 }
 
 std::size_t select_optimum(std::span<const Candidate> c) {

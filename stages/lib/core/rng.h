@@ -15,8 +15,9 @@ inline std::uint64_t splitmix64(std::uint64_t& s) {
   return z ^ (z >> 31);
 }
 
-// Independent named streams of one seed: the placement and the velocities draw from their own.
-enum class RngStream : std::uint64_t { placement = 1, velocities = 2, test = 99 };
+// Independent named streams of one seed: the placement and the velocities draw from their own,
+// the parametric bootstrap of the LFO's resonance test (analysis/joint_oscillator.h) from its.
+enum class RngStream : std::uint64_t { placement = 1, velocities = 2, bootstrap = 3, test = 99 };
 
 class Rng {
  public:
