@@ -327,20 +327,16 @@ Choice fit_one(const Problem& p, const JointStart& s, const JointOptions& opt,
   return best_of(p, false, b, starts, opt.max_iterations);
 }
 
-// The two-resonance optimum from the one-resonance optimum `one`: the oscillation at one's
-// omega_0 or on the grid, the second resonance at 0.15 and 0.35 of it, and, for every grid
-// point above one's omega_0 / max_ratio, the second resonance where one's was (one's single
-// resonance may have taken the slow band).
+// The two-resonance optimum from the one-resonance optimum `one` (at omega_1): the oscillation
+// kept at omega_1 with the second resonance at 0.15 and 0.35 of it (one found the oscillation),
+// and the oscillation at every grid point above omega_1 / max_ratio with the second resonance at
+// omega_1 (one's single resonance took the slow band).
 Choice fit_two(const Problem& p, const Theta& one, const JointOptions& opt,
                const whittle::Bounds& b) {
   const double w1 = std::exp(one(kW));
-  std::vector<double> mains{w1};
-  for (const double w : whittle::resonance_grid(p.d_omega, p.w_hi, opt.grid_starts))
-    mains.push_back(w);
   std::vector<Theta> starts;
-  for (const double w : mains)
-    for (const double ratio : {0.15, 0.35}) starts.push_back(start_two(p, b, one, w, ratio * w));
-  for (const double w : mains)
+  for (const double ratio : {0.15, 0.35}) starts.push_back(start_two(p, b, one, w1, ratio * w1));
+  for (const double w : whittle::resonance_grid(p.d_omega, p.w_hi, opt.grid_starts))
     if (w * opt.max_ratio > w1) starts.push_back(start_two(p, b, one, w, w1));
   return best_of(p, true, b, starts, opt.max_iterations);
 }
@@ -539,7 +535,7 @@ ResonanceTest test_second_resonance(std::span<const SeriesView> series, const Jo
     r.reference = head + std::to_string(exceed) + " of " + std::to_string(test.replicates) +
                   " replicates reached T, p = (1 + #{T_b >= T}) / (B + 1)";
   }
-  r.second_resonance = r.p_value < test.alpha;
+  r.second_resonance = r.p_value <= test.alpha;
   return r;
 }
 

@@ -44,7 +44,8 @@
 // procedure (the same band, starts and bounds), T_b recorded; p = (1 + #{T_b >= T}) / (B + 1)
 // after B replicates, or, sequentially (Besag and Clifford 1991), h / L once h of the first L
 // replicates reach T (a p-value as valid, at a fraction of the cost when the null fits).
-// The second resonance is kept when p < alpha. Deterministic: the replicates draw from
+// The second resonance is kept when p <= alpha (with (B + 1) alpha an integer, a test of size
+// alpha exactly when the fitted null is the truth). Deterministic: the replicates draw from
 // core::Rng(seed, RngStream::bootstrap).
 //
 // Errors: the inverse of the joint Fisher information (the sum of the seeds'); a_0's parts as in

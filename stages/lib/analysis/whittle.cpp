@@ -240,6 +240,18 @@ void score_fisher(const Data& d, const Evaluation& e, Eigen::VectorXd& score, Ei
   F = e.J.transpose() * (d.m.asDiagonal() * e.J);
 }
 
+// How far a step reverses the previous one, rho = -(s . p) / (p . p) when that exceeds 0.3, else
+// 0. Fisher scoring steps with the expected information; where the observed curvature along a
+// direction is c times it (1 < c < 2: residuals large along it), the steps overshoot, each
+// reversing the last by rho = c - 1, and the iteration creeps to the maximum as rho^k (0.97 per
+// step seen in joint fits); the step divided by 1 + rho = c is the Newton step along it.
+double reversal(const Eigen::VectorXd& s, const Eigen::VectorXd& p) {
+  const double pp = p.squaredNorm();
+  if (!(pp > 0)) return 0;
+  const double rho = -s.dot(p) / pp;
+  return rho > 0.3 && rho < 1 ? rho : 0;
+}
+
 }  // namespace
 
 Optimum maximise(const Data& d, const Model& model, Eigen::VectorXd t, const Bounds& b,
@@ -247,6 +259,8 @@ Optimum maximise(const Data& d, const Model& model, Eigen::VectorXd t, const Bou
   Optimum o;
   double lambda = 1e-3;
   Evaluation e = evaluate(d, model, t, true);
+  double decrement = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd previous = Eigen::VectorXd::Zero(t.size());
   if (!std::isfinite(e.ll)) {
     o.t = t;
     o.reason = "the likelihood is not finite at the starting values";
@@ -259,7 +273,7 @@ Optimum maximise(const Data& d, const Model& model, Eigen::VectorXd t, const Bou
     const auto f = free_set(t, score, b);
     const Eigen::MatrixXd Ff = sub(F, f);
     const Eigen::VectorXd sf = sub(score, f);
-    const double decrement = f.empty() ? 0.0 : sf.dot(Ff.ldlt().solve(sf));
+    decrement = f.empty() ? 0.0 : sf.dot(Ff.ldlt().solve(sf));
     if (std::isfinite(decrement) && decrement < 1e-8) {
       o.t = t;
       o.converged = true;
@@ -270,12 +284,14 @@ Optimum maximise(const Data& d, const Model& model, Eigen::VectorXd t, const Bou
       Eigen::MatrixXd A = Ff;
       A.diagonal() += lambda * Ff.diagonal().cwiseMax(1e-300);
       const Eigen::VectorXd step = A.ldlt().solve(sf);
-      Eigen::VectorXd trial = t;
-      for (std::size_t i = 0; i < f.size(); ++i) trial(f[i]) += step(static_cast<Eigen::Index>(i));
-      trial = clamp(trial, b);
+      Eigen::VectorXd full = Eigen::VectorXd::Zero(t.size());
+      for (std::size_t i = 0; i < f.size(); ++i) full(f[i]) = step(static_cast<Eigen::Index>(i));
+      full /= 1 + reversal(full, previous);
+      const Eigen::VectorXd trial = clamp(t + full, b);
       const Evaluation et = evaluate(d, model, trial, false);
       if (et.ll > e.ll) {
         accepted = true;
+        previous = trial - t;
         t = trial;
         e = evaluate(d, model, t, true);
         lambda = std::max(lambda / 3, 1e-12);
@@ -293,7 +309,8 @@ Optimum maximise(const Data& d, const Model& model, Eigen::VectorXd t, const Bou
     }
   }
   o.t = t;
-  o.reason = "no convergence in " + std::to_string(max_iterations) + " iterations";
+  o.reason = "no convergence in " + std::to_string(max_iterations) +
+             " iterations (Newton decrement " + num(decrement) + ")";
   return o;
 }
 

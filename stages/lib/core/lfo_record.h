@@ -64,7 +64,7 @@ struct LfoJointFit {
 struct LfoResonanceTest {
   double statistic = 0;  // 2 (l_two - l_one) >= 0
   double p_value = 0;    // from a parametric bootstrap of the one-resonance fit
-  double alpha = 0.05;   // the test's size: the second resonance is kept when p_value < alpha
+  double alpha = 0.05;   // the test's size: the second resonance is kept when p_value <= alpha
   std::int64_t replicates = 0;        // bootstrap replicates (0: no test, e.g. too few bins)
   std::int64_t bootstrap_seed = 0;    // the bootstrap's seed (deterministic)
   std::int64_t second_resonance = 0;  // 0/1: the model kept has a second resonance
