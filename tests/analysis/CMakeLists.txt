@@ -1,11 +1,12 @@
 # analysis: statistics, the profile sampler's reductions (fields), Welch spectra and peaks,
-# power-law fits, the oscillator model of the LFO.
+# power-law fits, the oscillator model of the LFO and its joint fit over the seeds of one S_d.
 add_test_suite(test_statistics test_statistics.cpp)
 add_test_suite(test_fields test_fields.cpp)
 add_test_suite(test_fields_roundoff test_fields_roundoff.cpp)
 add_test_suite(test_lfo_spectrum test_spectrum.cpp)
 add_test_suite(test_lfo_fit test_powerlaw_fit.cpp)
 add_test_suite(test_oscillator test_oscillator.cpp)
+add_test_suite(test_joint_oscillator test_joint_oscillator.cpp)
 # tools/analysis/order_profile.py (bond-orientational order per slab, report/ANOMALIES.md):
 # q6 of FCC, HCP and an ideal gas, the slab volumes, its command line and bad input.
 add_test(NAME analysis_order_profile
