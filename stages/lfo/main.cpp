@@ -1,15 +1,20 @@
 // lfo: the low-frequency oscillation of the bed's centre of mass of one S_d over its seeds
 // (docs/PHYSICS.md section 4; the analysis: analysis/lfo.h).
 //
-//   lfo --out DIR/LFO.h5 [--segment 100] [--omega-lo 0.0628] [--omega-hi W] RUN.h5 [RUN.h5 ...]
+//   lfo --out DIR/LFO.h5 [--segment 100] [--omega-lo 0.0628] [--omega-hi W] [--bootstrap 39]
+//       [--bootstrap-seed 1] RUN.h5 [RUN.h5 ...]
 //
 // Per run, over t >= t_eq: a_0; the oscillator fit of z_cm (omega_0, gamma, Q = omega_0 / gamma,
 // s_osc, s_slow with their errors; fitted up to --omega-hi, default omega_d / 2, omega_d from
 // the run's RUN.json; started from the peak of a Welch PSD of segments of --segment time units);
 // the Welch peak (omega_peak, FWHM, Q_peak) in [--omega-lo, --omega-hi] of a Welch PSD whose
 // segment is chosen from the fitted gamma; the drift; across seeds their means and standard
-// errors and the mean spectrum. Writes LFO.h5 and, beside it, lfo/spectrum.csv and
-// lfo/summary.csv (docs/FORMATS.md). The family fits across diameters are the fit stage's.
+// errors and the mean spectrum; and one joint fit of all the seeds' periodograms (shared omega_0,
+// gamma and slow band; analysis/joint_oscillator.h) with the likelihood-ratio test for a second
+// resonance in the slow band (--bootstrap replicates of a parametric bootstrap, 0: no test), over
+// the whole window and over its first half. Writes LFO.h5 and, beside it, lfo/spectrum.csv,
+// lfo/summary.csv and lfo/joint.csv (docs/FORMATS.md). The family fits across diameters are the
+// fit stage's.
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -97,7 +102,19 @@ int run(const std::vector<std::string>& inputs, const std::string& out,
                               {"segment", rec.segment},
                               {"out", out},
                               {"drift_over_a0", rec.drift_over_a0.value},
-                              {"drift_over_a0_err", rec.drift_over_a0.err}}
+                              {"drift_over_a0_err", rec.drift_over_a0.err},
+                              {"joint_omega_0", rec.joint.omega_0.value},
+                              {"joint_omega_0_err", rec.joint.omega_0.err},
+                              {"joint_gamma", rec.joint.gamma.value},
+                              {"joint_gamma_err", rec.joint.gamma.err},
+                              {"joint_s_osc", rec.joint.s_osc.value},
+                              {"joint_s_osc_err", rec.joint.s_osc.err},
+                              {"joint_s_slow", rec.joint.s_slow.value},
+                              {"joint_s_slow_err", rec.joint.s_slow.err},
+                              {"joint_converged", rec.joint.converged},
+                              {"lr_statistic", rec.resonance_test.statistic},
+                              {"lr_p_value", rec.resonance_test.p_value},
+                              {"second_resonance", rec.resonance_test.second_resonance}}
                    .dump()
             << "\n";
   return 0;
@@ -108,7 +125,8 @@ int run(const std::vector<std::string>& inputs, const std::string& out,
 int main(int argc, char** argv) {
   CLI::App app{
       "lfo: the low-frequency oscillation of z_cm of one S_d over its seeds: a_0, an oscillator "
-      "fit (omega_0, gamma, Q) and the Welch peak (omega_peak, FWHM, Q_peak)"};
+      "fit per seed and one over all seeds (omega_0, gamma, Q, a_0's parts, a test for a second "
+      "resonance) and the Welch peak (omega_peak, FWHM, Q_peak)"};
   std::vector<std::string> inputs;
   std::string out;
   analysis::LfoOptions opt;
@@ -122,6 +140,12 @@ int main(int argc, char** argv) {
   app.add_option("--omega-hi", opt.omega_hi,
                  "upper end of the peak search band and of the oscillator fit [sqrt(g/d_1)] "
                  "(default omega_d / 2)");
+  app.add_option("--bootstrap", opt.bootstrap,
+                 "parametric bootstrap replicates of the joint fit's test for a second resonance "
+                 "(0: no test, one resonance kept)")
+      ->capture_default_str();
+  app.add_option("--bootstrap-seed", opt.bootstrap_seed, "seed of the bootstrap's random numbers")
+      ->capture_default_str();
   app.add_option("inputs", inputs, "RUN.h5 files of one S_d")->required();
   return io::parse_and_run("lfo", app, argc, argv, [&] { return run(inputs, out, opt); });
 }

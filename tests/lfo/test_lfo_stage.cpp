@@ -1,5 +1,6 @@
 // The lfo stage binary (build/bin/lfo) on synthetic RUN.h5 files: a known sinusoid plus white
-// noise as z_cm, a noise-driven damped oscillator of known omega_0 and gamma, a synthetic family
+// noise as z_cm, a noise-driven damped oscillator of known omega_0 and gamma (and beside a slow
+// resonance, for the joint fit over the seeds), a synthetic family
 // whose a_0 and omega_0 follow known power laws, and every bad-input case of the stage (exit 2,
 // a message naming the problem, nothing written).
 #include <gtest/gtest.h>
@@ -300,6 +301,71 @@ TEST_F(LfoStage, DampedOscillatorRecoversOmegaAndGamma) {
     EXPECT_LT(x, 2.0);
   }
   EXPECT_EQ(h5.attr_double("/", "gamma"), g);
+  // The joint fit of both seeds: one resonance (no slow band in the truth), within its errors,
+  // which are about those of the two seeds' fits pooled.
+  const double jw = j["joint_omega_0"], jw_err = j["joint_omega_0_err"];
+  EXPECT_EQ(j["joint_converged"], 1);
+  EXPECT_NEAR(jw, omega_0, 3 * jw_err);
+  EXPECT_NEAR(j["joint_gamma"].get<double>(), gamma, 3 * j["joint_gamma_err"].get<double>());
+  EXPECT_NEAR(j["joint_s_osc"].get<double>(), 0.05, 3 * j["joint_s_osc_err"].get<double>());
+  const double pooled = h5.attr_double("/", "omega_0_err_floor");  // sqrt(sum sigma_i^2) / R
+  EXPECT_NEAR(jw_err / pooled, 1, 0.2);
+  EXPECT_EQ(j["second_resonance"], 0);
+  EXPECT_GE(h5.attr_int("/", "lr_replicates"), 5);  // the sequential stop needs 5 exceedances
+}
+
+// Three seeds of an oscillation beside a slow resonance of nearly its size (the study's slow
+// band at d = 1/2): the joint fit keeps the second resonance (no bootstrap replicate of the
+// one-resonance fit reaches the statistic: p = 1 / 20) and recovers both; the first half of the
+// windows is fitted with the same model; joint.csv holds both windows.
+TEST_F(LfoStage, JointFitSeparatesTheSlowBand) {
+  const double dt = 0.01;
+  std::string files;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    Synthetic s = syn(1, seed);
+    s.t_end = 500;  // a window of 400 time units
+    auto osc = damped_oscillator(1.0, 0.3, 0.05, dt),
+         slow = damped_oscillator(0.22, 0.15, 0.04, dt);
+    s.z = [osc, slow](double t, test_support::Rng& rng) { return osc(t, rng) + slow(t, rng) - 5; };
+    files += " " + write_run("two" + std::to_string(seed) + ".h5", s);
+  }
+  const auto target = dir_ / "two" / "LFO.h5";
+  std::string out, err;
+  ASSERT_EQ(lfo("--bootstrap 19 --out " + target.string() + files, &out, &err), 0) << err;
+  const auto j = last_json(out);
+  const io::H5Reader h5(target.string());
+  const auto rec = io::read_lfo_h5(target.string());
+  std::printf(
+      "[ measured ] stage, two bands: per-seed omega_0 mean %.4f +- %.4f; joint omega_0 %.4f +- "
+      "%.4f, omega_s %.4f +- %.4f, Q_s %.3f +- %.3f, s_osc %.4f +- %.4f, s_res %.4f +- %.4f; T = "
+      "%.1f, p = %.3f; first half: s_osc %.4f +- %.4f, a_0 %.4f (whole %.4f)\n",
+      j["omega_0"].get<double>(), j["omega_0_err"].get<double>(), rec.joint.omega_0.value,
+      rec.joint.omega_0.err, rec.joint.omega_s.value, rec.joint.omega_s.err, rec.joint.Q_s.value,
+      rec.joint.Q_s.err, rec.joint.s_osc.value, rec.joint.s_osc.err, rec.joint.s_res.value,
+      rec.joint.s_res.err, rec.resonance_test.statistic, rec.resonance_test.p_value,
+      rec.joint_half.s_osc.value, rec.joint_half.s_osc.err, rec.joint_half.a_0.value,
+      rec.joint.a_0.value);
+  EXPECT_EQ(j["second_resonance"], 1);
+  EXPECT_EQ(rec.resonance_test.replicates, 19);
+  EXPECT_DOUBLE_EQ(rec.resonance_test.p_value, 0.05);
+  EXPECT_EQ(rec.joint.converged, 1) << rec.joint.reason;
+  EXPECT_NEAR(rec.joint.omega_0.value, 1.0, 3 * rec.joint.omega_0.err);
+  EXPECT_NEAR(rec.joint.omega_s.value, 0.22, 3 * rec.joint.omega_s.err);
+  EXPECT_NEAR(rec.joint.s_osc.value, 0.05, 3 * rec.joint.s_osc.err);
+  EXPECT_NEAR(rec.joint.s_res.value, 0.04, 3 * rec.joint.s_res.err + 0.002);
+  EXPECT_EQ(rec.joint.omega_0.value, j["joint_omega_0"].get<double>());
+  EXPECT_EQ(h5.attr_double("/", "joint_omega_s"), rec.joint.omega_s.value);
+  EXPECT_EQ(rec.joint.a_0.value, rec.a_0.value);
+  // the first halves: the same model, twice the errors or so, a_0 over 200 time units
+  EXPECT_EQ(rec.joint_half.converged, 1) << rec.joint_half.reason;
+  EXPECT_NEAR(rec.joint_half.t_window, 0.5 * rec.joint.t_window, dt);
+  EXPECT_NEAR(rec.joint_half.s_osc.value, 0.05, 3 * rec.joint_half.s_osc.err);
+  EXPECT_GT(rec.joint_half.omega_0.err, rec.joint.omega_0.err);
+  EXPECT_TRUE(std::isfinite(rec.joint_half.omega_s.value));
+  const auto csv = io::read_csv((dir_ / "two" / "lfo" / "joint.csv").string());
+  ASSERT_EQ(csv.columns[0], (std::vector<double>{1.0, 0.5}));
+  EXPECT_EQ(csv.columns[2],
+            (std::vector<double>{rec.joint.omega_0.value, rec.joint_half.omega_0.value}));
 }
 
 TEST_F(LfoStage, FamilyFitRecoversKnownExponents) {
@@ -472,9 +538,12 @@ TEST_F(LfoStage, RejectsBadOptions) {
              "", dir_ / "o" / "LFO.h5");
   expect_bad("lfo", "--omega-hi 400 --out " + (dir_ / "o" / "LFO.h5").string() + " " + f,
              "search band", f, dir_ / "o" / "LFO.h5");
+  expect_bad("lfo", "--bootstrap -1 --out " + (dir_ / "o" / "LFO.h5").string() + " " + f,
+             "--bootstrap -1: need 0 .. 9999 replicates", "", dir_ / "o" / "LFO.h5");
   std::string out;
   EXPECT_EQ(lfo("--help", &out), 0);
   EXPECT_NE(out.find("--segment"), std::string::npos);
+  EXPECT_NE(out.find("--bootstrap"), std::string::npos);
 }
 
 }  // namespace

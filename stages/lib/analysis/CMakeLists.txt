@@ -7,6 +7,7 @@ add_library(granular_analysis STATIC
   oscillator.cpp
   whittle.cpp
   joint_oscillator.cpp
+  joint_lfo.cpp
 )
 target_include_directories(granular_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(granular_analysis PUBLIC granular_core Eigen3::Eigen PkgConfig::FFTW3

@@ -103,14 +103,8 @@ void find_run_peak(RunLfo& r, const LfoOptions& opt, std::vector<std::string>& n
                     " could not be interpolated; omega_peak is its bin centre");
 }
 
-// The top of the oscillator fit's band for a resonance (omega_0, gamma): below the window's
-// end-leak limit, but wide enough for the 16 bins the fit needs (a short window of 100 time
-// units leaks into a band that narrow, and its fit says so in chi2/dof), and within omega_hi.
 double fit_band_top(const RunLfo& r, const OscillatorStart& s, bool& leaky) {
-  const double leak_top = leakage_band_top(s.omega_0, s.gamma, r.t_window);
-  const double sixteen_bins = 16.5 * 2 * pi / (r.t_window + r.dt);
-  leaky = leak_top < sixteen_bins;
-  return std::min(r.omega_hi, std::max(leak_top, sixteen_bins));
+  return lfo_band_top(r.t_window, r.dt, r.omega_hi, s, leaky);
 }
 
 // The oscillator fit of the window. The band depends on the resonance it is to hold, so the fit
@@ -153,6 +147,14 @@ void fit_run(RunLfo& r, std::span<const double> x, const LfoOptions& opt) {
 
 }  // namespace
 
+double lfo_band_top(double t_window, double dt, double omega_hi, const OscillatorStart& s,
+                    bool& leaky) {
+  const double leak_top = leakage_band_top(s.omega_0, s.gamma, t_window);
+  const double sixteen_bins = 16.5 * 2 * pi / (t_window + dt);
+  leaky = leak_top < sixteen_bins;
+  return std::min(omega_hi, std::max(leak_top, sixteen_bins));
+}
+
 std::size_t min_converged_fits(std::size_t seeds) {
   return std::min<std::size_t>(seeds, 2);
 }
@@ -164,6 +166,8 @@ std::string check_lfo_options(const LfoOptions& opt) {
     return "--omega-lo " + num(opt.omega_lo) + ": need omega_lo >= 0";
   if (!(opt.omega_hi >= 0) || !std::isfinite(opt.omega_hi))
     return "--omega-hi " + num(opt.omega_hi) + ": need omega_hi > 0";
+  if (opt.bootstrap < 0 || opt.bootstrap > 9999)
+    return "--bootstrap " + std::to_string(opt.bootstrap) + ": need 0 .. 9999 replicates";
   return "";
 }
 
@@ -445,6 +449,7 @@ core::LfoRecord reduce_lfo(std::vector<RunLfo> runs, const LfoOptions& opt,
   o.omega_hi = first.omega_hi;
   seed_means(runs, o);
   mean_spectrum(runs, opt, o);
+  joint_lfo(runs, opt, o, notes);
   for (const auto& r : runs) {
     o.inputs.push_back(r.file);
     o.runs.push_back(run_row(r));

@@ -40,6 +40,11 @@ struct LfoOptions {
   double segment = 100;  // pilot Welch segment (starting values of the fit) [time units]
   double omega_lo = 2 * std::numbers::pi / 100;  // peak search band [sqrt(g/d_1)]
   double omega_hi = 0;                           // 0: omega_d / 2
+  // The joint fit's test for a second resonance (joint_oscillator.h): bootstrap replicates B
+  // (0: no test, one resonance kept), the sequential stop after 5 replicates reach T, its seed.
+  // 39 replicates: (B + 1) alpha = 2 at alpha = 0.05, so the test is exact at its size.
+  int bootstrap = 39;
+  std::uint64_t bootstrap_seed = 1;
 };
 
 // One run's oscillation. file, family, seed, d, l, N identify it (set by the caller).
@@ -59,6 +64,22 @@ struct RunLfo {
   Peak peak;                       // its peak
   std::vector<std::string> notes;  // warnings and a one-line summary, for the log
 };
+
+// The top of an oscillator fit's band for a resonance (omega_0, gamma) over windows of t_window:
+// below the window's end-leak limit (leakage_band_top), but wide enough for the 16 bins the fit
+// needs (a short window of 100 time units leaks into a band that narrow, and its fit says so in
+// chi2/dof; leaky then), and within omega_hi.
+double lfo_band_top(double t_window, double dt, double omega_hi, const OscillatorStart& s,
+                    bool& leaky);
+
+// The joint fit of the S_d's seeds (joint_lfo.cpp, joint_oscillator.h) into o.joint,
+// o.joint_half and o.resonance_test: started from the median of the converged per-seed fits
+// (else the mean spectrum's peak), in the band lfo_band_top sets for its own one-resonance
+// result over the shortest window (refitted until the band stays within 10 %), the second
+// resonance kept where the test asks for it; then the same model over the first half of every
+// seed's window. Needs o.a_0 and the mean spectrum's peak.
+void joint_lfo(const std::vector<RunLfo>& runs, const LfoOptions& opt, core::LfoRecord& o,
+               std::vector<std::string>& notes);
 
 // The converged oscillator fits an S_d of `seeds` seeds needs for its fitted means: 2 (a
 // seed-to-seed error needs two), 1 for a single seed.

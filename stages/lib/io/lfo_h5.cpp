@@ -21,6 +21,65 @@ std::string num(double x) {
   return core::number_text(x, 6);
 }
 
+// The joint fit's fields (core::LfoJointFit), written as <prefix><name> on the root.
+const std::pair<const char*, core::ValueErr core::LfoJointFit::*> kJointValues[] = {
+    {"omega_0", &core::LfoJointFit::omega_0},
+    {"gamma", &core::LfoJointFit::gamma},
+    {"Q", &core::LfoJointFit::Q},
+    {"s_osc", &core::LfoJointFit::s_osc},
+    {"s_slow", &core::LfoJointFit::s_slow},
+    {"s_ou", &core::LfoJointFit::s_ou},
+    {"s_res", &core::LfoJointFit::s_res},
+    {"s_floor", &core::LfoJointFit::s_floor},
+    {"nu", &core::LfoJointFit::nu},
+    {"omega_s", &core::LfoJointFit::omega_s},
+    {"gamma_s", &core::LfoJointFit::gamma_s},
+    {"Q_s", &core::LfoJointFit::Q_s},
+    {"a_0", &core::LfoJointFit::a_0}};
+const std::pair<const char*, double core::LfoJointFit::*> kJointDoubles[] = {
+    {"t_window", &core::LfoJointFit::t_window},
+    {"log_likelihood", &core::LfoJointFit::log_likelihood},
+    {"chi2_dof", &core::LfoJointFit::chi2_dof},
+    {"deviance_per_bin", &core::LfoJointFit::deviance_per_bin},
+    {"chi2_dof_max", &core::LfoJointFit::chi2_dof_max},
+    {"omega_fit_hi", &core::LfoJointFit::omega_fit_hi}};
+const std::pair<const char*, std::int64_t core::LfoJointFit::*> kJointInts[] = {
+    {"bins", &core::LfoJointFit::bins},
+    {"free_parameters", &core::LfoJointFit::free_parameters},
+    {"iterations", &core::LfoJointFit::iterations},
+    {"converged", &core::LfoJointFit::converged},
+    {"at_bound", &core::LfoJointFit::at_bound}};
+
+// lfo/joint.csv: the joint fit over the whole window and over its first half, one row each.
+void write_joint_csv(const fs::path& dir, const core::LfoRecord& r,
+                     const std::vector<std::string>& comment) {
+  std::vector<std::string> names{"window [1]", "t_window [sqrt(d_1/g)]"};
+  std::vector<std::vector<double>> columns{{1.0, 0.5}, {r.joint.t_window, r.joint_half.t_window}};
+  const auto add = [&](const std::string& name, double a, double b) {
+    names.push_back(name);
+    columns.push_back({a, b});
+  };
+  const char* units[] = {"sqrt(g/d_1)", "sqrt(g/d_1)", "1",   "d_1",         "d_1",
+                         "d_1",         "d_1",         "d_1", "sqrt(g/d_1)", "sqrt(g/d_1)",
+                         "sqrt(g/d_1)", "1",           "d_1"};
+  for (std::size_t i = 0; i < std::size(kJointValues); ++i) {
+    const auto& [name, member] = kJointValues[i];
+    const std::string u = std::string(" [") + units[i] + "]";
+    add(name + u, (r.joint.*member).value, (r.joint_half.*member).value);
+    add(std::string(name) + "_err" + u, (r.joint.*member).err, (r.joint_half.*member).err);
+  }
+  add("chi2_dof [1]", r.joint.chi2_dof, r.joint_half.chi2_dof);
+  add("converged [1]", static_cast<double>(r.joint.converged),
+      static_cast<double>(r.joint_half.converged));
+  add("at_bound [1]", static_cast<double>(r.joint.at_bound),
+      static_cast<double>(r.joint_half.at_bound));
+  const double second = static_cast<double>(r.resonance_test.second_resonance);
+  add("second_resonance [1]", second, second);
+  add("lr_statistic [1]", r.resonance_test.statistic, r.resonance_test.statistic);
+  add("lr_p_value [1]", r.resonance_test.p_value, r.resonance_test.p_value);
+  write_csv((dir / "joint.csv").string(), names, columns, comment);
+}
+
 void write_lfo_csvs(const fs::path& dir, const core::LfoRecord& r) {
   const std::vector<std::string> comment = {
       std::string("lfo ") + code_version() + ": d = " + num(r.d) + ", N = " + std::to_string(r.N) +
@@ -80,6 +139,7 @@ void write_lfo_csvs(const fs::path& dir, const core::LfoRecord& r) {
              {static_cast<double>(r.fits_converged)},
              {r.segment}},
             comment);
+  write_joint_csv(dir, r, comment);
 }
 
 // The attributes <name> and <name>_err on the root.
@@ -119,6 +179,26 @@ const std::pair<const char*, std::int64_t core::LfoRun::*> kRunInts[] = {
     {"interpolated", &core::LfoRun::interpolated},
     {"converged", &core::LfoRun::converged},
     {"at_bound", &core::LfoRun::at_bound}};
+
+void write_joint(H5Writer& h5, const std::string& prefix, const core::LfoJointFit& j) {
+  for (const auto& [name, member] : kJointValues) value_attr(h5, prefix + name, j.*member);
+  for (const auto& [name, member] : kJointDoubles) h5.attr("/", prefix + name, j.*member);
+  for (const auto& [name, member] : kJointInts) h5.attr("/", prefix + name, j.*member);
+  h5.attr("/", prefix + "reason", j.reason);
+}
+
+void write_resonance_test(H5Writer& h5, const core::LfoResonanceTest& t) {
+  h5.attr("/", "lr_statistic", t.statistic);
+  h5.attr("/", "lr_p_value", t.p_value);
+  h5.attr("/", "lr_alpha", t.alpha);
+  h5.attr("/", "lr_replicates", t.replicates);
+  h5.attr("/", "lr_bootstrap_seed", t.bootstrap_seed);
+  h5.attr("/", "lr_second_resonance", t.second_resonance);
+  h5.attr("/", "lr_log_likelihood_one", t.log_likelihood_one);
+  h5.attr("/", "lr_log_likelihood_two", t.log_likelihood_two);
+  value_attr(h5, "lr_omega_0_one", t.omega_0_one);
+  h5.attr("/", "lr_reference", t.reference);
+}
 
 void write_lfo_runs(H5Writer& h5, const core::LfoRecord& r) {
   for (const auto& [name, member] : kRunInts) {
@@ -181,6 +261,9 @@ void write_lfo_attrs(H5Writer& h5, const core::LfoRecord& r) {
   h5.attr("/", "inputs", r.inputs);
   h5.attr("/", "code_version", code_version());
   h5.attr("/", "error_kind", r.error_kind);
+  write_joint(h5, "joint_", r.joint);
+  write_joint(h5, "joint_half_", r.joint_half);
+  write_resonance_test(h5, r.resonance_test);
 }
 
 // ---- reading
@@ -236,6 +319,57 @@ void read_lfo_runs(const H5Reader& h, core::LfoRecord& r) {
     check(v.size(), name);
     for (std::size_t i = 0; i < v.size(); ++i) r.runs[i].*member = v[i];
   }
+}
+
+// A flag attribute: 0 or 1.
+std::int64_t flag_attr(const H5Reader& h, const std::string& name) {
+  const auto v = h.attr_int("/", name);
+  if (v != 0 && v != 1)
+    throw InputError(h.path() + ": attribute " + name + " = " + std::to_string(v) +
+                     ": must be 0 or 1");
+  return v;
+}
+
+// A joint fit: its flags, and for a converged fit omega_0, gamma, s_osc > 0 with finite errors
+// >= 0; every other value may be NaN (a component absent, a fit that failed).
+core::LfoJointFit read_joint(const H5Reader& h, const std::string& prefix) {
+  core::LfoJointFit j;
+  for (const auto& [name, member] : kJointValues)
+    j.*member = {h.attr_double("/", prefix + name), h.attr_double("/", prefix + name + "_err")};
+  for (const auto& [name, member] : kJointDoubles) j.*member = h.attr_double("/", prefix + name);
+  for (const auto& [name, member] : kJointInts) j.*member = h.attr_int("/", prefix + name);
+  j.reason = h.attr_string("/", prefix + "reason");
+  flag_attr(h, prefix + "converged");
+  flag_attr(h, prefix + "at_bound");
+  if (j.converged)
+    for (const auto& [name, v] : {std::pair<const char*, core::ValueErr>{"omega_0", j.omega_0},
+                                  {"gamma", j.gamma},
+                                  {"s_osc", j.s_osc}})
+      if (!(v.value > 0) || !std::isfinite(v.value) || !(v.err >= 0) || !std::isfinite(v.err))
+        throw InputError(h.path() + ": attribute " + prefix + name + " = " + num(v.value) + " +- " +
+                         num(v.err) + ": a converged joint fit needs a value > 0 " +
+                         "with a finite error >= 0");
+  return j;
+}
+
+core::LfoResonanceTest read_resonance_test(const H5Reader& h) {
+  core::LfoResonanceTest t;
+  t.statistic = h.attr_double("/", "lr_statistic");
+  t.p_value = h.attr_double("/", "lr_p_value");
+  t.alpha = h.attr_double("/", "lr_alpha");
+  t.replicates = h.attr_int("/", "lr_replicates");
+  t.bootstrap_seed = h.attr_int("/", "lr_bootstrap_seed");
+  t.second_resonance = flag_attr(h, "lr_second_resonance");
+  t.log_likelihood_one = h.attr_double("/", "lr_log_likelihood_one");
+  t.log_likelihood_two = h.attr_double("/", "lr_log_likelihood_two");
+  t.omega_0_one = {h.attr_double("/", "lr_omega_0_one"), h.attr_double("/", "lr_omega_0_one_err")};
+  t.reference = h.attr_string("/", "lr_reference");
+  if (!(t.statistic >= 0))
+    throw InputError(h.path() + ": attribute lr_statistic = " + num(t.statistic) + ": need >= 0");
+  if (!(t.p_value >= 0 && t.p_value <= 1) && !(std::isnan(t.p_value) && t.replicates == 0))
+    throw InputError(h.path() + ": attribute lr_p_value = " + num(t.p_value) +
+                     ": need 0 <= p <= 1 (NaN only with lr_replicates = 0)");
+  return t;
 }
 
 }  // namespace
@@ -302,6 +436,9 @@ core::LfoRecord read_lfo_h5(const std::string& path) {
   r.segments = h.attr_int("/", "segments");
   read_lfo_spectrum(h, r);
   read_lfo_runs(h, r);
+  r.joint = read_joint(h, "joint_");
+  r.joint_half = read_joint(h, "joint_half_");
+  r.resonance_test = read_resonance_test(h);
   return r;
 }
 
