@@ -1,8 +1,8 @@
 // The lfo stage binary (build/bin/lfo) on synthetic RUN.h5 files: a known sinusoid plus white
-// noise as z_cm, a noise-driven damped oscillator of known omega_0 and gamma (and beside a slow
-// resonance, for the joint fit over the seeds), a synthetic family
-// whose a_0 and omega_0 follow known power laws, and every bad-input case of the stage (exit 2,
-// a message naming the problem, nothing written).
+// noise as z_cm, a noise-driven damped oscillator of known omega_0 and gamma (alone, and beside a
+// slow resonance for the joint fit over the seeds), a synthetic family whose a_0 and omega_0
+// follow known power laws, and every bad-input case of the stage (exit 2, a message naming the
+// problem, nothing written).
 #include <gtest/gtest.h>
 
 #include <algorithm>
