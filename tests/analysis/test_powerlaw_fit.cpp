@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "analysis/statistics.h"
 #include "test_rng.h"
 
 namespace {
@@ -178,6 +179,104 @@ TEST(PowerLawFit, WeightedMeanClosedForm) {
   EXPECT_NEAR(m.chi2, chi2, 1e-12);
   EXPECT_EQ(m.dof, 2);
   EXPECT_NEAR(m.err, std::max(1.0, std::sqrt(chi2 / 2)) / std::sqrt(sw), 1e-14);
+}
+
+// The errors' degrees of freedom: Welch-Satterthwaite of the points' errors while the Birge
+// ratio is 1, n - p once it scales them.
+TEST(PowerLawFit, ErrorDofFromThePointsOrTheScatter) {
+  // Two points, each error of 3 dof: beta = (y_2 - y_1) / (u_2 - u_1) takes equal parts of the
+  // two errors when they are equal, so (2 e^2)^2 / (2 e^4 / 3) = 6.
+  const std::vector<double> x = {1, 0.5}, a = {1, 0.7}, e2 = {0.1, 0.07}, dof3 = {3, 3};
+  const auto two = fit_power_law(x, a, e2, dof3);
+  EXPECT_NEAR(two.beta_err_dof, 6, 1e-9);
+  // No dofs given: every error known exactly, so the combination's too.
+  EXPECT_TRUE(std::isinf(fit_power_law(x, a, e2).beta_err_dof));
+  // A weighted mean of n values of equal errors with nu dof each has n nu.
+  const std::vector<double> y = {1.0, 1.01, 0.99, 1.0}, ye = {0.1, 0.1, 0.1, 0.1};
+  const std::vector<double> nu = {2, 2, 2, 2};
+  const auto m = weighted_mean(y, ye, nu);
+  EXPECT_EQ(m.err_scale, 1.0);
+  EXPECT_NEAR(m.err_dof, 8, 1e-9);
+  // One value far more precise than the rest: the mean's error is nearly its own, and so are
+  // the dof.
+  const auto p = weighted_mean(std::vector<double>{1.0, 1.0}, std::vector<double>{0.01, 1.0},
+                               std::vector<double>{2, 50});
+  EXPECT_NEAR(p.err_dof, 2, 0.01);
+  // Scatter beyond the errors: the Birge ratio sets the error, with n - p dof.
+  const std::vector<double> ys = {1.0, 2.0, 0.5, 1.5};
+  const auto b = weighted_mean(ys, ye, nu);
+  EXPECT_GT(b.err_scale, 1);
+  EXPECT_EQ(b.err_dof, 3);
+  std::vector<double> a6, e6, d6(kD.size(), 2);
+  for (std::size_t i = 0; i < kD.size(); ++i) {
+    a6.push_back(0.3 * std::pow(kD[i], 0.5) * (i % 2 ? 1.3 : 0.75));
+    e6.push_back(0.01 * a6.back());
+  }
+  const auto f = fit_power_law(kD, a6, e6, d6);
+  EXPECT_GT(f.err_scale, 1);
+  EXPECT_EQ(f.beta_err_dof, 4);
+  EXPECT_EQ(f.lnC_err_dof, 4);
+  const auto h = fit_power_law_fixed(kD, a6, e6, 0.5, d6);
+  EXPECT_EQ(h.lnC_err_dof, 5);
+  EXPECT_TRUE(std::isnan(h.beta_err_dof));
+  EXPECT_THROW(fit_power_law(x, a, e2, std::vector<double>{3}), std::invalid_argument);
+  EXPECT_THROW(fit_power_law(x, a, e2, std::vector<double>{3, 0.5}), std::invalid_argument);
+}
+
+// Points whose errors are standard errors over R seeds (R - 1 dof each), fitted over 6
+// diameters: how often beta +- t95(dof) beta_err holds the truth, with the errors' dof
+// (beta_err_dof) and with n - p.
+struct IntervalCoverage {
+  double ws = 0, np = 0, mean_dof = 0;
+};
+
+IntervalCoverage interval_coverage(int seeds, std::uint64_t seed) {
+  constexpr int draws = 2000;
+  test_support::Rng rng(seed);
+  const double C = 0.3, beta = 0.5;
+  IntervalCoverage c;
+  for (int k = 0; k < draws; ++k) {
+    std::vector<double> a, e, dof;
+    for (std::size_t i = 0; i < kD.size(); ++i) {
+      const double truth = C * std::pow(kD[i], beta), s = 0.05 * truth * std::sqrt(seeds);
+      std::vector<double> v;
+      for (int j = 0; j < seeds; ++j) v.push_back(truth + s * rng.normal());
+      const auto m = analysis::mean_over_replicas(v);
+      a.push_back(m.value);
+      e.push_back(m.err);
+      dof.push_back(seeds - 1);
+    }
+    const auto f = fit_power_law(kD, a, e, dof);
+    const double miss = std::abs(f.beta - beta);
+    c.ws += miss <= analysis::student_t95(f.beta_err_dof) * f.beta_err ? 1.0 / draws : 0;
+    c.np += miss <= analysis::student_t95(f.dof) * f.beta_err ? 1.0 / draws : 0;
+    c.mean_dof += f.beta_err_dof / draws;
+  }
+  std::printf(
+      "[ measured ] %d seeds per point, 95 %% intervals over %d draws: with the errors' "
+      "dof (mean %.2f) %.4f, with t95(n - p) %.4f\n",
+      seeds, draws, c.mean_dof, c.ws, c.np);
+  return c;
+}
+
+// With 5 and 10 seeds per point the errors' dof give intervals of their level (2000 draws: a
+// binomial spread of 0.5 %, [0.935, 0.965] is +-3 sigma), where t95(n - p) = t95(4) = 2.78 on
+// top of errors the Birge ratio did not inflate over-covers (the double penalty). With 3 seeds
+// both fall short (about 0.90 and 0.92): the errors of 2 dof are also the fit's weights, and a
+// point whose error came out small by chance weighs too much, which no dof of the final error
+// repairs (a fit of the per-seed values with a pooled variance would).
+TEST(PowerLawFit, ErrorDofGiveIntervalsOfTheirLevel) {
+  for (const int seeds : {5, 10}) {
+    const auto c = interval_coverage(seeds, 600 + static_cast<std::uint64_t>(seeds));
+    EXPECT_GE(c.ws, 0.935) << seeds << " seeds";
+    EXPECT_LE(c.ws, 0.965) << seeds << " seeds";
+    if (seeds == 10) {
+      EXPECT_GT(c.np, 0.975);
+    }
+  }
+  const auto three = interval_coverage(3, 603);
+  EXPECT_GT(three.ws, 0.88);
+  EXPECT_LT(three.ws, 0.935);
 }
 
 TEST(PowerLawFit, RejectsBadInput) {

@@ -10,6 +10,14 @@
 // beta lies within beta +- beta_err / err_scale 68% of the time). C_err = C sigma(ln C) (first
 // order). Inputs must be finite with x > 0, a > 0, a_err > 0;
 // otherwise std::invalid_argument.
+//
+// The degrees of freedom of an error (for Student's t of an interval): an estimate is a linear
+// combination sum_i c_i ln a_i, its variance sum_i (c_i s_i)^2. While the Birge ratio is 1 the
+// points' own errors set it, each with the dof of its own estimate (a_err_dof: n_seeds - 1 for
+// a standard error over seeds, infinite for an error known from a Fisher information; empty: all
+// infinite), and the error has their Welch-Satterthwaite dof
+// (sum (c_i s_i)^2)^2 / sum (c_i s_i)^4 / dof_i (statistics.h, combined_dof). Once the scatter
+// about the model sets it (Birge ratio > 1), it is a residual variance with n - p dof.
 #pragma once
 #include <cstddef>
 #include <span>
@@ -19,21 +27,23 @@ namespace analysis {
 struct PowerLawFit {
   double C = 0, C_err = 0;  // prefactor and its standard error
   double lnC = 0, lnC_err = 0;
-  double beta = 0, beta_err = 0;  // exponent (beta_err = 0 when it was fixed)
-  double cov_lnC_beta = 0;        // covariance of ln C and beta (0 when beta was fixed)
-  double chi2 = 0;                // sum of ((ln a - model) / s)^2
-  int dof = 0;                    // n - number of fitted parameters
-  double chi2_dof = 0;            // chi2 / dof (NaN when dof = 0)
-  double err_scale = 1;           // max(1, sqrt(chi2_dof)), included in the errors above
+  double beta = 0, beta_err = 0;             // exponent (beta_err = 0 when it was fixed)
+  double cov_lnC_beta = 0;                   // covariance of ln C and beta (0 when beta was fixed)
+  double chi2 = 0;                           // sum of ((ln a - model) / s)^2
+  int dof = 0;                               // n - number of fitted parameters
+  double chi2_dof = 0;                       // chi2 / dof (NaN when dof = 0)
+  double err_scale = 1;                      // max(1, sqrt(chi2_dof)), included in the errors above
+  double lnC_err_dof = 0, beta_err_dof = 0;  // degrees of freedom of lnC_err (C_err), beta_err
   std::size_t n = 0;
 };
 
 // a = C x^beta with beta fixed: one parameter, needs n >= 1.
 PowerLawFit fit_power_law_fixed(std::span<const double> x, std::span<const double> a,
-                                std::span<const double> a_err, double beta);
+                                std::span<const double> a_err, double beta,
+                                std::span<const double> a_err_dof = {});
 // a = C x^beta, both free: needs n >= 2 with at least two distinct x.
 PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> a,
-                          std::span<const double> a_err);
+                          std::span<const double> a_err, std::span<const double> a_err_dof = {});
 
 // Inverse-variance weighted mean of y (errors y_err > 0), with its standard error
 // err_scale / sqrt(sum w) and chi^2/dof (dof = n - 1; NaN when n = 1) of the constant model;
@@ -44,10 +54,12 @@ struct WeightedMean {
   int dof = 0;
   double chi2_dof = 0;
   double err_scale = 1;
+  double err_dof = 0;  // degrees of freedom of err (as a fit's)
 };
 
 // max(1, sqrt(chi2_dof)); 1 when chi2_dof is NaN (no degree of freedom).
 double birge_ratio(double chi2_dof);
-WeightedMean weighted_mean(std::span<const double> y, std::span<const double> y_err);
+WeightedMean weighted_mean(std::span<const double> y, std::span<const double> y_err,
+                           std::span<const double> y_err_dof = {});
 
 }  // namespace analysis
