@@ -4,9 +4,11 @@
 //
 // The LFO.h5 files of one family's diameters: a_0 = C d^(1/2); a_0 = C d^beta over every d and
 // over d <= 1/2 (the paper's "d small enough"); omega_0 as a weighted mean and as
-// C_omega d^omega_slope. A family of one diameter gets its table and mean omega_0 only, the
-// fits NaN and marked (power_laws_ok = 0), so that its figures can still be drawn. Weighted least
-// squares in log space with the errors of the seeds (analysis/powerlaw_fit.h). Writes FIT.h5 and,
+// C_omega d^omega_slope; the same for the joint oscillator fit of each S_d (lfo's joint_*: its
+// omega_0, and the d exponents of a_0's two parts s_osc and s_slow). A family of one diameter
+// gets its table and mean omega_0 only, the fits NaN and marked (power_laws_ok = 0), so that its
+// figures can still be drawn. Weighted least squares in log space with the errors of the seeds
+// (analysis/powerlaw_fit.h), every fitted error with its degrees of freedom. Writes FIT.h5 and,
 // beside it, fit/table.csv and fit/fits.csv (docs/FORMATS.md).
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -39,6 +41,17 @@ nlohmann::json summary(const core::FitRecord& fit, const std::string& out) {
                         {"omega_slope_err", fit.omega.beta_err},
                         {"small_d_beta", fit.small_d.beta},
                         {"small_d_beta_err", fit.small_d.beta_err},
+                        {"small_d_beta_err_dof", fit.small_d.beta_err_dof},
+                        {"beta_err_dof", fit.free.beta_err_dof},
+                        {"joint_omega_mean", fit.joint_omega_mean.value},
+                        {"joint_omega_mean_err", fit.joint_omega_mean.err},
+                        {"joint_omega_mean_chi2_dof", fit.joint_omega_mean_chi2_dof},
+                        {"joint_omega_slope", fit.joint_omega.beta},
+                        {"joint_omega_slope_err", fit.joint_omega.beta_err},
+                        {"joint_s_osc_beta", fit.joint_s_osc_law.beta},
+                        {"joint_s_osc_beta_err", fit.joint_s_osc_law.beta_err},
+                        {"joint_s_slow_beta", fit.joint_s_slow_law.beta},
+                        {"joint_s_slow_beta_err", fit.joint_s_slow_law.beta_err},
                         {"out", out}};
 }
 
@@ -61,7 +74,13 @@ int run(const std::vector<std::string>& inputs, const std::string& out) {
               << num(fit.half.C_err) << ") d^1/2 (chi2/dof " << num(fit.half.chi2_dof)
               << "); beta = " << num(fit.free.beta) << " +- " << num(fit.free.beta_err)
               << " (chi2/dof " << num(fit.free.chi2_dof) << "); omega_0 slope "
-              << num(fit.omega.beta) << " +- " << num(fit.omega.beta_err) << "\n";
+              << num(fit.omega.beta) << " +- " << num(fit.omega.beta_err)
+              << "; joint fits: omega_0 " << num(fit.joint_omega_mean.value) << " +- "
+              << num(fit.joint_omega_mean.err) << " (chi2/dof "
+              << num(fit.joint_omega_mean_chi2_dof) << "), s_osc ~ d^"
+              << num(fit.joint_s_osc_law.beta) << " +- " << num(fit.joint_s_osc_law.beta_err)
+              << ", s_slow ~ d^" << num(fit.joint_s_slow_law.beta) << " +- "
+              << num(fit.joint_s_slow_law.beta_err) << "\n";
   io::write_fit_h5(out, fit);
   std::cout << summary(fit, out).dump() << "\n";
   return 0;

@@ -413,7 +413,7 @@ TEST_F(LfoStage, FamilyFitRecoversKnownExponents) {
   const io::H5Reader h5(fit_h5.string());
   EXPECT_EQ(h5.doubles("table/d"), (std::vector<double>{2, 1, 0.5}));
   const auto table = io::read_csv((dir_ / "family" / "fit" / "table.csv").string());
-  ASSERT_EQ(table.columns.size(), 9u);
+  ASSERT_EQ(table.columns.size(), 21u);
   EXPECT_EQ(table.columns[1], h5.doubles("table/a_0"));
   // A pure tone's line is narrower than the window's resolution: its fit keeps omega_0 but has
   // gamma on its lower bound (at_bound), so gamma has no mean where every seed is such a line
@@ -429,6 +429,23 @@ TEST_F(LfoStage, FamilyFitRecoversKnownExponents) {
   EXPECT_EQ(gamma_ok, measured >= 2);
   EXPECT_EQ(h5.attr_int("/", "omega_ok"), 1);
   EXPECT_TRUE(fs::exists(dir_ / "family" / "fit" / "fits.csv"));
+  // The errors' degrees of freedom: 3 seeds per S_d (2 each); the exponent's, while the Birge
+  // ratio is 1, the Welch-Satterthwaite dof of the three points' errors (between 2 and 6).
+  EXPECT_EQ(h5.doubles("table/a_0_err_dof"), (std::vector<double>{2, 2, 2}));
+  const double beta_dof = h5.attr_double("/", "beta_err_dof");
+  EXPECT_GE(beta_dof, 2);
+  EXPECT_LE(beta_dof, 6);
+  EXPECT_EQ(j["beta_err_dof"].get<double>(), beta_dof);
+  // The joint fits: one tone per S_d, omega_0 = 1.1 d^(-1/4) and s_osc following a_0 (the tone's
+  // amplitude 0.04 sqrt(2 d) is a_0 sqrt(2): s_osc ~ d^(1/2)).
+  EXPECT_EQ(h5.doubles("table/joint_converged"), (std::vector<double>{1, 1, 1}));
+  const double jslope = j["joint_omega_slope"], jb = j["joint_s_osc_beta"];
+  const double jb_err = j["joint_s_osc_beta_err"];
+  std::printf("[ measured ] joint: omega_0 slope %.4f +- %.4f, s_osc exponent %.4f +- %.4f\n",
+              jslope, j["joint_omega_slope_err"].get<double>(), jb, jb_err);
+  EXPECT_NEAR(jslope, -0.25, 0.02);
+  EXPECT_NEAR(jb, 0.5, 3.5 * jb_err);
+  EXPECT_EQ(h5.attr_int("/", "joint_s_osc_beta_ok"), 1);
 }
 
 // ---- bad input: exit 2, a clear message, nothing written -----------------------------------

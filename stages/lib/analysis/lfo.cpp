@@ -484,24 +484,34 @@ void check_fit_inputs(const std::vector<core::LfoRecord>& sds,
 }
 
 core::FitLine line(const PowerLawFit& f) {
-  return {f.C,
-          f.C_err,
-          f.beta,
-          f.beta_err,
-          f.cov_lnC_beta,
-          f.chi2_dof,
-          static_cast<std::int64_t>(f.dof)};
+  return {f.C,        f.C_err, f.beta,        f.beta_err,    f.cov_lnC_beta,
+          f.chi2_dof, f.dof,   f.lnC_err_dof, f.beta_err_dof};
+}
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The degrees of freedom of an S_d's errors (FitRecord): a_0's from its seeds (one seed: a
+// blocked error of at least 8 blocks, 7); a fitted mean's from its converged seeds when their
+// scatter set it, infinite when the pooled fit error did (a Fisher information's); gamma's,
+// whose pooled floor the record does not keep, from its converged seeds.
+double a_0_dof(const core::LfoRecord& s) {
+  return s.n_seeds >= 2 ? static_cast<double>(s.n_seeds - 1) : 7.0;
+}
+double fitted_dof(const core::LfoRecord& s, double err, double floor) {
+  const double seeds = static_cast<double>(std::max<std::int64_t>(s.fits_converged - 1, 1));
+  return std::isfinite(floor) && !(err > floor) ? kInf : seeds;
 }
 
 // a_0 = C d^beta over the diameters d <= kSmallD.
 void small_d_fit(core::FitRecord& o) {
-  std::vector<double> a, e;
+  std::vector<double> a, e, dof;
   o.small_d_max = kSmallD;
   for (std::size_t i = 0; i < o.d.size(); ++i)
     if (o.d[i] <= kSmallD * (1 + 1e-12)) {
       o.small_d_diameters.push_back(o.d[i]);
       a.push_back(o.a_0[i]);
       e.push_back(o.a_0_err[i]);
+      dof.push_back(o.a_0_err_dof[i]);
     }
   if (o.small_d_diameters.size() < 2) {
     o.small_d_why = std::to_string(o.small_d_diameters.size()) +
@@ -509,7 +519,7 @@ void small_d_fit(core::FitRecord& o) {
     return;
   }
   try {
-    o.small_d = line(fit_power_law(o.small_d_diameters, a, e));
+    o.small_d = line(fit_power_law(o.small_d_diameters, a, e, dof));
     o.small_d_ok = true;
   } catch (const std::exception& ex) {
     o.small_d_why = ex.what();
@@ -520,54 +530,147 @@ void small_d_fit(core::FitRecord& o) {
 // against d; every fitted number NaN and the reason in power_laws_why, gamma_why, small_d_why.
 void no_power_laws(core::FitRecord& o) {
   const double nan = std::nan("");
-  const core::FitLine none{nan, nan, nan, nan, nan, nan, 0};
+  const core::FitLine none{nan, nan, nan, nan, nan, nan, 0, nan, nan};
   o.half = o.free = o.omega = o.damping = o.small_d = none;
-  if (std::isfinite(o.omega_0.front())) o.omega_mean = {o.omega_0.front(), o.omega_0_err.front()};
-  o.omega_mean_chi2_dof = nan;
+  o.joint_omega = o.joint_s_osc_law = o.joint_s_slow_law = none;
+  if (std::isfinite(o.omega_0.front())) {
+    o.omega_mean = {o.omega_0.front(), o.omega_0_err.front()};
+    o.omega_mean_err_dof = o.omega_0_err_dof.front();
+  } else {
+    o.omega_mean_err_dof = nan;  // omega_mean stays 0 +- 0: no converged fit
+  }
+  if (std::isfinite(o.joint_omega_0.front())) {
+    o.joint_omega_mean = {o.joint_omega_0.front(), o.joint_omega_0_err.front()};
+    o.joint_omega_mean_err_dof = kInf;
+  } else {
+    o.joint_omega_mean = {nan, nan};
+    o.joint_omega_mean_err_dof = nan;
+  }
+  o.omega_mean_chi2_dof = o.joint_omega_mean_chi2_dof = nan;
   o.power_laws_ok = false;
   o.power_laws_why =
       "1 diameter (d = " + num(o.d.front()) + "): a power law against d needs at least two";
   o.omega_ok = false;  // no fit against d (the table and omega_mean hold its value)
   o.omega_why = o.gamma_why = o.small_d_why = o.power_laws_why;
+  o.joint_omega_why = o.joint_s_osc_why = o.joint_s_slow_why = o.power_laws_why;
+  o.joint_omega_ok = o.joint_s_osc_ok = o.joint_s_slow_ok = false;
   o.small_d_max = kSmallD;
 }
 
-// The columns x, e of the S_d with a converged oscillator mean of x (x finite).
-void oscillator_columns(const core::FitRecord& o, const std::vector<double>& x,
-                        const std::vector<double>& e, std::vector<double>& d,
-                        std::vector<double>& xs, std::vector<double>& es) {
+// The columns x, e (and the errors' dof) of the S_d where x is finite (a converged oscillator
+// mean, or joint fit) and, with positive, > 0.
+struct Columns {
+  std::vector<double> d, x, e, dof;
+};
+Columns columns_of(const core::FitRecord& o, const std::vector<double>& x,
+                   const std::vector<double>& e, const std::vector<double>& dof,
+                   bool positive = false) {
+  Columns c;
   for (std::size_t i = 0; i < o.d.size(); ++i)
-    if (std::isfinite(x[i])) d.push_back(o.d[i]), xs.push_back(x[i]), es.push_back(e[i]);
+    if (std::isfinite(x[i]) && (!positive || x[i] > 0)) {
+      c.d.push_back(o.d[i]);
+      c.x.push_back(x[i]);
+      c.e.push_back(e[i]);
+      c.dof.push_back(dof.empty() ? kInf : dof[i]);
+    }
+  return c;
+}
+
+// x = C d^beta over the columns; ok false, why saying why, when it cannot be made.
+void law(const Columns& c, core::FitLine& l, bool& ok, std::string& why, const std::string& what,
+         std::vector<std::string>& notes) {
+  try {
+    l = line(fit_power_law(c.d, c.x, c.e, c.dof));
+    ok = true;
+  } catch (const std::invalid_argument& e) {
+    ok = false;
+    why = e.what();
+    notes.push_back("warning: no fit of " + what + " against d: " + why);
+  }
 }
 
 // omega_0 as a weighted mean and against d, and the damping gamma against d, over the S_d with
 // a converged oscillator mean; omega_ok / gamma_ok false, with the reason, when they cannot be.
-void oscillator_fits(core::FitRecord& o, std::vector<std::string>& notes) {
-  std::vector<double> d, w, we, dg, g, ge;
-  oscillator_columns(o, o.omega_0, o.omega_0_err, d, w, we);
-  oscillator_columns(o, o.gamma, o.gamma_err, dg, g, ge);
+void oscillator_fits(core::FitRecord& o, const std::vector<double>& gamma_dof,
+                     std::vector<std::string>& notes) {
+  const auto w = columns_of(o, o.omega_0, o.omega_0_err, o.omega_0_err_dof);
+  const auto g = columns_of(o, o.gamma, o.gamma_err, gamma_dof);
   for (std::size_t i = 0; i < o.d.size(); ++i)
     if (!std::isfinite(o.omega_0[i]))
       notes.push_back(
           "warning: " + o.inputs[i] +
           ": too few converged oscillator fits; left out of the omega_0 and gamma fits");
   try {
-    const auto wm = weighted_mean(w, we);
+    const auto wm = weighted_mean(w.x, w.e, w.dof);
     o.omega_mean = {wm.value, wm.err};
     o.omega_mean_chi2_dof = wm.chi2_dof;
-    o.omega = line(fit_power_law(d, w, we));
-    o.omega_ok = true;
+    o.omega_mean_err_dof = wm.err_dof;
   } catch (const std::invalid_argument& e) {
     o.omega_why = e.what();
-    notes.push_back("warning: no fit of omega_0 against d: " + o.omega_why);
+    o.omega_mean_err_dof = std::nan("");
   }
-  try {  // the damping: does the mode's width scale with d, or stay macroscopic?
-    o.damping = line(fit_power_law(dg, g, ge));
-    o.gamma_ok = true;
+  law(w, o.omega, o.omega_ok, o.omega_why, "omega_0", notes);
+  // the damping: does the mode's width scale with d, or stay macroscopic?
+  law(g, o.damping, o.gamma_ok, o.gamma_why, "gamma", notes);
+}
+
+// The joint fits' laws: omega_0 (weighted mean and against d), s_osc and s_slow against d, over
+// the S_d whose joint fit converged (the table holds NaN elsewhere); errors from the Fisher
+// information, of infinite dof.
+void joint_fits(core::FitRecord& o, std::vector<std::string>& notes) {
+  const auto w = columns_of(o, o.joint_omega_0, o.joint_omega_0_err, {});
+  try {
+    const auto wm = weighted_mean(w.x, w.e, w.dof);
+    o.joint_omega_mean = {wm.value, wm.err};
+    o.joint_omega_mean_chi2_dof = wm.chi2_dof;
+    o.joint_omega_mean_err_dof = wm.err_dof;
   } catch (const std::invalid_argument& e) {
-    o.gamma_why = e.what();
-    notes.push_back("warning: no fit of gamma against d: " + o.gamma_why);
+    o.joint_omega_mean = {std::nan(""), std::nan("")};
+    o.joint_omega_mean_chi2_dof = o.joint_omega_mean_err_dof = std::nan("");
+    o.joint_omega_why = e.what();
   }
+  law(w, o.joint_omega, o.joint_omega_ok, o.joint_omega_why, "the joint omega_0", notes);
+  law(columns_of(o, o.joint_s_osc, o.joint_s_osc_err, {}), o.joint_s_osc_law, o.joint_s_osc_ok,
+      o.joint_s_osc_why, "the joint s_osc", notes);
+  law(columns_of(o, o.joint_s_slow, o.joint_s_slow_err, {}, true), o.joint_s_slow_law,
+      o.joint_s_slow_ok, o.joint_s_slow_why, "the joint s_slow", notes);
+  const double nan = std::nan("");
+  const core::FitLine none{nan, nan, nan, nan, nan, nan, 0, nan, nan};
+  if (!o.joint_omega_ok) o.joint_omega = none;
+  if (!o.joint_s_osc_ok) o.joint_s_osc_law = none;
+  if (!o.joint_s_slow_ok) o.joint_s_slow_law = none;
+}
+
+// The table's row of one S_d (its joint values NaN where its joint fit did not converge).
+void table_row(const core::LfoRecord& s, const std::string& file, core::FitRecord& o,
+               std::vector<double>& gamma_dof) {
+  o.d.push_back(s.d);
+  o.a_0.push_back(s.a_0.value);
+  o.a_0_err.push_back(s.a_0.err);
+  o.a_0_err_dof.push_back(a_0_dof(s));
+  o.omega_0.push_back(s.omega_0.value);
+  o.omega_0_err.push_back(s.omega_0.err);
+  o.omega_0_err_dof.push_back(fitted_dof(s, s.omega_0.err, s.omega_0_err_floor));
+  o.Q.push_back(s.Q.value);
+  o.Q_err.push_back(s.Q.err);
+  o.gamma.push_back(s.gamma.value);
+  o.gamma_err.push_back(s.gamma.err);
+  gamma_dof.push_back(fitted_dof(s, s.gamma.err, std::nan("")));
+  o.N.push_back(static_cast<double>(s.N));
+  o.n_seeds.push_back(static_cast<double>(s.n_seeds));
+  o.inputs.push_back(file);
+  const auto& j = s.joint;
+  const bool ok = j.converged != 0;
+  const auto put = [ok](std::vector<double>& v, std::vector<double>& e, const core::ValueErr& x) {
+    v.push_back(ok ? x.value : std::nan(""));
+    e.push_back(ok ? x.err : std::nan(""));
+  };
+  put(o.joint_omega_0, o.joint_omega_0_err, j.omega_0);
+  put(o.joint_gamma, o.joint_gamma_err, j.gamma);
+  put(o.joint_s_osc, o.joint_s_osc_err, j.s_osc);
+  put(o.joint_s_slow, o.joint_s_slow_err, j.s_slow);
+  o.joint_converged.push_back(ok ? 1 : 0);
+  o.joint_second_resonance.push_back(static_cast<double>(s.resonance_test.second_resonance));
 }
 
 }  // namespace
@@ -582,20 +685,10 @@ core::FitRecord fit_family(const std::vector<core::LfoRecord>& sds_in,
             [&](std::size_t a, std::size_t b) { return sds_in[a].d > sds_in[b].d; });
   core::FitRecord o;
   o.family = sds_in.front().family;
+  std::vector<double> gamma_dof;
   for (const std::size_t i : order) {
     const auto& s = sds_in[i];
-    o.d.push_back(s.d);
-    o.a_0.push_back(s.a_0.value);
-    o.a_0_err.push_back(s.a_0.err);
-    o.omega_0.push_back(s.omega_0.value);
-    o.omega_0_err.push_back(s.omega_0.err);
-    o.Q.push_back(s.Q.value);
-    o.Q_err.push_back(s.Q.err);
-    o.gamma.push_back(s.gamma.value);
-    o.gamma_err.push_back(s.gamma.err);
-    o.N.push_back(static_cast<double>(s.N));
-    o.n_seeds.push_back(static_cast<double>(s.n_seeds));
-    o.inputs.push_back(files_in[i]);
+    table_row(s, files_in[i], o, gamma_dof);
     if (s.peaks_resolved < s.n_seeds) {
       ++o.peaks_unresolved;
       notes.push_back("warning: " + files_in[i] + ": " +
@@ -603,14 +696,18 @@ core::FitRecord fit_family(const std::vector<core::LfoRecord>& sds_in,
                       std::to_string(s.n_seeds) +
                       " seeds have no resolved spectral peak (omega_0 is the highest band bin)");
     }
+    if (!s.joint.converged)
+      notes.push_back("warning: " + files_in[i] + ": the joint oscillator fit did not converge (" +
+                      s.joint.reason + "); left out of the joint fits");
   }
   if (o.d.size() < 2) {
     no_power_laws(o);
     return o;
   }
-  o.half = line(fit_power_law_fixed(o.d, o.a_0, o.a_0_err, 0.5));
-  o.free = line(fit_power_law(o.d, o.a_0, o.a_0_err));
-  oscillator_fits(o, notes);
+  o.half = line(fit_power_law_fixed(o.d, o.a_0, o.a_0_err, 0.5, o.a_0_err_dof));
+  o.free = line(fit_power_law(o.d, o.a_0, o.a_0_err, o.a_0_err_dof));
+  oscillator_fits(o, gamma_dof, notes);
+  joint_fits(o, notes);
   small_d_fit(o);
   return o;
 }
