@@ -10,14 +10,16 @@
 //     from the data (choose_welch_segment: the smallest fitted gamma over the seeds spans at
 //     least 5 bins, but the shortest window holds at least 4 segments), one segment for all the
 //     seeds of an S_d so that their spectra average;
-// and the drift (mean of the window's last quarter minus its first's). Across seeds: means and
+// and the drift (mean of the window's last quarter minus its first's); over all the seeds at
+// once the joint fit (joint_oscillator.h, joint_lfo below). Across seeds: means and
 // standard errors (mean_over_replicas). The fitted values (omega_0, gamma, Q, s_osc, s_slow) are
 // means over the seeds whose fit converged to an interior optimum only, NaN when fewer than
 // min_converged_fits of them did; their errors are at least the pooled fit error
 // sqrt(sum sigma_i^2) / R, so a single seed keeps its fit's error; with a single seed
 // a_0_err comes from block averaging of (z - mean)^2 and the Welch values' errors are 0) and the
 // mean spectrum. Family fits: a_0 = C d^(1/2), a_0 = C d^beta over all d and over d <= kSmallD,
-// omega_0 as a weighted mean and as C_omega d^omega_slope (powerlaw_fit.h).
+// omega_0 as a weighted mean and as C_omega d^omega_slope, the same and the exponents of s_osc
+// and s_slow from the joint fits (powerlaw_fit.h, every error with its degrees of freedom).
 // Bad input throws std::invalid_argument with a message naming the file; no I/O here.
 #pragma once
 #include <cstdint>

@@ -40,7 +40,9 @@
 // identified and is held fixed. Standard errors are the square roots of the diagonal of the inverse
 // Fisher information at the optimum (asymptotic, for a Gaussian series);
 // tests/analysis/test_oscillator.cpp checks their coverage on exactly simulated oscillators. Bad
-// input throws std::invalid_argument with a message naming the problem. No I/O here.
+// input throws std::invalid_argument with a message naming the problem. No I/O here. The
+// likelihood's machinery (expectations, periodogram, optimiser) lives in whittle.h, shared with
+// the joint fit over several seeds (joint_oscillator.h).
 #pragma once
 #include <cstddef>
 #include <span>
