@@ -2,6 +2,7 @@
 // fits across diameters (the content of FIT.h5). Layouts and units: docs/FORMATS.md.
 #pragma once
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -113,7 +114,8 @@ struct LfoRecord {
 struct FitLine {
   double C = 0, C_err = 0, beta = 0, beta_err = 0, cov_lnC_beta = 0, chi2_dof = 0;
   std::int64_t dof = 0;
-  double C_err_dof = 0, beta_err_dof = 0;
+  // NaN until fitted (a line that cannot be made keeps them so)
+  double C_err_dof = std::numeric_limits<double>::quiet_NaN(), beta_err_dof = C_err_dof;
 };
 
 struct FitRecord {
