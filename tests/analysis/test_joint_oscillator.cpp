@@ -89,12 +89,26 @@ analysis::JointOptions options(bool second, int grid = 3) {
   return o;
 }
 
+// A small bootstrap (B replicates, the sequential stop at 2 exceedances) for the test's tests.
+analysis::ResonanceTestOptions test_options(int replicates, double alpha, std::uint64_t seed) {
+  analysis::ResonanceTestOptions t;
+  t.replicates = replicates;
+  t.exceedances = 2;
+  t.alpha = alpha;
+  t.seed = seed;
+  return t;
+}
+
 // A start as from a pilot Welch peak that sits between the two bands.
 constexpr analysis::JointStart kStart{0.6, 0.3};
 
 TEST(JointOscillator, SimulatorHasTheModelsExpectedPeriodogram) {
   // The bootstrap's series: the periodogram averaged over many draws is the exact expectation,
-  // bin block by bin block, for every term and for a critically damped resonance.
+  // bin block by bin block, for every term and for a critically damped resonance. Each block's
+  // mean ratio I / E is compared with 1 in units of its standard error over the draws (the
+  // draws' scatter), every block within 3.5 of them (at most 16 x 4.7e-4 = 0.7 % for a correct
+  // simulator). No chi^2 over the blocks: over a window this short the slow terms' end leak
+  // gives every bin above them a common factor per draw, and the blocks move together.
   const double dt = 0.2;
   const std::size_t n = 512;
   analysis::JointModel m;
@@ -104,35 +118,30 @@ TEST(JointOscillator, SimulatorHasTheModelsExpectedPeriodogram) {
   m.gamma_s = 0.2;
   analysis::JointModel critical;
   critical.base = {0.8, 1.6, 1.0, 0, 0.05, 0.001};
+  constexpr std::size_t block = 8;
   for (const auto& model : {m, critical}) {
     constexpr int draws = 400;
     core::Rng rng(5, core::RngStream::test);
-    std::vector<double> mean_I;
-    std::vector<std::size_t> bins;
+    std::vector<std::vector<double>> ratios;  // [block][draw]
     for (int d = 0; d < draws; ++d) {
       const auto x = analysis::simulate_joint_model(model, dt, n, rng);
       const auto s = analysis::whittle::prepare_series(x, dt, 0, "simulated");
-      if (mean_I.empty()) mean_I.assign(s.I.size(), 0.0), bins = s.k;
-      for (std::size_t i = 0; i < s.I.size(); ++i) mean_I[i] += s.I[i] / draws;
+      ratios.resize(s.I.size() / block);
+      for (std::size_t b = 0; b < ratios.size(); ++b) {
+        double r = 0;
+        for (std::size_t i = b * block; i < (b + 1) * block; ++i)
+          r += s.I[i] / analysis::expected_periodogram(model, dt, n, s.k[i]) / block;
+        ratios[b].push_back(r);
+      }
     }
-    constexpr std::size_t block = 8;
-    double chi2 = 0, worst = 0;
-    std::size_t blocks = 0;
-    for (std::size_t b0 = 0; b0 + block <= bins.size(); b0 += block, ++blocks) {
-      double ratio = 0;
-      for (std::size_t i = b0; i < b0 + block; ++i)
-        ratio += mean_I[i] / analysis::expected_periodogram(model, dt, n, bins[i]) / block;
-      const double z = (ratio - 1) * std::sqrt(static_cast<double>(draws * block));
-      chi2 += z * z;
-      worst = std::max(worst, std::abs(z));
+    double worst = 0;
+    for (const auto& r : ratios) {
+      const auto e = analysis::mean_over_replicas(r);
+      worst = std::max(worst, std::abs(e.value - 1) / e.err);
     }
-    std::printf(
-        "[ measured ] simulated periodogram over %d draws: chi2 %.1f over %zu blocks, "
-        "largest |z| %.2f\n",
-        draws, chi2, blocks, worst);
-    EXPECT_LT(worst, 4.0);
-    const auto nb = static_cast<double>(blocks);
-    EXPECT_LT(chi2, nb + 5 * std::sqrt(2.0 * nb));
+    std::printf("[ measured ] simulated periodogram over %d draws: %zu blocks, largest |z| %.2f\n",
+                draws, ratios.size(), worst);
+    EXPECT_LT(worst, 3.5);
   }
 }
 
@@ -313,11 +322,7 @@ TEST(JointOscillator, ResonanceTestHoldsItsSizeUnderOneResonance) {
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < draws; ++i) {
     const auto s = seeds(p, 2, rng);
-    analysis::ResonanceTestOptions t;
-    t.replicates = 7;
-    t.exceedances = 2;
-    t.alpha = 0.25;
-    t.seed = 1000 + static_cast<std::uint64_t>(i);
+    const auto t = test_options(7, 0.25, 1000 + static_cast<std::uint64_t>(i));
     const auto r = analysis::test_second_resonance(s.views(p.osc.dt), kStart, options(false), t);
     rejected += r.second_resonance ? 1 : 0;
     over_chibar += r.statistic > 2.706 ? 1 : 0;
@@ -346,10 +351,7 @@ TEST(JointOscillator, ResonanceTestFindsTheSecondResonance) {
   test_support::Rng rng(88);
   for (int i = 0; i < draws; ++i) {
     const auto s = seeds(p, 2, rng);
-    analysis::ResonanceTestOptions t;
-    t.replicates = 9;
-    t.exceedances = 2;
-    t.alpha = 0.1;
+    const auto t = test_options(9, 0.1, 1);
     const auto r = analysis::test_second_resonance(s.views(p.osc.dt), kStart, options(false), t);
     kept += r.second_resonance ? 1 : 0;
     const auto& f = r.kept();

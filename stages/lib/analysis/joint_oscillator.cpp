@@ -69,7 +69,8 @@ void add_resonance(double var, double omega, double gamma, double dt, core::Rng&
   const Eigen::Matrix2d P = resonance_step(omega, gamma, dt);
   const Eigen::Matrix2d S = Eigen::Vector2d(var, omega * omega * var).asDiagonal();
   const Eigen::Matrix2d L = kick_factor(S - P * S * P.transpose());
-  Eigen::Vector2d y(std::sqrt(var) * rng.normal(), omega * std::sqrt(var) * rng.normal());
+  const double x0 = rng.normal(), v0 = rng.normal();  // in this order (determinism)
+  Eigen::Vector2d y(std::sqrt(var) * x0, omega * std::sqrt(var) * v0);
   for (auto& xi : x) {
     xi += y(0);
     const double a = rng.normal(), b = rng.normal();
