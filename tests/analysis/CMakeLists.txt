@@ -1,5 +1,6 @@
 # analysis: statistics, the profile sampler's reductions (fields; their halves of the window),
-# the frequency theory, Welch spectra and peaks, power-law fits, the oscillator model of the LFO.
+# the frequency theory, Welch spectra and peaks, power-law fits, the oscillator model of the LFO
+# and its joint fit over the seeds of one S_d.
 add_test_suite(test_statistics test_statistics.cpp)
 add_test_suite(test_fields test_fields.cpp)
 add_test_suite(test_fields_roundoff test_fields_roundoff.cpp)
@@ -8,6 +9,7 @@ add_test_suite(test_fields_halves test_fields_halves.cpp)
 add_test_suite(test_lfo_spectrum test_spectrum.cpp)
 add_test_suite(test_lfo_fit test_powerlaw_fit.cpp)
 add_test_suite(test_oscillator test_oscillator.cpp)
+add_test_suite(test_joint_oscillator test_joint_oscillator.cpp)
 # tools/analysis/order_profile.py (bond-orientational order per slab, report/ANOMALIES.md):
 # q6 of FCC, HCP and an ideal gas, the slab volumes, its command line and bad input.
 add_test(NAME analysis_order_profile
