@@ -43,7 +43,10 @@ ORDER = {
                       "omega_peak", "fwhm", "Q_peak", "psd_peak", "resolved", "interpolated",
                       "file"],
     ("FIT", "table"): ["d", "N", "n_seeds", "a_0", "a_0_err", "omega_0", "omega_0_err", "Q",
-                       "Q_err", "gamma", "gamma_err", "in_small_d", "file"],
+                       "Q_err", "gamma", "gamma_err", "a_0_err_dof", "omega_0_err_dof",
+                       "joint_omega_0", "joint_omega_0_err", "joint_gamma", "joint_gamma_err",
+                       "joint_s_osc", "joint_s_osc_err", "joint_s_slow", "joint_s_slow_err",
+                       "joint_converged", "joint_second_resonance", "in_small_d", "file"],
     ("CONTINUUM", "mode"): ["z", "phi", "T", "q"],
 }
 # The counts a file stores as floating-point numbers: given as integers.

@@ -67,6 +67,14 @@ _LFO = {
     "seed": ONE, "z_mean": LENGTH, "t_window": TIME, "drift": LENGTH, "nu": RATE,
     "s_floor": LENGTH, "fit_chi2_dof": ONE, "fit_deviance_per_bin": ONE, "converged": ONE,
     "at_bound": ONE, "psd_peak": PSD, "resolved": ONE, "interpolated": ONE,
+    # the joint fit over the seeds (joint_<name>, joint_half_<name>: the prefixes keep the unit)
+    "s_ou": LENGTH, "s_res": LENGTH, "omega_s": RATE, "gamma_s": RATE, "Q_s": ONE,
+    "log_likelihood": ONE, "chi2_dof": ONE, "chi2_dof_max": ONE, "deviance_per_bin": ONE,
+    "bins": ONE, "free_parameters": ONE, "iterations": ONE, "omega_fit_hi": RATE,
+    # the likelihood-ratio test for a second resonance
+    "lr_statistic": ONE, "lr_p_value": ONE, "lr_alpha": ONE, "lr_replicates": ONE,
+    "lr_bootstrap_seed": ONE, "lr_second_resonance": ONE, "lr_log_likelihood_one": ONE,
+    "lr_log_likelihood_two": ONE, "lr_omega_0_one": RATE,
 }
 # A power law y = C d^beta: C has the unit of y over d1^beta, a power the fit gives (FITTED).
 _FIT = {
@@ -81,9 +89,22 @@ _FIT = {
     "gamma_slope_chi2_dof": ONE, "gamma_slope_dof": ONE, "small_d_max": LENGTH,
     "small_d_ok": ONE, "small_d_C": "d1+(1-small_d_beta)", "small_d_beta": ONE,
     "small_d_chi2_dof": ONE, "small_d_dof": ONE,
+    # the joint oscillator fits' laws (table/joint_* and the joint_ attributes)
+    "joint_omega_0": RATE, "joint_gamma": RATE, "joint_s_osc": LENGTH, "joint_s_slow": LENGTH,
+    "joint_converged": ONE, "joint_second_resonance": ONE, "joint_omega_mean": RATE,
+    "joint_omega_mean_chi2_dof": ONE, "joint_omega_amp": "d1-(joint_omega_slope) tau-1",
+    "joint_omega_slope": ONE, "joint_omega_slope_chi2_dof": ONE, "joint_omega_slope_dof": ONE,
+    "joint_omega_slope_ok": ONE,
+    "joint_s_osc_C": "d1+(1-joint_s_osc_beta)", "joint_s_osc_beta": ONE,
+    "joint_s_osc_beta_ok": ONE, "joint_s_osc_chi2_dof": ONE, "joint_s_osc_dof": ONE,
+    "joint_s_slow_C": "d1+(1-joint_s_slow_beta)", "joint_s_slow_beta": ONE,
+    "joint_s_slow_beta_ok": ONE, "joint_s_slow_chi2_dof": ONE, "joint_s_slow_dof": ONE,
 }
 FITTED = {"C": "beta", "omega_amp": "omega_slope", "gamma_amp": "gamma_slope",
-          "small_d_C": "small_d_beta"}
+          "small_d_C": "small_d_beta", "joint_omega_amp": "joint_omega_slope",
+          "joint_s_osc_C": "joint_s_osc_beta", "joint_s_slow_C": "joint_s_slow_beta"}
+# Prefixes that keep the unit of the name they lead (LFO.h5's joint fits).
+_SAME_UNIT_PREFIX = {"LFO": ("joint_half_", "joint_")}
 _CONTINUUM = {
     "d": LENGTH, "l": LENGTH, "N": ONE, "filling": LENGTH, "mask_phi": ONE,
     "z": LENGTH, "phi": ONE, "T": TEMPERATURE, "q": POWER_AREA,
@@ -109,7 +130,13 @@ def unit(kind, name):
     """The unit of `name` in a file of `kind` ("RUN", "FIELDS", "LFO", "FIT", "CONTINUUM"), or
     None when the name is not a number of that file."""
     table = TABLES[kind]
+    if name.endswith("_err_dof"):  # the degrees of freedom of an error
+        return ONE
     base = name
+    for p in _SAME_UNIT_PREFIX.get(kind, ()):
+        if base.startswith(p) and base[len(p):]:
+            base = base[len(p):]
+            break
     changed = True
     while changed and base not in table:
         changed = False

@@ -189,8 +189,8 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
           sd.a_0.err,
           laws ? fam.fit.C_half.v * std::sqrt(sd.d) : 0.0,
           laws ? fam.fit.C.v * std::pow(sd.d, fam.fit.beta.v) : 0.0,
-          sd.omega_0.v,
-          sd.omega_0.err,
+          claims::omega_0_v4(sd).v,  // the omega_0 the claims judge (docs/CLAIMS.md)
+          claims::omega_0_v4(sd).err,
           fam.fit.omega_mean.v,
           laws ? fam.fit.omega_amp.v * std::pow(sd.d, fam.fit.omega_slope.v) : 0.0,
           small.ok ? small.C * std::pow(sd.d, small.beta.v) : 0.0,
@@ -217,7 +217,8 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
       provenance(
           s,
           "Fig. 4: LFO amplitude, frequency and damping per S_d (lfo: "
-          "omega_0 and gamma of the oscillator model), fits (fit): "
+          "omega_0 of the joint oscillator fit over the S_d's seeds where it converged, "
+          "else the mean over converged per-seed fits; gamma of the per-seed fits), fits (fit): "
           "a_0 = C_half d^(1/2), a_0 = C d^beta, omega_0 = C_w d^slope, "
           "gamma = C_g d^slope_g (a fit's column 0 when not fitted, e.g. "
           "in a family of one diameter); "

@@ -230,11 +230,16 @@ TEST(ClaimsV4, QuasiElasticFasterByPathLength) {
   EXPECT_EQ(claims::claim_qe_faster(&far, nullptr, kCriteriaV4).verdict, Verdict::inconclusive);
 }
 
+// The omega_0 version 4 judges (criteria.h's kOmega0Source), to set in a test.
+claims::Value& w4(claims::Sd& sd) {
+  return claims::kOmega0Source == claims::Omega0Source::joint_fit ? sd.omega_0_joint : sd.omega_0;
+}
+
 // A family of six S_d (d = 2 .. 1/16) with the given omega_0 (1 % errors, 3 converged fits).
 claims::Family with_omega(const std::vector<double>& w) {
   auto f = family("dissipative", {2, 1, 0.5, 0.25, 0.125, 0.0625}, [](double) { return 0.5; });
   for (std::size_t i = 0; i < f.sds.size(); ++i) {
-    f.sds[i].omega_0 = {w[i], 0.01 * w[i], 2, 1};
+    w4(f.sds[i]) = {w[i], 0.01 * w[i], 2, 1};
     f.sds[i].fits_converged = f.sds[i].lfo_seeds = 3;
   }
   return f;
@@ -257,11 +262,11 @@ TEST(ClaimsV4, OmegaRoughlyConstantIsABandOnEverySd) {
   EXPECT_NEAR(worst, std::log(1.52) - lnbar, 1e-12);
   // wide errors: inside the band but the intervals too wide to tell
   auto wide = with_omega({1.0, 1.05, 0.97, 1.02, 0.99, 1.03});
-  for (auto& sd : wide.sds) sd.omega_0.err = 0.1;
+  for (auto& sd : wide.sds) w4(sd).err = 0.1;
   EXPECT_EQ(claims::claim_omega(wide, kCriteriaV4).verdict, Verdict::inconclusive);
   // an S_d without omega_0: inconclusive, saying where
   auto none = with_omega({1.0, 1.05, 0.97, 1.02, 0.99, 1.03});
-  none.sds[3].omega_0 = {NAN, NAN, 0, 1};
+  w4(none.sds[3]) = {NAN, NAN, 0, 1};
   c = claims::claim_omega(none, kCriteriaV4);
   EXPECT_EQ(c.verdict, Verdict::inconclusive);
   EXPECT_NE(c.measured.find("no omega_0 at d = 0.25"), std::string::npos) << c.measured;
@@ -269,7 +274,7 @@ TEST(ClaimsV4, OmegaRoughlyConstantIsABandOnEverySd) {
   auto deeper = with_omega({1.0, 1.05, 0.97, 1.02, 0.99, 1.03});
   deeper.sds.push_back(deeper.sds.back());
   deeper.sds.back().d = 1.0 / 32;
-  deeper.sds.back().omega_0 = {3.0, 0.03, 2, 1};
+  w4(deeper.sds.back()) = {3.0, 0.03, 2, 1};
   EXPECT_EQ(claims::claim_omega(deeper, kCriteriaV4).verdict, Verdict::supported);
 }
 
@@ -520,8 +525,8 @@ TEST(ClaimsV4, OurTestOfTheFrequencysTheory) {
   // sqrt(g rho_g / m_s) within 5 % of omega_0 (2 % errors): supported; the spring a factor
   // sqrt(2) off: not supported
   for (auto& sd : f.sds) {
-    claims::add_frequency_theory({{1.04 * sd.omega_0.v, 0.02 * sd.omega_0.v},
-                                  {std::sqrt(2.0) * sd.omega_0.v, 0.01},
+    claims::add_frequency_theory({{1.04 * w4(sd).v, 0.02 * w4(sd).v},
+                                  {std::sqrt(2.0) * w4(sd).v, 0.01},
                                   4,
                                   "gas: phi below its maximum"},
                                  sd);

@@ -136,7 +136,7 @@ inline constexpr double kTheoryBound = kOmegaLevelBound;
 // joint fit, Sd::omega_0_joint) or, until LFO.h5 records it, the mean over converged per-seed
 // fits (Sd::omega_0). The single switch of its source.
 enum class Omega0Source { seed_means, joint_fit };
-inline constexpr Omega0Source kOmega0Source = Omega0Source::seed_means;
+inline constexpr Omega0Source kOmega0Source = Omega0Source::joint_fit;
 
 // T*(z) differences are compared only where both profiles have phi >= kPhiMinForT (above the
 // column T* is undefined and very noisy).

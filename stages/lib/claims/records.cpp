@@ -107,6 +107,9 @@ void add_lfo(const core::LfoRecord& r, Sd& sd) {
   sd.omega = r.omega;
   sd.psd = r.psd;
   sd.psd_err = r.psd_err;
+  // The joint fit's errors come from its Fisher information over every bin of every seed:
+  // asymptotic, so no finite degrees of freedom (docs/PHYSICS.md, the LFO section).
+  if (r.joint.converged) add_joint_omega(r.joint.omega_0, inf, sd);
 }
 
 void add_continuum(const core::ContinuumRecord& r, Sd& sd) {
@@ -162,6 +165,7 @@ Fit fit_of(const core::FitRecord& r) {
   f.small_d.max = r.small_d_max;
   f.small_d.C = r.small_d.C;
   f.small_d.beta = fit_value(r.small_d.beta, r.small_d.beta_err, r.small_d);
+  f.small_d.err_dof = r.small_d.beta_err_dof;  // NaN in a FIT.h5 that does not record it
   return f;
 }
 
