@@ -123,7 +123,7 @@ clean-results: ## [STUDY] remove results/ (or results/<STUDY>), naming each stud
 
 # check: a study file and its families' reference systems against the JSON Schemas of
 # docs/schema/ (each problem with the file, the key and the rule; exit 2 on any).
-check: ## [STUDY] a study and its references against docs/schema/ (no STUDY: all)
+check: $(DEPS_STAMP) ## [STUDY] a study and its references against docs/schema/ (no STUDY: all)
 	@python3 tools/check_study.py $(if $(filter command line,$(origin STUDY)),params/study/$(STUDY).json,$(wildcard params/study/*.json))
 
 # bench: collisions and events per second of simulate (box at phi 0.30 and 0.45; Leidenfrost
