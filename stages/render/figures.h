@@ -191,7 +191,7 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
           laws ? fam.fit.C.v * std::pow(sd.d, fam.fit.beta.v) : 0.0,
           claims::omega_0_v4(sd).v,  // the omega_0 the claims judge (docs/CLAIMS.md)
           claims::omega_0_v4(sd).err,
-          fam.fit.omega_mean.v,
+          claims::omega_mean_v4(fam.fit).v,  // the mean of the same omega_0
           laws ? fam.fit.omega_amp.v * std::pow(sd.d, fam.fit.omega_slope.v) : 0.0,
           small.ok ? small.C * std::pow(sd.d, small.beta.v) : 0.0,
           in_small ? 1.0 : 0.0,
@@ -218,7 +218,8 @@ inline Figure fig4_csv(const Study& s, const fs::path& dir) {
           s,
           "Fig. 4: LFO amplitude, frequency and damping per S_d (lfo: "
           "omega_0 of the joint oscillator fit over the S_d's seeds where it converged, "
-          "else the mean over converged per-seed fits; gamma of the per-seed fits), fits (fit): "
+          "else the mean over converged per-seed fits; omega_0_mean: FIT.h5's weighted mean of "
+          "the same omega_0; gamma of the per-seed fits), fits (fit): "
           "a_0 = C_half d^(1/2), a_0 = C d^beta, omega_0 = C_w d^slope, "
           "gamma = C_g d^slope_g (a fit's column 0 when not fitted, e.g. "
           "in a family of one diameter); "

@@ -172,8 +172,8 @@ inline std::string section_fig4(const Study& s, const Figure& f, const std::vect
              pm(sd.drift.v, sd.drift.err, 3)});
   o += t.str();
   Table ft({"family", "C (a_0 = C d^1/2)", "chi2/dof", "beta, all d", "chi2/dof", "beta, small d",
-            "chi2/dof", "mean omega_0", "chi2/dof", "omega_0 slope", "chi2/dof", "gamma slope",
-            "chi2/dof"});
+            "chi2/dof", "mean omega_0 (per-seed fits)", "chi2/dof", "mean omega_0 (joint fits)",
+            "chi2/dof", "omega_0 slope", "chi2/dof", "gamma slope", "chi2/dof"});
   // chi2/dof of a fit from its Birge ratio when it exceeds 1 ("<= 1" otherwise).
   const auto chi2 = [](const Value& v) {
     return v.err_scale > 1 ? fmt(v.err_scale * v.err_scale, 3) : std::string("<= 1");
@@ -189,6 +189,10 @@ inline std::string section_fig4(const Study& s, const Figure& f, const std::vect
             fam.fit.omega_ok ? pm(fam.fit.omega_mean.v, fam.fit.omega_mean.err)
                              : "n/a (" + fam.fit.omega_why + ")",
             fam.fit.omega_ok ? chi2(fam.fit.omega_mean) : "n/a",
+            std::isfinite(fam.fit.joint_omega_mean.v)
+                ? pm(fam.fit.joint_omega_mean.v, fam.fit.joint_omega_mean.err)
+                : "n/a",
+            std::isfinite(fam.fit.joint_omega_mean.v) ? chi2(fam.fit.joint_omega_mean) : "n/a",
             fam.fit.omega_ok ? pm(fam.fit.omega_slope.v, fam.fit.omega_slope.err, 3) : "n/a",
             fam.fit.omega_ok ? fmt(fam.fit.omega_slope_chi2_dof, 3) : "n/a",
             fam.fit.gamma_ok ? pm(fam.fit.gamma_slope.v, fam.fit.gamma_slope.err, 3)

@@ -427,3 +427,28 @@ TEST(Claims, OmegaConstantAndBetaNeedTheirIntervalInsideTheBand) {
 }
 
 }  // namespace
+
+namespace {
+
+// Version 4 judges the joint fits' omega_0 (criteria.h kOmega0Source); Fig. 4(b)'s mean and the
+// fit table read the family's mean of the same values from FIT.h5, with its Birge ratio and dof.
+TEST(Claims, TheFamilyMeanOfOmega0FollowsVersion4sSource) {
+  core::FitRecord r;
+  r.omega_mean = {0.9, 0.05};
+  r.omega_mean_chi2_dof = 1;
+  r.joint_omega_mean = {1.1, 0.02};
+  r.joint_omega_mean_chi2_dof = 4;
+  r.joint_omega_mean_err_dof = 7;
+  const auto f = claims::fit_of(r);
+  EXPECT_EQ(f.joint_omega_mean.v, 1.1);
+  EXPECT_EQ(f.joint_omega_mean.err, 0.02);
+  EXPECT_EQ(f.joint_omega_mean.dof, 7);
+  EXPECT_EQ(f.joint_omega_mean.err_scale, 2);  // sqrt(chi2/dof)
+  const auto& v4 = claims::omega_mean_v4(f);
+  if (claims::kOmega0Source == claims::Omega0Source::joint_fit)
+    EXPECT_EQ(&v4, &f.joint_omega_mean);
+  else
+    EXPECT_EQ(&v4, &f.omega_mean);
+}
+
+}  // namespace

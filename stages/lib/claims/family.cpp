@@ -185,6 +185,10 @@ const Value& omega_0_v4(const Sd& sd) {
   return kOmega0Source == Omega0Source::joint_fit ? sd.omega_0_joint : sd.omega_0;
 }
 
+const Value& omega_mean_v4(const Fit& fit) {
+  return kOmega0Source == Omega0Source::joint_fit ? fit.joint_omega_mean : fit.omega_mean;
+}
+
 const char* omega_0_v4_source() {
   return kOmega0Source == Omega0Source::joint_fit
              ? "the joint oscillator fit over the S_d's seeds"

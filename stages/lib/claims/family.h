@@ -96,6 +96,8 @@ Family within(const Family& f, double d_min, double d_max);
 // (kOmega0Source), and its name for the report.
 const Value& omega_0_v4(const Sd& sd);
 const char* omega_0_v4_source();
+// The family's mean omega_0 from the same source as omega_0_v4.
+const Value& omega_mean_v4(const Fit& fit);
 
 // "r_w = r_d at every d (d = 2: r = 0.4899, r_w = 0.4899)": the floor's restitution against the
 // pairs', at the family's largest d (where the floor's free volume, ~ d, matters most).

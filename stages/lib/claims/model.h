@@ -98,6 +98,9 @@ struct Fit {  // FIT.h5 of a family
   bool power_laws_ok = true;
   std::string power_laws_why;
   Value C_half, C, beta, omega_mean, omega_amp, omega_slope;
+  // The weighted mean over the S_d of the joint fits' omega_0 (FIT.h5 joint_omega_mean); its
+  // dof from the joint fits' errors (joint_omega_mean_err_dof), NaN where FIT.h5 lacks it.
+  Value joint_omega_mean;
   Value gamma_amp, gamma_slope;  // gamma = C d^slope (when gamma_ok)
   bool gamma_ok = false;
   std::string gamma_why;

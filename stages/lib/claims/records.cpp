@@ -148,6 +148,9 @@ Fit fit_of(const core::FitRecord& r) {
   const double n = static_cast<double>(r.d.size());
   f.omega_mean = {r.omega_mean.value, r.omega_mean.err, n - 1,
                   analysis::birge_ratio(r.omega_mean_chi2_dof)};
+  f.joint_omega_mean = {r.joint_omega_mean.value, r.joint_omega_mean.err,
+                        r.joint_omega_mean_err_dof,
+                        analysis::birge_ratio(r.joint_omega_mean_chi2_dof)};
   f.omega_amp = fit_value(r.omega.C, r.omega.C_err, r.omega);
   f.omega_slope = fit_value(r.omega.beta, r.omega.beta_err, r.omega);
   f.omega_ok = r.omega_ok;
