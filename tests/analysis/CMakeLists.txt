@@ -28,3 +28,9 @@ set_tests_properties(analysis_drive PROPERTIES TIMEOUT 120)
 # cost table, the committed paper report's total, bad input.
 add_test(NAME analysis_timings COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/timings_check.py)
 set_tests_properties(analysis_timings PROPERTIES TIMEOUT 60)
+# tools/analysis/beyond.py (the d -> 0 limit and what sets it, report/beyond/): Welch-Satterthwaite
+# dof and the two one-sided tests by hand, the successive distance by hand and against the claims
+# library's numbers in report/REPORT.md, the rate and the limit of synthetic X_0 + C d^p with their
+# coverage, the whole tool on a fake study (verdicts, figures, --redraw, partial data), bad input.
+add_test(NAME analysis_beyond COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/beyond_check.py)
+set_tests_properties(analysis_beyond PROPERTIES TIMEOUT 180)
