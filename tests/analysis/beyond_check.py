@@ -355,6 +355,9 @@ with tempfile.TemporaryDirectory() as tmp:
     p = run(*args, "--out", os.path.join(tmp, "o4"))
     check(p.returncode == 2 and "fig3.csv: line 5, column d" in p.stderr and not os.path.exists(os.path.join(tmp, "o4")),
           f"a malformed CSV: exit 2 naming the file, line and column ({p.stderr.strip()})")
+    p = run("--study", os.path.join(tmp, "nostudy"), "--paper", pap, "--extended", ext, "--out", os.path.join(tmp, "o5"))
+    check(p.returncode == 2 and "nostudy: missing folder" in p.stderr and not os.path.exists(os.path.join(tmp, "o5")),
+          "a missing study folder: exit 2 naming it, nothing written")
     p = run("--redraw", os.path.join(tmp, "nosuch"))
     check(p.returncode == 2 and "redraw.json: missing" in p.stderr, "--redraw of a folder without redraw.json: exit 2")
 

@@ -190,6 +190,11 @@ def sd_counts(folder):
     return seeds, converged, md if seeds else None
 
 
+def lookup(table, name, d):
+    """table[(name, d)] with d as the REPORT.md prints it (to 4 significant digits or more)."""
+    return next((v for (n, x), v in table.items() if n == name and abs(x - d) <= 5e-4 * d), None)
+
+
 def render_line(comments):
     return next((c for c in comments if c.startswith("render ")), "render unknown")
 
@@ -230,11 +235,11 @@ def committed_family(folder, name):
         if len(r4) != 1 or len(r2) < 2:
             die(f"{p4 if len(r4) != 1 else p2}: no rows of family {k} ({name}) at d = {d:g}")
         r4 = r4[0]
-        n = seeds.get((name, d))
+        n = lookup(seeds, name, d)
         dof = n - 1 if n else NAN
         # omega_0's dof: the joint fit's error is asymptotic (Fisher information: infinite, as
         # claims::add_lfo); a mean over converged per-seed fits has converged - 1
-        odof = INF if joint else (converged.get((name, d), n) or 0) - 1 if n else NAN
+        odof = INF if joint else (lookup(converged, name, d) or n or 0) - 1 if n else NAN
         z = [r["z"] for r in r2]
         sds.append({
             "d": d, "seeds": n, "dof": dof, "N_per_area": r3["N_per_area"],

@@ -233,6 +233,10 @@ def collect_tests(item1_fams, res1, res2, r3, r4):
     return t
 
 
+ID_LABEL = {"profiles": "the profiles phi(z) and T*(z)", "I_d_over_d": "I_d/d", "T_tot": "T*_tot",
+            "a0_sqrt_d": "a_0 / d^(1/2)", "omega_0": "omega_0", "R_u": "R_u", "R_c": "R_c", "E": "E"}
+
+
 def found_paragraph(tests, res1, item1_fams, r3, r4):
     """'What it found', generated from the verdicts."""
     c = tests.counted()
@@ -245,7 +249,7 @@ def found_paragraph(tests, res1, item1_fams, r3, r4):
             parts = []
             for v, word in ((SUPPORTED, "holds for"), (NOT_SUPPORTED, "fails for"),
                             (INCONCLUSIVE, "is undecided for")):
-                q = [r["id"].split(".", 1)[1] for r in rows if r["verdict"] == v]
+                q = [ID_LABEL.get(r["id"].split(".", 1)[1], r["id"]) for r in rows if r["verdict"] == v]
                 if q:
                     parts.append(f"{word} {', '.join(q)}")
             out.append(f"({item}) {fam}: {what}: {'; '.join(parts)}.")
