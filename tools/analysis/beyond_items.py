@@ -18,6 +18,7 @@ from beyond_stats import NAN, INF, Value, INCONCLUSIVE, SUPPORTED, NOT_SUPPORTED
 import beyond_runs as br
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
 # ---- the pre-registered design and bands (docs/CLAIMS.md, "The d -> 0 limit and what sets it") ----
 SMALL_D = 0.5  # version 4's range "for small d": pairs with both d <= 1/2
 RATE_BAND = (0.25, 0.75)  # p about 1/2
@@ -292,12 +293,12 @@ def neighbour_pairs(fam, key, profile):
     return out
 
 
-def rate_of(pairs, profile, what="resolved pair(s) with both d <= 1/2"):
+def rate_of(pairs, profile):
     """The rate p of a weighted log-log fit over the pairs marked in_fit."""
     used = [p for p in pairs if p["in_fit"]]
     r = {"pairs": pairs, "used": used, "fit": None, "p": Value(NAN), "sign_change": False, "why": ""}
     if len(used) < 2:
-        r["why"] = f"{len(used)} {what}: no rate"
+        r["why"] = f"{len(used)} resolved pair(s) with both d <= 1/2: no rate"
         return r
     lf = bs.LogFit([p["d"] for p in used], [p["value"].v for p in used],
                    [p["value"].err for p in used], [p["value"].dof for p in used])
