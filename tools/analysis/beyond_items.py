@@ -251,6 +251,8 @@ def committed_family(folder, name):
             "a_0": Value(r4["a_0"], r4["a_0_err"], dof),
             "a0_sqrt_d": Value(r4["a_0"] / math.sqrt(d), r4["a_0_err"] / math.sqrt(d), dof),
             "omega_0": Value(r4["omega_0"], r4["omega_0_err"], odof if odof >= 1 else NAN)})
+    if not sds:
+        return None, f"{p3} has no rows of family {k} ({name})"
     return {"name": name, "folder": folder, "render": render_line(c3), "names_source": names_src,
             "seeds_source": seeds_src,
             "omega_source": "the joint oscillator fit over the S_d's seeds (dof infinite)" if joint

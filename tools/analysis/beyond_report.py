@@ -1,7 +1,9 @@
 """The report of tools/analysis/beyond.py: each figure's CSVs and gnuplot legend (drawn by
 beyond_figures.py) and REPORT.md, from the results of beyond_items.py.
 
-  import beyond_report as rep; figs = rep.write_figures(out, rep.figure_tables(...), comments)
+  import beyond_report as rep
+  made = rep.write_figures(out, [rep.fig_limits(fams, res1), ...], comments)
+  text = rep.report(args, item1_fams, res1, res2, vib, th, r3, r4, made)
 """
 import math
 import os
@@ -14,6 +16,7 @@ import beyond_stats as bs
 from beyond_stats import NAN, Value, INCONCLUSIVE, SUPPORTED, NOT_SUPPORTED
 from beyond_items import (ALPHA_BAND, BASES, BASE_D, EXPONENT_BAND, FLOOR_PREDICTION, FLOOR_RATIOS,
                           LABEL, QUANTITIES, RATE_BAND, ROOT, SMALL_D, close, fd, fmt, interval, pm)
+
 
 # ---- figures: their CSVs and legends ----------------------------------------------------------
 
@@ -163,6 +166,7 @@ def write_figures(out, figs, comments):
         made.append(fig)
     bf.write_redraw(folder, made)
     return made
+
 
 
 # ---- the report ---------------------------------------------------------------------------------
