@@ -4,12 +4,14 @@
 #include <cstddef>
 #include <cstring>
 #include <iterator>
+#include <numbers>
 #include <stdexcept>
 #include <type_traits>
 
 #include "core/geometry.h"
 #include "core/number_text.h"
 #include "core/profile_sampler.h"
+#include "core/rng.h"
 
 namespace core {
 
@@ -40,9 +42,14 @@ GridConfig grid_config(const EngineConfig& c, int n_particles) {
 Engine::Engine(const EngineConfig& config, const std::vector<Particle>& particles) : cfg_(config) {
   const int N = static_cast<int>(particles.size());
   sigma2_ = cfg_.d * cfg_.d;
-  if (cfg_.has_floor)
+  if (cfg_.has_floor && cfg_.floor_kind == FloorKind::thermal) {
+    if (!(cfg_.floor_T > 0) || cfg_.floor_A != 0 || cfg_.floor_omega != 0)
+      throw std::invalid_argument("engine: a thermal floor needs floor_T > 0 and no drive");
+    floor_ = Floor::at_rest(cfg_.d / 2, cfg_.g);
+  } else if (cfg_.has_floor) {
     floor_ = Floor(cfg_.floor_A, cfg_.floor_omega, cfg_.floor_phase, cfg_.d / 2, cfg_.g,
                    cfg_.flat_floor);
+  }
   if (cfg_.pairs) grid_ = CellGrid(grid_config(cfg_, N));
   grid_.reset_slots(N);
   cand_.slot.resize(static_cast<std::size_t>(27 * grid_.capacity() + 64));
@@ -493,7 +500,12 @@ void Engine::process(int k) {
       process_cell(k);
       return;
     case EventKind::floor:
-      process_floor(k);
+      // One branch per floor event on a constant of the run (always predicted); the
+      // vibrating floor's path is its own function, unchanged.
+      if (cfg_.floor_kind == FloorKind::thermal)
+        process_thermal_floor(k);
+      else
+        process_floor(k);
       return;
     case EventKind::none:
       throw std::logic_error("engine: a particle without event reached the top of the queue");
@@ -578,6 +590,30 @@ void Engine::process_floor(int k) {
   ++s_[k].counter;
   ++counts_.floor;
   if (elastic && cfg_.r_wall < 1) ++counts_.elastic_tc;
+  if (validate_) check_slot(k);
+  predict(k);
+}
+
+// The thermal floor: full accommodation. The particle leaves with a velocity drawn from the
+// flux-weighted Maxwellian of T_w, m^2 v_z exp(-m v^2 / 2kT) / (2 pi (kT)^2) for v_z > 0:
+// v_x, v_y normal with variance T_w (Box-Muller) and v_z Rayleigh of scale sqrt(T_w), whatever
+// it arrived with (r_wall plays no part). The draw is keyed by (seed, id, counter before the
+// contact): see the comment at the top of engine.h. The floor's work is the whole change of the
+// kinetic energy, all three components.
+void Engine::process_thermal_floor(int k) {
+  advance(k, now_);
+  KeyedRng rng(cfg_.seed, RngStream::floor, static_cast<std::uint64_t>(id_[k]), s_[k].counter);
+  const double sd = std::sqrt(cfg_.floor_T);
+  const double rho = sd * std::sqrt(-2 * std::log(rng.uniform()));
+  const double phi = 2 * std::numbers::pi * rng.uniform();
+  const double vx = rho * std::cos(phi), vy = rho * std::sin(phi);
+  const double vz = sd * std::sqrt(-2 * std::log(rng.uniform()));
+  const double before = s_[k].vx * s_[k].vx + s_[k].vy * s_[k].vy + s_[k].vz * s_[k].vz;
+  floor_work_.add(0.5 * cfg_.mass * (vx * vx + vy * vy + vz * vz - before));
+  s_[k].vx = vx, s_[k].vy = vy, s_[k].vz = vz;
+  if (cfg_.t_c > 0) t_last_[k] = now_;  // a collision like any other for the TC model
+  ++s_[k].counter;
+  ++counts_.floor;
   if (validate_) check_slot(k);
   predict(k);
 }

@@ -1,8 +1,15 @@
 // The event-driven engine for smooth inelastic hard spheres (docs/PHYSICS.md section 3).
 //
 // Composed per scene from the parts it uses: gravity (parabolic flight along -z), periodic x and
-// y (and z in the box), the exact sinusoidal floor, pair collisions through a cell grid, the TC
-// model. Lazy updates: each particle keeps the time of its stored state.
+// y (and z in the box), a floor (the exact sinusoidal floor, or the thermal floor: a plane at
+// rest that re-emits every particle touching it from the wall Maxwellian of T_w), pair
+// collisions through a cell grid, the TC model. Lazy updates: each particle keeps the time of
+// its stored state.
+//
+// The thermal floor's random numbers are keyed, not streamed (core::KeyedRng): a re-emission
+// draws from (seed, particle id, the particle's collision counter before it), all of which the
+// state holds, so a resumed run draws what the uninterrupted one did, with no generator state in
+// a checkpoint, and the order in which events are processed does not matter.
 //
 // Events. Each particle keeps its next cell crossing, its next floor contact and the two
 // earliest pair collisions found with its candidates; the earliest of these is its key in an
@@ -47,8 +54,11 @@ struct EngineConfig {
   bool periodic_z = false;
   bool pairs = true;  // pair collisions (off in the ball scene)
   bool has_floor = false;
-  double floor_A = 0, floor_omega = 0, floor_phase = 0;
+  FloorKind floor_kind = FloorKind::vibrating;
+  double floor_A = 0, floor_omega = 0, floor_phase = 0;  // vibrating
   bool flat_floor = false;  // Floor's flat approximation (the speed-error study)
+  double floor_T = 0;       // thermal: the wall temperature T_w = kT/m [g d_1]
+  std::uint64_t seed = 0;   // thermal: the run's seed, the key of its re-emissions
   double z_top = 0;         // top of the cell grid (leidenfrost); cells above are open-ended
 };
 
@@ -175,6 +185,7 @@ class Engine {
   void process_pair(int k);
   void process_cell(int k);
   void process_floor(int k);
+  void process_thermal_floor(int k);
   void advance(int k, double t);
   void predict(int k);                                  // everything anew (after a velocity change)
   void predict_crossing(int k);                         // t_cell_, axis_, side_

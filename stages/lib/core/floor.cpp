@@ -6,6 +6,10 @@
 
 namespace core {
 
+const char* floor_kind_name(FloorKind kind) {
+  return kind == FloorKind::thermal ? "thermal" : "vibrating";
+}
+
 Floor::Floor(double A, double omega, double phase, double radius, double g, bool flat)
     : A_(A), omega_(omega), phase_(phase), radius_(radius), g_(g), flat_(flat) {
   bound_ = g_ + A_ * omega_ * omega_;

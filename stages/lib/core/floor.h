@@ -1,9 +1,20 @@
-// The vibrating floor z_w(t) = A sin(omega t + phase): its exact contact search and its
-// collision rule.
+// The floors of the engine. The vibrating floor z_w(t) = A sin(omega t + phase): its exact
+// contact search and its collision rule (this class). The thermal floor: a plane at rest at
+// z = 0 whose contact search is this class's with A = 0 and `flat` (flat_contact_time: the
+// closed-form root of a parabola on a plane at rest), and whose collision rule is the engine's
+// re-emission from the wall Maxwellian of temperature T_w (Engine::process_thermal_floor;
+// docs/PHYSICS.md section 3).
 #pragma once
+#include <cstdint>
+
 #include "core/geometry.h"
 
 namespace core {
+
+// vibrating: the sinusoidal floor and its restitution r_wall; thermal: the plane at rest that
+// re-emits every particle touching it with a velocity of the wall Maxwellian at T_w.
+enum class FloorKind : std::uint8_t { vibrating, thermal };
+const char* floor_kind_name(FloorKind kind);
 
 class Floor {
  public:
@@ -11,6 +22,9 @@ class Floor {
   // flat: the cheap approximation of the speed-error study: contacts with a plane fixed
   // at z = 0 that gives particles the exact floor's velocity (see contact_time and Engine).
   Floor(double A, double omega, double phase, double radius, double g, bool flat = false);
+  // The plane at rest at z = 0 (the thermal floor's contact search): no drive, the flat
+  // search, surface() = z() = v() = 0.
+  static Floor at_rest(double radius, double g) { return Floor(0, 0, 0, radius, g, true); }
 
   // Re-bases local time: t_local = 0 is global time t_epoch. The phase is reduced modulo
   // 2 pi in long double, so z_w keeps full precision in long runs (t ~ 1e5, omega ~ 170).

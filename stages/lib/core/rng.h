@@ -1,6 +1,7 @@
 // Fully specified random numbers (std:: distributions differ between standard libraries):
 // xoshiro256** (Blackman & Vigna) seeded through splitmix64 from (seed, stream), uniform doubles
-// from the top 53 bits, normals by the Box-Muller transform.
+// from the top 53 bits, normals by the Box-Muller transform. Beside it KeyedRng, a counter-based
+// generator: its numbers are a function of a key alone (no state to checkpoint).
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -17,7 +18,19 @@ inline std::uint64_t splitmix64(std::uint64_t& s) {
 
 // Independent named streams of one seed: the placement and the velocities draw from their own,
 // the parametric bootstrap of the LFO's resonance test (analysis/joint_oscillator.h) from its.
-enum class RngStream : std::uint64_t { placement = 1, velocities = 2, bootstrap = 3, test = 99 };
+// The thermal floor's re-emissions draw from theirs (KeyedRng).
+enum class RngStream : std::uint64_t {
+  placement = 1,
+  velocities = 2,
+  bootstrap = 3,
+  floor = 4,
+  test = 99
+};
+
+// Uniform in (0, 1) from the top 53 bits of x: never 0, so log() is safe.
+inline double uniform_of(std::uint64_t x) {
+  return (static_cast<double>(x >> 11) + 0.5) * 0x1.0p-53;
+}
 
 class Rng {
  public:
@@ -37,7 +50,7 @@ class Rng {
     return result;
   }
   // Uniform in (0, 1): never 0, so log() is safe.
-  double uniform() { return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53; }
+  double uniform() { return uniform_of(next()); }
   double normal() {
     if (has_spare_) {
       has_spare_ = false;
@@ -55,6 +68,29 @@ class Rng {
   std::uint64_t s_[4];
   double spare_ = 0;
   bool has_spare_ = false;
+};
+
+// A few random numbers as a function of (seed, stream, a, b) alone, with no state carried from
+// one call to the next: the key is mixed by splitmix64's finaliser, one round per part, into
+// the start of a splitmix64 sequence. Two keys that differ in any part start at unrelated points
+// of the 2^64 cycle, so their short sequences do not overlap (but by a chance of ~n/2^64). Used
+// where a stream of draws would be state a checkpoint had to carry: a draw keyed by what the
+// state already holds (a particle's id and collision counter) is the same in a resumed run.
+class KeyedRng {
+ public:
+  KeyedRng(std::uint64_t seed, RngStream stream, std::uint64_t a, std::uint64_t b) {
+    s_ = mix(mix(mix(seed ^ (static_cast<std::uint64_t>(stream) * 0xD1B54A32D192ED03ULL)) ^ a) ^
+             b);
+  }
+  std::uint64_t next() { return splitmix64(s_); }
+  double uniform() { return uniform_of(next()); }
+
+ private:
+  static std::uint64_t mix(std::uint64_t z) {
+    std::uint64_t s = z;
+    return splitmix64(s);
+  }
+  std::uint64_t s_;
 };
 
 }  // namespace core

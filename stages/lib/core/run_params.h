@@ -5,17 +5,23 @@
 #include <cstdint>
 #include <string>
 
+#include "core/floor.h"
+
 namespace core {
 
 enum class Scene { leidenfrost, box, ball };
 
 const char* scene_name(Scene scene);
 
+// The floor of the leidenfrost and ball scenes: vibrating (A, omega, phase, model) or thermal
+// (T; at rest at z = 0, A = omega = phase = 0).
 struct FloorParams {
   double A = 0;       // amplitude [d_1]; 0 is a static floor
   double omega = 0;   // angular frequency [sqrt(g/d_1)]
   double phase = 0;   // z_w(t) = A sin(omega t + phase)
   bool flat = false;  // "model": "flat" approximation instead of "exact" (core/floor.h)
+  FloorKind kind = FloorKind::vibrating;
+  double T = 0;  // thermal: the wall temperature T_w = kT/m [g d_1]
 };
 
 struct SystemParams {

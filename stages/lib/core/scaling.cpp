@@ -32,16 +32,26 @@ ScaledSystem scale_system(const Reference& ref, double d, double base_override) 
                                   number_text(s.eps_wall) + "; it must be below 1");
   s.r = std::sqrt(1 - s.eps);
   s.r_wall = std::sqrt(1 - s.eps_wall);
-  s.A = ref.A * d;
-  if (s.A >= d)
-    throw ParameterError("A", "A_d = " + number_text(s.A) + " must be below d = " + number_text(d));
-  s.omega = ref.omega / std::sqrt(d);
+  s.floor = ref.floor;
+  if (ref.floor == FloorKind::thermal) {
+    // No drive: whatever A and omega a Reference holds (its defaults) stay out of S_d.
+    if (!(ref.T_floor > 0) || !std::isfinite(ref.T_floor))
+      throw ParameterError("T_floor", "T_floor = " + number_text(ref.T_floor) +
+                                          " is not allowed: it must be in (0, inf)");
+    s.T_floor = ref.T_floor;  // d-invariant by design: T_w / T*_0 is the same in every S_d
+  } else {
+    s.A = ref.A * d;
+    if (s.A >= d)
+      throw ParameterError("A",
+                           "A_d = " + number_text(s.A) + " must be below d = " + number_text(d));
+    s.omega = ref.omega / std::sqrt(d);
+  }
   s.t_c = ref.t_c * d;
   s.u_b = s.A * s.omega;
   s.S_f = s.A * s.A * s.omega * s.omega / (s.g * d);
   s.Gamma = s.A * s.omega * s.omega / s.g;
   s.N_per_area = static_cast<double>(s.N) / (s.l * s.l);
-  s.period = 2 * std::numbers::pi / s.omega;
+  s.period = s.omega > 0 ? 2 * std::numbers::pi / s.omega : 0;
   s.mass = d * d * d;
   return s;
 }

@@ -44,6 +44,9 @@ EngineConfig engine_config(const RunParams& p) {
     case Scene::ball:
       c.box = {s.l, s.l, 0};
       c.has_floor = true;
+      c.floor_kind = s.floor.kind;
+      c.floor_T = s.floor.T;
+      c.seed = p.run.seed;
       c.floor_A = s.floor.A;
       c.floor_omega = s.floor.omega;
       c.floor_phase = s.floor.phase;

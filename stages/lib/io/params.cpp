@@ -15,6 +15,18 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const std::vector<std::string> kScenes = {"leidenfrost", "box", "ball"};
+const std::vector<std::string> kFloorKinds = {"vibrating", "thermal"};
+
+core::FloorKind floor_kind_from(const std::string& s) {
+  return s == "thermal" ? core::FloorKind::thermal : core::FloorKind::vibrating;
+}
+
+// The keys of a vibrating floor that a thermal one must not give (it has no drive).
+void reject_drive(const JsonObject& o, std::initializer_list<const char*> keys) {
+  for (const char* key : keys)
+    if (o.has(key))
+      o.fail(key, "is not used by the thermal floor (\"floor\": \"thermal\" has no drive): remove it");
+}
 
 // The keys of each file (json_reader.h: every unknown key is named before a value is read).
 const Keys& settings_keys(bool with_seed) {
@@ -26,9 +38,10 @@ const Keys& settings_keys(bool with_seed) {
 }
 
 const Keys& reference_keys() {
-  static const Keys k = {{"family", {}}, {"d", {}}, {"l", {}},      {"A", {}},
-                         {"omega", {}},  {"r", {}}, {"r_wall", {}}, {"F", {}},
-                         {"t_c", {}},    {"g", {}}, {"z_top", {}}};
+  static const Keys k = {{"family", {}}, {"d", {}},     {"l", {}},      {"floor", {}},
+                         {"A", {}},      {"omega", {}}, {"T_floor", {}}, {"r", {}},
+                         {"r_wall", {}}, {"F", {}},     {"t_c", {}},     {"g", {}},
+                         {"z_top", {}}};
   return k;
 }
 
@@ -57,7 +70,8 @@ const Keys& study_keys() {
 
 // Every scene's keys (finish() names those of another scene as not used).
 const Keys& run_file_keys() {
-  static const Keys floor = {{"A", {}}, {"omega", {}}, {"phase", {}}, {"model", {}}};
+  static const Keys floor = {{"kind", {}},  {"T", {}},     {"A", {}},
+                             {"omega", {}}, {"phase", {}}, {"model", {}}};
   static const Keys k = {{"scene", {}},
                          {"system",
                           {{"d", {}},
@@ -80,6 +94,34 @@ core::Scene scene_from(const std::string& s) {
   if (s == "box") return core::Scene::box;
   if (s == "ball") return core::Scene::ball;
   return core::Scene::leidenfrost;
+}
+
+// RUN.json's system.floor: vibrating (A, omega, phase, optional model) or, with kind
+// "thermal", T alone.
+core::FloorParams read_floor(const JsonObject& fl) {
+  core::FloorParams f;
+  if (fl.has("kind")) f.kind = floor_kind_from(fl.string("kind", kFloorKinds));
+  if (f.kind == core::FloorKind::thermal) {
+    reject_drive(fl, {"A", "omega", "phase", "model"});
+    f.T = fl.number("T", Range::positive());
+  } else {
+    if (fl.has("T"))
+      fl.fail("T", "is the thermal floor's temperature: give it with \"kind\": \"thermal\"");
+    f.A = fl.number("A", Range::non_negative());
+    f.omega = fl.number("omega", Range::non_negative());
+    f.phase = fl.number("phase", Range{-kInf, kInf, true, true});
+    if (fl.has("model")) f.flat = fl.string("model", {"exact", "flat"}) == "flat";
+  }
+  fl.finish();
+  return f;
+}
+
+nlohmann::json floor_json(const core::FloorParams& f) {
+  if (f.kind == core::FloorKind::thermal)
+    return {{"kind", core::floor_kind_name(f.kind)}, {"T", f.T}};
+  nlohmann::json j = {{"A", f.A}, {"omega", f.omega}, {"phase", f.phase}};
+  if (f.flat) j["model"] = "flat";  // "exact" is the default
+  return j;
 }
 
 // The durations and sampling intervals shared by studies and RUN.json.
@@ -156,8 +198,18 @@ core::Reference parse_reference(const nlohmann::json& j, const std::string& file
   ref.family = o.string("family");
   if (o.number("d", Range{1, 1, false, false}) != 1) o.fail("d", "must be 1");
   ref.l = o.number("l", Range::positive());
-  ref.A = o.number("A", Range::non_negative());
-  ref.omega = o.number("omega", Range::non_negative());
+  if (o.has("floor")) ref.floor = floor_kind_from(o.string("floor", kFloorKinds));
+  if (ref.floor == core::FloorKind::thermal) {
+    reject_drive(o, {"A", "omega"});
+    ref.A = ref.omega = 0;  // not the vibrating floor's defaults: the floor has no drive
+    ref.T_floor = o.number("T_floor", Range::positive());
+  } else {
+    if (o.has("T_floor"))
+      o.fail("T_floor", "is the thermal floor's temperature: give it with \"floor\": \"thermal\" "
+                        "(a vibrating floor has A and omega)");
+    ref.A = o.number("A", Range::non_negative());
+    ref.omega = o.number("omega", Range::non_negative());
+  }
   ref.r = o.number("r", Range::unit_open_closed());
   ref.r_wall = o.has("r_wall") ? o.number("r_wall", Range::unit_open_closed()) : ref.r;
   ref.F = o.number("F", Range::positive());
@@ -175,10 +227,19 @@ core::Reference read_reference(const std::string& file) try {
   rethrow_for_kind(e, file, FileKind::reference_json);
 }
 
+// A vibrating floor's reference is written as before the thermal floor existed (no "floor"
+// key), so that its RUN.json files, and so its runs, stay as they were.
 nlohmann::json to_json(const core::Reference& ref) {
-  return {{"family", ref.family}, {"d", 1.0},   {"l", ref.l},           {"A", ref.A},
-          {"omega", ref.omega},   {"r", ref.r}, {"r_wall", ref.r_wall}, {"F", ref.F},
-          {"t_c", ref.t_c},       {"g", ref.g}, {"z_top", ref.z_top}};
+  nlohmann::json j = {{"family", ref.family}, {"d", 1.0},   {"l", ref.l},           {"A", ref.A},
+                      {"omega", ref.omega},   {"r", ref.r}, {"r_wall", ref.r_wall}, {"F", ref.F},
+                      {"t_c", ref.t_c},       {"g", ref.g}, {"z_top", ref.z_top}};
+  if (ref.floor == core::FloorKind::thermal) {
+    j.erase("A");
+    j.erase("omega");
+    j["floor"] = core::floor_kind_name(ref.floor);
+    j["T_floor"] = ref.T_floor;
+  }
+  return j;
 }
 
 Study read_study(const std::string& file) try {
@@ -268,12 +329,7 @@ RunFile parse_run_json(const nlohmann::json& j, const std::string& file) {
     s.L = sys.number("L", Range::positive());
   } else {
     s.l = sys.number("l", Range::positive());
-    const auto fl = sys.object("floor");
-    s.floor.A = fl.number("A", Range::non_negative());
-    s.floor.omega = fl.number("omega", Range::non_negative());
-    s.floor.phase = fl.number("phase", Range{-kInf, kInf, true, true});
-    if (fl.has("model")) s.floor.flat = fl.string("model", {"exact", "flat"}) == "flat";
-    fl.finish();
+    s.floor = read_floor(sys.object("floor"));
   }
   sys.finish();
   p.run = read_settings(o.object("run"), true);
@@ -342,8 +398,7 @@ nlohmann::json to_json(const RunFile& run) {
     sys["L"] = s.L;
   } else {
     sys["l"] = s.l;
-    sys["floor"] = {{"A", s.floor.A}, {"omega", s.floor.omega}, {"phase", s.floor.phase}};
-    if (s.floor.flat) sys["floor"]["model"] = "flat";  // "exact" is the default
+    sys["floor"] = floor_json(s.floor);
   }
   nlohmann::json j = {{"scene", core::scene_name(p.scene)},
                       {"system", sys},
@@ -357,7 +412,7 @@ nlohmann::json to_json(const RunFile& run) {
 namespace {
 
 nlohmann::json derived_json(const core::ScaledSystem& s) {
-  return {{"d", s.d},
+  nlohmann::json j = {{"d", s.d},
           {"N", s.N},
           {"l", s.l},
           {"F", s.F},
@@ -374,6 +429,11 @@ nlohmann::json derived_json(const core::ScaledSystem& s) {
           {"N_per_area", s.N_per_area},
           {"period", s.period},
           {"mass", s.mass}};
+  if (s.floor == core::FloorKind::thermal) {  // a vibrating family's derived numbers as before
+    j["floor"] = core::floor_kind_name(s.floor);
+    j["T_floor"] = s.T_floor;
+  }
+  return j;
 }
 
 }  // namespace
@@ -385,6 +445,8 @@ RunFile scaled_run_file(const core::Reference& ref, const core::ScaledSystem& s,
   auto& p = run.params;
   p.scene = core::Scene::leidenfrost;
   p.system = {s.d, s.N, s.r, s.r_wall, s.t_c, s.g, s.l, 0, {s.A, s.omega, 0.0}};
+  p.system.floor.kind = s.floor;
+  p.system.floor.T = s.T_floor;
   settings.z_top = ref.z_top;
   p.run = settings;
   run.provenance = {{"family", ref.family},
@@ -425,8 +487,13 @@ std::vector<Departure> scaling_departures(const RunFile& run, const std::string&
   compare("system.t_c", y.t_c, s.t_c);
   compare("system.g", y.g, s.g);
   compare("system.l", y.l, s.l);
+  if (y.floor.kind != s.floor)
+    out.push_back({"system.floor.kind", core::floor_kind_name(y.floor.kind),
+                   core::floor_kind_name(s.floor)});
   compare("system.floor.A", y.floor.A, s.A);
   compare("system.floor.omega", y.floor.omega, s.omega);
+  if (s.floor == core::FloorKind::thermal || y.floor.kind == core::FloorKind::thermal)
+    compare("system.floor.T", y.floor.T, s.T_floor);
   compare("run.z_top", p.run.z_top, ref.z_top);
   return out;
 }
