@@ -79,8 +79,7 @@ class Rng {
 class KeyedRng {
  public:
   KeyedRng(std::uint64_t seed, RngStream stream, std::uint64_t a, std::uint64_t b) {
-    s_ = mix(mix(mix(seed ^ (static_cast<std::uint64_t>(stream) * 0xD1B54A32D192ED03ULL)) ^ a) ^
-             b);
+    s_ = mix(mix(mix(seed ^ (static_cast<std::uint64_t>(stream) * 0xD1B54A32D192ED03ULL)) ^ a) ^ b);
   }
   std::uint64_t next() { return splitmix64(s_); }
   double uniform() { return uniform_of(next()); }

@@ -51,7 +51,7 @@ struct ScaledSystem {
   double T_floor = 0;  // thermal: T_w, the same for every d
   double A = 0;        // A_d = A_1 d (0 with a thermal floor, as are omega, u_b, S_f, Gamma)
   double omega = 0;    // omega_d = omega_1 d^(-1/2)
-  double t_c = 0;    // t_c,d = t_c,1 d
+  double t_c = 0;      // t_c,d = t_c,1 d
   double g = 1;
   double u_b = 0;         // A omega
   double S_f = 0;         // A^2 omega^2 / (g d), invariant

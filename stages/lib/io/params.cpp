@@ -25,7 +25,8 @@ core::FloorKind floor_kind_from(const std::string& s) {
 void reject_drive(const JsonObject& o, std::initializer_list<const char*> keys) {
   for (const char* key : keys)
     if (o.has(key))
-      o.fail(key, "is not used by the thermal floor (\"floor\": \"thermal\" has no drive): remove it");
+      o.fail(key,
+             "is not used by the thermal floor (\"floor\": \"thermal\" has no drive): remove it");
 }
 
 // The keys of each file (json_reader.h: every unknown key is named before a value is read).
@@ -38,10 +39,9 @@ const Keys& settings_keys(bool with_seed) {
 }
 
 const Keys& reference_keys() {
-  static const Keys k = {{"family", {}}, {"d", {}},     {"l", {}},      {"floor", {}},
-                         {"A", {}},      {"omega", {}}, {"T_floor", {}}, {"r", {}},
-                         {"r_wall", {}}, {"F", {}},     {"t_c", {}},     {"g", {}},
-                         {"z_top", {}}};
+  static const Keys k = {{"family", {}}, {"d", {}},       {"l", {}},    {"floor", {}},  {"A", {}},
+                         {"omega", {}},  {"T_floor", {}}, {"r", {}},    {"r_wall", {}}, {"F", {}},
+                         {"t_c", {}},    {"g", {}},       {"z_top", {}}};
   return k;
 }
 
@@ -205,8 +205,9 @@ core::Reference parse_reference(const nlohmann::json& j, const std::string& file
     ref.T_floor = o.number("T_floor", Range::positive());
   } else {
     if (o.has("T_floor"))
-      o.fail("T_floor", "is the thermal floor's temperature: give it with \"floor\": \"thermal\" "
-                        "(a vibrating floor has A and omega)");
+      o.fail("T_floor",
+             "is the thermal floor's temperature: give it with \"floor\": \"thermal\" "
+             "(a vibrating floor has A and omega)");
     ref.A = o.number("A", Range::non_negative());
     ref.omega = o.number("omega", Range::non_negative());
   }
@@ -413,22 +414,22 @@ namespace {
 
 nlohmann::json derived_json(const core::ScaledSystem& s) {
   nlohmann::json j = {{"d", s.d},
-          {"N", s.N},
-          {"l", s.l},
-          {"F", s.F},
-          {"eps", s.eps},
-          {"r", s.r},
-          {"eps_wall", s.eps_wall},
-          {"r_wall", s.r_wall},
-          {"A", s.A},
-          {"omega", s.omega},
-          {"t_c", s.t_c},
-          {"u_b", s.u_b},
-          {"S_f", s.S_f},
-          {"Gamma", s.Gamma},
-          {"N_per_area", s.N_per_area},
-          {"period", s.period},
-          {"mass", s.mass}};
+                      {"N", s.N},
+                      {"l", s.l},
+                      {"F", s.F},
+                      {"eps", s.eps},
+                      {"r", s.r},
+                      {"eps_wall", s.eps_wall},
+                      {"r_wall", s.r_wall},
+                      {"A", s.A},
+                      {"omega", s.omega},
+                      {"t_c", s.t_c},
+                      {"u_b", s.u_b},
+                      {"S_f", s.S_f},
+                      {"Gamma", s.Gamma},
+                      {"N_per_area", s.N_per_area},
+                      {"period", s.period},
+                      {"mass", s.mass}};
   if (s.floor == core::FloorKind::thermal) {  // a vibrating family's derived numbers as before
     j["floor"] = core::floor_kind_name(s.floor);
     j["T_floor"] = s.T_floor;
@@ -488,8 +489,8 @@ std::vector<Departure> scaling_departures(const RunFile& run, const std::string&
   compare("system.g", y.g, s.g);
   compare("system.l", y.l, s.l);
   if (y.floor.kind != s.floor)
-    out.push_back({"system.floor.kind", core::floor_kind_name(y.floor.kind),
-                   core::floor_kind_name(s.floor)});
+    out.push_back(
+        {"system.floor.kind", core::floor_kind_name(y.floor.kind), core::floor_kind_name(s.floor)});
   compare("system.floor.A", y.floor.A, s.A);
   compare("system.floor.omega", y.floor.omega, s.omega);
   if (s.floor == core::FloorKind::thermal || y.floor.kind == core::FloorKind::thermal)

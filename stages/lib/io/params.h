@@ -106,10 +106,10 @@ struct Departure {
 // The departures of a RUN.json from the scaling its provenance records: the scaled system
 // computed anew (core::scale_system) from provenance.reference, provenance.derived.d and, for the
 // Fig. 1 variant, the base provenance.derived.l, compared with the scene (leidenfrost), system
-// d, N, r, r_wall, t_c, g, l, floor kind, A, omega and (thermal) T, and run.z_top (numbers within 1e-9 relative:
-// a value typed with fewer digits is no departure). Empty for a RUN.json whose provenance has no
-// reference and derived numbers (not written by scale); InputError naming the key when they are
-// there but cannot be read.
+// d, N, r, r_wall, t_c, g, l, floor kind, A, omega and (thermal) T, and run.z_top (numbers within
+// 1e-9 relative: a value typed with fewer digits is no departure). Empty for a RUN.json whose
+// provenance has no reference and derived numbers (not written by scale); InputError naming the key
+// when they are there but cannot be read.
 std::vector<Departure> scaling_departures(const RunFile& run, const std::string& file);
 // {"system.N": {"value": 151, "scaled": 150}, ...}
 nlohmann::json to_json(const std::vector<Departure>& departures);
