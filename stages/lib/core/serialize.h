@@ -29,8 +29,7 @@ class ByteWriter {
     buf_.insert(buf_.end(), s.begin(), s.end());
   }
   std::vector<char>& bytes() { return buf_; }
-  // Archive interface (Simulation::state_fields, record_fields): ar(a, b, ...) writes each in
-  // order.
+  // Archive interface (Simulation::state_fields, record_fields): ar(a, b, ...) writes each in order.
   static constexpr bool reading = false;
   template <class... T>
   void operator()(T&... v) {
