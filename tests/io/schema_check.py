@@ -5,7 +5,8 @@ usage: schema_check.py SOURCE_DIR SCALE_BINARY
 
 Checks that each schema is a valid draft 2020-12 schema; that every params/reference/*.json,
 params/study/*.json and params/bench/*.json (RUN.json files and studies) validates; that every RUN.json the
-scale stage writes for the ci and paper studies validates, and one that starts from another run
+scale stage writes for the ci, paper, extended, drive and relaxation studies and for the thermal
+family validates, and one that starts from another run
 (start_from); and that altered copies with a value out of range, a misspelt key, a missing key,
 an empty start_from or start_from beside start are refused. Exit 0 on success, 1 on a failure,
 77 when python3-jsonschema is missing (ctest: skipped).
@@ -57,7 +58,19 @@ def main(src, scale):
                 subprocess.run([scale, "--reference", ref, "--study",
                                 os.path.join(src, "params/study", study + ".json"), "--out", out],
                                check=True, stdout=subprocess.DEVNULL)
+        # The thermal family (not in a committed study yet): a study of its own.
+        thermal = load(os.path.join(src, "params/study/ci.json"))
+        thermal.pop("fig1")
+        thermal.update(name="thermal", families={"dissipative_thermal": {"diameters": [1, 0.5]}})
+        with open(os.path.join(tmp, "thermal.json"), "w") as f:
+            json.dump(thermal, f)
+        subprocess.run([scale, "--reference",
+                        os.path.join(src, "params/reference/dissipative_thermal.json"),
+                        "--study", os.path.join(tmp, "thermal.json"),
+                        "--out", os.path.join(tmp, "thermal")], check=True, stdout=subprocess.DEVNULL)
         written = sorted(glob.glob(os.path.join(tmp, "**", "RUN.json"), recursive=True))
+        if not any(load(p)["system"]["floor"].get("kind") == "thermal" for p in written):
+            fail.append("scale wrote no RUN.json with a thermal floor")
         if len(written) < 20:
             fail.append(f"scale wrote only {len(written)} RUN.json files")
         runs = [(p, load(p)) for p in files["run"] + written]
@@ -71,7 +84,7 @@ def main(src, scale):
         # Altered copies must be refused.
         ref = load(files["reference"][0])
         study = load(files["study"][0])
-        run = runs[-1][1]
+        run = [doc for _, doc in runs if "kind" not in doc["system"].get("floor", {})][-1]
         bad = []
         for kind, doc, change in (
                 ("reference", ref, lambda d: d.update(r=1.5)),
@@ -82,7 +95,15 @@ def main(src, scale):
                 ("run", run, lambda d: d["system"].update(N=0)),
                 ("run", run, lambda d: d["run"].update(dt_ts=0)),
                 ("run", run, lambda d: d.update(scene="slab")),
+                ("reference", ref, lambda d: d.update(T_floor=10)),
+                ("reference", ref, lambda d: d.update(floor="thermal", T_floor=10)),
+                ("reference", ref, lambda d: d.update(floor="heated")),
                 ("run", run, lambda d: d["system"].pop("floor")),
+                ("run", run, lambda d: d["system"]["floor"].update(T=10)),
+                ("run", run, lambda d: d["system"].update(floor={"kind": "thermal"})),
+                ("run", run, lambda d: d["system"].update(floor={"kind": "thermal", "T": 0})),
+                ("run", run, lambda d: d["system"].update(
+                    floor={"kind": "thermal", "T": 10, "A": 0.1})),
                 ("run", run, lambda d: d.update(start_from="")),
                 ("run", run, lambda d: d.update(start={"profile": "F.h5"}, start_from="R.h5"))):
             d = copy.deepcopy(doc)
@@ -97,6 +118,11 @@ def main(src, scale):
         d["start_from"] = "../base/RUN.h5"
         if errors(v["run"], d):
             fail.append(f"a start_from run refused: {errors(v['run'], d)}")
+        # A thermal floor with its temperature alone is allowed.
+        d = copy.deepcopy(run)
+        d["system"]["floor"] = {"kind": "thermal", "T": 10}
+        if errors(v["run"], d):
+            fail.append(f"a thermal floor refused: {errors(v['run'], d)}")
         # A diameter given as a fraction is allowed.
         d = copy.deepcopy(study)
         next(iter(d["families"].values()))["diameters"].append("1/3")

@@ -252,6 +252,64 @@ TEST(Params, DeparturesFromTheScalingOfTheFamily) {
   }
 }
 
+// The thermal floor: the reference's kind and T_floor reach RUN.json (system.floor {kind, T})
+// with no drive (the Reference's defaults A = 0.1, omega = 30 do not leak into S_d), T_w the
+// same at every d, read back as written; departures of kind and T are found.
+TEST(Params, ThermalFloorFromReferenceToRunJson) {
+  const auto ref = io::read_reference(kRoot + "/params/reference/dissipative_thermal.json");
+  EXPECT_EQ(ref.floor, core::FloorKind::thermal);
+  EXPECT_EQ(ref.T_floor, 10);
+  EXPECT_EQ(ref.A, 0);
+  EXPECT_EQ(ref.omega, 0);
+  const auto ref_json = io::to_json(ref);
+  EXPECT_EQ(ref_json["floor"], "thermal");
+  EXPECT_FALSE(ref_json.contains("A") || ref_json.contains("omega"));
+  EXPECT_EQ(io::to_json(io::parse_reference(ref_json, "ref.json")), ref_json);
+  // A vibrating reference is written as before: no floor key (its RUN.json files stay).
+  EXPECT_FALSE(io::to_json(io::read_reference(kRoot + "/params/reference/dissipative.json"))
+                   .contains("floor"));
+  core::RunSettings settings;
+  settings.seed = 4;
+  for (const double d : {1.0, 0.25}) {
+    const auto s = core::scale_system(ref, d);
+    EXPECT_EQ(s.T_floor, 10);  // not scaled
+    for (double x : {s.A, s.omega, s.u_b, s.S_f, s.Gamma, s.period}) EXPECT_EQ(x, 0);
+    EXPECT_EQ(s.N, std::lround(12 * 25 / d));
+    const auto j = io::to_json(io::scaled_run_file(ref, s, settings, "s", "scaled"));
+    EXPECT_EQ(j["system"]["floor"], nlohmann::json({{"kind", "thermal"}, {"T", 10.0}}));
+    EXPECT_EQ(j["provenance"]["derived"]["floor"], "thermal");
+    EXPECT_EQ(j["provenance"]["derived"]["T_floor"], 10.0);
+    const auto run = io::parse_run_json(j, "RUN.json");
+    const auto& f = run.params.system.floor;
+    EXPECT_EQ(f.kind, core::FloorKind::thermal);
+    EXPECT_EQ(f.T, 10);
+    EXPECT_EQ(f.A, 0);
+    EXPECT_EQ(f.omega, 0);
+    EXPECT_EQ(io::to_json(run), j);
+    EXPECT_TRUE(io::scaling_departures(run, "RUN.json").empty());
+    auto edited = j;
+    edited["system"]["floor"]["T"] = 12.0;
+    EXPECT_EQ(
+        io::to_json(io::scaling_departures(io::parse_run_json(edited, "RUN.json"), "RUN.json")),
+        nlohmann::json({{"system.floor.T", {{"value", 12.0}, {"scaled", 10.0}}}}));
+    edited["system"]["floor"] = {{"A", 0.1 * d}, {"omega", 30 / std::sqrt(d)}, {"phase", 0}};
+    const auto vib =
+        io::to_json(io::scaling_departures(io::parse_run_json(edited, "RUN.json"), "RUN.json"));
+    EXPECT_EQ(vib["system.floor.kind"],
+              nlohmann::json({{"value", "vibrating"}, {"scaled", "thermal"}}));
+    EXPECT_TRUE(vib.contains("system.floor.A") && vib.contains("system.floor.T")) << vib.dump();
+  }
+  // A Reference built in code with the vibrating defaults left in: no drive in S_d either.
+  core::Reference coded;
+  coded.floor = core::FloorKind::thermal;
+  coded.T_floor = 3;
+  const auto s = core::scale_system(coded, 0.5);
+  EXPECT_EQ(s.A, 0);
+  EXPECT_EQ(s.omega, 0);
+  coded.T_floor = 0;
+  EXPECT_THROW(core::scale_system(coded, 0.5), core::ParameterError);
+}
+
 // manifest.json: written and read back with the hashes; unknown keys named; old manifests
 // (no hashes) still read.
 TEST(Manifest, RoundTripHashesAndStrictReading) {

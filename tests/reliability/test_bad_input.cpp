@@ -411,6 +411,35 @@ std::vector<Case> cases() {
       {"@C/dissipative.json", "key omgea: unknown key"}, ref_variant(set("/omgea", 30)));
   add("scale_reference_missing_key", "scale", kRefArgs, 2,
       {"@C/dissipative.json", "key F: missing"}, ref_variant(erase("/F")));
+  // The floor: thermal (T_floor, no drive) or vibrating (A, omega, no T_floor).
+  const auto thermal_ref = [](std::function<void(Json&)> more) {
+    return ref_variant([=](Json& j) {
+      j["floor"] = "thermal";
+      j["T_floor"] = 10;
+      j.erase("A");
+      j.erase("omega");
+      more(j);
+    });
+  };
+  add("scale_reference_thermal_T_floor_zero", "scale", kRefArgs, 2,
+      {"@C/dissipative.json", "key T_floor: value 0 is outside the allowed range (0, inf)"},
+      thermal_ref(set("/T_floor", 0)));
+  add("scale_reference_thermal_T_floor_missing", "scale", kRefArgs, 2,
+      {"@C/dissipative.json", "key T_floor: missing"}, thermal_ref(erase("/T_floor")));
+  add("scale_reference_unknown_floor_kind", "scale", kRefArgs, 2,
+      {"@C/dissipative.json",
+       "key floor: value \"heated\" is not one of \"vibrating\", "
+       "\"thermal\""},
+      ref_variant(set("/floor", "heated")));
+  add("scale_reference_thermal_with_A", "scale", kRefArgs, 2,
+      {"@C/dissipative.json", "key A: is not used by the thermal floor", "remove it"},
+      thermal_ref(set("/A", 0.1)));
+  add("scale_reference_thermal_with_omega", "scale", kRefArgs, 2,
+      {"@C/dissipative.json", "key omega: is not used by the thermal floor", "remove it"},
+      thermal_ref(set("/omega", 30)));
+  add("scale_reference_T_floor_with_vibrating_floor", "scale", kRefArgs, 2,
+      {"@C/dissipative.json", "key T_floor: is the thermal floor's temperature"},
+      ref_variant(set("/T_floor", 10)));
   add("scale_reference_number_overflow", "scale", kRefArgs, 2, {"@C/dissipative.json", "1e400"},
       both(text_variant("params/reference/dissipative.json", "dissipative.json", "\"g\": 1",
                         "\"g\": 1e400"),
@@ -484,6 +513,26 @@ std::vector<Case> cases() {
   add("simulate_amplitude_not_below_d", "simulate", kSim, 2,
       {"@C/RUN.json", "key system.floor.A", "must be below d"},
       run_variant(set("/system/floor/A", 1.5)));
+  add("simulate_thermal_floor_T_zero", "simulate", kSim, 2,
+      {"@C/RUN.json", "key system.floor.T: value 0 is outside the allowed range (0, inf)"},
+      run_variant(set("/system/floor", {{"kind", "thermal"}, {"T", 0}})));
+  add("simulate_thermal_floor_T_missing", "simulate", kSim, 2,
+      {"@C/RUN.json", "key system.floor.T: missing"},
+      run_variant(set("/system/floor", {{"kind", "thermal"}})));
+  add("simulate_unknown_floor_kind", "simulate", kSim, 2,
+      {"@C/RUN.json",
+       "key system.floor.kind: value \"heated\" is not one of \"vibrating\", "
+       "\"thermal\""},
+      run_variant(set("/system/floor/kind", "heated")));
+  add("simulate_thermal_floor_with_A", "simulate", kSim, 2,
+      {"@C/RUN.json", "key system.floor.A: is not used by the thermal floor", "remove it"},
+      run_variant(set("/system/floor", {{"kind", "thermal"}, {"T", 10}, {"A", 0.1}})));
+  add("simulate_thermal_floor_with_omega", "simulate", kSim, 2,
+      {"@C/RUN.json", "key system.floor.omega: is not used by the thermal floor", "remove it"},
+      run_variant(set("/system/floor", {{"kind", "thermal"}, {"T", 10}, {"omega", 30}})));
+  add("simulate_T_with_vibrating_floor", "simulate", kSim, 2,
+      {"@C/RUN.json", "key system.floor.T: is the thermal floor's temperature"},
+      run_variant(set("/system/floor/T", 10)));
   add("simulate_phase_null", "simulate", kSim, 2,
       {"@C/RUN.json", "key system.floor.phase: must be a number, got null"},
       run_variant(set("/system/floor/phase", nullptr)));

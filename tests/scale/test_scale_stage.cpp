@@ -104,6 +104,41 @@ TEST(ScaleStage, PaperStudyRunFilesMatchSpec) {
   EXPECT_EQ(f["system"]["N"].get<long>(), 12 * 4 * 25 * 16);
 }
 
+// The thermal family: every RUN.json has the thermal floor at T_w = 10 and no drive (no A,
+// omega, phase in system.floor; A = omega = u_b = 0 among the derived numbers), the rest
+// scaled as for the vibrated family; simulate would find no departure (tests/io/test_params.cpp).
+TEST(ScaleStage, ThermalFamilyRunFilesHaveTheThermalFloor) {
+  const ScratchDir out("scale_stage");
+  auto study = read_json(kSourceDir + "/params/study/ci.json");
+  study["name"] = "thermal";
+  study["families"] = {{"dissipative_thermal", {{"diameters", {1, 0.5, 0.25}}}}};
+  study.erase("fig1");
+  std::ofstream(out / "study.json") << study.dump(2);
+  const auto r = test_support::run_stage(
+      "scale", "--reference " + kSourceDir + "/params/reference/dissipative_thermal.json --study " +
+                   (out / "study.json").string() + " --out " + (out / "results").string());
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  for (const auto& [tag, d] : {std::pair{"d1", 1.0}, {"d1_2", 0.5}, {"d1_4", 0.25}}) {
+    for (int seed : {1, 2}) {
+      const auto j = read_json(out / "results" / "dissipative_thermal" / tag /
+                               ("seed" + std::to_string(seed)) / "RUN.json");
+      EXPECT_EQ(j["scene"], "leidenfrost");
+      EXPECT_EQ(j["system"]["floor"], nlohmann::json({{"kind", "thermal"}, {"T", 10.0}}));
+      EXPECT_EQ(j["system"]["N"].get<long>(), std::lround(12 * 25 / d));
+      EXPECT_NEAR(j["system"]["r"].get<double>(), std::sqrt(1 - (1 - 0.81) * d * d), 1e-15);
+      EXPECT_NEAR(j["system"]["l"].get<double>(), 5 * d, 1e-15);
+      const auto& der = j["provenance"]["derived"];
+      EXPECT_EQ(der["floor"], "thermal");
+      EXPECT_EQ(der["T_floor"].get<double>(), 10);
+      for (const char* k : {"A", "omega", "u_b", "S_f", "Gamma", "period"})
+        EXPECT_EQ(der[k].get<double>(), 0) << k;
+      const auto& ref = j["provenance"]["reference"];
+      EXPECT_EQ(ref["floor"], "thermal");
+      EXPECT_FALSE(ref.contains("A") || ref.contains("omega"));
+    }
+  }
+}
+
 // Writes a variant of a params file with one key changed (or removed when value is null).
 fs::path variant(const fs::path& dir, const std::string& src, const std::string& name,
                  const nlohmann::json::json_pointer& key, const nlohmann::json& value) {
