@@ -38,6 +38,7 @@ struct Synthetic {
   std::uint64_t seed = 1;
   double dt = 0.01, t_eq = 100, t_end = 600;
   double json_dt_ts = 0.01;  // what RUN.json claims (the series may disagree on purpose)
+  bool thermal = false;      // the thermal floor (no drive: omega_d = 0) instead of the vibrating
   // z_cm(t); the default: 5 + 0.05 sin(1.03 t + seed) + white noise 0.02
   std::function<double(double, test_support::Rng&)> z;
 };
@@ -63,6 +64,7 @@ core::RunRecord make_record(const Synthetic& s) {
   p.system.g = 1;
   p.system.l = 5 * d;
   p.system.floor = {0.1 * d, 30 / std::sqrt(d), 0};
+  if (s.thermal) p.system.floor = {.kind = core::FloorKind::thermal, .T = 10};
   p.run.seed = s.seed;
   p.run.t_eq = s.t_eq;
   p.run.t_meas = s.t_end - s.t_eq;
@@ -253,6 +255,23 @@ std::function<double(double, test_support::Rng&)> damped_oscillator(double omega
     st->v = v;
     return out;
   };
+}
+
+// Runs without a drive (the thermal floor, omega_d = 0): no drive response to stay below, so
+// the default search band reaches the Nyquist frequency pi / dt, and the tone is found.
+TEST_F(LfoStage, UndrivenRunsSearchUpToNyquist) {
+  auto a = syn(1, 1), b = syn(1, 2);
+  a.thermal = b.thermal = true;
+  const auto f1 = write_run("t1.h5", a), f2 = write_run("t2.h5", b);
+  const auto target = dir_ / "thermal" / "LFO.h5";
+  std::string out, err;
+  ASSERT_EQ(lfo("--out " + target.string() + " " + f1 + " " + f2, &out, &err), 0) << err;
+  const io::H5Reader h5(target.string());
+  EXPECT_EQ(h5.attr_double("/", "omega_d"), 0.0);
+  EXPECT_NEAR(h5.attr_double("/", "omega_hi"), pi / 0.01, 1e-9);
+  const double bin = h5.attr_double("/", "d_omega");
+  EXPECT_NEAR(last_json(out)["omega_peak"].get<double>(), 1.03, 0.1 * bin);
+  for (double w : h5.doubles("runs/omega_0")) EXPECT_NEAR(w, 1.03, 0.1 * 2 * pi / 100);
 }
 
 TEST_F(LfoStage, DampedOscillatorRecoversOmegaAndGamma) {

@@ -18,10 +18,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The dissipative S_2 (N = 150) as scale writes it, run for t = 2 only.
-nlohmann::json scaled_run() {
+// The S_2 (N = 150) of a family (dissipative unless named) as scale writes it, run for t = 2.
+nlohmann::json scaled_run(const std::string& family = "dissipative") {
   const auto ref =
-      io::read_reference(test_support::kSourceDir + "/params/reference/dissipative.json");
+      io::read_reference(test_support::kSourceDir + "/params/reference/" + family + ".json");
   core::RunSettings r;
   r.seed = 1;
   r.t_eq = 0;
@@ -59,6 +59,34 @@ TEST(SimulateDeparture, AHandEditIsSaidInTheSummaryAndKeptInRunH5) {
   const auto rec = io::read_run_h5_attributes(out.string());
   EXPECT_EQ(rec.N, 151);
   EXPECT_EQ(nlohmann::json::parse(rec.origin.departures), expected);
+}
+
+// The thermal family's S_2 as scale writes it runs with no word of a departure (the floor's
+// kind and T_w recomputed from the provenance) and a floor at rest; its T edited by hand is one.
+TEST(SimulateDeparture, TheThermalFloorIsCheckedAgainstItsFamily) {
+  const test_support::ScratchDir dir("simulate_departure_thermal");
+  const auto params = dir / "RUN.json", out = dir / "RUN.h5";
+  auto j = scaled_run("dissipative_thermal");
+  ASSERT_EQ(j["system"]["floor"], nlohmann::json({{"kind", "thermal"}, {"T", 10.0}}));
+  test_support::write_file(params, j.dump(2));
+  auto r = test_support::run_stage(
+      "simulate", "--params " + params.string() + " --out " + out.string() + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("departs"), std::string::npos) << r.err;
+  const auto summary = nlohmann::json::parse(test_support::last_line(r.out));
+  EXPECT_FALSE(summary.contains("departures"));
+  EXPECT_GT(summary["collisions_floor"].get<long>(), 0);
+  EXPECT_LT(summary["energy_balance_rel_err"].get<double>(), 1e-9);
+  for (double z : io::read_run_h5_series(out.string()).series.floor_z) EXPECT_EQ(z, 0.0);
+  j["system"]["floor"]["T"] = 12.0;
+  test_support::write_file(params, j.dump(2));
+  r = test_support::run_stage(
+      "simulate", "--params " + params.string() + " --out " + out.string() + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("departs from the scaling of its family dissipative_thermal: "
+                       "system.floor.T = 12.0 (the scaling gives 10.0)"),
+            std::string::npos)
+      << r.err;
 }
 
 // A provenance that cannot be checked (its reference damaged) is said, and the run goes ahead.

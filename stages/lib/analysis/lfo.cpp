@@ -65,13 +65,13 @@ std::size_t segment_samples(const std::string& file, const RunLfo& r, std::size_
   return M;
 }
 
-// The search band [omega_lo, omega_hi] of the run, checked against the sampling.
+// The search band [omega_lo, omega_hi] of the run, checked against the sampling. The default
+// top stays below the drive's response at omega_d; a run without a drive (a floor at rest or
+// the thermal floor, omega_d = 0) has none to avoid, and searches up to the Nyquist frequency
+// (the fit's band is set by the resonance anyway, lfo_band_top).
 void set_band(const std::string& file, RunLfo& r, const LfoOptions& opt) {
   const double nyquist = pi / r.dt;
-  r.omega_hi = opt.omega_hi > 0 ? opt.omega_hi : r.omega_d / 2;
-  if (!(r.omega_hi > 0))
-    bad(file + ": the drive frequency omega_d = " + num(r.omega_d) +
-        " gives no default search band; pass --omega-hi");
+  r.omega_hi = opt.omega_hi > 0 ? opt.omega_hi : r.omega_d > 0 ? r.omega_d / 2 : nyquist;
   if (r.omega_hi <= opt.omega_lo || r.omega_hi > nyquist)
     bad(file + ": search band [" + num(opt.omega_lo) + ", " + num(r.omega_hi) +
         "]: need omega_lo < omega_hi <= pi/dt = " + num(nyquist));
