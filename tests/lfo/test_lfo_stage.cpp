@@ -272,6 +272,10 @@ TEST_F(LfoStage, UndrivenRunsSearchUpToNyquist) {
   const double bin = h5.attr_double("/", "d_omega");
   EXPECT_NEAR(last_json(out)["omega_peak"].get<double>(), 1.03, 0.1 * bin);
   for (double w : h5.doubles("runs/omega_0")) EXPECT_NEAR(w, 1.03, 0.1 * 2 * pi / 100);
+  // The family's fit reads it (omega_d = 0 is no error there either).
+  const auto fit_file = dir_ / "thermal_fam" / "FIT.h5";
+  ASSERT_EQ(fit("--out " + fit_file.string() + " " + target.string(), &out, &err), 0) << err;
+  EXPECT_EQ(io::read_fit_h5(fit_file.string()).d, (std::vector<double>{1}));
 }
 
 TEST_F(LfoStage, DampedOscillatorRecoversOmegaAndGamma) {

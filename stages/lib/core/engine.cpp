@@ -30,7 +30,8 @@ GridConfig grid_config(const EngineConfig& c, int n_particles) {
   g.d = c.d;
   // The lowest layer starts at the floor's lowest point and is tall enough that only its
   // particles can reach the floor (a centre touching the floor is at most 2A + d/2 above that
-  // point); the top layer is open-ended.
+  // point); the top layer is open-ended. A floor at rest (A = 0: the thermal floor's plane)
+  // starts the grid at z = 0, and its layers of height >= d hold the touching centres at d/2.
   g.z0 = -c.floor_A;
   g.z_top = c.z_top;
   g.min_height = 2 * c.floor_A + c.d / 2;

@@ -239,7 +239,9 @@ void expect_same_run(const core::Simulation& a, const core::Simulation& b) {
 
 TEST(ThermalFloor, RunsAreDeterministicAndResumeBitForBit) {
   const auto p = thermal_run(100, 0.9, 10, 31, 5, enginetest::kSanitized ? 20 : 30);
-  core::Simulation a(p, "{}"), b(p, "{}");
+  // Validated: every event checks its particles for overlaps and for centres below the plane
+  // (the cell grid starts at the floor's z = 0; validation changes no arithmetic).
+  core::Simulation a(p, "{}", true), b(p, "{}");
   ASSERT_TRUE(a.run({}));
   ASSERT_TRUE(b.run({}));
   EXPECT_GT(a.engine().counts().floor, 200);
