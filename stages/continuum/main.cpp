@@ -53,7 +53,10 @@ void check_options(const Options& o) {
 hydro::ColumnSystem column_of(const core::FieldsRecord& f, const std::string& file) {
   if (!(f.A > 0 && f.omega > 0))
     throw io::InputError(file + ": root attributes A = " + core::number_text(f.A, 12) +
-                         ", omega = " + core::number_text(f.omega, 12) + ", both must be > 0");
+                         ", omega = " + core::number_text(f.omega, 12) +
+                         ", both must be > 0 (the wall_input mode models a vibrating floor's "
+                         "energy input; a floor without a drive, such as the thermal floor, has "
+                         "no model here)");
   return hydro::column_system(f);
 }
 

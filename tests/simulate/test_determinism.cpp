@@ -152,4 +152,40 @@ TEST_F(Determinism, SigtermWritesACheckpointAndResumeCompletes) {
   EXPECT_EQ(compare(python_, reference_, out), 0);
 }
 
+// The same with the thermal floor (its re-emissions keyed by seed, particle id and collision
+// counter, no generator state in the checkpoint): SIGTERM after the first checkpoint, --resume,
+// and the datasets are those of the uninterrupted run.
+TEST(DeterminismThermal, ResumeAfterSigtermIsBitIdentical) {
+  const auto python = test_support::python_with("h5py");
+  ASSERT_FALSE(python.empty()) << "no python3 with h5py (Debian python3-h5py)";
+  const auto dir = test_support::fresh_dir("simulate_determinism_thermal");
+  auto j = nlohmann::json::parse(
+      test_support::slurp(test_support::kSourceDir + "/tests/simulate/determinism.json"));
+  j["system"]["floor"] = {{"kind", "thermal"}, {"T", 10}};
+  if (test_support::kSanitized) {
+    j["system"]["N"] = 150;
+    j["run"]["t_meas"] = 30;
+    j["run"]["dt_snap"] = 10;
+  }
+  const auto params = dir / "RUN.json";
+  std::ofstream(params) << j.dump(2) << "\n";
+  const auto reference = dir / "reference.h5", out = dir / "resumed.h5";
+  const auto whole =
+      simulate({"--params", params.string(), "--out", reference.string(), "--quiet"}, dir);
+  ASSERT_EQ(whole.code, 0) << whole.err;
+  const std::vector<std::string> args = {"--params", params.string(),      "--out", out.string(),
+                                         "--quiet",  "--checkpoint-every", "0.05"};
+  const fs::path ckpt = out.string() + ".ckpt";
+  const auto stopped = simulate(args, dir, SIGTERM, ckpt, 0.2 * whole.wall);
+  ASSERT_EQ(stopped.code, 1) << "SIGTERM must end the run with exit 1: " << stopped.err;
+  ASSERT_TRUE(fs::exists(ckpt));
+  auto again = args;
+  again.push_back("--resume");
+  const auto resumed = simulate(again, dir);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("resumed from"), std::string::npos) << resumed.err;
+  EXPECT_EQ(compare(python, reference, out), 0);
+  fs::remove_all(dir);
+}
+
 }  // namespace
