@@ -6,15 +6,16 @@
 //
 // Per run, over t >= t_eq: a_0; the oscillator fit of z_cm (omega_0, gamma, Q = omega_0 / gamma,
 // s_osc, s_slow with their errors; fitted up to --omega-hi, default omega_d / 2, omega_d from
-// the run's RUN.json, or pi / dt_ts for a run without a drive (the thermal floor); started from the
-// peak of a Welch PSD of segments of --segment time units); the Welch peak (omega_peak, FWHM,
-// Q_peak) in [--omega-lo, --omega-hi] of a Welch PSD whose segment is chosen from the fitted gamma;
-// the drift; across seeds their means and standard errors and the mean spectrum; and one joint fit
-// of all the seeds' periodograms (shared omega_0, gamma and slow band; analysis/joint_oscillator.h)
-// with the likelihood-ratio test for a second resonance in the slow band (--bootstrap replicates of
-// a parametric bootstrap, 0: no test), over the whole window and over its first half. Writes LFO.h5
-// and, beside it, lfo/spectrum.csv, lfo/summary.csv and lfo/joint.csv (docs/FORMATS.md). The family
-// fits across diameters are the fit stage's.
+// the run's RUN.json; started from the peak of a Welch PSD of segments of --segment time units);
+// the Welch peak (omega_peak, FWHM, Q_peak) in [--omega-lo, --omega-hi] of a Welch PSD whose
+// segment is chosen from the fitted gamma; the drift; across seeds their means and standard
+// errors and the mean spectrum; and one joint fit of all the seeds' periodograms (shared omega_0,
+// gamma and slow band; analysis/joint_oscillator.h) with the likelihood-ratio test for a second
+// resonance in the slow band (--bootstrap replicates of a parametric bootstrap, 0: no test), over
+// the whole window and over its first half. Writes LFO.h5 and, beside it, lfo/spectrum.csv,
+// lfo/summary.csv and lfo/joint.csv (docs/FORMATS.md). The family fits across diameters are the
+// fit stage's. Without a drive (omega_d = 0: the thermal floor) the default --omega-hi is
+// pi / dt_ts.
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>

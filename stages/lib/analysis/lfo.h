@@ -3,8 +3,8 @@
 // standard deviation of z_cm (n - 1 denominator); two estimators of the oscillation:
 //   - the oscillator fit (oscillator.h): omega_0, gamma, Q = omega_0 / gamma, s_osc, s_slow,
 //     with standard errors from the Fisher information, fitted up to the lower of omega_hi
-//     (default omega_d / 2; pi / dt without a drive) and leakage_band_top, started from the peak of
-//     a pilot Welch PSD of segments of LfoOptions::segment;
+//     (default omega_d / 2) and leakage_band_top, started from the peak of a pilot Welch PSD
+//     of segments of LfoOptions::segment;
 //   - the Welch peak (spectrum.h): omega_peak, FWHM and Q_peak = omega_peak / FWHM of the highest
 //     local maximum in [omega_lo, omega_hi] (find_peak) of a Welch PSD whose segment is chosen
 //     from the data (choose_welch_segment: the smallest fitted gamma over the seeds spans at
@@ -41,7 +41,7 @@ inline constexpr double kSmallD = 0.5;
 struct LfoOptions {
   double segment = 100;  // pilot Welch segment (starting values of the fit) [time units]
   double omega_lo = 2 * std::numbers::pi / 100;  // peak search band [sqrt(g/d_1)]
-  double omega_hi = 0;  // 0: omega_d / 2, or pi / dt without a drive (omega_d = 0)
+  double omega_hi = 0;                           // 0: omega_d / 2 (pi / dt if omega_d = 0)
   // The joint fit's test for a second resonance (joint_oscillator.h): bootstrap replicates B
   // (0: no test, one resonance kept), the sequential stop after 5 replicates reach T, its seed.
   // 39 replicates: (B + 1) alpha = 2 at alpha = 0.05, so the test is exact at its size.
