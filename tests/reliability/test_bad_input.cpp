@@ -428,8 +428,7 @@ std::vector<Case> cases() {
       {"@C/dissipative.json", "key T_floor: missing"}, thermal_ref(erase("/T_floor")));
   add("scale_reference_unknown_floor_kind", "scale", kRefArgs, 2,
       {"@C/dissipative.json",
-       "key floor: value \"heated\" is not one of \"vibrating\", "
-       "\"thermal\""},
+       "key floor: value \"heated\" is not one of \"vibrating\", \"thermal\""},
       ref_variant(set("/floor", "heated")));
   add("scale_reference_thermal_with_A", "scale", kRefArgs, 2,
       {"@C/dissipative.json", "key A: is not used by the thermal floor", "remove it"},
@@ -521,8 +520,7 @@ std::vector<Case> cases() {
       run_variant(set("/system/floor", {{"kind", "thermal"}})));
   add("simulate_unknown_floor_kind", "simulate", kSim, 2,
       {"@C/RUN.json",
-       "key system.floor.kind: value \"heated\" is not one of \"vibrating\", "
-       "\"thermal\""},
+       "key system.floor.kind: value \"heated\" is not one of \"vibrating\", \"thermal\""},
       run_variant(set("/system/floor/kind", "heated")));
   add("simulate_thermal_floor_with_A", "simulate", kSim, 2,
       {"@C/RUN.json", "key system.floor.A: is not used by the thermal floor", "remove it"},
