@@ -209,7 +209,8 @@ TEST(ThermalFloor, ElasticGasThermalisesToTheWallTemperature) {
   std::printf("(1/3) <v^2> = %.4f +- %.4f (T_w = %.1f, %+.2f sigma), %zu samples\n", t.value, t.err,
               T_w, (t.value - T_w) / t.err, T.size());
   EXPECT_LT(std::abs(t.value - T_w), 4 * t.err);
-  EXPECT_LT(t.err, (enginetest::kSanitized ? 0.08 : 0.015) * T_w);  // it resolves 2 % (10 %)
+  EXPECT_LT(t.err,
+            (enginetest::kSanitized ? 0.08 : 0.015) * T_w);  // error below 1.5 % (8 % sanitized)
   // Zero net floor work in the steady window: W changes by what E does, no drift.
   double e_mean = 0, e_var = 0;
   for (double x : E) e_mean += x / static_cast<double>(E.size());
