@@ -14,7 +14,8 @@
 // resonance in the slow band (--bootstrap replicates of a parametric bootstrap, 0: no test), over
 // the whole window and over its first half. Writes LFO.h5 and, beside it, lfo/spectrum.csv,
 // lfo/summary.csv and lfo/joint.csv (docs/FORMATS.md). The family fits across diameters are the
-// fit stage's.
+// fit stage's. Without a drive (omega_d = 0: the thermal floor) the default --omega-hi is
+// pi / dt_ts.
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -139,7 +140,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--omega-hi", opt.omega_hi,
                  "upper end of the peak search band and of the oscillator fit [sqrt(g/d_1)] "
-                 "(default omega_d / 2)");
+                 "(default omega_d / 2; pi / dt without a drive)");
   app.add_option("--bootstrap", opt.bootstrap,
                  "parametric bootstrap replicates of the joint fit's test for a second resonance "
                  "(0: no test, one resonance kept)")

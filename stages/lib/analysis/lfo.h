@@ -41,7 +41,7 @@ inline constexpr double kSmallD = 0.5;
 struct LfoOptions {
   double segment = 100;  // pilot Welch segment (starting values of the fit) [time units]
   double omega_lo = 2 * std::numbers::pi / 100;  // peak search band [sqrt(g/d_1)]
-  double omega_hi = 0;                           // 0: omega_d / 2
+  double omega_hi = 0;                           // 0: omega_d / 2 (pi / dt if omega_d = 0)
   // The joint fit's test for a second resonance (joint_oscillator.h): bootstrap replicates B
   // (0: no test, one resonance kept), the sequential stop after 5 replicates reach T, its seed.
   // 39 replicates: (B + 1) alpha = 2 at alpha = 0.05, so the test is exact at its size.
