@@ -30,7 +30,7 @@ FAMILIES := $(or $(shell python3 -c 'import json, sys; print(" ".join(json.load(
 endif
 R := results/$(STUDY)
 CMAKE_FLAGS ?=
-## JOBS=<n>          jobs of all, quick, ci, extended, relaxation, drive (cores; -jN wins)
+## JOBS=<n>          jobs of all, quick, ci, extended, relaxation, drive, beyond (cores; -jN wins)
 JOBS ?= $(shell nproc)
 ## FORCE=1           scale --force: overwrite a RUN.json edited by hand (scale refuses without it)
 FORCE ?=
@@ -84,7 +84,7 @@ $(DEPS_STAMP):
 	fi
 	@mkdir -p $(BUILD) && touch $@
 
-.PHONY: timings help deps build build-asan test test-release test-asan all quick ci extended relaxation drive pipeline clean \
+.PHONY: timings help deps build build-asan test test-release test-asan all quick ci extended relaxation drive beyond pipeline clean \
         clean-results check format bench soak fuzz
 # `make help`: the "## " lines of the Makefile and of mk/*.mk (mk/help.awk), in their order.
 help: ## this list (the default target)
@@ -178,6 +178,14 @@ drive: ## [JOBS LAUNCH V] the drive's time scale against the downturn (report/dr
 	$(call step,make coarsegrain STUDY=drive)
 	$(Q)$(MAKE) $(SUBMAKE_FLAGS) coarsegrain STUDY=drive
 	/usr/bin/python3 tools/analysis/drive.py --study results/drive --paper report/figures --out report/drive
+# beyond: what sets the d -> 0 limit (params/study/beyond.json: a thermal floor and wider bases
+# beside the dissipative family, about 45 min on 2 cores), with the committed paper and extended
+# reports' CSVs; judged by docs/CLAIMS.md "The d -> 0 limit and what sets it"; report/beyond/.
+beyond: ## [JOBS LAUNCH FORCE V] what sets the d -> 0 limit (report/beyond/)
+	$(call step,make lfo STUDY=beyond)
+	$(Q)$(MAKE) $(SUBMAKE_FLAGS) coarsegrain lfo STUDY=beyond
+	/usr/bin/python3 tools/analysis/beyond.py --study results/beyond --paper report/figures \
+	    --extended report/extended/figures --out report/beyond
 # timings: report/TIMINGS.md, what the committed studies cost, from their reports' provenance
 # and the dated elapsed times of whole make targets in report/make_times.csv.
 timings: ## report/TIMINGS.md: what the studies cost (reports, report/make_times.csv)
