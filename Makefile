@@ -179,7 +179,7 @@ drive: ## [JOBS LAUNCH V] the drive's time scale against the downturn (report/dr
 	$(Q)$(MAKE) $(SUBMAKE_FLAGS) coarsegrain STUDY=drive
 	/usr/bin/python3 tools/analysis/drive.py --study results/drive --paper report/figures --out report/drive
 # beyond: what sets the d -> 0 limit (params/study/beyond.json: a thermal floor and wider bases
-# beside the dissipative family, about 45 min on 2 cores), with the committed paper and extended
+# beside the dissipative family, about 30 min on 2 cores), with the committed paper and extended
 # reports' CSVs; judged by docs/CLAIMS.md "The d -> 0 limit and what sets it"; report/beyond/.
 beyond: ## [JOBS LAUNCH FORCE V] what sets the d -> 0 limit (report/beyond/)
 	$(call step,make lfo STUDY=beyond)

@@ -333,7 +333,7 @@ with tempfile.TemporaryDirectory() as tmp:
           f"--redraw draws the figures again from the CSVs (exit {p.returncode}: {p.stderr.strip()[-300:]})")
     # partial data: a thermal S_d and a whole base family missing
     fake_study(study)
-    shutil.rmtree(os.path.join(study, "dissipative_thermal", "d1_16"))
+    shutil.rmtree(os.path.join(study, "dissipative_thermal", "d1_8"))
     shutil.rmtree(os.path.join(study, "dissipative_l10"))
     p = run(*args, "--out", os.path.join(tmp, "out2"))
     check(p.returncode == 0, f"partial data: the tool runs (exit {p.returncode}: {p.stderr.strip()[-300:]})")
@@ -341,7 +341,7 @@ with tempfile.TemporaryDirectory() as tmp:
     R = rows_of(md)
     r3 = R.get(("3.floor", "dissipative, thermal vs vibrated floor"), [""] * 9)
     check(verdict(R, "3.floor", "dissipative, thermal vs vibrated floor") == "inconclusive"
-          and "dissipative_thermal d = 0.0625" in r3[8], "a thermal S_d missing: 3.floor inconclusive, named")
+          and "dissipative_thermal d = 0.125" in r3[8], "a thermal S_d missing: 3.floor inconclusive, named")
     r4 = R.get(("4.alpha", "dissipative, l = 5, 7.5, 10 d"), [""] * 9)
     check(verdict(R, "4.alpha", "dissipative, l = 5, 7.5, 10 d") == "inconclusive"
           and "dissipative_l10 d = 1" in r4[8], "a base family missing: 4.alpha inconclusive, named")

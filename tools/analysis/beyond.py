@@ -17,7 +17,7 @@
     slab with phi >= 0.01, R_u = A omega / sqrt(T*_0), R_c = omega / nu_E (Enskog, Carnahan-
     Starling), E = I_d (2 pi / omega) / ((3/2) (N / l^2) d^3 T*_tot); their exponents over
     d <= 1/2 inside 1/2, 1/2, 3/2 +- 0.25.
-(3) The floor test (--study: dissipative and dissipative_thermal at d = 1 to 1/16, FIELDS.h5):
+(3) The floor test (--study: dissipative and dissipative_thermal at d = 1 to 1/8, FIELDS.h5):
     Delta_p = p_thermal - p_vibrated of the successive distances' rates over the same pairs.
 (4) a_0 against N at fixed d (--study: dissipative, dissipative_l7p5, dissipative_l10 at d = 1,
     1/2, 1/4; LFO.h5, FIELDS.h5 and the runs' snapshots): alpha of ln a_0 = c_d + alpha ln N,

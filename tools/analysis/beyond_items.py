@@ -27,7 +27,7 @@ EXPONENT_BAND = 0.25  # +- about each prediction (the band of item 1)
 DELTA_P_BAND = 0.25  # the floor test: the rates agree within the band of item 1
 ALPHA_BAND = (-0.75, -0.25)  # a_0 ~ N^alpha at fixed d: -1/2 +- 0.25
 CONVECTION_MAX = 0.1  # the convection rms below 0.1 sqrt(T*_tot)
-FLOOR_D = [1.0, 0.5, 0.25, 0.125, 0.0625]  # item 3's diameters
+FLOOR_D = [1.0, 0.5, 0.25, 0.125]  # item 3's diameters
 BASE_D = [1.0, 0.5, 0.25]  # item 4's diameters
 VIBRATED, THERMAL = "dissipative", "dissipative_thermal"
 BASES = [("dissipative", "l = 5 d"), ("dissipative_l7p5", "l = 7.5 d"), ("dissipative_l10", "l = 10 d")]

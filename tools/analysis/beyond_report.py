@@ -311,7 +311,7 @@ ASSUMPTIONS = [
     "same seeds, so Welch-Satterthwaite over them would overstate it).",
     "Item (3): each field's two rates are fitted over the same pairs, those both families resolve "
     "(D > 0 in both); the second way to support ('every distance of the thermal family within its "
-    "noise while the vibrated family's are resolved') is read over all four pairs in both fields; "
+    "noise while the vibrated family's are resolved') is read over all three pairs in both fields; "
     "a Delta_p that is both > t err and inside +-0.25 in both fields (the two rules at once) is "
     "inconclusive; an S_d missing from either family makes the test inconclusive.",
     "Item (4), the column: l <= z_cm by value, z_cm the mean over seeds of lfo's z_mean (the "
@@ -327,7 +327,7 @@ ASSUMPTIONS = [
     "alpha is Birge-scaled and has n - p dof once chi2/dof > 1, else the Welch-Satterthwaite dof "
     "of the points' parts. Any of the nine S_d missing (FIELDS.h5, LFO.h5 or its runs) makes the "
     "test inconclusive; alpha over the rest is still shown. Alpha along the family: the l = 5 d "
-    "family's S_d of the study at every d it has (d = 1 to 1/16), no verdict.",
+    "family's S_d of the study at every d it has (d = 1 to 1/8), no verdict.",
     "Item (4), the crystal: order_profile.order_parameters (12 nearest neighbours, ten Wolde-"
     "Frenkel bonds d6 > 0.7, solid with >= 7 solid bonds) on every window snapshot; per seed the "
     "mean q6 and the bond-solid fraction of the particles in the slabs of 1 d (from z = 0) whose "
@@ -456,7 +456,7 @@ def item2_section(fams, res2):
 def item3_section(vib, th, r3):
     out = ["## (3) The floor test", "",
            "The dissipative family with the vibrating floor (`dissipative`) and with a thermal floor at "
-           "rest (`dissipative_thermal`, T_w = 10 g d_1), d = 1 to 1/16 from a lattice start: the "
+           "rest (`dissipative_thermal`, T_w = 10 g d_1), d = 1 to 1/8 from a lattice start: the "
            "successive distances of each, the rates over the pairs both resolve, Delta_p = p_thermal - "
            "p_vibrated. Supported when Delta_p > t err in both fields (or every thermal distance is "
            "within its noise while the vibrated ones are resolved); not supported when Delta_p lies "
