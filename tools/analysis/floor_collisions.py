@@ -197,6 +197,9 @@ def riding_episodes(r, path, sim, work, snap_dt, gap_tol, vrel_tol, min_samples)
     s, out = run_engine(sim, rj, work, "dense")
     check_same(out, r["obs"]["floor_work"], "dense-snapshot repetition")
     fl = r["run"]["system"]["floor"]
+    if fl.get("kind") == "thermal":
+        raise BadInput(path + ": system.floor.kind: thermal: a thermal floor re-emits every "
+                       "particle it touches, so none rides it (riding needs a vibrating floor)")
     A, w, ph = float(fl["A"]), float(fl["omega"]), float(fl.get("phase", 0.0))
     d = float(r["d"])
     ub = A * w

@@ -70,6 +70,9 @@ def load_run(path):
     if j.get("scene") != "leidenfrost":
         fail(path + ": scene must be leidenfrost")
     s, r = j["system"], j["run"]
+    if s["floor"].get("kind") == "thermal":
+        fail(path + ": system.floor.kind: thermal is not modelled by the LAMMPS cross-check "
+             "(its fix wall/gran drives a vibrating wall only); use a vibrating floor")
     p = dict(N=int(s["N"]), d=float(s["d"]), l=float(s["l"]), r=float(s["r"]),
              r_wall=float(s.get("r_wall", s["r"])), g=float(s["g"]),
              A=float(s["floor"]["A"]), omega=float(s["floor"]["omega"]),

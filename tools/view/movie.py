@@ -149,8 +149,8 @@ def read_frames(h5, t_from):
 
 def floor_height(run, t):
     floor = run["system"]["floor"]
-    if floor.get("model", "exact") == "flat":
-        return 0.0
+    if floor.get("kind") == "thermal" or floor.get("model", "exact") == "flat":
+        return 0.0  # a plane at rest at z = 0
     return floor["A"] * math.sin(floor["omega"] * t + floor.get("phase", 0.0))
 
 
@@ -170,7 +170,7 @@ def write_frames(frames, depth, folder):
     vmax = float(np.percentile(speed, 99.5))
     z = frames["position"][:, :, 2]
     ztop = float(np.percentile(z, 99.9)) + d
-    zbot = -frames["run"]["system"]["floor"]["A"] - 0.6 * d
+    zbot = -frames["run"]["system"]["floor"].get("A", 0.0) - 0.6 * d  # thermal floor: no A
     H = 960
     top, bottom, left, cbspace = 60, 60, 70, 150
     ph = H - top - bottom
