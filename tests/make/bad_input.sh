@@ -28,10 +28,13 @@ expect_refused() {  # $1 what, then make's arguments; make must exit 2 and chang
 has() { grep -qF -- "$1" make.out || fail "$2: the message lacks '$1': $(cat make.out)"; }
 
 # ---- 1. no such study
+# every study of the scratch tree, by name in the order ls sorts them (the list make must give)
+studies=$(cd "$W/params/study" && ls -- *.json | sed 's/\.json$//' | LC_ALL=C sort | tr '\n' ' ')
+studies=${studies% }
 for goal in pipeline scale simulate; do
   expect_refused "1. STUDY=nosuch $goal" STUDY=nosuch $goal
   has "params/study/nosuch.json" "1. $goal"
-  has "the studies: ci drive extended paper quick relaxation single_d tiny" "1. $goal"
+  has "the studies: $studies." "1. $goal"
 done
 [ ! -e results ] || fail "1. results/ was made"
 echo "$TEST_NAME: 1. $(grep -o 'STUDY=nosuch.*' make.out)"
