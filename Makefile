@@ -152,7 +152,7 @@ fuzz: build ## the libFuzzer harnesses, 3 minutes each (needs clang; docs/RELIAB
 # passes its job server on, which the recipe sees in MAKEFLAGS).
 pipeline_jobs = $$(case "$$MAKEFLAGS" in *jobserver*) ;; *) echo -j$(JOBS) ;; esac)
 SUBMAKE_FLAGS = --no-print-directory $(pipeline_jobs)
-all: ## [JOBS LAUNCH FORCE V] the paper study, report/REPORT.md (about 1 h 20 min)
+all: ## [JOBS LAUNCH FORCE V] the paper study, report/REPORT.md (about 1 h 40 min)
 	$(call step,make pipeline STUDY=paper)
 	$(Q)$(MAKE) $(SUBMAKE_FLAGS) pipeline STUDY=paper
 quick: ## [JOBS LAUNCH FORCE V] a smaller study: d down to 1/4, 2 seeds (3-4 min)
