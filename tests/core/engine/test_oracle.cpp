@@ -297,3 +297,32 @@ TEST(Oracle, BallFloorOnlyEqualsBruteForce) {
 }
 
 }  // namespace
+
+namespace {
+
+// The scenes of the beyond study against the brute force: a thermal floor (a plane at rest at
+// z = 0 that re-emits each particle from the wall Maxwellian: the brute force's floor search
+// with A = 0 shares nothing with the engine's plane root) and a wide base (l = 10 d, many
+// cells per side, more particles).
+TEST(Oracle, ThermalFloorAndWideBaseEqualBruteForce) {
+  OracleStats stats;
+  const int events = kSanitized ? 300 : 1000;
+  for (std::uint64_t seed = 401; seed <= 404; ++seed) {
+    const bool wide = seed % 2 == 0;
+    const double l = wide ? 10 : 4.5;
+    auto cfg = floor_config(l, 0, 0, 0);
+    cfg.floor_kind = core::FloorKind::thermal;
+    cfg.floor_T = 2;
+    cfg.seed = seed;
+    Scene s{cfg, false};
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", l = " + std::to_string(l));
+    check_state(s, seed, wide ? 80 : 20, events, stats);
+    if (HasFatalFailure()) return;
+  }
+  std::printf("oracle thermal floor: %ld events compared (%ld pair, %ld floor), %ld skipped\n",
+              stats.events, stats.pair, stats.floor, stats.skipped);
+  EXPECT_GT(stats.floor, 100);
+  EXPECT_GT(stats.pair, 1000);
+}
+
+}  // namespace
