@@ -321,8 +321,8 @@ TEST(Oracle, ThermalFloorAndWideBaseEqualBruteForce) {
   }
   std::printf("oracle thermal floor: %ld events compared (%ld pair, %ld floor), %ld skipped\n",
               stats.events, stats.pair, stats.floor, stats.skipped);
-  EXPECT_GT(stats.floor, 100);
-  EXPECT_GT(stats.pair, 1000);
+  EXPECT_GT(stats.floor, events / 10);  // 4 states of `events` each: both kinds well sampled
+  EXPECT_GT(stats.pair, 2 * events);
 }
 
 }  // namespace
