@@ -60,13 +60,17 @@ def _total(f, path, name, n_seeds):
     return Value(v, e, n_seeds - 1 if es >= eb else blocks - 1)
 
 
-def read_fields(path):
-    """An S_d's FIELDS.h5: seeds, system, profiles (phi, T as Profiles) and totals."""
+def _open_h5(path):
+    """path opened for reading, or BadFile naming it."""
     try:
-        f = h5py.File(path, "r")
+        return h5py.File(path, "r")
     except OSError as e:
         raise BadFile(f"{path}: not a readable HDF5 file ({e})")
-    with f:
+
+
+def read_fields(path):
+    """An S_d's FIELDS.h5: seeds, system, profiles (phi, T as Profiles) and totals."""
+    with _open_h5(path) as f:
         seeds = [text(s) for s in np.atleast_1d(_attr(f, path, "seeds"))]
         p = f["profiles"] if "profiles" in f else None
         if p is None:
@@ -90,11 +94,7 @@ def read_fields(path):
 def read_lfo(path):
     """An S_d's LFO.h5: a_0 with its seeds' error (nu = seeds - 1, as claims::add_lfo), N, l and
     the mean height of the column z_cm over seeds (/runs/z_mean)."""
-    try:
-        f = h5py.File(path, "r")
-    except OSError as e:
-        raise BadFile(f"{path}: not a readable HDF5 file ({e})")
-    with f:
+    with _open_h5(path) as f:
         n = int(_attr(f, path, "n_seeds"))
         a0 = Value(float(_attr(f, path, "a_0")), float(_attr(f, path, "a_0_err")),
                    n - 1 if n > 1 else math.inf)
@@ -113,11 +113,7 @@ def seed_dirs(sd_dir):
 
 def read_window(path):
     """A run's snapshots of the measurement window (t >= t_eq): positions, velocities, system."""
-    try:
-        f = h5py.File(path, "r")
-    except OSError as e:
-        raise BadFile(f"{path}: not a readable HDF5 file ({e})")
-    with f:
+    with _open_h5(path) as f:
         r = {k: float(_attr(f, path, k)) for k in ("d", "l", "N", "t_eq")}
         r["seed"] = int(f.attrs.get("seed", -1))
         r["code_version"] = text(f.attrs.get("code_version", ""))
